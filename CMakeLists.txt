@@ -1,0 +1,95 @@
+cmake_minimum_required(VERSION 3.25)
+
+# C as well as CXX: ParaView's FindHDF5 runs a C try_compile.
+project(ConfocalDVR
+  VERSION 0.1.0
+  DESCRIPTION "Direct volume rendering of confocal-microscope stacks"
+  LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+option(BUILD_SHARED_LIBS "Build shared libraries" ON)
+option(CONFOCAL_BUILD_TESTING "Build the tests and benchmarks" ON)
+option(CONFOCAL_WITH_PARAVIEW "Build the ParaView plugin when the ParaView SDK is found" ON)
+set(CONFOCAL_SANITIZE "" CACHE STRING "Sanitizers for our code, e.g. address,undefined")
+
+# VTK comes either with the ParaView SDK (VTK 9.2) or on its own (Debian's VTK 9.1).
+# Only VTK API of 9.1 is used, so both work; the plugin needs ParaView.
+set(confocal_vtk_components
+  CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
+  CommonTransforms FiltersCore FiltersGeneral FiltersGeometry ImagingCore ImagingGeneral
+  IOImage IOLegacy IOXML RenderingCore RenderingOpenGL2 RenderingVolume
+  RenderingVolumeOpenGL2 RenderingFreeType InteractionStyle)
+if (CONFOCAL_WITH_PARAVIEW)
+  find_package(ParaView 5.11 QUIET)
+endif ()
+if (ParaView_FOUND)
+  message(STATUS "ConfocalDVR: ParaView ${ParaView_VERSION} found; the plugin will be built")
+else ()
+  message(STATUS "ConfocalDVR: ParaView not found; building without the plugin")
+endif ()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${confocal_vtk_components})
+message(STATUS "ConfocalDVR: VTK ${VTK_VERSION}")
+find_package(OpenImageIO REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our code only (VTK's headers come in as system includes). Each module adds them
+# with vtk_module_compile_options, executables and tests through confocal_warnings.
+set(CONFOCAL_WARNING_FLAGS -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+  -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion -Wformat=2
+  -Wimplicit-fallthrough)
+add_library(confocal_warnings INTERFACE)
+target_compile_options(confocal_warnings INTERFACE ${CONFOCAL_WARNING_FLAGS})
+if (CONFOCAL_SANITIZE)
+  add_compile_options(-fsanitize=${CONFOCAL_SANITIZE} -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${CONFOCAL_SANITIZE})
+endif ()
+
+# The three VTK modules.
+vtk_module_find_modules(confocal_module_files "${CMAKE_CURRENT_SOURCE_DIR}/IO"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
+vtk_module_scan(
+  MODULE_FILES     ${confocal_module_files}
+  REQUEST_MODULES  ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
+  PROVIDES_MODULES confocal_modules
+  ENABLE_TESTS     OFF)
+vtk_module_build(
+  MODULES             ${confocal_modules}
+  INSTALL_EXPORT      ConfocalDVR
+  CMAKE_DESTINATION   "${CMAKE_INSTALL_LIBDIR}/cmake/ConfocalDVR"
+  HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/ConfocalDVR"
+  VERSION             "${PROJECT_VERSION}"
+  TEST_DIRECTORY_NAME NONE)
+
+add_subdirectory(Examples)
+
+if (ParaView_FOUND)
+  paraview_plugin_scan(
+    PLUGIN_FILES      "${CMAKE_CURRENT_SOURCE_DIR}/paraview-plugin/paraview.plugin"
+    PROVIDES_PLUGINS  confocal_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS              ${confocal_plugins}
+    TARGET               ConfocalDVR_plugins
+    INSTALL_EXPORT       ConfocalDVRPlugins
+    CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/ConfocalDVR"
+    LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
+    PLUGINS_FILE_NAME    "ConfocalDVR.plugins.xml"
+    ADD_INSTALL_RPATHS   ON)
+endif ()
+
+if (CONFOCAL_BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(Testing)
+endif ()

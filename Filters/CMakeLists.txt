@@ -1,0 +1,17 @@
+# The phantom: a synthetic confocal stack with a known clean volume (ground truth).
+set(phantom_classes
+  vtkConfocalPhantomSource)
+set(phantom_kernels
+  confocalPhantomModel)
+
+# The 2D processing of the paper's Fig. 6: FIP, MIP, SIP, AIP along an axis.
+set(projection_classes
+  vtkIntensityProjectionFilter)
+set(projection_kernel_headers
+  confocalIntensityProjection.h)
+
+vtk_module_add_module(ConfocalDVR::Filters
+  CLASSES        ${phantom_classes} ${projection_classes}
+  NOWRAP_CLASSES ${phantom_kernels}
+  NOWRAP_HEADERS ${projection_kernel_headers})
+vtk_module_compile_options(ConfocalDVR::Filters PRIVATE ${CONFOCAL_WARNING_FLAGS})

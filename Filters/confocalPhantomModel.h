@@ -1,0 +1,2 @@
+// Placeholder: replaced by the phantom model.
+#pragma once

@@ -1,0 +1,3 @@
+#include "vtkConfocalPhantomSource.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkConfocalPhantomSource);

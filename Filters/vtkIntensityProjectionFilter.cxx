@@ -1,0 +1,3 @@
+#include "vtkIntensityProjectionFilter.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkIntensityProjectionFilter);

@@ -1,0 +1,49 @@
+/**
+ * @class vtkConfocalStackMetadata
+ * @brief What a confocal stack carries besides its voxels, and where it lives in a vtkImageData.
+ *
+ * Every producer of stacks in ConfocalDVR (the TIFF reader, the phantom source) writes the same
+ * layout, and every consumer reads it back with ReadFrom():
+ * - the voxels are the point scalars, named IntensityArrayName ("Intensity"), one component per
+ *   channel (channels are never slices);
+ * - each component is named after its channel (vtkDataArray component names) and the field data
+ *   holds the same names as a vtkStringArray "ChannelNames";
+ * - the image spacing is in micrometres when the file is calibrated; the field data string
+ *   "SpacingUnit" says which ("um", or "pixel" for an uncalibrated stack);
+ * - "SignificantBits" (field data, one integer) is the number of bits that carry data, e.g. 12
+ *   for 12-bit camera data stored in 16-bit samples; 0 when unknown.
+ */
+#ifndef vtkConfocalStackMetadata_h
+#define vtkConfocalStackMetadata_h
+
+#include "ConfocalDVRIOModule.h" // for export macro
+
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkDataObject;
+
+class CONFOCALDVRIO_EXPORT vtkConfocalStackMetadata
+{
+public:
+  /// Name of the point-data array that holds the intensities.
+  static constexpr const char* IntensityArrayName = "Intensity";
+  static constexpr const char* ChannelNamesArrayName = "ChannelNames";
+  static constexpr const char* SpacingUnitArrayName = "SpacingUnit";
+  static constexpr const char* SignificantBitsArrayName = "SignificantBits";
+
+  std::vector<std::string> ChannelNames;
+  std::string SpacingUnit = "pixel";
+  int SignificantBits = 0;
+
+  /// Writes the channel names, unit and bit depth into the field data of `data`, and names the
+  /// components of `scalars` (if given) after the channels.
+  void WriteTo(vtkDataObject* data, vtkDataArray* scalars = nullptr) const;
+
+  /// Reads what WriteTo() stored. Missing entries keep their defaults; channels without a stored
+  /// name are called "channel 0", "channel 1", ...
+  static vtkConfocalStackMetadata ReadFrom(vtkDataObject* data, int numberOfChannels);
+};
+
+#endif

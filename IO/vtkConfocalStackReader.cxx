@@ -1,0 +1,3 @@
+#include "vtkConfocalStackReader.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkConfocalStackReader);

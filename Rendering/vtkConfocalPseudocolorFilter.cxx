@@ -1,0 +1,3 @@
+#include "vtkConfocalPseudocolorFilter.h"
+#include "vtkObjectFactory.h"
+vtkStandardNewMacro(vtkConfocalPseudocolorFilter);

@@ -1,0 +1,1 @@
+# pvbatch tests of the plugin

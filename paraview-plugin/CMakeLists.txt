@@ -1,0 +1,11 @@
+# The ParaView plugin: server-manager XML over the three modules, which stay free of ParaView.
+# The modules are built (and client-server wrapped here) by the top level.
+set(xml_files
+  xml/ConfocalReaders.xml
+  xml/ConfocalSources.xml
+  xml/ConfocalFilters.xml)
+
+paraview_add_plugin(ConfocalDVR
+  VERSION            "${PROJECT_VERSION}"
+  MODULES            ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
+  SERVER_MANAGER_XML ${xml_files})

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package that ConfocalDVR's build, tests and examples need.
+# Idempotent: packages already installed are left alone, and nothing runs when none is missing.
+#
+#   scripts/setup-debian.sh            ParaView 5.11 SDK (bundles VTK 9.2): everything, plugin too
+#   scripts/setup-debian.sh --vtk91    Debian's VTK 9.1 instead (no plugin). The two SDKs conflict
+#                                      (python3-paraview vs python3-vtk9): installing one removes
+#                                      the other.
+#   scripts/setup-debian.sh --list     print the package list and exit
+set -euo pipefail
+
+sdk=paraview
+list_only=0
+for arg in "$@"; do
+  case "$arg" in
+    --vtk91) sdk=vtk91 ;;
+    --list) list_only=1 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    *) echo "setup-debian.sh: unknown option '$arg'" >&2; exit 2 ;;
+  esac
+done
+
+# Build tools, image I/O, tests and benchmarks.
+packages=(cmake ninja-build g++ make pkg-config git
+  libopenimageio-dev openimageio-tools
+  libopencv-core-dev # OpenImageIO's CMake target names /usr/include/opencv4
+  libgtest-dev libbenchmark-dev
+  xvfb xauth
+  python3 python3-numpy python3-tifffile python3-skimage
+  imagej)
+if [ "$sdk" = paraview ]; then
+  # find_package(ParaView) also needs Qt5's CMake files and xmlpatterns (see docs/building.md).
+  packages+=(paraview-dev python3-paraview qtbase5-dev qttools5-dev libqt5svg5-dev
+    libqt5opengl5-dev qtxmlpatterns5-dev-tools)
+  # paraview-dev does not depend on the -dev packages its bundled VTK's CMake config looks for.
+  packages+=(libhdf5-mpi-dev mpi-default-dev python3-mpi4py libnetcdf-dev libgdal-dev
+    libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libtheora-dev libgl2ps-dev
+    libglew-dev libgl-dev libx11-dev libeigen3-dev libexpat1-dev libfreetype-dev libjpeg-dev
+    libpng-dev libtiff-dev liblz4-dev liblzma-dev libxml2-dev libdouble-conversion-dev
+    libutfcpp-dev)
+else
+  packages+=(libvtk9-dev)
+fi
+
+if [ "$list_only" = 1 ]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup-debian.sh: all ${#packages[@]} packages are installed ($sdk SDK)"
+  exit 0
+fi
+
+sudo=()
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then
+    sudo=(sudo)
+  else
+    echo "setup-debian.sh: missing packages (${missing[*]}) and not root; run as root or install sudo" >&2
+    exit 1
+  fi
+fi
+
+echo "setup-debian.sh: installing ${#missing[@]} missing package(s): ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+echo "+ apt-get update"
+"${sudo[@]}" apt-get update -q
+echo "+ apt-get install -y --no-install-recommends ${missing[*]}"
+"${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "setup-debian.sh: done"
