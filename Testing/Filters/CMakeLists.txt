@@ -1,1 +1,9 @@
-# Tests of Filters
+# The phantom source and its model.
+confocal_add_gtest(TestConfocalPhantomSource
+  SOURCES   TestConfocalPhantomSource.cxx
+  LIBRARIES ConfocalDVR::Filters ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel)
+
+# Axis projections (Fig. 6): brute force and ImageJ's Z Project.
+confocal_add_gtest(TestIntensityProjectionFilter
+  SOURCES   TestIntensityProjectionFilter.cxx
+  LIBRARIES ConfocalDVR::Filters ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel)
