@@ -1,0 +1,2 @@
+// Placeholder: the tests of this class are being written.
+#include <gtest/gtest.h>
