@@ -1,2 +1,382 @@
-// Placeholder: the tests of this class are being written.
+// Tests of vtkIntensityProjectionFilter against a brute-force projection and against ImageJ's
+// Z Project (max, average, sum) on the same file.
+#include "vtkIntensityProjectionFilter.h"
+
+#include "vtkConfocalStackMetadata.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+// A deterministic pseudo-random volume with sparse bright voxels and many zeros, so that FIP
+// and thresholds have something to find.
+vtkSmartPointer<vtkImageData> MakeVolume(int type, int nx, int ny, int nz, int components)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(2, 2 + nx - 1, -1, -1 + ny - 1, 5, 5 + nz - 1); // a non-zero extent origin
+  image->SetSpacing(0.5, 0.25, 2.0);
+  image->SetOrigin(10, 20, 30);
+  image->AllocateScalars(type, components);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  std::uint64_t state = 12345;
+  const double maxValue = type == VTK_UNSIGNED_CHAR ? 255 : 4095;
+  for (vtkIdType i = 0; i < scalars->GetNumberOfValues(); ++i)
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    const double u = static_cast<double>(state >> 11) / 9007199254740992.0;
+    double value = u < 0.6 ? 0.0 : std::floor((u - 0.6) / 0.4 * maxValue);
+    if (type == VTK_FLOAT)
+    {
+      value = u < 0.6 ? 0.0 : (u - 0.6) * 3.7;
+    }
+    scalars->SetVariantValue(i, value);
+  }
+  return image;
+}
+
+// The brute-force projection of one output pixel (a, b are indices along the remaining axes).
+double BruteForce(vtkImageData* image, int mode, int axis, int lo, int hi, double threshold,
+  bool fromHighEnd, int a, int b, int c)
+{
+  int ext[6];
+  image->GetExtent(ext);
+  const int u = axis == 0 ? 1 : 0;
+  const int v = axis == 2 ? 1 : 2;
+  double maximum = -std::numeric_limits<double>::infinity();
+  double sum = 0;
+  double first = 0;
+  bool found = false;
+  for (int step = 0; step <= hi - lo; ++step)
+  {
+    const int w = fromHighEnd ? hi - step : lo + step;
+    int ijk[3];
+    ijk[axis] = w;
+    ijk[u] = a;
+    ijk[v] = b;
+    const double value = image->GetScalarComponentAsDouble(ijk[0], ijk[1], ijk[2], c);
+    maximum = std::max(maximum, value);
+    sum += value;
+    if (!found && value > threshold)
+    {
+      first = value;
+      found = true;
+    }
+  }
+  switch (mode)
+  {
+    case vtkIntensityProjectionFilter::FIRST:
+      return first;
+    case vtkIntensityProjectionFilter::MAXIMUM:
+      return maximum;
+    case vtkIntensityProjectionFilter::SUM:
+      return sum;
+    default:
+      return sum / (hi - lo + 1);
+  }
+}
+
+struct Case
+{
+  int Type;
+  int Components;
+  int Mode;
+  int Axis;
+};
+
+class ProjectionAgainstBruteForce : public ::testing::TestWithParam<Case>
+{
+};
+
+TEST_P(ProjectionAgainstBruteForce, EveryPixelMatches)
+{
+  const Case param = GetParam();
+  auto image = MakeVolume(param.Type, 13, 11, 9, param.Components);
+  int ext[6];
+  image->GetExtent(ext);
+
+  // Whole range, then a slab; FIP also from the high end with a threshold.
+  struct Slab
+  {
+    int Lo, Hi;
+    bool FromHighEnd;
+    double Threshold;
+  };
+  const Slab slabs[] = { { VTK_INT_MIN, VTK_INT_MAX, false, 0.0 },
+    { ext[2 * param.Axis] + 2, ext[2 * param.Axis] + 5, true, 1000.5 },
+    { ext[2 * param.Axis] + 3, ext[2 * param.Axis] + 3, false, 0.0 } };
+  for (const Slab& slab : slabs)
+  {
+    vtkNew<vtkIntensityProjectionFilter> filter;
+    filter->SetInputData(image);
+    filter->SetMode(param.Mode);
+    filter->SetAxis(param.Axis);
+    filter->SetSlabRange(slab.Lo, slab.Hi);
+    filter->SetThreshold(param.Type == VTK_FLOAT ? slab.Threshold / 1000 : slab.Threshold);
+    filter->SetFromHighEnd(slab.FromHighEnd);
+    filter->Update();
+    vtkImageData* out = filter->GetOutput();
+    const int lo = std::max(slab.Lo, ext[2 * param.Axis]);
+    const int hi = std::min(slab.Hi, ext[2 * param.Axis + 1]);
+
+    // Geometry: the axis collapsed to index 0 at the slab centre; spacing unchanged.
+    int outExt[6];
+    out->GetExtent(outExt);
+    EXPECT_EQ(outExt[2 * param.Axis], 0);
+    EXPECT_EQ(outExt[2 * param.Axis + 1], 0);
+    const double* origin = out->GetOrigin();
+    EXPECT_DOUBLE_EQ(origin[param.Axis],
+      image->GetOrigin()[param.Axis] + image->GetSpacing()[param.Axis] * 0.5 * (lo + hi));
+    EXPECT_DOUBLE_EQ(out->GetSpacing()[param.Axis], image->GetSpacing()[param.Axis]);
+
+    vtkDataArray* scalars = out->GetPointData()->GetScalars();
+    ASSERT_NE(scalars, nullptr);
+    EXPECT_STREQ(scalars->GetName(), vtkConfocalStackMetadata::IntensityArrayName);
+    EXPECT_EQ(scalars->GetNumberOfComponents(), param.Components);
+    const bool keepsType = param.Mode == vtkIntensityProjectionFilter::FIRST ||
+      param.Mode == vtkIntensityProjectionFilter::MAXIMUM;
+    EXPECT_EQ(scalars->GetDataType(), keepsType ? param.Type : VTK_DOUBLE);
+
+    const int u = param.Axis == 0 ? 1 : 0;
+    const int v = param.Axis == 2 ? 1 : 2;
+    for (int b = ext[2 * v]; b <= ext[2 * v + 1]; ++b)
+    {
+      for (int a = ext[2 * u]; a <= ext[2 * u + 1]; ++a)
+      {
+        int ijk[3];
+        ijk[param.Axis] = 0;
+        ijk[u] = a;
+        ijk[v] = b;
+        for (int c = 0; c < param.Components; ++c)
+        {
+          const double expected = BruteForce(image, param.Mode, param.Axis, lo, hi,
+            filter->GetThreshold(), slab.FromHighEnd, a, b, c);
+          const double actual = out->GetScalarComponentAsDouble(ijk[0], ijk[1], ijk[2], c);
+          if (param.Type == VTK_FLOAT && !keepsType)
+          {
+            ASSERT_NEAR(actual, expected, 1e-12 * std::max(1.0, std::abs(expected)));
+          }
+          else
+          {
+            ASSERT_EQ(actual, expected) << "pixel " << a << "," << b << " channel " << c;
+          }
+        }
+      }
+    }
+  }
+}
+
+std::vector<Case> AllCases()
+{
+  std::vector<Case> cases;
+  for (int type : { VTK_UNSIGNED_CHAR, VTK_UNSIGNED_SHORT, VTK_FLOAT })
+  {
+    for (int components : { 1, 3 })
+    {
+      for (int mode = 0; mode <= 3; ++mode)
+      {
+        for (int axis = 0; axis <= 2; ++axis)
+        {
+          cases.push_back({ type, components, mode, axis });
+        }
+      }
+    }
+  }
+  return cases;
+}
+
+std::string CaseName(const ::testing::TestParamInfo<Case>& test)
+{
+  std::ostringstream name;
+  name << vtkImageScalarTypeNameMacro(test.param.Type) << "_c" << test.param.Components << "_"
+       << vtkIntensityProjectionFilter::GetModeAsString(test.param.Mode) << "_axis"
+       << test.param.Axis;
+  std::string text = name.str();
+  std::replace(text.begin(), text.end(), ' ', '_');
+  return text;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+  AllTypesModesAxes, ProjectionAgainstBruteForce, ::testing::ValuesIn(AllCases()), CaseName);
+
+TEST(IntensityProjection, SumDoesNotOverflow)
+{
+  // 70000 slices of 65535 sum to 4.59e9 > 2^32: exact in 64-bit accumulation.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(2, 1, 70000);
+  image->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+  auto* values = static_cast<unsigned short*>(image->GetScalarPointer());
+  std::fill(values, values + 2 * 70000, static_cast<unsigned short>(65535));
+  vtkNew<vtkIntensityProjectionFilter> filter;
+  filter->SetInputData(image);
+  filter->SetModeToSum();
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), 65535.0 * 70000.0);
+  filter->SetModeToAverage();
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(1, 0, 0, 0), 65535.0);
+}
+
+TEST(IntensityProjection, FirstWithoutHitIsZeroAndNegativeThresholdHitsFirstSlice)
+{
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(1, 1, 4);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  const unsigned char column[4] = { 0, 7, 3, 9 };
+  std::copy(column, column + 4, static_cast<unsigned char*>(image->GetScalarPointer()));
+  vtkNew<vtkIntensityProjectionFilter> filter;
+  filter->SetInputData(image);
+  filter->SetModeToFirst();
+  filter->SetThreshold(9);
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), 0.0);
+  filter->SetThreshold(-1);
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), 0.0); // slice 0 is 0
+  filter->SetThreshold(6.5);
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), 7.0);
+  filter->FromHighEndOn();
+  filter->SetThreshold(0);
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), 9.0);
+}
+
+TEST(IntensityProjection, SameBytesForOneAndTwoThreads)
+{
+  auto image = MakeVolume(VTK_UNSIGNED_SHORT, 64, 57, 31, 2);
+  std::vector<double> results[2];
+  for (int run = 0; run < 2; ++run)
+  {
+    vtkSMPTools::LocalScope(vtkSMPTools::Config{ run == 0 ? 1 : 2 },
+      [&]
+      {
+        vtkNew<vtkIntensityProjectionFilter> filter;
+        filter->SetInputData(image);
+        filter->SetModeToAverage();
+        filter->Update();
+        vtkDataArray* scalars = filter->GetOutput()->GetPointData()->GetScalars();
+        for (vtkIdType i = 0; i < scalars->GetNumberOfValues(); ++i)
+        {
+          results[run].push_back(scalars->GetVariantValue(i).ToDouble());
+        }
+      });
+  }
+  EXPECT_EQ(results[0], results[1]);
+}
+
+TEST(IntensityProjection, EmptySlabIsAnError)
+{
+  auto image = MakeVolume(VTK_UNSIGNED_CHAR, 4, 4, 4, 1);
+  vtkNew<vtkIntensityProjectionFilter> filter;
+  filter->SetInputData(image);
+  filter->SetSlabRange(100, 200);
+  filter->GetExecutive(); // errors go to the output window; the pipeline must report failure
+  vtkObject::GlobalWarningDisplayOff();
+  filter->Update();
+  vtkObject::GlobalWarningDisplayOn();
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+// ImageJ 1.53t's Image > Stacks > Z Project on the same TIFF: max, average and sum.
+TEST(IntensityProjection, AgreesWithImageJZProject)
+{
+  const int nx = 37, ny = 23, nz = 11;
+  auto image = MakeVolume(VTK_UNSIGNED_SHORT, nx, ny, nz, 1);
+  const std::string dir = CONFOCAL_TEST_TEMP_DIR;
+  const std::string tiff = dir + "/zproject_u16.tif";
+  {
+    // One page per slice, uncompressed: ImageJ 1.53t misreads OIIO's default deflate with a
+    // horizontal predictor for 16-bit data.
+    auto out = OIIO::ImageOutput::create(tiff);
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(nx, ny, 1, OIIO::TypeDesc::UINT16);
+    spec.attribute("compression", "none");
+    std::vector<OIIO::ImageSpec> specs(nz, spec);
+    ASSERT_TRUE(out->open(tiff, nz, specs.data())) << out->geterror();
+    const auto* data = static_cast<const unsigned short*>(image->GetScalarPointer());
+    for (int z = 0; z < nz; ++z)
+    {
+      if (z > 0)
+      {
+        ASSERT_TRUE(out->open(tiff, spec, OIIO::ImageOutput::AppendSubimage));
+      }
+      ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT16, data + z * nx * ny));
+    }
+    out->close();
+  }
+  const std::string macro = dir + "/zproject.ijm";
+  const char* projections[3][2] = { { "Max Intensity", "max" }, { "Average Intensity", "avg" },
+    { "Sum Slices", "sum" } };
+  {
+    std::ofstream m(macro);
+    m << "setBatchMode(true);\n";
+    for (auto& p : projections)
+    {
+      m << "open(\"" << tiff << "\");\n"
+        << "run(\"Z Project...\", \"projection=[" << p[0] << "]\");\n"
+        << "f = File.open(\"" << dir << "/zproject_" << p[1] << ".txt\");\n"
+        << "for (y = 0; y < getHeight(); y++) for (x = 0; x < getWidth(); x++)"
+        << " print(f, d2s(getPixel(x, y), 9));\n"
+        << "File.close(f);\n"
+        << "close(\"*\");\n";
+    }
+  }
+  for (auto& p : projections)
+  {
+    std::remove((dir + "/zproject_" + p[1] + ".txt").c_str());
+  }
+  const std::string command =
+    "xvfb-run -a java -Djava.awt.headless=false -jar /usr/share/java/ij.jar -batch " + macro +
+    " > " + dir + "/zproject_imagej.log 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+
+  const int modes[3] = { vtkIntensityProjectionFilter::MAXIMUM,
+    vtkIntensityProjectionFilter::AVERAGE, vtkIntensityProjectionFilter::SUM };
+  for (int k = 0; k < 3; ++k)
+  {
+    std::ifstream text(dir + "/zproject_" + projections[k][1] + ".txt");
+    ASSERT_TRUE(text.good()) << "ImageJ wrote no " << projections[k][1] << " projection";
+    std::vector<double> imagej;
+    double value;
+    while (text >> value)
+    {
+      imagej.push_back(value);
+    }
+    ASSERT_EQ(imagej.size(), static_cast<size_t>(nx * ny));
+
+    vtkNew<vtkIntensityProjectionFilter> filter;
+    filter->SetInputData(image);
+    filter->SetMode(modes[k]);
+    filter->Update();
+    vtkDataArray* ours = filter->GetOutput()->GetPointData()->GetScalars();
+    for (int i = 0; i < nx * ny; ++i)
+    {
+      // Max and sum (32-bit float, exact for these integers) must agree exactly. ImageJ rounds
+      // the average of a 16-bit stack to 16 bits, hence 0.5. (Its average of a 32-bit stack is
+      // no oracle: ImageJ 1.53t leaves out the last slice and divides by n - 1, e.g. 3250 / 10
+      // for a column of 11 values summing to 3353, while Sum Slices gives 3353.)
+      const double tolerance = modes[k] == vtkIntensityProjectionFilter::AVERAGE ? 0.5 : 0.0;
+      ASSERT_NEAR(ours->GetComponent(i, 0), imagej[static_cast<size_t>(i)], tolerance)
+        << projections[k][0] << " at pixel " << i;
+    }
+  }
+}
+} // namespace
