@@ -73,8 +73,8 @@ inline Rgb MixChannels(const float* values, const Rgb* colours, int numberOfChan
   return rgb;
 }
 
-/// A linear window: low maps to 0, high to 1, clamped. An empty window (high <= low) maps
-/// values above low to 1 and the rest to 0, so that a constant image stays visible.
+/// A linear window: low maps to 0, high to 1, clamped; NaN maps to 0. An empty window
+/// (high <= low) is a step: values above low map to 1, the rest to 0.
 struct Window
 {
   double Low = 0.0;
@@ -96,19 +96,24 @@ struct Window
  * finite values (percentiles in [0, 100]), by sorting a copy of the values. Used for
  * "auto" window/level; NaN and infinite values are ignored.
  */
-inline Window PercentileWindow(std::vector<float> values, double lowPercentile, double highPercentile)
+inline Window PercentileWindow(
+  std::vector<float> values, double lowPercentile, double highPercentile)
 {
-  values.erase(std::remove_if(values.begin(), values.end(), [](float v) { return !std::isfinite(v); }),
+  values.erase(
+    std::remove_if(values.begin(), values.end(), [](float v) { return !std::isfinite(v); }),
     values.end());
   Window window;
   if (values.empty())
   {
     return window;
   }
-  auto at = [&values](double percentile) {
-    const double position = std::clamp(percentile, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
+  auto at = [&values](double percentile)
+  {
+    const double position =
+      std::clamp(percentile, 0.0, 100.0) / 100.0 * static_cast<double>(values.size() - 1);
     auto index = static_cast<std::size_t>(std::lround(position));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index), values.end());
+    std::nth_element(
+      values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index), values.end());
     return static_cast<double>(values[index]);
   };
   window.Low = at(lowPercentile);
