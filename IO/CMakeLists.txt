@@ -1,10 +1,19 @@
 vtk_module_find_package(PACKAGE OpenImageIO)
 
-# The confocal stack reader and writer; the VTK-free TIFF/ImageJ/OME metadata kernels they use.
+# The confocal stack reader and writer (VTK adapters over OpenImageIO).
 set(classes
   vtkConfocalStackReader)
+
+# The stack layout every producer writes, and the VTK-free kernels the reader and writer use:
+# the TIFF directory walker, ImageJ and OME-XML metadata, units, file series, page placement.
 set(nowrap_classes
-  vtkConfocalStackMetadata)
+  vtkConfocalStackMetadata
+  confocalFileSeries
+  confocalImageJ
+  confocalOmeXml
+  confocalStackLayout
+  confocalTiffStructure
+  confocalUnits)
 
 vtk_module_add_module(ConfocalDVR::IO
   CLASSES        ${classes}

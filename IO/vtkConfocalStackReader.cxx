@@ -1,3 +1,553 @@
 #include "vtkConfocalStackReader.h"
+
+#include "confocalFileSeries.h"
+#include "confocalStackLayout.h"
+#include "confocalTiffStructure.h"
+#include "vtkConfocalStackMetadata.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cstring>
+#include <sys/stat.h>
+#include <vector>
+
 vtkStandardNewMacro(vtkConfocalStackReader);
+
+namespace
+{
+
+int VTKType(confocal::SampleType type)
+{
+  using confocal::SampleType;
+  switch (type)
+  {
+    case SampleType::UInt8:
+      return VTK_UNSIGNED_CHAR;
+    case SampleType::Int8:
+      return VTK_SIGNED_CHAR;
+    case SampleType::UInt16:
+    case SampleType::UInt16Packed:
+      return VTK_UNSIGNED_SHORT;
+    case SampleType::Int16:
+      return VTK_SHORT;
+    case SampleType::UInt32:
+      return VTK_UNSIGNED_INT;
+    case SampleType::Int32:
+      return VTK_INT;
+    case SampleType::Float16:
+    case SampleType::Float32:
+      return VTK_FLOAT;
+    case SampleType::Float64:
+      return VTK_DOUBLE;
+  }
+  return VTK_VOID;
+}
+
+// The type OpenImageIO converts the pages to: the output array's (half floats widen to float).
+OIIO::TypeDesc OIIOType(int vtkType)
+{
+  switch (vtkType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return OIIO::TypeDesc::UINT8;
+    case VTK_SIGNED_CHAR:
+      return OIIO::TypeDesc::INT8;
+    case VTK_UNSIGNED_SHORT:
+      return OIIO::TypeDesc::UINT16;
+    case VTK_SHORT:
+      return OIIO::TypeDesc::INT16;
+    case VTK_UNSIGNED_INT:
+      return OIIO::TypeDesc::UINT32;
+    case VTK_INT:
+      return OIIO::TypeDesc::INT32;
+    case VTK_FLOAT:
+      return OIIO::TypeDesc::FLOAT;
+    default:
+      return OIIO::TypeDesc::DOUBLE;
+  }
+}
+
+bool FileExists(const std::string& name)
+{
+  struct stat s;
+  return ::stat(name.c_str(), &s) == 0 && S_ISREG(s.st_mode);
+}
+
+std::string OneLine(std::string text)
+{
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  while (!text.empty() && text.back() == ' ')
+  {
+    text.pop_back();
+  }
+  return text;
+}
+
+} // namespace
+
+struct vtkConfocalStackReader::Internals
+{
+  bool Valid = false;
+  std::vector<std::string> Files;
+  confocal::StackLayout Layout;
+  int ScalarType = VTK_VOID;
+  double FileSpacing[3] = { 1.0, 1.0, 1.0 };
+  std::string SpacingUnit;
+};
+
+vtkConfocalStackReader::vtkConfocalStackReader()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(0);
+  this->SetNumberOfOutputPorts(1);
+  this->FileNames = vtkStringArray::New();
+  this->ChannelNames = vtkStringArray::New();
+}
+
+vtkConfocalStackReader::~vtkConfocalStackReader()
+{
+  this->SetFileName(nullptr);
+  this->SetFilePattern(nullptr);
+  this->FileNames->Delete();
+  this->ChannelNames->Delete();
+}
+
+void vtkConfocalStackReader::SetFileNames(vtkStringArray* names)
+{
+  if (names == this->FileNames)
+  {
+    return;
+  }
+  this->FileNames->Initialize();
+  if (names)
+  {
+    this->FileNames->DeepCopy(names);
+  }
+  this->Modified();
+}
+
+void vtkConfocalStackReader::AddFileName(const char* name)
+{
+  if (name)
+  {
+    this->FileNames->InsertNextValue(name);
+    this->Modified();
+  }
+}
+
+void vtkConfocalStackReader::RemoveAllFileNames()
+{
+  if (this->FileNames->GetNumberOfValues() > 0)
+  {
+    this->FileNames->Initialize();
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkConfocalStackReader::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->FileNames->GetMTime());
+}
+
+int vtkConfocalStackReader::CanReadFile(const char* name)
+{
+  return name && confocal::HasTiffSignature(name) ? 3 : 0;
+}
+
+int vtkConfocalStackReader::GetNumberOfChannels() const
+{
+  return this->Internal->Valid ? this->Internal->Layout.NumberOfChannels() : 0;
+}
+
+const char* vtkConfocalStackReader::GetChannelName(int channel) const
+{
+  const auto& names = this->Internal->Layout.ChannelNames;
+  if (!this->Internal->Valid || channel < 0 || channel >= static_cast<int>(names.size()))
+  {
+    return nullptr;
+  }
+  return names[static_cast<std::size_t>(channel)].c_str();
+}
+
+int vtkConfocalStackReader::GetNumberOfSlices() const
+{
+  return this->Internal->Valid ? this->Internal->Layout.Slices : 0;
+}
+
+int vtkConfocalStackReader::GetNumberOfTimePoints() const
+{
+  return this->Internal->Valid ? this->Internal->Layout.TimePoints : 0;
+}
+
+const char* vtkConfocalStackReader::GetSpacingUnit() const
+{
+  return this->Internal->Valid ? this->Internal->SpacingUnit.c_str() : "";
+}
+
+const char* vtkConfocalStackReader::GetSpacingSource() const
+{
+  if (!this->Internal->Valid)
+  {
+    return "";
+  }
+  return this->OverrideSpacing ? "DataSpacing" : this->Internal->Layout.SpacingSource.c_str();
+}
+
+const char* vtkConfocalStackReader::GetStackKind() const
+{
+  return this->Internal->Valid ? this->Internal->Layout.Kind.c_str() : "";
+}
+
+int vtkConfocalStackReader::GetDataScalarType() const
+{
+  return this->Internal->Valid ? this->Internal->ScalarType : VTK_VOID;
+}
+
+int vtkConfocalStackReader::GetSignificantBits() const
+{
+  return this->Internal->Valid ? this->Internal->Layout.SignificantBits : 0;
+}
+
+void vtkConfocalStackReader::GetFileSpacing(double spacing[3]) const
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    spacing[i] = this->Internal->Valid ? this->Internal->FileSpacing[i] : 1.0;
+  }
+}
+
+int vtkConfocalStackReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  Internals& in = *this->Internal;
+  in = Internals();
+  this->ChannelNames->Initialize();
+  this->ChannelRange[0] = this->ChannelRange[1] = -1;
+  this->TimePointRange[0] = 0;
+  this->TimePointRange[1] = -1;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  // Whatever an earlier update left in the output must not pass for this file's data.
+  if (vtkImageData* output = vtkImageData::GetData(outInfo))
+  {
+    output->Initialize();
+  }
+  auto fail = [&](const std::string& message)
+  {
+    vtkErrorMacro(<< OneLine(message));
+    const int empty[6] = { 0, -1, 0, -1, 0, -1 };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), empty, 6);
+    in = Internals();
+    return 0;
+  };
+
+  // 1. The files, by the priority documented in the header.
+  std::vector<std::string> files;
+  if (this->FileNames->GetNumberOfValues() > 0)
+  {
+    for (vtkIdType i = 0; i < this->FileNames->GetNumberOfValues(); ++i)
+    {
+      files.push_back(this->FileNames->GetValue(i));
+    }
+    confocal::NaturalSort(files);
+    if (const std::size_t gap = confocal::FindSeriesGap(files); gap > 0)
+    {
+      return fail(files[gap] +
+        ": the file series has a gap before this file (the previous one is " + files[gap - 1] +
+        ")");
+    }
+  }
+  else if (this->FileName && *this->FileName)
+  {
+    files.push_back(this->FileName);
+  }
+  else if (this->FilePattern && *this->FilePattern)
+  {
+    const std::string problem =
+      confocal::ExpandFilePattern(this->FilePattern, this->FileRange[0], this->FileRange[1], files);
+    if (!problem.empty())
+    {
+      return fail(std::string(this->FilePattern) + ": " + problem);
+    }
+    for (std::size_t i = 0; i < files.size(); ++i)
+    {
+      if (!FileExists(files[i]))
+      {
+        return fail(files[i] + ": missing from the series " + this->FilePattern + " [" +
+          std::to_string(this->FileRange[0]) + ", " + std::to_string(this->FileRange[1]) +
+          "] (no such file)");
+      }
+    }
+  }
+  else
+  {
+    return fail("no file to read: set FileName, FileNames or FilePattern");
+  }
+
+  // 2. Their TIFF directories (no pixel data is read).
+  std::vector<confocal::TiffStructure> structures(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i)
+  {
+    const std::string problem = confocal::ReadTiffStructure(files[i], structures[i]);
+    if (!problem.empty())
+    {
+      return fail(files[i] + ": " + problem);
+    }
+  }
+
+  // 3. Channels, slices, time points, type, calibration.
+  confocal::StackLayout layout;
+  if (const std::string problem = confocal::BuildStackLayout(structures, files, layout);
+      !problem.empty())
+  {
+    return fail(problem);
+  }
+  for (const std::string& warning : layout.Warnings)
+  {
+    vtkWarningMacro(<< files[0] << ": " << warning);
+  }
+  const int channels = layout.NumberOfChannels();
+  if (this->Channel >= channels)
+  {
+    return fail(files[0] + ": Channel " + std::to_string(this->Channel) +
+      " is out of range (the stack has " + std::to_string(channels) +
+      (channels == 1 ? " channel)" : " channels)"));
+  }
+  if (this->TimePoint >= layout.TimePoints)
+  {
+    return fail(files[0] + ": TimePoint " + std::to_string(this->TimePoint) +
+      " is out of range (the stack has " + std::to_string(layout.TimePoints) +
+      (layout.TimePoints == 1 ? " time point)" : " time points)"));
+  }
+
+  in.Files = files;
+  in.Layout = layout;
+  in.ScalarType = VTKType(layout.Type);
+  std::copy(layout.Spacing, layout.Spacing + 3, in.FileSpacing);
+  in.SpacingUnit = this->OverrideSpacing ? "um" : layout.SpacingUnit;
+  in.Valid = true;
+  for (const std::string& name : layout.ChannelNames)
+  {
+    this->ChannelNames->InsertNextValue(name);
+  }
+  this->ChannelRange[1] = channels - 1;
+  this->TimePointRange[1] = layout.TimePoints - 1;
+
+  const int extent[6] = { 0, layout.Width - 1, 0, layout.Height - 1, 0, layout.Slices - 1 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(
+    vtkDataObject::SPACING(), this->OverrideSpacing ? this->DataSpacing : in.FileSpacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  vtkDataObject::SetPointDataActiveScalarInfo(
+    outInfo, in.ScalarType, this->Channel >= 0 ? 1 : channels);
+  return 1;
+}
+
+int vtkConfocalStackReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  output->Initialize();
+  const Internals& in = *this->Internal;
+  if (!in.Valid)
+  {
+    return 0; // RequestInformation reported the problem
+  }
+  const confocal::StackLayout& layout = in.Layout;
+
+  // The requested extent, clipped to the stack.
+  int ext[6];
+  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  const int whole[6] = { 0, layout.Width - 1, 0, layout.Height - 1, 0, layout.Slices - 1 };
+  for (int i = 0; i < 3; ++i)
+  {
+    ext[2 * i] = std::max(ext[2 * i], whole[2 * i]);
+    ext[2 * i + 1] = std::min(ext[2 * i + 1], whole[2 * i + 1]);
+  }
+  if (ext[0] > ext[1] || ext[2] > ext[3] || ext[4] > ext[5])
+  {
+    return 1; // nothing requested: an empty image
+  }
+  const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1, nz = ext[5] - ext[4] + 1;
+  const bool fullPlane = nx == layout.Width && ny == layout.Height;
+
+  const int S = layout.SamplesPerPage;
+  const int components = this->Channel >= 0 ? 1 : layout.NumberOfChannels();
+  // Page channels to read, and the samples of each page that are wanted.
+  const int pcFirst = this->Channel >= 0 ? this->Channel / S : 0;
+  const int pcLast = this->Channel >= 0 ? this->Channel / S : layout.PageChannels - 1;
+  const int chBegin = this->Channel >= 0 ? this->Channel % S : 0;
+  const int chCount = this->Channel >= 0 ? 1 : S;
+
+  vtkSmartPointer<vtkDataArray> scalars;
+  scalars.TakeReference(vtkDataArray::CreateDataArray(in.ScalarType));
+  scalars->SetName(vtkConfocalStackMetadata::IntensityArrayName);
+  scalars->SetNumberOfComponents(components);
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny * nz);
+  char* base = static_cast<char*>(scalars->GetVoidPointer(0));
+  const OIIO::TypeDesc format = OIIOType(in.ScalarType);
+  const auto es = static_cast<OIIO::stride_t>(format.size());
+  const OIIO::stride_t pixelStride = es * components;
+  const OIIO::stride_t rowStride = pixelStride * nx;
+  const OIIO::stride_t sliceStride = rowStride * ny;
+  std::vector<char> page; // one page's wanted samples, for a sub-rectangle request
+
+  std::unique_ptr<OIIO::ImageInput> input;
+  int openFile = -1;
+  auto fail = [&](const std::string& message)
+  {
+    vtkErrorMacro(<< OneLine(message));
+    output->Initialize();
+    return 0;
+  };
+
+  for (int z = ext[4]; z <= ext[5]; ++z)
+  {
+    for (int pc = pcFirst; pc <= pcLast; ++pc)
+    {
+      int file = 0, local = 0;
+      const int global = layout.Page(pc, z, this->TimePoint);
+      layout.Locate(global, file, local);
+      const std::string& name = in.Files[static_cast<std::size_t>(file)];
+      if (file != openFile)
+      {
+        input = OIIO::ImageInput::create("tiff");
+        OIIO::ImageSpec config, spec;
+        config.attribute("oiio:UnassociatedAlpha", 1); // keep alpha samples as stored
+        if (!input || !input->open(name, spec, config))
+        {
+          return fail(
+            name + ": cannot open (" + (input ? input->geterror() : OIIO::geterror()) + ")");
+        }
+        openFile = file;
+      }
+      const OIIO::ImageSpec spec = input->spec_dimensions(local, 0);
+      if (spec.width != layout.Width || spec.height != layout.Height || spec.nchannels != S)
+      {
+        return fail(name + ": page " + std::to_string(local) + " is not what its directory says (" +
+          std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
+          std::to_string(spec.nchannels) + " channels)");
+      }
+      const int component = this->Channel >= 0 ? 0 : pc * S;
+      char* slice = base + (z - ext[4]) * sliceStride + component * es;
+      bool ok;
+      if (fullPlane)
+      {
+        // Straight into the interleaved output, rows flipped by a negative row stride.
+        char* first = this->FileLowerLeft ? slice : slice + (ny - 1) * rowStride;
+        ok = input->read_image(local, 0, chBegin, chBegin + chCount, format, first, pixelStride,
+          this->FileLowerLeft ? rowStride : -rowStride);
+      }
+      else
+      {
+        const OIIO::stride_t pagePixel = es * chCount;
+        page.resize(static_cast<std::size_t>(pagePixel) * layout.Width * layout.Height);
+        ok = input->read_image(local, 0, chBegin, chBegin + chCount, format, page.data());
+        for (int j = 0; ok && j < ny; ++j)
+        {
+          const int y = ext[2] + j;
+          const int row = this->FileLowerLeft ? y : layout.Height - 1 - y;
+          const char* src =
+            page.data() + (static_cast<OIIO::stride_t>(row) * layout.Width + ext[0]) * pagePixel;
+          char* dst = slice + j * rowStride;
+          for (int i = 0; i < nx; ++i)
+          {
+            std::memcpy(dst + i * pixelStride, src + i * pagePixel, static_cast<size_t>(pagePixel));
+          }
+        }
+      }
+      if (!ok)
+      {
+        return fail(name + ": page " + std::to_string(local) + ": cannot decode the pixels (" +
+          input->geterror() + ")");
+      }
+    }
+    this->UpdateProgress(static_cast<double>(z - ext[4] + 1) / nz);
+    if (this->GetAbortExecute())
+    {
+      output->Initialize();
+      return 0;
+    }
+  }
+
+  if (layout.Type == confocal::SampleType::UInt16Packed)
+  {
+    // OpenImageIO widens n-bit samples to 16 bits by bit replication; shift them back.
+    const int shift = 16 - layout.BitsPerSample;
+    auto* v = static_cast<unsigned short*>(scalars->GetVoidPointer(0));
+    const vtkIdType n = scalars->GetNumberOfValues();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      v[i] = static_cast<unsigned short>(v[i] >> shift);
+    }
+  }
+
+  output->SetExtent(ext);
+  output->GetPointData()->SetScalars(scalars);
+  vtkConfocalStackMetadata metadata;
+  if (this->Channel >= 0)
+  {
+    metadata.ChannelNames.push_back(layout.ChannelNames[static_cast<std::size_t>(this->Channel)]);
+  }
+  else
+  {
+    metadata.ChannelNames = layout.ChannelNames;
+  }
+  metadata.SpacingUnit = in.SpacingUnit;
+  metadata.SignificantBits = layout.SignificantBits;
+  metadata.WriteTo(output, scalars);
+  return 1;
+}
+
+void vtkConfocalStackReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "FileNames: " << this->FileNames->GetNumberOfValues() << "\n";
+  for (vtkIdType i = 0; i < this->FileNames->GetNumberOfValues(); ++i)
+  {
+    os << indent.GetNextIndent() << this->FileNames->GetValue(i) << "\n";
+  }
+  os << indent << "FilePattern: " << (this->FilePattern ? this->FilePattern : "(none)") << "\n";
+  os << indent << "FileRange: " << this->FileRange[0] << " " << this->FileRange[1] << "\n";
+  os << indent << "Channel: " << this->Channel << "\n";
+  os << indent << "TimePoint: " << this->TimePoint << "\n";
+  os << indent << "DataSpacing: " << this->DataSpacing[0] << " " << this->DataSpacing[1] << " "
+     << this->DataSpacing[2] << "\n";
+  os << indent << "OverrideSpacing: " << (this->OverrideSpacing ? "On" : "Off") << "\n";
+  os << indent << "FileLowerLeft: " << (this->FileLowerLeft ? "On" : "Off") << "\n";
+  const Internals& in = *this->Internal;
+  if (in.Valid)
+  {
+    const confocal::StackLayout& l = in.Layout;
+    os << indent << "StackKind: " << l.Kind << "\n";
+    os << indent << "Dimensions: " << l.Width << " x " << l.Height << " x " << l.Slices << "\n";
+    os << indent << "NumberOfChannels: " << l.NumberOfChannels() << "\n";
+    for (const std::string& name : l.ChannelNames)
+    {
+      os << indent.GetNextIndent() << name << "\n";
+    }
+    os << indent << "NumberOfTimePoints: " << l.TimePoints << "\n";
+    os << indent << "ScalarType: " << confocal::SampleTypeName(l.Type) << "\n";
+    os << indent << "SignificantBits: " << l.SignificantBits << "\n";
+    os << indent << "FileSpacing: " << in.FileSpacing[0] << " " << in.FileSpacing[1] << " "
+       << in.FileSpacing[2] << " (" << l.SpacingUnit << ", from " << l.SpacingSource << ")\n";
+  }
+  else
+  {
+    os << indent << "Stack: (no valid information)\n";
+  }
+}

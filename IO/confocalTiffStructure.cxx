@@ -1,0 +1,602 @@
+#include "confocalTiffStructure.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace confocal
+{
+namespace
+{
+
+// Tags this walker looks at (TIFF 6.0 and the two private ImageJ tags).
+enum Tag : std::uint16_t
+{
+  ImageWidth = 256,
+  ImageLength = 257,
+  BitsPerSampleTag = 258,
+  CompressionTag = 259,
+  PhotometricTag = 262,
+  ImageDescriptionTag = 270,
+  StripOffsets = 273,
+  SamplesPerPixelTag = 277,
+  StripByteCounts = 279,
+  XResolutionTag = 282,
+  YResolutionTag = 283,
+  PlanarConfigurationTag = 284,
+  ResolutionUnitTag = 296,
+  SoftwareTag = 305,
+  TileOffsets = 324,
+  TileByteCounts = 325,
+  ExtraSamplesTag = 338,
+  SampleFormatTag = 339,
+  IJMetadataByteCountsTag = 50838,
+  IJMetadataTag = 50839
+};
+
+constexpr std::size_t MaximumPages = 1000000;
+constexpr std::uint64_t MaximumEntries = 100000;
+
+std::size_t TypeSize(std::uint16_t type)
+{
+  switch (type)
+  {
+    case 1: // BYTE
+    case 2: // ASCII
+    case 6: // SBYTE
+    case 7: // UNDEFINED
+      return 1;
+    case 3: // SHORT
+    case 8: // SSHORT
+      return 2;
+    case 4:  // LONG
+    case 9:  // SLONG
+    case 11: // FLOAT
+    case 13: // IFD
+      return 4;
+    case 5:  // RATIONAL
+    case 10: // SRATIONAL
+    case 12: // DOUBLE
+    case 16: // LONG8
+    case 17: // SLONG8
+    case 18: // IFD8
+      return 8;
+    default:
+      return 0;
+  }
+}
+
+struct Entry
+{
+  std::uint16_t Tag = 0;
+  std::uint16_t Type = 0;
+  std::uint64_t Count = 0;
+  std::uint64_t ValueOffset = 0; // file offset of the values
+};
+
+// Bounds-checked, byte-order-aware reads from the file.
+class FileReader
+{
+public:
+  std::ifstream Stream;
+  std::uint64_t Size = 0;
+  bool BigEndian = false;
+
+  bool Read(std::uint64_t offset, void* buffer, std::uint64_t count)
+  {
+    if (offset > this->Size || count > this->Size - offset)
+    {
+      return false;
+    }
+    this->Stream.clear();
+    this->Stream.seekg(static_cast<std::streamoff>(offset));
+    this->Stream.read(static_cast<char*>(buffer), static_cast<std::streamsize>(count));
+    return static_cast<std::uint64_t>(this->Stream.gcount()) == count;
+  }
+
+  std::uint64_t Decode(const std::uint8_t* p, std::size_t size) const
+  {
+    std::uint64_t v = 0;
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      const std::size_t shift = this->BigEndian ? (size - 1 - i) : i;
+      v |= static_cast<std::uint64_t>(p[i]) << (8 * shift);
+    }
+    return v;
+  }
+
+  bool ReadUInt(std::uint64_t offset, std::size_t size, std::uint64_t& value)
+  {
+    std::uint8_t b[8];
+    if (!this->Read(offset, b, size))
+    {
+      return false;
+    }
+    value = this->Decode(b, size);
+    return true;
+  }
+
+  // The integer values of an entry (BYTE, SHORT, LONG, LONG8 and signed variants).
+  bool Values(const Entry& e, std::vector<std::uint64_t>& values)
+  {
+    const std::size_t size = TypeSize(e.Type);
+    if (size == 0 || e.Type == 5 || e.Type == 10 || e.Type == 11 || e.Type == 12 ||
+      e.Count > this->Size)
+    {
+      return false;
+    }
+    std::vector<std::uint8_t> bytes(static_cast<std::size_t>(e.Count) * size);
+    if (!bytes.empty() && !this->Read(e.ValueOffset, bytes.data(), bytes.size()))
+    {
+      return false;
+    }
+    values.resize(static_cast<std::size_t>(e.Count));
+    for (std::size_t i = 0; i < values.size(); ++i)
+    {
+      values[i] = this->Decode(bytes.data() + i * size, size);
+    }
+    return true;
+  }
+
+  bool First(const Entry& e, std::uint64_t& value)
+  {
+    std::vector<std::uint64_t> values;
+    if (e.Count == 0 || !this->Values(Entry{ e.Tag, e.Type, 1, e.ValueOffset }, values))
+    {
+      return false;
+    }
+    value = values[0];
+    return true;
+  }
+
+  bool Rational(const Entry& e, double& value)
+  {
+    std::uint64_t num = 0, den = 0;
+    if (e.Count < 1)
+    {
+      return false;
+    }
+    if (e.Type == 5 || e.Type == 10)
+    {
+      if (!this->ReadUInt(e.ValueOffset, 4, num) || !this->ReadUInt(e.ValueOffset + 4, 4, den))
+      {
+        return false;
+      }
+      if (e.Type == 10)
+      {
+        const auto n = static_cast<std::int32_t>(static_cast<std::uint32_t>(num));
+        const auto d = static_cast<std::int32_t>(static_cast<std::uint32_t>(den));
+        value = d == 0 ? 0.0 : static_cast<double>(n) / static_cast<double>(d);
+        return true;
+      }
+      value = den == 0 ? 0.0 : static_cast<double>(num) / static_cast<double>(den);
+      return true;
+    }
+    if (e.Type == 11 || e.Type == 12)
+    {
+      std::uint64_t bits = 0;
+      if (!this->ReadUInt(e.ValueOffset, TypeSize(e.Type), bits))
+      {
+        return false;
+      }
+      if (e.Type == 11)
+      {
+        const auto b32 = static_cast<std::uint32_t>(bits);
+        float f;
+        std::memcpy(&f, &b32, sizeof f);
+        value = static_cast<double>(f);
+      }
+      else
+      {
+        std::memcpy(&value, &bits, sizeof value);
+      }
+      return true;
+    }
+    std::uint64_t v = 0;
+    if (!this->First(e, v))
+    {
+      return false;
+    }
+    value = static_cast<double>(v);
+    return true;
+  }
+
+  bool Bytes(const Entry& e, std::string& text)
+  {
+    if (e.Count > this->Size)
+    {
+      return false;
+    }
+    text.resize(static_cast<std::size_t>(e.Count));
+    if (!text.empty() && !this->Read(e.ValueOffset, &text[0], text.size()))
+    {
+      return false;
+    }
+    // ASCII values end with NUL; keep what precedes the first one.
+    const auto nul = text.find('\0');
+    if (nul != std::string::npos && e.Type == 2)
+    {
+      text.resize(nul);
+    }
+    return true;
+  }
+};
+
+std::string Ordinal(std::size_t page)
+{
+  return "page " + std::to_string(page);
+}
+
+} // namespace
+
+bool HasTiffSignature(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  unsigned char b[4] = { 0, 0, 0, 0 };
+  if (!in.read(reinterpret_cast<char*>(b), 4))
+  {
+    return false;
+  }
+  const bool little = b[0] == 'I' && b[1] == 'I' && (b[2] == 42 || b[2] == 43) && b[3] == 0;
+  const bool big = b[0] == 'M' && b[1] == 'M' && b[2] == 0 && (b[3] == 42 || b[3] == 43);
+  return little || big;
+}
+
+std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
+{
+  structure = TiffStructure();
+  FileReader f;
+  f.Stream.open(path, std::ios::binary);
+  if (!f.Stream)
+  {
+    return "cannot open the file (" + std::string(std::strerror(errno)) + ")";
+  }
+  f.Stream.seekg(0, std::ios::end);
+  f.Size = static_cast<std::uint64_t>(f.Stream.tellg());
+  structure.FileSize = f.Size;
+
+  std::uint8_t header[16] = {};
+  if (f.Size < 8 || !f.Read(0, header, std::min<std::uint64_t>(16, f.Size)))
+  {
+    return f.Size == 0 ? "the file is empty" : "not a TIFF file (too short for a TIFF header)";
+  }
+  if (header[0] == 'I' && header[1] == 'I')
+  {
+    f.BigEndian = false;
+  }
+  else if (header[0] == 'M' && header[1] == 'M')
+  {
+    f.BigEndian = true;
+  }
+  else
+  {
+    if (header[0] == 0x89 && header[1] == 'P' && header[2] == 'N' && header[3] == 'G')
+    {
+      return "not a TIFF file (it is a PNG image)";
+    }
+    if (header[0] == 0xFF && header[1] == 0xD8)
+    {
+      return "not a TIFF file (it is a JPEG image)";
+    }
+    return "not a TIFF file (no TIFF signature II*/MM* at its start)";
+  }
+  structure.BigEndian = f.BigEndian;
+  const auto version = f.Decode(header + 2, 2);
+  std::uint64_t next = 0;
+  if (version == 42)
+  {
+    next = f.Decode(header + 4, 4);
+  }
+  else if (version == 43)
+  {
+    if (f.Size < 16 || f.Decode(header + 4, 2) != 8)
+    {
+      return "not a valid BigTIFF header";
+    }
+    structure.BigTiff = true;
+    next = f.Decode(header + 8, 8);
+  }
+  else
+  {
+    return "not a TIFF file (version " + std::to_string(version) + " instead of 42)";
+  }
+
+  const bool big = structure.BigTiff;
+  const std::size_t countSize = big ? 8 : 2;
+  const std::size_t entrySize = big ? 20 : 12;
+  const std::size_t inlineSize = big ? 8 : 4;
+  std::set<std::uint64_t> visited;
+
+  while (next != 0)
+  {
+    const std::size_t index = structure.Pages.size();
+    if (index >= MaximumPages)
+    {
+      return "more than " + std::to_string(MaximumPages) + " pages";
+    }
+    if (!visited.insert(next).second)
+    {
+      return Ordinal(index) + "'s directory points back to an earlier one (a loop)";
+    }
+    std::uint64_t n = 0;
+    if (next >= f.Size || !f.ReadUInt(next, countSize, n))
+    {
+      std::ostringstream msg;
+      msg << Ordinal(index) << "'s directory at byte " << next << " lies past the end of the file ("
+          << f.Size << " bytes): the file is truncated";
+      return msg.str();
+    }
+    if (n == 0 || n > MaximumEntries)
+    {
+      return Ordinal(index) + "'s directory is corrupt (" + std::to_string(n) + " entries)";
+    }
+    std::vector<std::uint8_t> block(static_cast<std::size_t>(n) * entrySize + (big ? 8 : 4));
+    if (!f.Read(next + countSize, block.data(), block.size()))
+    {
+      std::ostringstream msg;
+      msg << Ordinal(index) << "'s directory at byte " << next
+          << " is cut short by the end of the file (" << f.Size << " bytes): the file is truncated";
+      return msg.str();
+    }
+
+    TiffPage page;
+    page.DirectoryOffset = next;
+    const bool first = index == 0;
+    std::vector<std::uint64_t> offsets, counts;
+    Entry ijCounts, ijData;
+    bool haveIJCounts = false, haveIJData = false;
+    bool bad = false;
+    std::string badTag;
+    for (std::uint64_t i = 0; i < n && !bad; ++i)
+    {
+      const std::uint8_t* p = block.data() + i * entrySize;
+      Entry e;
+      e.Tag = static_cast<std::uint16_t>(f.Decode(p, 2));
+      e.Type = static_cast<std::uint16_t>(f.Decode(p + 2, 2));
+      e.Count = f.Decode(p + 4, big ? 8 : 4);
+      const std::size_t size = TypeSize(e.Type);
+      const std::uint64_t valuePos = next + countSize + i * entrySize + (big ? 12 : 8);
+      if (size != 0 && e.Count <= inlineSize / size)
+      {
+        e.ValueOffset = valuePos;
+      }
+      else
+      {
+        e.ValueOffset = f.Decode(p + (big ? 12 : 8), inlineSize);
+      }
+      std::uint64_t v = 0;
+      std::vector<std::uint64_t> values;
+      switch (e.Tag)
+      {
+        case ImageWidth:
+          bad = !f.First(e, v);
+          page.Width = static_cast<std::uint32_t>(v);
+          break;
+        case ImageLength:
+          bad = !f.First(e, v);
+          page.Height = static_cast<std::uint32_t>(v);
+          break;
+        case BitsPerSampleTag:
+          bad = !f.Values(e, values) || values.empty();
+          if (!bad)
+          {
+            page.BitsPerSample = static_cast<std::uint16_t>(values[0]);
+            page.MixedBitsPerSample = std::any_of(
+              values.begin(), values.end(), [&](std::uint64_t b) { return b != values[0]; });
+          }
+          break;
+        case CompressionTag:
+          bad = !f.First(e, v);
+          page.Compression = static_cast<std::uint16_t>(v);
+          break;
+        case PhotometricTag:
+          bad = !f.First(e, v);
+          page.Photometric = static_cast<std::uint16_t>(v);
+          break;
+        case SamplesPerPixelTag:
+          bad = !f.First(e, v);
+          page.SamplesPerPixel = static_cast<std::uint16_t>(v);
+          break;
+        case PlanarConfigurationTag:
+          bad = !f.First(e, v);
+          page.PlanarConfiguration = static_cast<std::uint16_t>(v);
+          break;
+        case ResolutionUnitTag:
+          bad = !f.First(e, v);
+          page.ResolutionUnit = static_cast<std::uint16_t>(v);
+          break;
+        case ExtraSamplesTag:
+          page.ExtraSamples = static_cast<std::uint16_t>(e.Count);
+          break;
+        case SampleFormatTag:
+          bad = !f.Values(e, values) || values.empty();
+          if (!bad)
+          {
+            page.SampleFormat = static_cast<std::uint16_t>(values[0]);
+          }
+          break;
+        case XResolutionTag:
+          bad = !f.Rational(e, page.XResolution);
+          page.HasResolution = true;
+          break;
+        case YResolutionTag:
+          bad = !f.Rational(e, page.YResolution);
+          break;
+        case StripOffsets:
+        case TileOffsets:
+          page.Tiled = e.Tag == TileOffsets;
+          bad = !f.Values(e, offsets);
+          break;
+        case StripByteCounts:
+        case TileByteCounts:
+          bad = !f.Values(e, counts);
+          break;
+        case ImageDescriptionTag:
+          if (first)
+          {
+            bad = !f.Bytes(e, page.ImageDescription);
+          }
+          break;
+        case SoftwareTag:
+          if (first)
+          {
+            bad = !f.Bytes(e, page.Software);
+          }
+          break;
+        case IJMetadataByteCountsTag:
+          ijCounts = e;
+          haveIJCounts = first;
+          break;
+        case IJMetadataTag:
+          ijData = e;
+          haveIJData = first;
+          break;
+        default:
+          break;
+      }
+      if (bad)
+      {
+        badTag = std::to_string(e.Tag);
+      }
+    }
+    if (bad)
+    {
+      return Ordinal(index) + ": tag " + badTag +
+        " is corrupt or points past the end of the file (truncated?)";
+    }
+    if (page.HasResolution && page.YResolution == 0.0)
+    {
+      page.YResolution = page.XResolution;
+    }
+    if (haveIJCounts && haveIJData)
+    {
+      std::vector<std::uint64_t> c;
+      std::string bytes;
+      if (f.Values(ijCounts, c) && f.Bytes(ijData, bytes))
+      {
+        page.IJMetadataByteCounts.assign(c.begin(), c.end());
+        page.IJMetadata.assign(bytes.begin(), bytes.end());
+      }
+    }
+    if (page.Width == 0 || page.Height == 0)
+    {
+      return Ordinal(index) + " has no image size (ImageWidth/ImageLength missing or 0)";
+    }
+    if (offsets.empty())
+    {
+      return Ordinal(index) + " has no strip or tile offsets";
+    }
+    if (counts.size() < offsets.size())
+    {
+      return Ordinal(index) + " lacks byte counts for its " + std::to_string(offsets.size()) +
+        (page.Tiled ? " tiles" : " strips");
+    }
+    page.DataBlocks = offsets.size();
+    for (std::size_t b = 0; b < offsets.size(); ++b)
+    {
+      if (counts[b] > 0)
+      {
+        page.DataEnd = std::max(page.DataEnd, offsets[b] + counts[b]);
+      }
+    }
+    if (page.DataEnd > f.Size)
+    {
+      std::ostringstream msg;
+      msg << Ordinal(index) << "'s pixel data ends at byte " << page.DataEnd
+          << ", past the end of the file (" << f.Size << " bytes): the file is truncated";
+      return msg.str();
+    }
+    structure.Pages.push_back(std::move(page));
+
+    next = f.Decode(block.data() + n * entrySize, big ? 8 : 4);
+  }
+  if (structure.Pages.empty())
+  {
+    return "the file has no pages";
+  }
+  return std::string();
+}
+
+std::string DescribeSampleType(const TiffPage& page)
+{
+  const std::string bits = std::to_string(page.BitsPerSample);
+  switch (page.SampleFormat)
+  {
+    case 1:
+    case 4:
+      return page.BitsPerSample < 8 ? bits + "-bit" : "uint" + bits;
+    case 2:
+      return "int" + bits;
+    case 3:
+      return "float" + bits;
+    case 5:
+      return "complex int" + bits;
+    case 6:
+      return "complex float" + bits;
+    default:
+      return "sample format " + std::to_string(page.SampleFormat) + " (" + bits + " bits)";
+  }
+}
+
+std::string DescribeCompression(std::uint16_t compression)
+{
+  switch (compression)
+  {
+    case 1:
+      return "none";
+    case 2:
+      return "CCITT RLE";
+    case 3:
+      return "CCITT G3";
+    case 4:
+      return "CCITT G4";
+    case 5:
+      return "LZW";
+    case 6:
+    case 7:
+      return "JPEG";
+    case 8:
+    case 32946:
+      return "Deflate";
+    case 32773:
+      return "PackBits";
+    case 34925:
+      return "LZMA";
+    case 50000:
+      return "Zstandard";
+    default:
+      return "compression " + std::to_string(compression);
+  }
+}
+
+std::string DescribePhotometric(std::uint16_t photometric)
+{
+  switch (photometric)
+  {
+    case 0:
+      return "min-is-white";
+    case 1:
+      return "min-is-black";
+    case 2:
+      return "RGB";
+    case 3:
+      return "palette";
+    case 4:
+      return "transparency mask";
+    case 5:
+      return "CMYK";
+    case 6:
+      return "YCbCr";
+    case 8:
+      return "CIE L*a*b*";
+    case 0xFFFF:
+      return "missing";
+    default:
+      return "photometric " + std::to_string(photometric);
+  }
+}
+
+} // namespace confocal

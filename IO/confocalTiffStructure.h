@@ -1,0 +1,78 @@
+/**
+ * @file confocalTiffStructure.h
+ * @brief The directory structure of a TIFF file (pages, tags, where the pixel data lies),
+ * read without decoding any pixel.
+ *
+ * OpenImageIO decodes the pixels; this walker answers the questions it does not: how many pages
+ * the file really has (a truncated chain of directories is an error here, not a shorter stack),
+ * whether each page's strips or tiles lie inside the file, the exact BitsPerSample and
+ * SampleFormat (OIIO silently widens 1/2/4-bit samples and expands palettes), and the private
+ * ImageJ tags (IJMetadata, 50838/50839) that carry slice labels and display ranges.
+ * Classic TIFF and BigTIFF, both byte orders.
+ */
+#ifndef confocalTiffStructure_h
+#define confocalTiffStructure_h
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace confocal
+{
+
+/// One image file directory (a page), reduced to what a stack reader needs.
+struct TiffPage
+{
+  std::uint64_t DirectoryOffset = 0;
+  std::uint32_t Width = 0;
+  std::uint32_t Height = 0;
+  std::uint16_t SamplesPerPixel = 1;
+  std::uint16_t BitsPerSample = 1;    ///< of the first sample (TIFF default 1)
+  bool MixedBitsPerSample = false;    ///< the samples do not all have the same depth
+  std::uint16_t SampleFormat = 1;     ///< 1 uint, 2 int, 3 float, 4 void, 5/6 complex
+  std::uint16_t Photometric = 0xFFFF; ///< 0xFFFF when the tag is missing
+  std::uint16_t PlanarConfiguration = 1;
+  std::uint16_t Compression = 1;
+  std::uint16_t ExtraSamples = 0; ///< number of extra (alpha) samples
+  bool Tiled = false;
+  bool HasResolution = false;
+  double XResolution = 0.0; ///< pixels per ResolutionUnit
+  double YResolution = 0.0;
+  std::uint16_t ResolutionUnit = 2; ///< 1 none, 2 inch (TIFF default), 3 cm
+  std::uint64_t DataEnd = 0;        ///< one past the last byte of strip/tile data
+  std::uint64_t DataBlocks = 0;     ///< number of strips or tiles
+  /// The strings and private tags below are kept for the first page only.
+  std::string ImageDescription;
+  std::string Software;
+  std::vector<std::uint8_t> IJMetadata;
+  std::vector<std::uint32_t> IJMetadataByteCounts;
+};
+
+struct TiffStructure
+{
+  bool BigEndian = false;
+  bool BigTiff = false;
+  std::uint64_t FileSize = 0;
+  std::vector<TiffPage> Pages;
+};
+
+/// Reads the directory chain of `path`. Returns an empty string on success, else the problem in
+/// words without the file name (e.g. "not a TIFF file (it starts like a PNG image)", "page 3's
+/// directory at byte 1736 lies past the end of the file (1400 bytes): the file is truncated").
+std::string ReadTiffStructure(const std::string& path, TiffStructure& structure);
+
+/// True when the first bytes of `path` are a TIFF or BigTIFF header.
+bool HasTiffSignature(const std::string& path);
+
+/// "uint16", "float32", "1-bit", "complex float64": words for a page's sample type.
+std::string DescribeSampleType(const TiffPage& page);
+
+/// "none", "LZW", "Deflate", "PackBits", "JPEG", ... for a Compression tag value.
+std::string DescribeCompression(std::uint16_t compression);
+
+/// "min-is-black", "RGB", "palette", ... for a PhotometricInterpretation value.
+std::string DescribePhotometric(std::uint16_t photometric);
+
+} // namespace confocal
+
+#endif

@@ -1,0 +1,26 @@
+/**
+ * @file confocalUnits.h
+ * @brief Length units as microscope software writes them, converted to micrometres.
+ *
+ * ImageJ writes `unit=micron`, `unit=um` or `unit=\u00B5m` (the escape itself, six characters),
+ * OME-XML writes the symbol "µm" (U+00B5) or "μm" (U+03BC), TIFF resolution tags use inch or cm.
+ */
+#ifndef confocalUnits_h
+#define confocalUnits_h
+
+#include <string>
+
+namespace confocal
+{
+
+/// Micrometres per `unit`: 1 for "um"/"micron"/"µm"/"\u00B5m", 1e-3 for "nm", 25400 for "inch",
+/// ... Case-insensitive for words, surrounding blanks ignored. Returns 0 for anything that is not
+/// a known length ("", "pixel", "pixels", "reference frame", "furlong").
+double MicrometresPerUnit(const std::string& unit);
+
+/// Micrometres per TIFF ResolutionUnit (2 inch, 3 cm); 0 for 1 (none) or anything else.
+double MicrometresPerResolutionUnit(int resolutionUnit);
+
+} // namespace confocal
+
+#endif
