@@ -2,7 +2,9 @@
 set(phantom_classes
   vtkConfocalPhantomSource)
 set(phantom_kernels
-  confocalPhantomModel)
+  confocalPhantomGeometry
+  confocalPhantomModel
+  confocalRandom)
 
 # The 2D processing of the paper's Fig. 6: FIP, MIP, SIP, AIP along an axis.
 set(projection_classes
