@@ -2,7 +2,8 @@ vtk_module_find_package(PACKAGE OpenImageIO)
 
 # The confocal stack reader and writer (VTK adapters over OpenImageIO).
 set(classes
-  vtkConfocalStackReader)
+  vtkConfocalStackReader
+  vtkConfocalStackWriter)
 
 # The stack layout every producer writes, and the VTK-free kernels the reader and writer use:
 # the TIFF directory walker, ImageJ and OME-XML metadata, units, file series, page placement.

@@ -330,6 +330,7 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
   layout.SamplesPerPage = page0.SamplesPerPixel;
   layout.BitsPerSample = page0.BitsPerSample;
   layout.Photometric = page0.Photometric == 2;
+  layout.MinIsWhite = page0.Photometric == 0;
   layout.FirstPageOfFile.push_back(0);
   for (const TiffStructure& f : files)
   {

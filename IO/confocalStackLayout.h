@@ -54,6 +54,7 @@ struct StackLayout
   SampleType Type = SampleType::UInt8;
   int BitsPerSample = 8;    ///< as stored in the file
   bool Photometric = false; ///< RGB pages (names red, green, blue)
+  bool MinIsWhite = false;  ///< grey pages with PhotometricInterpretation 0
 
   /// Global page number (pages of all files one after the other) of plane
   /// (pageChannel c, slice z, time t), at index c + PageChannels * (z + Slices * t).

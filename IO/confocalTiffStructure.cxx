@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -407,6 +408,7 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
         case ResolutionUnitTag:
           bad = !f.First(e, v);
           page.ResolutionUnit = static_cast<std::uint16_t>(v);
+          page.ResolutionUnitOffset = e.Type == 3 ? e.ValueOffset : 0;
           break;
         case ExtraSamplesTag:
           page.ExtraSamples = static_cast<std::uint16_t>(e.Count);
@@ -421,9 +423,11 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
         case XResolutionTag:
           bad = !f.Rational(e, page.XResolution);
           page.HasResolution = true;
+          page.XResolutionOffset = e.Type == 5 ? e.ValueOffset : 0;
           break;
         case YResolutionTag:
           bad = !f.Rational(e, page.YResolution);
+          page.YResolutionOffset = e.Type == 5 ? e.ValueOffset : 0;
           break;
         case StripOffsets:
         case TileOffsets:
@@ -520,6 +524,77 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
   return std::string();
 }
 
+void ToTiffRational(double value, std::uint32_t& numerator, std::uint32_t& denominator)
+{
+  const double limit = 4294967295.0;
+  numerator = denominator = 1;
+  if (!(value > 0.0) || !std::isfinite(value))
+  {
+    return;
+  }
+  for (double scale = 1e9; scale >= 1.0; scale /= 10.0)
+  {
+    // value >= 1: a power-of-ten denominator; value < 1: a power-of-ten numerator.
+    const double other = value >= 1.0 ? std::round(value * scale) : std::round(scale / value);
+    if (other <= limit && other >= 1.0)
+    {
+      numerator = static_cast<std::uint32_t>(value >= 1.0 ? other : scale);
+      denominator = static_cast<std::uint32_t>(value >= 1.0 ? scale : other);
+      return;
+    }
+  }
+  numerator = value >= 1.0 ? static_cast<std::uint32_t>(limit) : 1;
+  denominator = value >= 1.0 ? 1 : static_cast<std::uint32_t>(limit);
+}
+
+std::string RewriteTiffResolution(
+  const std::string& path, double xResolution, double yResolution, int resolutionUnit)
+{
+  TiffStructure structure;
+  if (std::string problem = ReadTiffStructure(path, structure); !problem.empty())
+  {
+    return problem;
+  }
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  if (!file)
+  {
+    return "cannot open the file for update (" + std::string(std::strerror(errno)) + ")";
+  }
+  auto put = [&](std::uint64_t offset, std::uint64_t value, int size)
+  {
+    unsigned char b[4];
+    for (int i = 0; i < size; ++i)
+    {
+      const int shift = structure.BigEndian ? 8 * (size - 1 - i) : 8 * i;
+      b[i] = static_cast<unsigned char>(value >> shift);
+    }
+    file.seekp(static_cast<std::streamoff>(offset));
+    file.write(reinterpret_cast<const char*>(b), size);
+  };
+  std::uint32_t xn, xd, yn, yd;
+  ToTiffRational(xResolution, xn, xd);
+  ToTiffRational(yResolution, yn, yd);
+  for (std::size_t i = 0; i < structure.Pages.size(); ++i)
+  {
+    const TiffPage& page = structure.Pages[i];
+    if (!page.XResolutionOffset || !page.YResolutionOffset || !page.ResolutionUnitOffset)
+    {
+      return "page " + std::to_string(i) + " lacks rational X/YResolution or ResolutionUnit tags";
+    }
+    put(page.XResolutionOffset, xn, 4);
+    put(page.XResolutionOffset + 4, xd, 4);
+    put(page.YResolutionOffset, yn, 4);
+    put(page.YResolutionOffset + 4, yd, 4);
+    put(page.ResolutionUnitOffset, static_cast<std::uint64_t>(resolutionUnit), 2);
+  }
+  file.flush();
+  if (!file)
+  {
+    return "cannot update the resolution tags (" + std::string(std::strerror(errno)) + ")";
+  }
+  return std::string();
+}
+
 std::string DescribeSampleType(const TiffPage& page)
 {
   const std::string bits = std::to_string(page.BitsPerSample);
@@ -532,10 +607,10 @@ std::string DescribeSampleType(const TiffPage& page)
       return "int" + bits;
     case 3:
       return "float" + bits;
-    case 5:
-      return "complex int" + bits;
+    case 5: // BitsPerSample counts both parts
+      return "complex int" + std::to_string(page.BitsPerSample / 2);
     case 6:
-      return "complex float" + bits;
+      return "complex float" + std::to_string(page.BitsPerSample / 2);
     default:
       return "sample format " + std::to_string(page.SampleFormat) + " (" + bits + " bits)";
   }

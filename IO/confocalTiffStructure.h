@@ -39,8 +39,13 @@ struct TiffPage
   double XResolution = 0.0; ///< pixels per ResolutionUnit
   double YResolution = 0.0;
   std::uint16_t ResolutionUnit = 2; ///< 1 none, 2 inch (TIFF default), 3 cm
-  std::uint64_t DataEnd = 0;        ///< one past the last byte of strip/tile data
-  std::uint64_t DataBlocks = 0;     ///< number of strips or tiles
+  /// File offsets of the XResolution/YResolution values (RATIONAL) and of the ResolutionUnit
+  /// value (SHORT); 0 when the tag is missing or of another type.
+  std::uint64_t XResolutionOffset = 0;
+  std::uint64_t YResolutionOffset = 0;
+  std::uint64_t ResolutionUnitOffset = 0;
+  std::uint64_t DataEnd = 0;    ///< one past the last byte of strip/tile data
+  std::uint64_t DataBlocks = 0; ///< number of strips or tiles
   /// The strings and private tags below are kept for the first page only.
   std::string ImageDescription;
   std::string Software;
@@ -60,6 +65,18 @@ struct TiffStructure
 /// words without the file name (e.g. "not a TIFF file (it starts like a PNG image)", "page 3's
 /// directory at byte 1736 lies past the end of the file (1400 bytes): the file is truncated").
 std::string ReadTiffStructure(const std::string& path, TiffStructure& structure);
+
+/// Rewrites, in place, the XResolution and YResolution (pixels per unit, stored as exact-as-
+/// possible rationals) and the ResolutionUnit of every page of an existing file whose pages all
+/// have these three tags. A writer that cannot store a resolution below 1 (OpenImageIO) or an
+/// XResolution different from YResolution writes placeholders and fixes them with this.
+/// Returns "" on success, else the problem.
+std::string RewriteTiffResolution(
+  const std::string& path, double xResolution, double yResolution, int resolutionUnit);
+
+/// The rational num/den (both < 2^32) closest to `value` > 0 with a power-of-ten numerator or
+/// denominator, as large as fits: 1/0.3 -> 3333333333/1000000000, 1/1.24 -> 1000000000/1240000000.
+void ToTiffRational(double value, std::uint32_t& numerator, std::uint32_t& denominator);
 
 /// True when the first bytes of `path` are a TIFF or BigTIFF header.
 bool HasTiffSignature(const std::string& path);

@@ -33,8 +33,8 @@ void vtkConfocalStackMetadata::WriteTo(vtkDataObject* data, vtkDataArray* scalar
 
   if (scalars)
   {
-    const int n = std::min(scalars->GetNumberOfComponents(),
-      static_cast<int>(this->ChannelNames.size()));
+    const int n =
+      std::min(scalars->GetNumberOfComponents(), static_cast<int>(this->ChannelNames.size()));
     for (int c = 0; c < n; ++c)
     {
       scalars->SetComponentName(c, this->ChannelNames[static_cast<size_t>(c)].c_str());
@@ -62,8 +62,8 @@ vtkConfocalStackMetadata vtkConfocalStackMetadata::ReadFrom(
     }
   }
   if (auto* unit = fieldData
-        ? vtkStringArray::SafeDownCast(fieldData->GetAbstractArray(SpacingUnitArrayName))
-        : nullptr)
+      ? vtkStringArray::SafeDownCast(fieldData->GetAbstractArray(SpacingUnitArrayName))
+      : nullptr)
   {
     if (unit->GetNumberOfValues() > 0)
     {
@@ -71,8 +71,8 @@ vtkConfocalStackMetadata vtkConfocalStackMetadata::ReadFrom(
     }
   }
   if (auto* bits = fieldData
-        ? vtkIntArray::SafeDownCast(fieldData->GetAbstractArray(SignificantBitsArrayName))
-        : nullptr)
+      ? vtkIntArray::SafeDownCast(fieldData->GetAbstractArray(SignificantBitsArrayName))
+      : nullptr)
   {
     if (bits->GetNumberOfTuples() > 0)
     {

@@ -94,6 +94,45 @@ std::string OneLine(std::string text)
   return text;
 }
 
+// Reads channels [chBegin, chBegin + chCount) of one page to `data` (file row 0) with the
+// given strides (ystride may be negative). One scanline or one tile per call on purpose:
+// OpenImageIO 2.4 reads several strips at once through a path that ignores decoding errors
+// (a corrupt Deflate or LZW strip comes back as zeros with success), and decodes several
+// Deflate tiles in parallel without waiting for their status; single scanlines and single tiles
+// report every libtiff/zlib error.
+bool ReadPage(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, int chBegin,
+  int chCount, OIIO::TypeDesc format, char* data, OIIO::stride_t xstride, OIIO::stride_t ystride)
+{
+  const int chEnd = chBegin + chCount;
+  if (spec.tile_width > 0 && spec.tile_height > 0)
+  {
+    for (int ty = 0; ty < spec.height; ty += spec.tile_height)
+    {
+      for (int tx = 0; tx < spec.width; tx += spec.tile_width)
+      {
+        const int x1 = std::min(tx + spec.tile_width, spec.width);
+        const int y1 = std::min(ty + spec.tile_height, spec.height);
+        char* p = data + ty * ystride + tx * xstride;
+        if (!input.read_tiles(page, 0, spec.x + tx, spec.x + x1, spec.y + ty, spec.y + y1, spec.z,
+              spec.z + 1, chBegin, chEnd, format, p, xstride, ystride, OIIO::AutoStride))
+        {
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+  for (int y = 0; y < spec.height; ++y)
+  {
+    if (!input.read_scanlines(page, 0, spec.y + y, spec.y + y + 1, spec.z, chBegin, chEnd, format,
+          data + y * ystride, xstride, OIIO::AutoStride))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 } // namespace
 
 struct vtkConfocalStackReader::Internals
@@ -448,14 +487,15 @@ int vtkConfocalStackReader::RequestData(
       {
         // Straight into the interleaved output, rows flipped by a negative row stride.
         char* first = this->FileLowerLeft ? slice : slice + (ny - 1) * rowStride;
-        ok = input->read_image(local, 0, chBegin, chBegin + chCount, format, first, pixelStride,
+        ok = ReadPage(*input, local, spec, chBegin, chCount, format, first, pixelStride,
           this->FileLowerLeft ? rowStride : -rowStride);
       }
       else
       {
         const OIIO::stride_t pagePixel = es * chCount;
         page.resize(static_cast<std::size_t>(pagePixel) * layout.Width * layout.Height);
-        ok = input->read_image(local, 0, chBegin, chBegin + chCount, format, page.data());
+        ok = ReadPage(*input, local, spec, chBegin, chCount, format, page.data(), pagePixel,
+          pagePixel * layout.Width);
         for (int j = 0; ok && j < ny; ++j)
         {
           const int y = ext[2] + j;
@@ -492,6 +532,17 @@ int vtkConfocalStackReader::RequestData(
     for (vtkIdType i = 0; i < n; ++i)
     {
       v[i] = static_cast<unsigned short>(v[i] >> shift);
+    }
+  }
+
+  if (layout.MinIsWhite && layout.Type == confocal::SampleType::UInt8)
+  {
+    // OpenImageIO inverts 8-bit min-is-white samples (and only those); keep them as stored.
+    auto* v = static_cast<unsigned char*>(scalars->GetVoidPointer(0));
+    const vtkIdType n = scalars->GetNumberOfValues();
+    for (vtkIdType i = 0; i < n; ++i)
+    {
+      v[i] = static_cast<unsigned char>(255 - v[i]);
     }
   }
 

@@ -1,0 +1,572 @@
+// vtkConfocalStackReader against the oracles of write_fixtures.py: files written by tifffile
+// and oiiotool (and scikit-image's files in Testing/Data), voxel by voxel, with the spacing,
+// channels and bit depth each writer stored; bad input must fail with one clear line.
+#include "ConfocalIOTestUtilities.h"
+
+#include "vtkConfocalStackMetadata.h"
+#include "vtkConfocalStackReader.h"
+
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+using confocal_test::CompareVoxels;
+using confocal_test::Data;
+using confocal_test::Expected;
+using confocal_test::Fixture;
+using confocal_test::MessageCatcher;
+
+namespace
+{
+
+int VTKTypeOf(const std::string& dtype)
+{
+  if (dtype == "uint8")
+    return VTK_UNSIGNED_CHAR;
+  if (dtype == "int8")
+    return VTK_SIGNED_CHAR;
+  if (dtype == "uint16")
+    return VTK_UNSIGNED_SHORT;
+  if (dtype == "int16")
+    return VTK_SHORT;
+  if (dtype == "uint32")
+    return VTK_UNSIGNED_INT;
+  if (dtype == "int32")
+    return VTK_INT;
+  if (dtype == "float32")
+    return VTK_FLOAT;
+  return VTK_DOUBLE;
+}
+
+void ExpectSpacing(const double* got, const double* want)
+{
+  for (int i = 0; i < 3; ++i)
+  {
+    EXPECT_NEAR(got[i], want[i], 1e-9 * std::max(1.0, std::fabs(want[i]))) << "axis " << i;
+  }
+}
+
+// Reads `file` (all channels, time point t) and checks everything against oracle `base`.
+void CheckFile(const std::string& file, const std::string& base, int t = 0)
+{
+  SCOPED_TRACE(file);
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected(base, e));
+  vtkNew<vtkConfocalStackReader> reader;
+  MessageCatcher messages(reader);
+  reader->SetFileName(file.c_str());
+  reader->SetTimePoint(t);
+  reader->Update();
+  ASSERT_TRUE(messages.Errors.empty()) << messages.LastError();
+  EXPECT_TRUE(messages.Warnings.empty()) << MessageCatcher::Strip(messages.Warnings[0]);
+
+  EXPECT_EQ(reader->GetNumberOfChannels(), e.C);
+  EXPECT_EQ(reader->GetNumberOfSlices(), e.Z);
+  EXPECT_EQ(reader->GetNumberOfTimePoints(), e.T);
+  EXPECT_EQ(reader->GetDataScalarType(), VTKTypeOf(e.DType));
+  EXPECT_EQ(reader->GetSpacingUnit(), e.Unit);
+  EXPECT_EQ(reader->GetSignificantBits(), e.Bits);
+  EXPECT_EQ(reader->GetStackKind(), e.Kind);
+
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], e.X);
+  EXPECT_EQ(dims[1], e.Y);
+  EXPECT_EQ(dims[2], e.Z);
+  ExpectSpacing(image->GetSpacing(), e.Spacing);
+  const double* origin = image->GetOrigin();
+  EXPECT_EQ(origin[0], 0.0);
+  EXPECT_EQ(origin[1], 0.0);
+  EXPECT_EQ(origin[2], 0.0);
+
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  ASSERT_NE(scalars, nullptr);
+  EXPECT_STREQ(scalars->GetName(), vtkConfocalStackMetadata::IntensityArrayName);
+  EXPECT_EQ(scalars->GetNumberOfComponents(), e.C);
+  EXPECT_EQ(scalars->GetDataType(), VTKTypeOf(e.DType));
+
+  const vtkConfocalStackMetadata md = vtkConfocalStackMetadata::ReadFrom(image, e.C);
+  EXPECT_EQ(md.ChannelNames, e.Channels);
+  EXPECT_EQ(md.SpacingUnit, e.Unit);
+  EXPECT_EQ(md.SignificantBits, e.Bits);
+  for (int c = 0; c < e.C; ++c)
+  {
+    ASSERT_NE(scalars->GetComponentName(c), nullptr);
+    EXPECT_EQ(scalars->GetComponentName(c), e.Channels[static_cast<std::size_t>(c)]);
+  }
+  EXPECT_EQ(CompareVoxels(image, e, t), static_cast<std::size_t>(e.X) * e.Y * e.Z * e.C);
+}
+
+// Reads a file that must fail; returns the one-line message (checked to be one line, and the
+// output to be empty).
+std::string ReadError(vtkConfocalStackReader* reader)
+{
+  MessageCatcher messages(reader);
+  const int ok = reader->GetExecutive()->Update();
+  EXPECT_EQ(ok, 0);
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(reader->GetOutput()->GetPointData()->GetScalars(), nullptr);
+  EXPECT_EQ(messages.Errors.size(), 1u);
+  const std::string message = messages.LastError();
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  return message;
+}
+
+std::string ReadError(const std::string& file)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(file.c_str());
+  return ReadError(reader);
+}
+
+} // namespace
+
+// ---- files that must read exactly as tifffile reads them ---------------------------------
+
+std::string FixtureTestName(const ::testing::TestParamInfo<const char*>& param)
+{
+  std::string name = param.param;
+  std::replace(name.begin(), name.end(), '.', '_');
+  return name;
+}
+
+class ReaderFixtureTest : public ::testing::TestWithParam<const char*>
+{
+};
+
+TEST_P(ReaderFixtureTest, MatchesTifffile)
+{
+  const std::string base = GetParam();
+  CheckFile(Fixture(base + ".tif"), base);
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, ReaderFixtureTest,
+  ::testing::Values("ij_hyperstack", "ij_micro_be", "ij_nm_float", "ij_12bit", "ij_rgb",
+    "ij_uncalibrated_int16", "ome_xyczt_um.ome", "ome_xyzct_nm.ome", "ome_rgb_planar_be.ome",
+    "ome_tiffdata_reversed.ome", "plain_none", "plain_deflate", "plain_lzw", "plain_packbits",
+    "plain_tiles_be_float", "plain_rgb_planar_cm", "plain_rgb_contig_inch", "plain_int8",
+    "plain_int32", "plain_uint32", "plain_float16", "plain_miniswhite", "plain_bigtiff",
+    "plain_packed12", "oiio_stack"),
+  FixtureTestName);
+
+// The third-party files of Testing/Data (scikit-image's, see its README).
+TEST(ConfocalStackReader, ImageJBigEndianZStack)
+{
+  CheckFile(Data("_blobs_3d_fiji_skeleton.tif"), "data_blobs");
+}
+
+TEST(ConfocalStackReader, ChessboardsLittleAndBigEndianAreEqual)
+{
+  CheckFile(Data("chessboard_GRAY_U16.tif"), "data_chessboard_GRAY_U16");
+  CheckFile(Data("chessboard_GRAY_U16B.tif"), "data_chessboard_GRAY_U16B");
+  vtkNew<vtkConfocalStackReader> le, be;
+  le->SetFileName(Data("chessboard_GRAY_U16.tif").c_str());
+  be->SetFileName(Data("chessboard_GRAY_U16B.tif").c_str());
+  le->Update();
+  be->Update();
+  vtkDataArray* a = le->GetOutput()->GetPointData()->GetScalars();
+  vtkDataArray* b = be->GetOutput()->GetPointData()->GetScalars();
+  ASSERT_EQ(a->GetNumberOfValues(), 200 * 200);
+  ASSERT_EQ(b->GetNumberOfValues(), 200 * 200);
+  EXPECT_EQ(0, std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0), 200 * 200 * 2));
+}
+
+TEST(ConfocalStackReader, TwoPageUInt8With72Dpi)
+{
+  CheckFile(Data("multipage.tif"), "data_multipage");
+}
+
+TEST(ConfocalStackReader, Float64PlanarRGB)
+{
+  CheckFile(Data("multipage_rgb.tif"), "data_multipage_rgb");
+}
+
+// ---- hyperstack selection: time points and channels --------------------------------------
+
+TEST(ConfocalStackReader, TimePointSelectsAFrame)
+{
+  CheckFile(Fixture("ij_hyperstack.tif"), "ij_hyperstack", 1);
+  CheckFile(Fixture("ome_xyzct_nm.ome.tif"), "ome_xyzct_nm.ome", 1);
+}
+
+TEST(ConfocalStackReader, ChannelSelectsOneComponent)
+{
+  for (const char* base : { "ome_xyczt_um.ome", "ome_xyzct_nm.ome", "ij_rgb" })
+  {
+    SCOPED_TRACE(base);
+    Expected e;
+    ASSERT_TRUE(confocal_test::LoadExpected(base, e));
+    for (int c = 0; c < e.C; ++c)
+    {
+      vtkNew<vtkConfocalStackReader> reader;
+      reader->SetFileName(Fixture(std::string(base) + ".tif").c_str());
+      reader->SetChannel(c);
+      reader->Update();
+      vtkImageData* image = reader->GetOutput();
+      ASSERT_EQ(image->GetPointData()->GetScalars()->GetNumberOfComponents(), 1);
+      EXPECT_EQ(reader->GetNumberOfChannels(), e.C); // the file's, not the selection's
+      const auto md = vtkConfocalStackMetadata::ReadFrom(image, 1);
+      EXPECT_EQ(md.ChannelNames[0], e.Channels[static_cast<std::size_t>(c)]);
+      EXPECT_EQ(CompareVoxels(image, e, 0, c), static_cast<std::size_t>(e.X) * e.Y * e.Z);
+    }
+  }
+}
+
+// ---- file series --------------------------------------------------------------------------
+
+TEST(ConfocalStackReader, FileListIsSortedNaturally)
+{
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("series/slice", e));
+  vtkNew<vtkStringArray> names;
+  // slice_0 .. slice_11, given in plain string order (slice_10 before slice_2) and shuffled.
+  for (int k : { 10, 2, 0, 11, 1, 3, 9, 4, 8, 5, 7, 6 })
+  {
+    names->InsertNextValue(Fixture("series/slice_" + std::to_string(k) + ".tif"));
+  }
+  vtkNew<vtkConfocalStackReader> reader;
+  MessageCatcher messages(reader);
+  reader->SetFileNames(names);
+  reader->Update();
+  ASSERT_TRUE(messages.Errors.empty()) << messages.LastError();
+  EXPECT_STREQ(reader->GetStackKind(), "file series");
+  EXPECT_EQ(reader->GetNumberOfSlices(), 12);
+  ExpectSpacing(reader->GetOutput()->GetSpacing(), e.Spacing);
+  EXPECT_STREQ(reader->GetSpacingUnit(), "um");
+  EXPECT_EQ(CompareVoxels(reader->GetOutput(), e, 0), static_cast<std::size_t>(e.X) * e.Y * 12);
+}
+
+TEST(ConfocalStackReader, FilePatternAndRange)
+{
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("series/padded", e));
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFilePattern(Fixture("series/padded_%03d.tif").c_str());
+  reader->SetFileRange(0, 4);
+  reader->Update();
+  EXPECT_EQ(reader->GetNumberOfSlices(), 5);
+  EXPECT_STREQ(reader->GetSpacingUnit(), "pixel");
+  EXPECT_EQ(CompareVoxels(reader->GetOutput(), e, 0), static_cast<std::size_t>(e.X) * e.Y * 5);
+
+  // A sub-range: files 1..3 are slices 0..2.
+  reader->SetFileRange(1, 3);
+  reader->Update();
+  int dims[3];
+  reader->GetOutput()->GetDimensions(dims);
+  EXPECT_EQ(dims[2], 3);
+  vtkDataArray* a = reader->GetOutput()->GetPointData()->GetScalars();
+  EXPECT_EQ(a->GetComponent(0, 0), e.Value(0, 1, 0, e.Y - 1, 0));
+}
+
+TEST(ConfocalStackReader, PriorityFileNamesThenFileNameThenPattern)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFilePattern(Fixture("series/padded_%03d.tif").c_str());
+  reader->SetFileRange(0, 4);
+  reader->SetFileName(Fixture("ij_hyperstack.tif").c_str());
+  reader->UpdateInformation();
+  EXPECT_STREQ(reader->GetStackKind(), "ImageJ hyperstack"); // FileName beats the pattern
+  reader->AddFileName(Fixture("series/slice_0.tif").c_str());
+  reader->AddFileName(Fixture("series/slice_1.tif").c_str());
+  reader->UpdateInformation();
+  EXPECT_STREQ(reader->GetStackKind(), "file series"); // FileNames beat both
+  EXPECT_EQ(reader->GetNumberOfSlices(), 2);
+  reader->RemoveAllFileNames();
+  reader->SetFileName(nullptr);
+  reader->UpdateInformation();
+  EXPECT_STREQ(reader->GetStackKind(), "file series"); // the pattern, at last
+  EXPECT_EQ(reader->GetNumberOfSlices(), 5);
+}
+
+// ---- streaming: only the requested slabs are read ---------------------------------------
+
+TEST(ConfocalStackReader, SubExtentEqualsTheFullRead)
+{
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("ome_xyzct_nm.ome", e));
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("ome_xyzct_nm.ome.tif").c_str());
+  reader->UpdateInformation();
+  const int slab[6] = { 0, e.X - 1, 0, e.Y - 1, 1, 2 };
+  reader->UpdateExtent(slab);
+  int ext[6];
+  reader->GetOutput()->GetExtent(ext);
+  EXPECT_EQ(ext[4], 1);
+  EXPECT_EQ(ext[5], 2);
+  EXPECT_EQ(
+    CompareVoxels(reader->GetOutput(), e, 0), static_cast<std::size_t>(e.X) * e.Y * 2 * e.C);
+
+  // A sub-rectangle in x and y as well (the tiled file); a new reader, since the slab above
+  // already contains it and would satisfy the request.
+  vtkNew<vtkConfocalStackReader> boxReader;
+  boxReader->SetFileName(Fixture("ome_xyzct_nm.ome.tif").c_str());
+  boxReader->UpdateInformation();
+  const int box[6] = { 3, 20, 5, 31, 2, 2 };
+  boxReader->UpdateExtent(box);
+  boxReader->GetOutput()->GetExtent(ext);
+  for (int i = 0; i < 6; ++i)
+  {
+    EXPECT_EQ(ext[i], box[i]);
+  }
+  EXPECT_EQ(CompareVoxels(boxReader->GetOutput(), e, 0), static_cast<std::size_t>(18) * 27 * e.C);
+}
+
+TEST(ConfocalStackReader, CorruptPageOutsideTheSlabIsNotRead)
+{
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("corrupt_page4", e));
+  vtkNew<vtkConfocalStackReader> reader;
+  MessageCatcher messages(reader);
+  reader->SetFileName(Fixture("corrupt_page4.tif").c_str());
+  reader->UpdateInformation(); // headers only: the corrupt pixels are not touched
+  EXPECT_TRUE(messages.Errors.empty());
+  EXPECT_EQ(reader->GetNumberOfSlices(), 6);
+  const int slab[6] = { 0, e.X - 1, 0, e.Y - 1, 0, 3 };
+  EXPECT_EQ(reader->UpdateExtent(slab), 1);
+  EXPECT_TRUE(messages.Errors.empty()) << messages.LastError();
+  EXPECT_EQ(CompareVoxels(reader->GetOutput(), e, 0), static_cast<std::size_t>(e.X) * e.Y * 4);
+
+  // The whole stack needs page 4: an error that names it, and no partial output.
+  const std::string message = ReadError(Fixture("corrupt_page4.tif"));
+  EXPECT_NE(message.find("corrupt_page4.tif: page 4: cannot decode"), std::string::npos) << message;
+}
+
+// ---- information without pixels ----------------------------------------------------------
+
+TEST(ConfocalStackReader, InformationFromHeadersOnly)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("ij_hyperstack.tif").c_str());
+  reader->UpdateInformation();
+  vtkInformation* info = reader->GetOutputInformation(0);
+  int whole[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const int want[6] = { 0, 19, 0, 23, 0, 2 };
+  for (int i = 0; i < 6; ++i)
+  {
+    EXPECT_EQ(whole[i], want[i]);
+  }
+  double spacing[3];
+  info->Get(vtkDataObject::SPACING(), spacing);
+  const double wantSpacing[3] = { 0.2, 0.25, 1.5 };
+  ExpectSpacing(spacing, wantSpacing);
+  vtkInformation* scalars = vtkDataObject::GetActiveFieldInformation(
+    info, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  ASSERT_NE(scalars, nullptr);
+  EXPECT_EQ(scalars->Get(vtkDataObject::FIELD_ARRAY_TYPE()), VTK_UNSIGNED_SHORT);
+  EXPECT_EQ(scalars->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()), 2);
+  EXPECT_EQ(reader->GetNumberOfChannels(), 2);
+  EXPECT_STREQ(reader->GetChannelName(0), "DAPI");
+  EXPECT_STREQ(reader->GetChannelName(1), "GFP");
+  EXPECT_EQ(reader->GetChannelName(2), nullptr);
+  EXPECT_EQ(reader->GetChannelNames()->GetNumberOfValues(), 2);
+  EXPECT_EQ(reader->GetNumberOfTimePoints(), 2);
+  EXPECT_EQ(reader->GetChannelRange()[1], 1);
+  EXPECT_EQ(reader->GetTimePointRange()[1], 1);
+  EXPECT_STREQ(reader->GetSpacingSource(), "ImageJ");
+  // Nothing was read yet.
+  EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(ConfocalStackReader, OverrideSpacing)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("ij_hyperstack.tif").c_str());
+  reader->SetDataSpacing(0.1, 0.1, 0.3);
+  reader->OverrideSpacingOn();
+  reader->Update();
+  const double want[3] = { 0.1, 0.1, 0.3 };
+  ExpectSpacing(reader->GetOutput()->GetSpacing(), want);
+  double file[3];
+  reader->GetFileSpacing(file);
+  const double wantFile[3] = { 0.2, 0.25, 1.5 };
+  ExpectSpacing(file, wantFile);
+  EXPECT_STREQ(reader->GetSpacingSource(), "DataSpacing");
+  // An uncalibrated file with a user spacing is in micrometres.
+  reader->SetFileName(Fixture("plain_none.tif").c_str());
+  reader->Update();
+  EXPECT_STREQ(reader->GetSpacingUnit(), "um");
+  ExpectSpacing(reader->GetOutput()->GetSpacing(), want);
+  reader->OverrideSpacingOff();
+  reader->Update();
+  EXPECT_STREQ(reader->GetSpacingUnit(), "pixel");
+}
+
+TEST(ConfocalStackReader, FileLowerLeftKeepsTheFileRowOrder)
+{
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("ij_hyperstack", e));
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("ij_hyperstack.tif").c_str());
+  reader->FileLowerLeftOn();
+  reader->Update();
+  EXPECT_EQ(CompareVoxels(reader->GetOutput(), e, 0, -1, false),
+    static_cast<std::size_t>(e.X) * e.Y * e.Z * e.C);
+}
+
+// ---- vtkImageReader2-like conveniences ---------------------------------------------------
+
+TEST(ConfocalStackReader, CanReadFileAndNames)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  EXPECT_EQ(reader->CanReadFile(Fixture("ij_hyperstack.tif").c_str()), 3);
+  EXPECT_EQ(reader->CanReadFile(Fixture("plain_bigtiff.tif").c_str()), 3);
+  EXPECT_EQ(reader->CanReadFile(Data("chessboard_GRAY_U16B.tif").c_str()), 3);
+  EXPECT_EQ(reader->CanReadFile(Fixture("bad_png.tif").c_str()), 0);
+  EXPECT_EQ(reader->CanReadFile(Fixture("bad_text.tif").c_str()), 0);
+  EXPECT_EQ(reader->CanReadFile(Fixture("no_such_file.tif").c_str()), 0);
+  EXPECT_EQ(reader->CanReadFile(nullptr), 0);
+  EXPECT_STREQ(reader->GetFileExtensions(), ".tif .tiff .ome.tif .ome.tiff");
+  EXPECT_NE(std::string(reader->GetDescriptiveName()).find("TIFF"), std::string::npos);
+}
+
+TEST(ConfocalStackReader, PrintSelfPrintsEveryParameter)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("ij_hyperstack.tif").c_str());
+  reader->UpdateInformation();
+  std::ostringstream os;
+  reader->Print(os);
+  for (const char* key :
+    { "FileName:", "FileNames:", "FilePattern:", "FileRange:", "Channel:", "TimePoint:",
+      "DataSpacing:", "OverrideSpacing:", "FileLowerLeft:", "StackKind:", "NumberOfChannels:",
+      "NumberOfTimePoints:", "ScalarType:", "SignificantBits:", "FileSpacing:" })
+  {
+    EXPECT_NE(os.str().find(key), std::string::npos) << key;
+  }
+}
+
+// ---- bad input: one line naming the file and the problem, empty output --------------------
+
+struct BadInput
+{
+  const char* File;     // under the fixtures directory
+  const char* Expected; // text the message must contain (after "<file>: ")
+};
+
+std::string BadInputTestName(const ::testing::TestParamInfo<BadInput>& param)
+{
+  std::string name = param.param.File;
+  return name.substr(0, name.find('.'));
+}
+
+void PrintTo(const BadInput& input, std::ostream* os)
+{
+  *os << input.File;
+}
+
+class ReaderErrorTest : public ::testing::TestWithParam<BadInput>
+{
+};
+
+TEST_P(ReaderErrorTest, NamesFileAndProblem)
+{
+  const std::string file = Fixture(GetParam().File);
+  const std::string message = ReadError(file);
+  EXPECT_EQ(message.rfind(file + ": ", 0), 0u) << message;
+  EXPECT_NE(message.find(GetParam().Expected), std::string::npos) << message;
+}
+
+INSTANTIATE_TEST_SUITE_P(BadFiles, ReaderErrorTest,
+  ::testing::Values(BadInput{ "no_such_file.tif", "cannot open the file (No such file" },
+    BadInput{ "bad_png.tif", "not a TIFF file (it is a PNG image)" },
+    BadInput{ "bad_text.tif", "not a TIFF file" }, BadInput{ "bad_empty.tif", "empty" },
+    BadInput{ "bad_truncated.tif", "the file is truncated" },
+    BadInput{ "bad_truncated_pixels.tif", "page 5's pixel data ends at byte" },
+    BadInput{ "bad_page_sizes.tif", "page 4 is 12x15, page 0 is 12x16" },
+    BadInput{ "bad_page_types.tif", "page 2 is uint8, page 0 is uint16" },
+    BadInput{ "bad_1bit.tif", "1-bit, which is not supported" },
+    BadInput{ "bad_palette.tif", "palette, which is not supported" },
+    BadInput{ "bad_complex.tif", "complex float32, which is not supported" },
+    BadInput{ "bad_ome_pages.ome.tif",
+      "OME-XML describes 8 planes (SizeC=1, SizeZ=8, SizeT=1) but the file has 6 pages" },
+    BadInput{
+      "bad_imagej_pages.tif", "the ImageJ description says images=10 but the file has 6 pages" }),
+  BadInputTestName);
+
+TEST(ConfocalStackReaderErrors, SeriesWithAGap)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  for (int k : { 0, 1, 2, 4 })
+  {
+    reader->AddFileName(Fixture("series/gap_0" + std::to_string(k) + ".tif").c_str());
+  }
+  const std::string message = ReadError(reader);
+  EXPECT_EQ(message,
+    Fixture("series/gap_04.tif") +
+      ": the file series has a gap before this file (the previous one is " +
+      Fixture("series/gap_02.tif") + ")");
+}
+
+TEST(ConfocalStackReaderErrors, PatternWithAMissingFile)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFilePattern(Fixture("series/padded_%03d.tif").c_str());
+  reader->SetFileRange(0, 6);
+  const std::string message = ReadError(reader);
+  EXPECT_EQ(message.rfind(Fixture("series/padded_005.tif") + ": missing from the series", 0), 0u)
+    << message;
+}
+
+TEST(ConfocalStackReaderErrors, BadPattern)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFilePattern(Fixture("series/padded_%s.tif").c_str());
+  const std::string message = ReadError(reader);
+  EXPECT_NE(message.find("has a conversion other than %d"), std::string::npos) << message;
+}
+
+TEST(ConfocalStackReaderErrors, SeriesFilesOfDifferentSizes)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  for (int k = 0; k < 3; ++k)
+  {
+    reader->AddFileName(Fixture("series/sizes_" + std::to_string(k) + ".tif").c_str());
+  }
+  const std::string message = ReadError(reader);
+  EXPECT_EQ(message,
+    Fixture("series/sizes_2.tif") + ": it is 9x6, " + Fixture("series/sizes_0.tif") + " is 9x7");
+}
+
+TEST(ConfocalStackReaderErrors, ChannelAndTimePointOutOfRange)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("ij_hyperstack.tif").c_str());
+  reader->SetChannel(2);
+  EXPECT_EQ(ReadError(reader),
+    Fixture("ij_hyperstack.tif") + ": Channel 2 is out of range (the stack has 2 channels)");
+  reader->SetChannel(-1);
+  reader->SetTimePoint(2);
+  EXPECT_EQ(ReadError(reader),
+    Fixture("ij_hyperstack.tif") + ": TimePoint 2 is out of range (the stack has 2 time points)");
+}
+
+TEST(ConfocalStackReaderErrors, NoFileName)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  EXPECT_NE(ReadError(reader).find("no file to read"), std::string::npos);
+}
+
+TEST(ConfocalStackReaderErrors, AFailedReadEmptiesAnEarlierOutput)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("plain_none.tif").c_str());
+  reader->Update();
+  ASSERT_GT(reader->GetOutput()->GetNumberOfPoints(), 0);
+  reader->SetFileName(Fixture("bad_page_sizes.tif").c_str());
+  ReadError(reader); // checks that the output has no points
+  EXPECT_EQ(reader->GetNumberOfChannels(), 0);
+  EXPECT_STREQ(reader->GetStackKind(), "");
+}
