@@ -4,7 +4,26 @@ set(colour_classes
 set(colour_kernel_headers
   confocalPseudocolor.h)
 
+# Direct volume rendering along arbitrary rays (§2.2-3.2): camera, traversals (3D Bresenham,
+# exact voxel walk, trilinear), compositing (eq. 5-6), Phong (eq. 1), empty-space skipping.
+set(raycast_classes
+  vtkConfocalRayCastFilter)
+set(raycast_kernels
+  confocalRayCamera
+  confocalVolumeGeometry)
+set(raycast_kernel_headers
+  confocalBlockGrid.h
+  confocalCompositing.h
+  confocalPhong.h
+  confocalRayBox.h
+  confocalRayCaster.h
+  confocalTransferTable.h
+  confocalVec3.h
+  confocalVolumeSampler.h
+  confocalVoxelTraversal.h)
+
 vtk_module_add_module(ConfocalDVR::Rendering
-  CLASSES        ${colour_classes}
-  NOWRAP_HEADERS ${colour_kernel_headers})
+  CLASSES        ${colour_classes} ${raycast_classes}
+  NOWRAP_CLASSES ${raycast_kernels}
+  NOWRAP_HEADERS ${colour_kernel_headers} ${raycast_kernel_headers})
 vtk_module_compile_options(ConfocalDVR::Rendering PRIVATE ${CONFOCAL_WARNING_FLAGS})

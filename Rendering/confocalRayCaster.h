@@ -1,0 +1,933 @@
+/**
+ * @file confocalRayCaster.h
+ * @brief Direct volume rendering along arbitrary rays: one pixel per ray, image tiles on demand.
+ *
+ * For each pixel, RayCaster takes the camera ray (confocalRayCamera.h), clips it to the volume
+ * box in index space (confocalRayBox.h), walks it with one of the three traversals
+ * (confocalVoxelTraversal.h) and hands every sample to an integrator:
+ *
+ *   traversal -> sample evaluation (values, gradient) -> classification -> accumulation
+ *
+ * - sample evaluation (VoxelEvaluator, TrilinearEvaluator) reads the voxels in place
+ *   (confocalVolumeSampler.h); a neighbourhood filter of the paper's eq. 14-16 is another
+ *   evaluator with the same two calls;
+ * - the integrators implement the modes: FIP (the first sample above the threshold, its value),
+ *   MIP (the largest sample), SIP (sum of v_i ℓ_i, ℓ_i the world length a sample stands for),
+ *   AIP (SIP / L with L the length of the ray inside the volume: the mean along the ray), and
+ *   compositing (confocalCompositing.h) back to front (eq. 5) or front to back (eq. 6), with the
+ *   transparency model or the transfer-function model and optional Phong shading (eq. 1);
+ * - each channel is integrated on its own.
+ *
+ * The pixel loop is templated on the scalar type, the traversal and the mode; a pixel depends
+ * on nothing but its ray, so any tiling and any number of threads give the same image, bit for
+ * bit. Work done per sample is only what the mode needs (no gradient unless shading), rays stop
+ * early (FIP hit, MIP at the top of the range, front-to-back opacity saturated: see
+ * RemainingContributionBound) and blocks that cannot contribute are skipped (SkipGrid).
+ * VTK-free: the VTK adapter is vtkConfocalRayCastFilter.
+ */
+#ifndef confocalRayCaster_h
+#define confocalRayCaster_h
+
+#include "confocalBlockGrid.h"
+#include "confocalCompositing.h"
+#include "confocalPhong.h"
+#include "confocalPseudocolor.h"
+#include "confocalRayBox.h"
+#include "confocalRayCamera.h"
+#include "confocalTransferTable.h"
+#include "confocalVolumeGeometry.h"
+#include "confocalVolumeSampler.h"
+#include "confocalVoxelTraversal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace confocal
+{
+
+enum class ProjectionMode : int
+{
+  FirstIntensity = 0,
+  MaximumIntensity = 1,
+  SumIntensity = 2,
+  AverageIntensity = 3,
+  BackToFront = 4,
+  FrontToBack = 5
+};
+
+enum class TraversalMethod : int
+{
+  Bresenham = 0,
+  Exact = 1,
+  Trilinear = 2
+};
+
+enum class OpacityModel : int
+{
+  Transparency = 0,    ///< the paper's: samples above the threshold have transparency t
+  TransferFunction = 1 ///< opacity per unit length from a table, length-corrected
+};
+
+enum class EmissionModel : int
+{
+  Value = 0, ///< a sample's source is its value v
+  Unit = 1   ///< a sample's source is 1 (the channel colour): the picture shows opacity
+};
+
+/// The Depth of a pixel whose ray has no contributing sample.
+constexpr float NoDepth = -1.0f;
+
+/// Everything that decides the picture besides the volume and the camera. Values (Threshold,
+/// BackgroundIntensity, the output) are in normalised units of the value range.
+struct RenderSettings
+{
+  ProjectionMode Mode = ProjectionMode::MaximumIntensity;
+  TraversalMethod Traversal = TraversalMethod::Bresenham;
+  OpacityModel Opacity = OpacityModel::Transparency;
+  EmissionModel Emission = EmissionModel::Value;
+  float Threshold = 0.0f;           ///< FIP and the transparency model: samples above it count
+  float Transparency = 0.85f;       ///< t of the transparency model, per nominal sample
+  float BackgroundIntensity = 0.0f; ///< I0 of eq. 5-6, the light entering from behind
+  double SampleDistance = 1.0;      ///< trilinear step, world units
+  bool Shade = false;
+  bool TwoSidedLighting = true;
+  PhongMaterial Material;
+  std::vector<PhongLight> Lights; ///< world coordinates; the caster adds none
+  bool EarlyTermination = true;
+  double TerminationTolerance = 1e-4;
+  bool SkipEmptySpace = true;
+  int Channels = 1;
+  Rgb ChannelColors[MaxChannels];
+  const TransferTable* Tables[MaxChannels] = {}; ///< the transfer-function model's tables
+};
+
+/// Where the pixels go: W x H row-major (j = 0 the bottom row), Intensity with one value per
+/// channel, RGBA four, Depth one (may be null).
+struct RenderTarget
+{
+  int Width = 0;
+  int Height = 0;
+  float* Intensity = nullptr;
+  float* Rgba = nullptr;
+  float* Depth = nullptr;
+};
+
+/**
+ * The block grid seen by one rendering: per block and channel the normalised range, and a bit
+ * per channel saying whether a sample in the block can contribute in this mode: above the
+ * threshold (FIP, transparency model), non-zero (SIP, AIP), with some opacity (transfer-function
+ * model). MIP compares the normalised maximum with the ray's current maximum. Trilinear samples
+ * are interpolated in float and may exceed their corners by a rounding error: for them the
+ * ranges are widened by a margin of 1e-5.
+ */
+class SkipGrid
+{
+public:
+  void Build(const BlockGrid& grid, const ValueScale* scales, const RenderSettings& settings)
+  {
+    this->Layout = grid.GetLayout();
+    const int nb = grid.GetNumberOfBlocks(), nc = grid.GetNumberOfChannels();
+    this->Channels = nc;
+    this->Margin = settings.Traversal == TraversalMethod::Trilinear ? 1e-5f : 0.0f;
+    this->NormalisedMax.resize(static_cast<std::size_t>(nb) * nc);
+    this->Occupancy.assign(static_cast<std::size_t>(nb), 0);
+    const bool transferFunction = settings.Opacity == OpacityModel::TransferFunction &&
+      (settings.Mode == ProjectionMode::BackToFront ||
+        settings.Mode == ProjectionMode::FrontToBack);
+    const bool sum = settings.Mode == ProjectionMode::SumIntensity ||
+      settings.Mode == ProjectionMode::AverageIntensity;
+    for (int b = 0; b < nb; ++b)
+    {
+      std::uint8_t bits = 0;
+      for (int c = 0; c < nc; ++c)
+      {
+        const float lo = scales[c](grid.GetMin(b, c)) - this->Margin;
+        const float hi = scales[c](grid.GetMax(b, c)) + this->Margin;
+        this->NormalisedMax[static_cast<std::size_t>(b) * nc + c] = hi;
+        bool occupied;
+        if (transferFunction)
+        {
+          occupied = settings.Tables[c] && settings.Tables[c]->AnyOpacity(lo, hi);
+        }
+        else if (sum)
+        {
+          occupied = scales[c](grid.GetMax(b, c)) > 0.0f;
+        }
+        else
+        {
+          occupied = hi > settings.Threshold;
+        }
+        bits = static_cast<std::uint8_t>(bits | (occupied ? 1u << c : 0u));
+      }
+      this->Occupancy[static_cast<std::size_t>(b)] = bits;
+    }
+  }
+
+  const BlockLayout& GetLayout() const { return this->Layout; }
+  std::uint8_t GetOccupancy(int block) const
+  {
+    return this->Occupancy[static_cast<std::size_t>(block)];
+  }
+  /// The block's normalised maximum of channel c, margin included.
+  float GetMaximum(int block, int c) const
+  {
+    return this->NormalisedMax[static_cast<std::size_t>(block) * this->Channels + c];
+  }
+
+private:
+  BlockLayout Layout;
+  int Channels = 0;
+  float Margin = 0.0f;
+  std::vector<float> NormalisedMax;
+  std::vector<std::uint8_t> Occupancy;
+};
+
+/// What a ray gives a pixel.
+struct PixelValue
+{
+  float Intensity[MaxChannels];
+  float Rgb[3];
+  float Alpha;
+  float Depth;
+};
+
+/// The sample evaluation of the voxel traversals: the voxel's own values and eq. 13 gradient.
+template <typename T>
+class VoxelEvaluator
+{
+public:
+  using Sample = VoxelSample;
+  explicit VoxelEvaluator(const VolumeView<T>& view)
+    : View(view)
+  {
+  }
+  void Values(const VoxelSample& s, float* values) { VoxelValues(this->View, s.Index, values); }
+  /// Value per index step; call after Values() for the same sample.
+  Vec3 Gradient(const VoxelSample& s, int c) const
+  {
+    return VoxelGradient(this->View, s.Index[0], s.Index[1], s.Index[2], c);
+  }
+  static Vec3 IndexPoint(const VoxelSample& s) { return Vec3(s.Index[0], s.Index[1], s.Index[2]); }
+
+private:
+  const VolumeView<T>& View;
+};
+
+/// The sample evaluation of the trilinear traversal.
+template <typename T>
+class TrilinearEvaluator
+{
+public:
+  using Sample = PointSample;
+  explicit TrilinearEvaluator(const VolumeView<T>& view)
+    : View(view)
+  {
+  }
+  void Values(const PointSample& s, float* values)
+  {
+    this->Cell = LocateCell(this->View.Dims, s.Position);
+    TrilinearValues(this->View, this->Cell, values);
+  }
+  /// Value per index step; call after Values() for the same sample.
+  Vec3 Gradient(const PointSample&, int c) const
+  {
+    return TrilinearGradient(this->View, this->Cell, c);
+  }
+  static Vec3 IndexPoint(const PointSample& s) { return Vec3(s.Position); }
+
+private:
+  const VolumeView<T>& View;
+  TrilinearCell Cell{};
+};
+
+/// Per-execution constants of compositing, shared by all rays.
+struct CompositeConstants
+{
+  float LogTransparency = 0.0f;
+  double Bound[MaxChannels]; ///< max(S_max, I0) per channel, or +inf: never stop
+  bool Colored[MaxChannels]; ///< channel with an RGB table
+  bool AnyColored = false;
+  std::vector<Vec3> LightDirections; ///< unit, world (directional lights)
+  bool AllDirectional = true;
+
+  void Prepare(const RenderSettings& s)
+  {
+    this->LogTransparency = std::log(s.Transparency);
+    const double shadeMax =
+      s.Shade ? PhongMaximum(s.Lights.data(), static_cast<int>(s.Lights.size()), s.Material) : 1.0;
+    this->AnyColored = false;
+    for (int c = 0; c < s.Channels; ++c)
+    {
+      const TransferTable* table = s.Tables[c];
+      double source;
+      this->Colored[c] = false;
+      if (s.Opacity == OpacityModel::Transparency)
+      {
+        source = s.Transparency < 1.0f ? 1.0 / (1.0 - static_cast<double>(s.Transparency))
+                                       : std::numeric_limits<double>::infinity();
+      }
+      else
+      {
+        source = 1.0;
+        if (table && table->HasColor())
+        {
+          this->Colored[c] = true;
+          this->AnyColored = true;
+          source = std::max(source, static_cast<double>(table->GetMaximumColor()));
+        }
+      }
+      this->Bound[c] = std::max(source * shadeMax, static_cast<double>(s.BackgroundIntensity));
+    }
+    this->AllDirectional = true;
+    this->LightDirections.clear();
+    for (const PhongLight& light : s.Lights)
+    {
+      this->LightDirections.push_back(Normalized(light.Vector));
+      this->AllDirectional = this->AllDirectional && !light.Positional;
+    }
+  }
+};
+
+/// What every integrator of one ray knows.
+struct RayContext
+{
+  const RenderSettings* Settings = nullptr;
+  const SkipGrid* Skip = nullptr;
+  const VolumeGeometry* Geometry = nullptr;
+  Vec3 Origin, Direction;     ///< world ray
+  double Length = 0.0;        ///< T1 - T0, world units
+  double NominalLength = 1.0; ///< the length of one whole sample of the traversal
+  const CompositeConstants* Composite = nullptr;
+  std::vector<float>* Record = nullptr; ///< back-to-front samples, the thread's buffer
+};
+
+/// FIP: per channel the first sample above the threshold.
+template <class Evaluator>
+class FirstIntensityIntegrator
+{
+public:
+  using EvaluatorType = Evaluator;
+  FirstIntensityIntegrator(const RayContext& ray, Evaluator evaluator)
+    : Ray(ray)
+    , Eval(evaluator)
+  {
+    const int nc = ray.Settings->Channels;
+    this->Pending = static_cast<std::uint8_t>((1u << nc) - 1u);
+    std::fill(this->Value, this->Value + nc, 0.0f);
+  }
+  bool CanSkipBlock(int block) const
+  {
+    return (this->Ray.Skip->GetOccupancy(block) & this->Pending) == 0;
+  }
+  bool Visit(const typename Evaluator::Sample& s)
+  {
+    float v[MaxChannels];
+    this->Eval.Values(s, v);
+    const float threshold = this->Ray.Settings->Threshold;
+    for (int c = 0; c < this->Ray.Settings->Channels; ++c)
+    {
+      if ((this->Pending >> c & 1u) && v[c] > threshold)
+      {
+        this->Value[c] = v[c];
+        this->Pending = static_cast<std::uint8_t>(this->Pending & ~(1u << c));
+        if (this->Depth < 0.0)
+        {
+          this->Depth = s.Distance;
+        }
+      }
+    }
+    return this->Pending != 0 || !this->Ray.Settings->EarlyTermination;
+  }
+  void Finish(PixelValue& p) const
+  {
+    std::copy(this->Value, this->Value + this->Ray.Settings->Channels, p.Intensity);
+    p.Depth = this->Depth < 0.0 ? NoDepth : static_cast<float>(this->Depth);
+  }
+
+private:
+  const RayContext& Ray;
+  Evaluator Eval;
+  std::uint8_t Pending = 0;
+  float Value[MaxChannels];
+  double Depth = -1.0;
+};
+
+/// MIP: per channel the largest sample; Depth where the first one of them is.
+template <class Evaluator>
+class MaximumIntensityIntegrator
+{
+public:
+  using EvaluatorType = Evaluator;
+  MaximumIntensityIntegrator(const RayContext& ray, Evaluator evaluator)
+    : Ray(ray)
+    , Eval(evaluator)
+  {
+    std::fill(this->Max, this->Max + MaxChannels, 0.0f);
+    std::fill(this->At, this->At + MaxChannels, -1.0);
+  }
+  /// A block whose maximum does not exceed the current maximum cannot change it (nor the
+  /// position of its first occurrence).
+  bool CanSkipBlock(int block) const
+  {
+    for (int c = 0; c < this->Ray.Settings->Channels; ++c)
+    {
+      if (this->Ray.Skip->GetMaximum(block, c) > this->Max[c])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  bool Visit(const typename Evaluator::Sample& s)
+  {
+    float v[MaxChannels];
+    this->Eval.Values(s, v);
+    bool saturated = true;
+    for (int c = 0; c < this->Ray.Settings->Channels; ++c)
+    {
+      if (v[c] > this->Max[c])
+      {
+        this->Max[c] = v[c];
+        this->At[c] = s.Distance;
+      }
+      saturated = saturated && this->Max[c] >= 1.0f;
+    }
+    return !(saturated && this->Ray.Settings->EarlyTermination);
+  }
+  void Finish(PixelValue& p) const
+  {
+    double depth = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < this->Ray.Settings->Channels; ++c)
+    {
+      p.Intensity[c] = this->Max[c];
+      if (this->At[c] >= 0.0)
+      {
+        depth = std::min(depth, this->At[c]);
+      }
+    }
+    p.Depth = std::isfinite(depth) ? static_cast<float>(depth) : NoDepth;
+  }
+
+private:
+  const RayContext& Ray;
+  Evaluator Eval;
+  float Max[MaxChannels];
+  double At[MaxChannels];
+};
+
+/// SIP (sum of v_i ℓ_i) and AIP (that sum / L).
+template <class Evaluator>
+class SumIntensityIntegrator
+{
+public:
+  using EvaluatorType = Evaluator;
+  SumIntensityIntegrator(const RayContext& ray, Evaluator evaluator)
+    : Ray(ray)
+    , Eval(evaluator)
+  {
+    std::fill(this->Sum, this->Sum + MaxChannels, 0.0);
+    this->All = static_cast<std::uint8_t>((1u << ray.Settings->Channels) - 1u);
+  }
+  bool CanSkipBlock(int block) const
+  {
+    return (this->Ray.Skip->GetOccupancy(block) & this->All) == 0;
+  }
+  bool Visit(const typename Evaluator::Sample& s)
+  {
+    float v[MaxChannels];
+    this->Eval.Values(s, v);
+    for (int c = 0; c < this->Ray.Settings->Channels; ++c)
+    {
+      this->Sum[c] += static_cast<double>(v[c]) * s.Length;
+      if (v[c] > 0.0f && this->Depth < 0.0)
+      {
+        this->Depth = s.Distance;
+      }
+    }
+    return true;
+  }
+  void Finish(PixelValue& p) const
+  {
+    const bool average = this->Ray.Settings->Mode == ProjectionMode::AverageIntensity;
+    for (int c = 0; c < this->Ray.Settings->Channels; ++c)
+    {
+      const double value =
+        average ? (this->Ray.Length > 0.0 ? this->Sum[c] / this->Ray.Length : 0.0) : this->Sum[c];
+      p.Intensity[c] = static_cast<float>(value);
+    }
+    p.Depth = this->Depth < 0.0 ? NoDepth : static_cast<float>(this->Depth);
+  }
+
+private:
+  const RayContext& Ray;
+  Evaluator Eval;
+  double Sum[MaxChannels];
+  double Depth = -1.0;
+  std::uint8_t All = 0;
+};
+
+/**
+ * Compositing, eq. 5 (BackToFront) or eq. 6 (FrontToBack) in eq. 5's convention (see
+ * confocalCompositing.h). Both classify and shade the same samples in the same order; front to
+ * back accumulates as it goes and may stop early, back to front records the samples that
+ * contribute (per thread, reused from ray to ray) and runs eq. 5's recursion from the far end.
+ */
+template <class Evaluator>
+class CompositeIntegrator
+{
+public:
+  using EvaluatorType = Evaluator;
+  CompositeIntegrator(const RayContext& ray, Evaluator evaluator)
+    : Ray(ray)
+    , Eval(evaluator)
+    , K(*ray.Composite)
+    , Record(ray.Record)
+  {
+    const RenderSettings& s = *ray.Settings;
+    this->BackToFrontMode = s.Mode == ProjectionMode::BackToFront;
+    this->Active = static_cast<std::uint8_t>((1u << s.Channels) - 1u);
+    this->Stride = s.Channels * (this->K.AnyColored ? 5 : 2);
+    if (this->BackToFrontMode)
+    {
+      this->Record->clear();
+    }
+    for (int c = 0; c < s.Channels; ++c)
+    {
+      this->Acc[c] = FrontToBack();
+      this->RgbI[c][0] = this->RgbI[c][1] = this->RgbI[c][2] = 0.0;
+    }
+  }
+
+  bool CanSkipBlock(int block) const
+  {
+    return (this->Ray.Skip->GetOccupancy(block) & this->Active) == 0;
+  }
+
+  bool Visit(const typename Evaluator::Sample& s)
+  {
+    const RenderSettings& settings = *this->Ray.Settings;
+    const int nc = settings.Channels;
+    float v[MaxChannels];
+    this->Eval.Values(s, v);
+    SlabSample slab[MaxChannels];
+    float rgb[MaxChannels][3];
+    bool any = false;
+    for (int c = 0; c < nc; ++c)
+    {
+      if (!(this->Active >> c & 1u) || !this->Classify(c, v[c], s.Length, slab[c]))
+      {
+        slab[c] = SlabSample();
+        rgb[c][0] = rgb[c][1] = rgb[c][2] = 0.0f;
+        continue;
+      }
+      any = true;
+      float factor = 1.0f;
+      if (settings.Shade)
+      {
+        factor = static_cast<float>(this->Shade(s, c));
+        slab[c].Emission *= factor;
+      }
+      if (this->K.Colored[c])
+      {
+        settings.Tables[c]->GetColor(v[c], rgb[c]);
+        const float weight = (1.0f - slab[c].Transparency) * factor;
+        for (float& x : rgb[c])
+        {
+          x *= weight;
+        }
+      }
+      else
+      {
+        rgb[c][0] = rgb[c][1] = rgb[c][2] = 0.0f;
+      }
+    }
+    if (!any)
+    {
+      return true;
+    }
+    if (this->Depth < 0.0)
+    {
+      this->Depth = s.Distance;
+    }
+    if (this->BackToFrontMode)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        this->Record->push_back(slab[c].Emission);
+        this->Record->push_back(slab[c].Transparency);
+        if (this->K.AnyColored)
+        {
+          this->Record->insert(this->Record->end(), rgb[c], rgb[c] + 3);
+        }
+      }
+      return true;
+    }
+    for (int c = 0; c < nc; ++c)
+    {
+      const double T = this->Acc[c].T;
+      for (int k = 0; k < 3; ++k)
+      {
+        this->RgbI[c][k] += T * static_cast<double>(rgb[c][k]);
+      }
+      this->Acc[c].Add(
+        static_cast<double>(slab[c].Emission), static_cast<double>(slab[c].Transparency));
+    }
+    if (settings.EarlyTermination && settings.TerminationTolerance > 0.0)
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        if ((this->Active >> c & 1u) &&
+          this->Acc[c].T * this->K.Bound[c] < settings.TerminationTolerance)
+        {
+          this->Active = static_cast<std::uint8_t>(this->Active & ~(1u << c));
+        }
+      }
+      return this->Active != 0;
+    }
+    return true;
+  }
+
+  void Finish(PixelValue& p)
+  {
+    const RenderSettings& settings = *this->Ray.Settings;
+    const int nc = settings.Channels;
+    const double i0 = static_cast<double>(settings.BackgroundIntensity);
+    double rgb[3] = { 0.0, 0.0, 0.0 };
+    double transmittance = 1.0;
+    if (this->BackToFrontMode)
+    {
+      double I[MaxChannels], T[MaxChannels], C[MaxChannels][3];
+      for (int c = 0; c < nc; ++c)
+      {
+        I[c] = i0;
+        T[c] = 1.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          C[c][k] = i0 * static_cast<double>(settings.ChannelColors[c][k]);
+        }
+      }
+      const std::vector<float>& r = *this->Record;
+      for (std::size_t end = r.size(); end > 0; end -= static_cast<std::size_t>(this->Stride))
+      {
+        const float* sample = r.data() + end - this->Stride;
+        for (int c = 0; c < nc; ++c)
+        {
+          const float* e = sample + c * (this->K.AnyColored ? 5 : 2);
+          const double t = static_cast<double>(e[1]);
+          I[c] = static_cast<double>(e[0]) + t * I[c];
+          T[c] *= t;
+          if (this->K.AnyColored)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              C[c][k] = static_cast<double>(e[2 + k]) + t * C[c][k];
+            }
+          }
+        }
+      }
+      for (int c = 0; c < nc; ++c)
+      {
+        p.Intensity[c] = static_cast<float>(I[c]);
+        transmittance *= T[c];
+        for (int k = 0; k < 3; ++k)
+        {
+          rgb[k] +=
+            this->K.Colored[c] ? C[c][k] : I[c] * static_cast<double>(settings.ChannelColors[c][k]);
+        }
+      }
+    }
+    else
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const double I = this->Acc[c].Result(i0);
+        p.Intensity[c] = static_cast<float>(I);
+        transmittance *= this->Acc[c].T;
+        for (int k = 0; k < 3; ++k)
+        {
+          const double colour = static_cast<double>(settings.ChannelColors[c][k]);
+          rgb[k] +=
+            this->K.Colored[c] ? this->RgbI[c][k] + this->Acc[c].T * i0 * colour : I * colour;
+        }
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      p.Rgb[k] = static_cast<float>(rgb[k]);
+    }
+    p.Alpha = static_cast<float>(1.0 - transmittance);
+    p.Depth = this->Depth < 0.0 ? NoDepth : static_cast<float>(this->Depth);
+  }
+
+private:
+  /// The sample's slab in channel c; false when it adds nothing (below the threshold, zero
+  /// opacity).
+  bool Classify(int c, float v, double length, SlabSample& slab) const
+  {
+    const RenderSettings& s = *this->Ray.Settings;
+    if (s.Opacity == OpacityModel::Transparency)
+    {
+      if (!(v > s.Threshold))
+      {
+        return false;
+      }
+      const double fraction =
+        length == this->Ray.NominalLength ? 1.0 : length / this->Ray.NominalLength;
+      slab = TransparencySample(v, s.Transparency, this->K.LogTransparency, fraction);
+      return true;
+    }
+    const TransferTable& table = *s.Tables[c];
+    const float t = length == table.GetFixedLength() ? table.GetFixedTransparency(v)
+                                                     : table.GetTransparency(v, length);
+    if (!(t < 1.0f))
+    {
+      return false;
+    }
+    slab = ExtinctionSample(s.Emission == EmissionModel::Value ? v : 1.0f, t);
+    return true;
+  }
+
+  /// Eq. 1 at the sample, with N = -grad G / |grad G| in world units (pointing out of bright
+  /// structures), V towards the eye.
+  double Shade(const typename Evaluator::Sample& s, int c) const
+  {
+    const RenderSettings& settings = *this->Ray.Settings;
+    const Vec3 g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
+    const double g2 = Dot(g, g);
+    const Vec3 n = g2 > 1e-30 ? g * (-1.0 / std::sqrt(g2)) : Vec3();
+    const Vec3 view = -this->Ray.Direction;
+    const int nl = static_cast<int>(settings.Lights.size());
+    if (this->K.AllDirectional)
+    {
+      // Directions are known: avoid normalising them per sample.
+      double intensity = settings.Material.Ambient * settings.Material.AmbientIntensity;
+      if (!(g2 > 1e-30))
+      {
+        return intensity;
+      }
+      Vec3 normal = n;
+      if (settings.TwoSidedLighting && Dot(normal, view) < 0.0)
+      {
+        normal = -normal;
+      }
+      for (int i = 0; i < nl; ++i)
+      {
+        intensity += PhongLightTerm(normal, view, this->K.LightDirections[i],
+          settings.Lights[i].Intensity, settings.Material);
+      }
+      return intensity;
+    }
+    const Vec3 point = this->Ray.Geometry->IndexToPoint(Evaluator::IndexPoint(s));
+    return PhongIntensity(
+      n, view, point, settings.Lights.data(), nl, settings.Material, settings.TwoSidedLighting);
+  }
+
+  const RayContext& Ray;
+  Evaluator Eval;
+  const CompositeConstants& K;
+  std::vector<float>* Record;
+  FrontToBack Acc[MaxChannels];
+  double RgbI[MaxChannels][3];
+  double Depth = -1.0;
+  std::uint8_t Active = 0;
+  int Stride = 2;
+  bool BackToFrontMode = false;
+};
+
+/// Renders image tiles of one view of one volume; see the file comment.
+template <typename T>
+class RayCaster
+{
+public:
+  /// `skip` may be null (no empty-space skipping). The objects must outlive the caster.
+  RayCaster(const VolumeView<T>& view, const VolumeGeometry& geometry, const RayCamera& camera,
+    const RenderSettings& settings, const SkipGrid* skip)
+    : View(view)
+    , Geometry(geometry)
+    , Camera(camera)
+    , Settings(settings)
+    , Skip(settings.SkipEmptySpace ? skip : nullptr)
+  {
+    this->Composite.Prepare(settings);
+  }
+
+  /// Renders the pixels [x0, x1) x [y0, y1). `scratch` is the calling thread's buffer for
+  /// back-to-front compositing (grown as needed, reused).
+  void RenderTile(
+    int x0, int x1, int y0, int y1, const RenderTarget& target, std::vector<float>& scratch) const
+  {
+    switch (this->Settings.Traversal)
+    {
+      case TraversalMethod::Bresenham:
+        this->RenderTileWith<BresenhamTraversal, VoxelEvaluator<T>>(
+          x0, x1, y0, y1, target, scratch);
+        break;
+      case TraversalMethod::Exact:
+        this->RenderTileWith<ExactTraversal, VoxelEvaluator<T>>(x0, x1, y0, y1, target, scratch);
+        break;
+      case TraversalMethod::Trilinear:
+        this->RenderTileWith<UniformTraversal, TrilinearEvaluator<T>>(
+          x0, x1, y0, y1, target, scratch);
+        break;
+    }
+  }
+
+  /// The world ray of pixel (i, j) clipped to the volume, in index space; false if it misses.
+  bool PixelRay(int i, int j, Vec3& origin, Vec3& direction, IndexRay& ray) const
+  {
+    this->Camera.PixelRay(i, j, origin, direction);
+    const Vec3 p = this->Geometry.PointToIndex(origin);
+    Vec3 d = this->Geometry.VectorToIndex(direction);
+    const double largest = std::max({ std::abs(d[0]), std::abs(d[1]), std::abs(d[2]) });
+    for (int a = 0; a < 3; ++a)
+    {
+      if (std::abs(d[a]) < 1e-12 * largest)
+      {
+        d[a] = 0.0; // a ray parallel to an axis up to rounding is parallel to it
+      }
+    }
+    double lo[3], hi[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      lo[a] = -0.5;
+      hi[a] = this->Geometry.Dims[a] - 0.5;
+    }
+    double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+    if (!ClipRayToBox(p.V, d.V, lo, hi, t0, t1))
+    {
+      return false;
+    }
+    ray.Entry = p + t0 * d;
+    ray.Direction = d;
+    ray.T0 = t0;
+    ray.T1 = t1;
+    return true;
+  }
+
+private:
+  template <class Traversal, class Evaluator>
+  void RenderTileWith(
+    int x0, int x1, int y0, int y1, const RenderTarget& target, std::vector<float>& scratch) const
+  {
+    switch (this->Settings.Mode)
+    {
+      case ProjectionMode::FirstIntensity:
+        this->Loop<Traversal, FirstIntensityIntegrator<Evaluator>>(x0, x1, y0, y1, target, scratch);
+        break;
+      case ProjectionMode::MaximumIntensity:
+        this->Loop<Traversal, MaximumIntensityIntegrator<Evaluator>>(
+          x0, x1, y0, y1, target, scratch);
+        break;
+      case ProjectionMode::SumIntensity:
+      case ProjectionMode::AverageIntensity:
+        this->Loop<Traversal, SumIntensityIntegrator<Evaluator>>(x0, x1, y0, y1, target, scratch);
+        break;
+      case ProjectionMode::BackToFront:
+      case ProjectionMode::FrontToBack:
+        this->Loop<Traversal, CompositeIntegrator<Evaluator>>(x0, x1, y0, y1, target, scratch);
+        break;
+    }
+  }
+
+  template <class Traversal, class Integrator>
+  void Loop(
+    int x0, int x1, int y0, int y1, const RenderTarget& target, std::vector<float>& scratch) const
+  {
+    const BlockLayout* layout = this->Skip ? &this->Skip->GetLayout() : nullptr;
+    const int nc = this->Settings.Channels;
+    RayContext context;
+    context.Settings = &this->Settings;
+    context.Skip = this->Skip;
+    context.Geometry = &this->Geometry;
+    context.Composite = &this->Composite;
+    context.Record = &scratch;
+    const bool composite = this->Settings.Mode == ProjectionMode::BackToFront ||
+      this->Settings.Mode == ProjectionMode::FrontToBack;
+    for (int j = y0; j < y1; ++j)
+    {
+      for (int i = x0; i < x1; ++i)
+      {
+        PixelValue pixel;
+        IndexRay ray;
+        if (this->PixelRay(i, j, context.Origin, context.Direction, ray))
+        {
+          context.Length = ray.T1 - ray.T0;
+          Traversal traversal;
+          this->SetupTraversal(traversal, ray, context);
+          Integrator integrator(context, typename Integrator::EvaluatorType(this->View));
+          traversal.Walk(integrator, layout);
+          integrator.Finish(pixel);
+          if (!composite)
+          {
+            pixel.Alpha = 1.0f;
+            MixInto(pixel, nc);
+          }
+        }
+        else
+        {
+          this->Miss(pixel, composite);
+        }
+        const std::size_t index = static_cast<std::size_t>(j) * target.Width + i;
+        std::copy(pixel.Intensity, pixel.Intensity + nc, target.Intensity + index * nc);
+        float* rgba = target.Rgba + 4 * index;
+        rgba[0] = pixel.Rgb[0];
+        rgba[1] = pixel.Rgb[1];
+        rgba[2] = pixel.Rgb[2];
+        rgba[3] = pixel.Alpha;
+        if (target.Depth)
+        {
+          target.Depth[index] = pixel.Depth;
+        }
+      }
+    }
+  }
+
+  void SetupTraversal(BresenhamTraversal& t, const IndexRay& ray, RayContext& context) const
+  {
+    t.Setup(ray, this->Geometry.Dims);
+    context.NominalLength = t.GetSampleLength();
+  }
+  void SetupTraversal(ExactTraversal& t, const IndexRay& ray, RayContext& context) const
+  {
+    t.Setup(ray, this->Geometry.Dims);
+    context.NominalLength = t.GetNominalLength();
+  }
+  void SetupTraversal(UniformTraversal& t, const IndexRay& ray, RayContext& context) const
+  {
+    t.Setup(ray, this->Settings.SampleDistance, this->Geometry.Dims);
+    context.NominalLength = this->Settings.SampleDistance;
+  }
+
+  /// RGB of a projection: sum over channels of colour times value.
+  void MixInto(PixelValue& pixel, int nc) const
+  {
+    const Rgb rgb = MixChannels(pixel.Intensity, this->Settings.ChannelColors, nc);
+    std::copy(rgb.begin(), rgb.end(), pixel.Rgb);
+  }
+
+  /// A ray that misses the volume: nothing for the projections; the light from behind, I0,
+  /// for compositing (with opacity 0).
+  void Miss(PixelValue& pixel, bool composite) const
+  {
+    const int nc = this->Settings.Channels;
+    const float i0 = composite ? this->Settings.BackgroundIntensity : 0.0f;
+    std::fill(pixel.Intensity, pixel.Intensity + nc, i0);
+    this->MixInto(pixel, nc);
+    pixel.Alpha = composite ? 0.0f : 1.0f;
+    pixel.Depth = NoDepth;
+  }
+
+  const VolumeView<T>& View;
+  const VolumeGeometry& Geometry;
+  const RayCamera& Camera;
+  const RenderSettings& Settings;
+  const SkipGrid* Skip;
+  CompositeConstants Composite;
+};
+
+} // namespace confocal
+
+#endif

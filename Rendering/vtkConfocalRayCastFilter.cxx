@@ -1,0 +1,739 @@
+#include "vtkConfocalRayCastFilter.h"
+
+#include "confocalBlockGrid.h"
+#include "confocalRayCaster.h"
+#include "vtkConfocalStackMetadata.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkConfocalRayCastFilter);
+
+namespace
+{
+constexpr int MaxChannels = confocal::MaxChannels;
+static_assert(MaxChannels == vtkConfocalRayCastFilter::MaximumNumberOfChannels, "");
+
+/// Rows of image tiles: one vtkSMPTools::For per band, progress and abort between bands.
+constexpr int TileSize = 16;
+
+/// The block grid of the last input, kept until the input changes.
+struct BlockGridCache
+{
+  confocal::BlockGrid Grid;
+  bool Valid = false;
+  const void* Data = nullptr;
+  vtkMTimeType InputTime = 0;
+  vtkMTimeType ArrayTime = 0;
+  int Dims[3] = { 0, 0, 0 };
+  int Channels = 0;
+  int Type = -1;
+};
+
+/// Everything a rendering needs besides the typed voxels.
+struct Job
+{
+  confocal::VolumeGeometry Geometry;
+  confocal::RenderSettings Settings;
+  confocal::ValueScale Scales[MaxChannels];
+  const confocal::RayCamera* Camera = nullptr;
+  confocal::RenderTarget Target;
+  std::ptrdiff_t Inc[3] = { 0, 0, 0 };
+  vtkDataArray* Scalars = nullptr;
+  vtkMTimeType InputTime = 0;
+};
+
+/// The automatic value range of one channel: its finite data range; [0, c] for a constant
+/// c > 0; [0, 1] for a channel without finite values.
+void AutomaticRange(vtkDataArray* scalars, int c, double range[2])
+{
+  scalars->GetFiniteRange(range, c);
+  if (!(range[0] <= range[1]))
+  {
+    range[0] = 0.0;
+    range[1] = 1.0;
+  }
+  else if (range[1] == range[0] && range[1] > 0.0)
+  {
+    range[0] = 0.0;
+  }
+}
+
+template <typename T>
+struct TileWorker
+{
+  const confocal::RayCaster<T>& Caster;
+  const confocal::RenderTarget& Target;
+  int TilesX = 1;
+  int Y0 = 0;
+  int Y1 = 0;
+  vtkSMPThreadLocal<std::vector<float>> Scratch;
+
+  TileWorker(const confocal::RayCaster<T>& caster, const confocal::RenderTarget& target)
+    : Caster(caster)
+    , Target(target)
+  {
+    this->TilesX = (target.Width + TileSize - 1) / TileSize;
+  }
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    std::vector<float>& scratch = this->Scratch.Local();
+    for (vtkIdType tile = begin; tile < end; ++tile)
+    {
+      const int x0 = static_cast<int>(tile) * TileSize;
+      const int x1 = std::min(x0 + TileSize, this->Target.Width);
+      this->Caster.RenderTile(x0, x1, this->Y0, this->Y1, this->Target, scratch);
+    }
+  }
+};
+
+template <typename T>
+struct GridBuilder
+{
+  confocal::BlockGrid& Grid;
+  const T* Data;
+  const std::ptrdiff_t* Inc;
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    this->Grid.Build(this->Data, this->Inc, static_cast<int>(begin), static_cast<int>(end));
+  }
+};
+
+/// Renders with voxels of type T; returns false when aborted.
+template <typename T>
+bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, vtkConfocalRayCastFilter* filter)
+{
+  confocal::VolumeView<T> view;
+  view.Data = data;
+  for (int a = 0; a < 3; ++a)
+  {
+    view.Dims[a] = job.Geometry.Dims[a];
+    view.Inc[a] = job.Inc[a];
+  }
+  view.Channels = job.Settings.Channels;
+  std::copy(job.Scales, job.Scales + MaxChannels, view.Scales);
+
+  confocal::SkipGrid skip;
+  if (job.Settings.SkipEmptySpace)
+  {
+    const int type = job.Scalars->GetDataType();
+    const bool same = cache.Valid && cache.Data == data && cache.InputTime == job.InputTime &&
+      cache.ArrayTime == job.Scalars->GetMTime() && cache.Channels == view.Channels &&
+      cache.Type == type && std::equal(view.Dims, view.Dims + 3, cache.Dims);
+    if (!same)
+    {
+      cache.Grid.Allocate(view.Dims, view.Channels);
+      GridBuilder<T> builder{ cache.Grid, data, view.Inc };
+      vtkSMPTools::For(0, cache.Grid.GetLayout().Dims[2], builder);
+      cache.Valid = true;
+      cache.Data = data;
+      cache.InputTime = job.InputTime;
+      cache.ArrayTime = job.Scalars->GetMTime();
+      cache.Channels = view.Channels;
+      cache.Type = type;
+      std::copy(view.Dims, view.Dims + 3, cache.Dims);
+    }
+    skip.Build(cache.Grid, view.Scales, job.Settings);
+  }
+
+  const confocal::RayCaster<T> caster(
+    view, job.Geometry, *job.Camera, job.Settings, job.Settings.SkipEmptySpace ? &skip : nullptr);
+  TileWorker<T> worker(caster, job.Target);
+  const int bands = (job.Target.Height + TileSize - 1) / TileSize;
+  for (int band = 0; band < bands; ++band)
+  {
+    worker.Y0 = band * TileSize;
+    worker.Y1 = std::min(worker.Y0 + TileSize, job.Target.Height);
+    vtkSMPTools::For(0, worker.TilesX, 1, worker);
+    filter->UpdateProgress(static_cast<double>(band + 1) / bands);
+    if (filter->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+class vtkConfocalRayCastFilter::vtkInternals
+{
+public:
+  std::vector<confocal::PhongLight> Lights;
+  bool ColorSet[MaxChannels] = {};
+  confocal::Rgb Colors[MaxChannels];
+  vtkSmartPointer<vtkPiecewiseFunction> Opacity[MaxChannels];
+  vtkSmartPointer<vtkColorTransferFunction> Color[MaxChannels];
+  confocal::TransferTable Tables[MaxChannels];
+  BlockGridCache Cache;
+};
+
+//------------------------------------------------------------------------------
+vtkConfocalRayCastFilter::vtkConfocalRayCastFilter()
+  : Internals(new vtkInternals)
+{
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkConfocalRayCastFilter::~vtkConfocalRayCastFilter()
+{
+  this->SetCamera(nullptr);
+}
+
+vtkCxxSetObjectMacro(vtkConfocalRayCastFilter, Camera, vtkCamera);
+
+//------------------------------------------------------------------------------
+const char* vtkConfocalRayCastFilter::GetModeAsString() const
+{
+  static const char* const names[] = { "FIP", "MIP", "SIP", "AIP", "BtF", "FtB" };
+  return names[this->Mode];
+}
+
+void vtkConfocalRayCastFilter::SetOpacityTransferFunction(int c, vtkPiecewiseFunction* function)
+{
+  if (c < 0 || c >= MaxChannels)
+  {
+    vtkErrorMacro("Channel " << c << " is not in [0, " << MaxChannels << ")");
+    return;
+  }
+  if (this->Internals->Opacity[c] != function)
+  {
+    this->Internals->Opacity[c] = function;
+    this->Modified();
+  }
+}
+
+vtkPiecewiseFunction* vtkConfocalRayCastFilter::GetOpacityTransferFunction(int c)
+{
+  return c >= 0 && c < MaxChannels ? this->Internals->Opacity[c].Get() : nullptr;
+}
+
+void vtkConfocalRayCastFilter::SetColorTransferFunction(int c, vtkColorTransferFunction* function)
+{
+  if (c < 0 || c >= MaxChannels)
+  {
+    vtkErrorMacro("Channel " << c << " is not in [0, " << MaxChannels << ")");
+    return;
+  }
+  if (this->Internals->Color[c] != function)
+  {
+    this->Internals->Color[c] = function;
+    this->Modified();
+  }
+}
+
+vtkColorTransferFunction* vtkConfocalRayCastFilter::GetColorTransferFunction(int c)
+{
+  return c >= 0 && c < MaxChannels ? this->Internals->Color[c].Get() : nullptr;
+}
+
+void vtkConfocalRayCastFilter::SetChannelColor(int c, double r, double g, double b)
+{
+  if (c < 0 || c >= MaxChannels)
+  {
+    vtkErrorMacro("Channel " << c << " is not in [0, " << MaxChannels << ")");
+    return;
+  }
+  auto clamp = [](double x) { return static_cast<float>(std::min(std::max(x, 0.0), 1.0)); };
+  const confocal::Rgb colour{ clamp(r), clamp(g), clamp(b) };
+  if (!this->Internals->ColorSet[c] || this->Internals->Colors[c] != colour)
+  {
+    this->Internals->ColorSet[c] = true;
+    this->Internals->Colors[c] = colour;
+    this->Modified();
+  }
+}
+
+bool vtkConfocalRayCastFilter::GetChannelColor(int c, double rgb[3])
+{
+  if (c < 0 || c >= MaxChannels || !this->Internals->ColorSet[c])
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    rgb[k] = static_cast<double>(this->Internals->Colors[c][k]);
+  }
+  return true;
+}
+
+void vtkConfocalRayCastFilter::RemoveAllChannelColors()
+{
+  std::fill(this->Internals->ColorSet, this->Internals->ColorSet + MaxChannels, false);
+  this->Modified();
+}
+
+void vtkConfocalRayCastFilter::AddLight(const double vector[3], double intensity, bool positional)
+{
+  confocal::PhongLight light;
+  light.Vector = confocal::Vec3(vector);
+  light.Intensity = std::max(intensity, 0.0);
+  light.Positional = positional;
+  if (!confocal::IsFinite(light.Vector) || !std::isfinite(light.Intensity) ||
+    (!positional && !(confocal::Norm(light.Vector) > 0.0)))
+  {
+    vtkErrorMacro("A light needs a finite position or a non-zero direction and intensity");
+    return;
+  }
+  this->Internals->Lights.push_back(light);
+  this->Modified();
+}
+
+void vtkConfocalRayCastFilter::AddDirectionalLight(double x, double y, double z, double intensity)
+{
+  const double v[3] = { x, y, z };
+  this->AddLight(v, intensity, false);
+}
+
+void vtkConfocalRayCastFilter::AddPositionalLight(double x, double y, double z, double intensity)
+{
+  const double v[3] = { x, y, z };
+  this->AddLight(v, intensity, true);
+}
+
+void vtkConfocalRayCastFilter::RemoveAllLights()
+{
+  if (!this->Internals->Lights.empty())
+  {
+    this->Internals->Lights.clear();
+    this->Modified();
+  }
+}
+
+int vtkConfocalRayCastFilter::GetNumberOfLights() const
+{
+  return static_cast<int>(this->Internals->Lights.size());
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// The geometry of an image's point extent (see confocalVolumeGeometry.h).
+std::string ImageGeometry(vtkImageData* image, confocal::VolumeGeometry& geometry)
+{
+  int dims[3], extent[6];
+  image->GetDimensions(dims);
+  image->GetExtent(extent);
+  double first[3];
+  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], first);
+  return confocal::VolumeGeometry::Make(
+    dims, first, image->GetSpacing(), image->GetDirectionMatrix()->GetData(), geometry);
+}
+}
+
+bool vtkConfocalRayCastFilter::ResetCamera(vtkImageData* volume)
+{
+  confocal::VolumeGeometry geometry;
+  if (!volume || volume->GetNumberOfPoints() < 1 || !ImageGeometry(volume, geometry).empty())
+  {
+    return false;
+  }
+  double bounds[6];
+  geometry.Bounds(bounds);
+  this->ResetCamera(bounds);
+  return true;
+}
+
+void vtkConfocalRayCastFilter::ResetCamera(const double bounds[6])
+{
+  confocal::ViewParameters view;
+  view.ViewAngle = this->Camera ? this->Camera->GetViewAngle() : this->ViewAngle;
+  view.HorizontalViewAngle = this->Camera && this->Camera->GetUseHorizontalViewAngle();
+  const confocal::ViewParameters framed =
+    confocal::FrameBox(bounds, view, this->OutputSize[0], this->OutputSize[1]);
+  if (this->Camera)
+  {
+    this->Camera->SetFocalPoint(framed.FocalPoint.V);
+    this->Camera->SetPosition(framed.Position.V);
+    this->Camera->SetViewUp(framed.ViewUp.V);
+    this->Camera->SetParallelScale(framed.ParallelScale);
+    return;
+  }
+  this->SetFocalPoint(framed.FocalPoint.V);
+  this->SetPosition(framed.Position.V);
+  this->SetViewUp(framed.ViewUp.V);
+  this->SetParallelScale(framed.ParallelScale);
+}
+
+//------------------------------------------------------------------------------
+vtkMTimeType vtkConfocalRayCastFilter::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  if (this->Camera)
+  {
+    time = std::max(time, this->Camera->GetMTime());
+  }
+  for (int c = 0; c < MaxChannels; ++c)
+  {
+    if (this->Internals->Opacity[c])
+    {
+      time = std::max(time, this->Internals->Opacity[c]->GetMTime());
+    }
+    if (this->Internals->Color[c])
+    {
+      time = std::max(time, this->Internals->Color[c]->GetMTime());
+    }
+  }
+  return time;
+}
+
+//------------------------------------------------------------------------------
+int vtkConfocalRayCastFilter::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const int extent[6] = { 0, this->OutputSize[0] - 1, 0, this->OutputSize[1] - 1, 0, 0 };
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  int channels = 1;
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  if (vtkInformation* scalarInfo = vtkDataObject::GetActiveFieldInformation(
+        inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS))
+  {
+    if (scalarInfo->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()))
+    {
+      channels = scalarInfo->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS());
+    }
+  }
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, channels);
+  return 1;
+}
+
+int vtkConfocalRayCastFilter::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Any ray may cross any voxel: the whole volume is needed.
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkConfocalRayCastFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* output = vtkImageData::GetData(outputVector);
+  vtkInternals& internals = *this->Internals;
+  auto fail = [this, output](const std::string& message)
+  {
+    vtkErrorMacro("Cannot render: " << message);
+    output->Initialize();
+    return 0;
+  };
+
+  // Parameters that do not depend on the input.
+  const int width = this->OutputSize[0], height = this->OutputSize[1];
+  if (width < 1 || height < 1 || width > 32768 || height > 32768)
+  {
+    std::ostringstream message;
+    message << "the output size " << width << " x " << height
+            << " is outside [1, 32768] x [1, 32768]";
+    return fail(message.str());
+  }
+  if (!(std::isfinite(this->SampleDistance) && this->SampleDistance >= 1e-3))
+  {
+    std::ostringstream message;
+    message << "the sample distance " << this->SampleDistance
+            << " is not a number >= 0.001 (voxel units)";
+    return fail(message.str());
+  }
+
+  // The volume.
+  if (!input || input->GetNumberOfPoints() < 1)
+  {
+    return fail("the input has no voxels");
+  }
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
+  if (!scalars)
+  {
+    return fail("the input has no point scalars (array to process)");
+  }
+  const int channels = scalars->GetNumberOfComponents();
+  if (channels < 1 || channels > MaxChannels)
+  {
+    std::ostringstream message;
+    message << "the scalars \"" << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
+            << channels << " components (1 to " << MaxChannels << " channels are supported)";
+    return fail(message.str());
+  }
+  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints() ||
+    !scalars->HasStandardMemoryLayout())
+  {
+    return fail("the scalars are not one contiguous tuple per point");
+  }
+  Job job;
+  const std::string geometryError = ImageGeometry(input, job.Geometry);
+  if (!geometryError.empty())
+  {
+    return fail(geometryError);
+  }
+  job.Inc[0] = channels;
+  job.Inc[1] = static_cast<std::ptrdiff_t>(channels) * job.Geometry.Dims[0];
+  job.Inc[2] = job.Inc[1] * job.Geometry.Dims[1];
+  job.Scalars = scalars;
+  job.InputTime = input->GetMTime();
+
+  // The camera.
+  confocal::ViewParameters view;
+  if (this->Camera)
+  {
+    view.Position = confocal::Vec3(this->Camera->GetPosition());
+    view.FocalPoint = confocal::Vec3(this->Camera->GetFocalPoint());
+    view.ViewUp = confocal::Vec3(this->Camera->GetViewUp());
+    view.ViewAngle = this->Camera->GetViewAngle();
+    view.HorizontalViewAngle = this->Camera->GetUseHorizontalViewAngle() != 0;
+    view.ParallelScale = this->Camera->GetParallelScale();
+    view.ParallelProjection = this->Camera->GetParallelProjection() != 0;
+  }
+  else
+  {
+    view.Position = confocal::Vec3(this->Position);
+    view.FocalPoint = confocal::Vec3(this->FocalPoint);
+    view.ViewUp = confocal::Vec3(this->ViewUp);
+    view.ViewAngle = this->ViewAngle;
+    view.ParallelScale = this->ParallelScale;
+    view.ParallelProjection = this->ParallelProjection != 0;
+    if (this->AutomaticCamera)
+    {
+      double bounds[6];
+      job.Geometry.Bounds(bounds);
+      view = confocal::FrameBox(bounds, view, width, height);
+    }
+  }
+  const std::string cameraError = confocal::RayCamera::Validate(view, width, height);
+  if (!cameraError.empty())
+  {
+    return fail(cameraError);
+  }
+  const confocal::RayCamera camera(view, width, height);
+  job.Camera = &camera;
+
+  // Settings, in normalised units.
+  confocal::RenderSettings& s = job.Settings;
+  s.Mode = static_cast<confocal::ProjectionMode>(this->Mode);
+  s.Traversal = static_cast<confocal::TraversalMethod>(this->Traversal);
+  s.Opacity = static_cast<confocal::OpacityModel>(this->OpacityModel);
+  s.Emission = static_cast<confocal::EmissionModel>(this->EmissionModel);
+  s.Threshold = static_cast<float>(this->Threshold);
+  s.Transparency = static_cast<float>(this->Transparency);
+  s.BackgroundIntensity = static_cast<float>(this->BackgroundIntensity);
+  s.SampleDistance = this->SampleDistance * job.Geometry.VoxelUnit;
+  const bool compositing = this->Mode == BACK_TO_FRONT || this->Mode == FRONT_TO_BACK;
+  s.Shade = compositing && this->Shade;
+  s.TwoSidedLighting = this->TwoSidedLighting != 0;
+  s.Material.AmbientIntensity = this->AmbientLightIntensity;
+  s.Material.Ambient = this->Ambient;
+  s.Material.Diffuse = this->Diffuse;
+  s.Material.Specular = this->Specular;
+  s.Material.Shininess = this->SpecularPower;
+  s.Lights = internals.Lights;
+  if (s.Lights.empty())
+  {
+    confocal::PhongLight headlight;
+    headlight.Vector = -camera.GetForward();
+    headlight.Intensity = 1.0;
+    s.Lights.push_back(headlight);
+  }
+  s.EarlyTermination = this->EarlyRayTermination != 0;
+  s.TerminationTolerance = this->TerminationTolerance;
+  s.SkipEmptySpace = this->EmptySpaceSkipping != 0;
+  s.Channels = channels;
+  const std::vector<confocal::Rgb> defaults = confocal::DefaultChannelColors(channels);
+  for (int c = 0; c < channels; ++c)
+  {
+    s.ChannelColors[c] =
+      internals.ColorSet[c] ? internals.Colors[c] : defaults[static_cast<std::size_t>(c)];
+    double range[2] = { this->ValueRange[0], this->ValueRange[1] };
+    if (!(range[1] > range[0]))
+    {
+      AutomaticRange(scalars, c, range);
+    }
+    job.Scales[c] = confocal::ValueScale::FromRange(range[0], range[1]);
+  }
+  if (compositing && this->OpacityModel == TRANSFER_FUNCTION_MODEL)
+  {
+    constexpr int n = confocal::TransferTable::Size;
+    std::vector<float> table(3 * n);
+    for (int c = 0; c < channels; ++c)
+    {
+      confocal::TransferTable& t = internals.Tables[c];
+      if (vtkPiecewiseFunction* opacity = internals.Opacity[c])
+      {
+        opacity->GetTable(0.0, 1.0, n, table.data());
+      }
+      else
+      {
+        for (int i = 0; i < n; ++i)
+        {
+          table[static_cast<std::size_t>(i)] = static_cast<float>(i) / (n - 1);
+        }
+      }
+      t.SetOpacity(table.data());
+      if (vtkColorTransferFunction* colour = internals.Color[c])
+      {
+        colour->GetTable(0.0, 1.0, n, table.data());
+        t.SetColor(table.data());
+      }
+      else
+      {
+        t.SetColor(nullptr);
+      }
+      if (s.Traversal == confocal::TraversalMethod::Trilinear)
+      {
+        t.SetFixedLength(s.SampleDistance);
+      }
+      s.Tables[c] = &t;
+    }
+  }
+
+  // The output.
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
+  vtkNew<vtkFloatArray> intensity;
+  intensity->SetName(vtkConfocalStackMetadata::IntensityArrayName);
+  intensity->SetNumberOfComponents(channels);
+  intensity->SetNumberOfTuples(pixels);
+  vtkNew<vtkFloatArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(pixels);
+  vtkNew<vtkFloatArray> depth;
+  depth->SetName("Depth");
+  if (this->ComputeDepth)
+  {
+    depth->SetNumberOfTuples(pixels);
+  }
+  job.Target.Width = width;
+  job.Target.Height = height;
+  job.Target.Intensity = intensity->GetPointer(0);
+  job.Target.Rgba = rgba->GetPointer(0);
+  job.Target.Depth = this->ComputeDepth ? depth->GetPointer(0) : nullptr;
+
+  bool completed = false;
+  const void* voxels = scalars->GetVoidPointer(0);
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(
+      completed = RenderVolume(static_cast<const VTK_TT*>(voxels), job, internals.Cache, this));
+    default:
+      return fail(
+        std::string("the scalar type ") + scalars->GetDataTypeAsString() + " is not supported");
+  }
+  if (!completed)
+  {
+    output->Initialize(); // aborted: no partial image
+    return 0;
+  }
+
+  vtkPointData* pointData = output->GetPointData();
+  pointData->Initialize();
+  pointData->SetScalars(intensity);
+  pointData->AddArray(rgba);
+  if (this->ComputeDepth)
+  {
+    pointData->AddArray(depth);
+  }
+  vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(input, channels);
+  metadata.SpacingUnit = "pixel";
+  metadata.WriteTo(output, intensity);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  auto vec = [&os](const double* v) { os << "(" << v[0] << ", " << v[1] << ", " << v[2] << ")\n"; };
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "Position: ";
+  vec(this->Position);
+  os << indent << "FocalPoint: ";
+  vec(this->FocalPoint);
+  os << indent << "ViewUp: ";
+  vec(this->ViewUp);
+  os << indent << "ViewAngle: " << this->ViewAngle << "\n";
+  os << indent << "ParallelScale: " << this->ParallelScale << "\n";
+  os << indent << "ParallelProjection: " << this->ParallelProjection << "\n";
+  os << indent << "AutomaticCamera: " << this->AutomaticCamera << "\n";
+  os << indent << "OutputSize: " << this->OutputSize[0] << " x " << this->OutputSize[1] << "\n";
+  os << indent << "Mode: " << this->GetModeAsString() << "\n";
+  static const char* const traversals[] = { "Bresenham", "Exact", "Trilinear" };
+  os << indent << "Traversal: " << traversals[this->Traversal] << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "ValueRange: " << this->ValueRange[0] << ", " << this->ValueRange[1]
+     << (this->ValueRange[1] > this->ValueRange[0] ? "\n" : " (per-channel data range)\n");
+  os << indent << "Threshold: " << this->Threshold << "\n";
+  os << indent << "Transparency: " << this->Transparency << "\n";
+  os << indent << "BackgroundIntensity: " << this->BackgroundIntensity << "\n";
+  os << indent << "OpacityModel: "
+     << (this->OpacityModel == TRANSPARENCY_MODEL ? "Transparency" : "TransferFunction") << "\n";
+  os << indent << "EmissionModel: " << (this->EmissionModel == VALUE_EMISSION ? "Value" : "Unit")
+     << "\n";
+  for (int c = 0; c < MaxChannels; ++c)
+  {
+    if (this->Internals->Opacity[c])
+    {
+      os << indent << "OpacityTransferFunction " << c << ": " << this->Internals->Opacity[c]
+         << "\n";
+    }
+    if (this->Internals->Color[c])
+    {
+      os << indent << "ColorTransferFunction " << c << ": " << this->Internals->Color[c] << "\n";
+    }
+    if (this->Internals->ColorSet[c])
+    {
+      const confocal::Rgb& rgb = this->Internals->Colors[c];
+      os << indent << "ChannelColor " << c << ": (" << rgb[0] << ", " << rgb[1] << ", " << rgb[2]
+         << ")\n";
+    }
+  }
+  os << indent << "Shade: " << this->Shade << "\n";
+  os << indent << "AmbientLightIntensity: " << this->AmbientLightIntensity << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n";
+  os << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Specular: " << this->Specular << "\n";
+  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
+  os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
+  os << indent << "Lights: " << this->Internals->Lights.size()
+     << (this->Internals->Lights.empty() ? " (headlight)\n" : "\n");
+  for (const confocal::PhongLight& light : this->Internals->Lights)
+  {
+    os << indent.GetNextIndent() << (light.Positional ? "positional " : "directional ");
+    vec(light.Vector.V);
+    os << indent.GetNextIndent() << "  intensity " << light.Intensity << "\n";
+  }
+  os << indent << "ComputeDepth: " << this->ComputeDepth << "\n";
+  os << indent << "TerminationTolerance: " << this->TerminationTolerance << "\n";
+  os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+}

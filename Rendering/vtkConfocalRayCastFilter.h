@@ -1,0 +1,363 @@
+/**
+ * @class vtkConfocalRayCastFilter
+ * @brief CPU direct volume rendering of a confocal stack along arbitrary rays (the paper's DVR).
+ *
+ * Input: a vtkImageData volume with point scalars (the array to process, by default the active
+ * point scalars, "Intensity" in the stack layout of vtkConfocalStackMetadata) of any numeric
+ * type and 1 to 8 components (channels; an RGB stack is three channels), any spacing (µm),
+ * origin and extent. The voxels are read in place: nothing is copied or converted.
+ *
+ * Output: a 2D vtkImageData of OutputSize W x H (dimensions W x H x 1, spacing 1, origin 0)
+ * with point data
+ * - "Intensity" (float, one component per channel; the active scalars): the value of the mode,
+ *   in units of the value range (see ValueRange);
+ * - "RGBA" (float, 4 components): RGB = sum over channels of colour_c * Intensity_c (colours of
+ *   confocal::DefaultChannelColors unless set with SetChannelColor; a colour transfer function
+ *   replaces the colour of its channel), not windowed; alpha = 1 - prod_c T_c (T_c the
+ *   transmittance of channel c) for compositing, 1 for the projections;
+ * - "Depth" (float, when ComputeDepth is on): world distance from the eye (from the camera plane
+ *   in parallel projection) along the ray to the first contributing sample, -1 when there is
+ *   none.
+ *
+ * One ray per pixel through the pixel centre (pixel (i, j), j = 0 at the bottom; see
+ * confocalRayCamera.h). World coordinates are the image's physical coordinates (origin +
+ * direction * index * spacing), as in VTK. The camera is a vtkCamera (SetCamera; a VTK
+ * application passes its renderer's camera) or, without one, the plain properties Position,
+ * FocalPoint, ViewUp, ViewAngle (degrees, vertical), ParallelScale (half-height, world units),
+ * ParallelProjection, as vtkCamera's; AutomaticCamera replaces them by the default view of
+ * ResetCamera(): from +z looking down -z at the centre of the stack, view-up +y, far enough to
+ * see the whole stack. A camera inside the volume renders what lies in front of it.
+ *
+ * Modes (values v normalised to [0, 1] by the value range; ℓ_i the world length a sample
+ * stands for, L the length of the ray inside the volume):
+ * - FIRST_INTENSITY (FIP): the first sample with v > Threshold, its value;
+ * - MAXIMUM_INTENSITY (MIP): max v_i;
+ * - SUM_INTENSITY (SIP): sum v_i ℓ_i (value x world length, e.g. µm);
+ * - AVERAGE_INTENSITY (AIP): SIP / L, the mean along the ray;
+ * - BACK_TO_FRONT (BtF, eq. 5) and FRONT_TO_BACK (FtB, eq. 6): compositing with light I0 =
+ *   BackgroundIntensity entering from behind, in one convention, eq. 5's: a sample's emission
+ *   is attenuated by the samples in front of it, not by its own transparency. Both give the same
+ *   image to rounding. Opacity from the paper's transparency model (TRANSPARENCY_MODEL:
+ *   samples with v > Threshold have transparency Transparency and emission v per whole sample,
+ *   the others are skipped) or from transfer functions (TRANSFER_FUNCTION_MODEL: per channel a
+ *   vtkPiecewiseFunction of v giving the opacity per unit world length α_tf; a sample of length
+ *   ℓ has α = 1 - (1 - α_tf)^ℓ and emits S α, S = v (VALUE_EMISSION) or 1 (UNIT_EMISSION);
+ *   a vtkColorTransferFunction of v gives the channel's RGB).
+ *
+ * Traversals: BRESENHAM (§3.1, eq. 8-10: one voxel per step of the driving axis, samples of
+ * length L / n), EXACT (every voxel crossed, with its chord length) and TRILINEAR (samples every
+ * SampleDistance, in units of the smallest spacing, trilinear interpolation).
+ *
+ * Shading (FtB and BtF only; ignored by the projections): Phong's eq. 1 with the lights added
+ * (a headlight of intensity 1 when none is), coefficients Ambient (a), Diffuse (d), Specular
+ * (s), SpecularPower (h) and AmbientLightIntensity (Ia), normals from eq. 12-13 central
+ * differences in world units; a sample's emission is multiplied by I_P.
+ *
+ * Speed: empty-space skipping over a cached min-max grid of 8^3 blocks, early ray termination
+ * (FIP hit, MIP at 1, FtB when what the rest of the ray can add is below TerminationTolerance),
+ * vtkSMPTools over image tiles; the image does not depend on the number of threads. See
+ * docs/rendering.md for the formulas, conventions and timings.
+ */
+#ifndef vtkConfocalRayCastFilter_h
+#define vtkConfocalRayCastFilter_h
+
+#include "ConfocalDVRRenderingModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkCamera;
+class vtkColorTransferFunction;
+class vtkImageData;
+class vtkPiecewiseFunction;
+
+class CONFOCALDVRRENDERING_EXPORT vtkConfocalRayCastFilter : public vtkImageAlgorithm
+{
+public:
+  static vtkConfocalRayCastFilter* New();
+  vtkTypeMacro(vtkConfocalRayCastFilter, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The most channels rendered at once.
+  static constexpr int MaximumNumberOfChannels = 8;
+
+  enum ProjectionModes
+  {
+    FIRST_INTENSITY = 0,
+    MAXIMUM_INTENSITY = 1,
+    SUM_INTENSITY = 2,
+    AVERAGE_INTENSITY = 3,
+    BACK_TO_FRONT = 4,
+    FRONT_TO_BACK = 5
+  };
+  enum Traversals
+  {
+    BRESENHAM = 0,
+    EXACT = 1,
+    TRILINEAR = 2
+  };
+  enum OpacityModels
+  {
+    TRANSPARENCY_MODEL = 0,
+    TRANSFER_FUNCTION_MODEL = 1
+  };
+  enum EmissionModels
+  {
+    VALUE_EMISSION = 0,
+    UNIT_EMISSION = 1
+  };
+
+  ///@{
+  /// The camera object; when set, it defines the view and the plain camera properties are
+  /// ignored. A VTK application passes its renderer's camera. Its ViewAngle,
+  /// UseHorizontalViewAngle, ParallelScale and ParallelProjection are honoured; clipping range,
+  /// window centre and view shear are not (rays start at the eye).
+  virtual void SetCamera(vtkCamera* camera);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /// The camera when no camera object is set (world units), as vtkCamera's. Defaults:
+  /// (0, 0, 1), (0, 0, 0), (0, 1, 0), 30 degrees, 1, off.
+  vtkSetVector3Macro(Position, double);
+  vtkGetVector3Macro(Position, double);
+  vtkSetVector3Macro(FocalPoint, double);
+  vtkGetVector3Macro(FocalPoint, double);
+  vtkSetVector3Macro(ViewUp, double);
+  vtkGetVector3Macro(ViewUp, double);
+  /// Vertical view angle of the central projection, degrees, in (0, 180) (checked when
+  /// rendering: outside it is an error).
+  vtkSetMacro(ViewAngle, double);
+  vtkGetMacro(ViewAngle, double);
+  /// Half the height of the parallel view, world units, > 0 (checked when rendering).
+  vtkSetMacro(ParallelScale, double);
+  vtkGetMacro(ParallelScale, double);
+  vtkSetMacro(ParallelProjection, vtkTypeBool);
+  vtkGetMacro(ParallelProjection, vtkTypeBool);
+  vtkBooleanMacro(ParallelProjection, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// When on and no camera object is set, every rendering uses the default view of
+  /// ResetCamera() instead of Position, FocalPoint, ViewUp and ParallelScale (ViewAngle and
+  /// ParallelProjection are kept). Default off.
+  vtkSetMacro(AutomaticCamera, vtkTypeBool);
+  vtkGetMacro(AutomaticCamera, vtkTypeBool);
+  vtkBooleanMacro(AutomaticCamera, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Sets the camera (the camera object if one is set, the plain properties otherwise) to the
+  /// default view of a volume: from +z looking down -z at the box centre, view-up +y, at the
+  /// distance where the box's bounding sphere fits the view angle (vtkRenderer::ResetCamera's
+  /// rule); ParallelScale the sphere's radius. `bounds` are world bounds (xmin, xmax, ..., zmax);
+  /// for an image, those of its voxel box (points +/- half a voxel). Returns false (and changes
+  /// nothing) for an empty image.
+  bool ResetCamera(vtkImageData* volume);
+  void ResetCamera(const double bounds[6]);
+  ///@}
+
+  ///@{
+  /// Output image size W x H, pixels, each in [1, 32768] (checked when rendering). Default
+  /// 256 x 256.
+  vtkSetVector2Macro(OutputSize, int);
+  vtkGetVector2Macro(OutputSize, int);
+  ///@}
+
+  ///@{
+  /// The projection mode (see the class comment). Default MAXIMUM_INTENSITY.
+  vtkSetClampMacro(Mode, int, FIRST_INTENSITY, FRONT_TO_BACK);
+  vtkGetMacro(Mode, int);
+  void SetModeToFirstIntensity() { this->SetMode(FIRST_INTENSITY); }
+  void SetModeToMaximumIntensity() { this->SetMode(MAXIMUM_INTENSITY); }
+  void SetModeToSumIntensity() { this->SetMode(SUM_INTENSITY); }
+  void SetModeToAverageIntensity() { this->SetMode(AVERAGE_INTENSITY); }
+  void SetModeToBackToFront() { this->SetMode(BACK_TO_FRONT); }
+  void SetModeToFrontToBack() { this->SetMode(FRONT_TO_BACK); }
+  /// "FIP", "MIP", "SIP", "AIP", "BtF" or "FtB".
+  const char* GetModeAsString() const;
+  ///@}
+
+  ///@{
+  /// The voxel traversal. Default BRESENHAM (the paper's).
+  vtkSetClampMacro(Traversal, int, BRESENHAM, TRILINEAR);
+  vtkGetMacro(Traversal, int);
+  void SetTraversalToBresenham() { this->SetTraversal(BRESENHAM); }
+  void SetTraversalToExact() { this->SetTraversal(EXACT); }
+  void SetTraversalToTrilinear() { this->SetTraversal(TRILINEAR); }
+  ///@}
+
+  ///@{
+  /// Step of the TRILINEAR traversal in voxel units (units of the smallest spacing), >= 0.001
+  /// (checked when rendering). Default 1.
+  vtkSetMacro(SampleDistance, double);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /// The value range [low, high] (raw voxel units) that maps to [0, 1], the same for every
+  /// channel. When empty (high <= low, the default (0, 0)) each channel uses its own finite data
+  /// range [min, max] (a constant channel c > 0 uses [0, c]).
+  vtkSetVector2Macro(ValueRange, double);
+  vtkGetVector2Macro(ValueRange, double);
+  ///@}
+
+  ///@{
+  /// FIP and the transparency model count samples with v > Threshold (normalised units,
+  /// [0, 1]). Default 0.
+  vtkSetClampMacro(Threshold, double, 0.0, 1.0);
+  vtkGetMacro(Threshold, double);
+  ///@}
+
+  ///@{
+  /// The transparency model's t of a whole sample, [0, 1]. Default 0.85 (the paper's figures).
+  vtkSetClampMacro(Transparency, double, 0.0, 1.0);
+  vtkGetMacro(Transparency, double);
+  ///@}
+
+  ///@{
+  /// I0 of eq. 5-6: light entering the volume from behind, normalised units, >= 0. Default 0.
+  vtkSetClampMacro(BackgroundIntensity, double, 0.0, 1e30);
+  vtkGetMacro(BackgroundIntensity, double);
+  ///@}
+
+  ///@{
+  /// How compositing gets opacity. Default TRANSPARENCY_MODEL.
+  vtkSetClampMacro(OpacityModel, int, TRANSPARENCY_MODEL, TRANSFER_FUNCTION_MODEL);
+  vtkGetMacro(OpacityModel, int);
+  void SetOpacityModelToTransparency() { this->SetOpacityModel(TRANSPARENCY_MODEL); }
+  void SetOpacityModelToTransferFunction() { this->SetOpacityModel(TRANSFER_FUNCTION_MODEL); }
+  /// The source of the transfer-function model. Default VALUE_EMISSION.
+  vtkSetClampMacro(EmissionModel, int, VALUE_EMISSION, UNIT_EMISSION);
+  vtkGetMacro(EmissionModel, int);
+  ///@}
+
+  ///@{
+  /// Per channel: opacity per unit world length (per µm) as a function of the normalised value
+  /// v in [0, 1]. A channel without one uses α_tf(v) = v.
+  void SetOpacityTransferFunction(int channel, vtkPiecewiseFunction* function);
+  vtkPiecewiseFunction* GetOpacityTransferFunction(int channel);
+  /// Per channel: RGB as a function of v (transfer-function model only). Optional.
+  void SetColorTransferFunction(int channel, vtkColorTransferFunction* function);
+  vtkColorTransferFunction* GetColorTransferFunction(int channel);
+  ///@}
+
+  ///@{
+  /// The colour of a channel in RGBA (components clamped to [0, 1]). Unset channels use
+  /// confocal::DefaultChannelColors. GetChannelColor returns false (rgb untouched) for an unset
+  /// channel.
+  void SetChannelColor(int channel, double r, double g, double b);
+  bool GetChannelColor(int channel, double rgb[3]);
+  void RemoveAllChannelColors();
+  ///@}
+
+  ///@{
+  /// Phong shading (eq. 1) of the compositing modes. Default off.
+  vtkSetMacro(Shade, vtkTypeBool);
+  vtkGetMacro(Shade, vtkTypeBool);
+  vtkBooleanMacro(Shade, vtkTypeBool);
+  /// Ia, >= 0. Default 0.2.
+  vtkSetClampMacro(AmbientLightIntensity, double, 0.0, 1e30);
+  vtkGetMacro(AmbientLightIntensity, double);
+  /// a, d, s in [0, 1]. Defaults 0.2, 0.4, 0.4 (the paper's Fig. 15-18).
+  vtkSetClampMacro(Ambient, double, 0.0, 1.0);
+  vtkGetMacro(Ambient, double);
+  vtkSetClampMacro(Diffuse, double, 0.0, 1.0);
+  vtkGetMacro(Diffuse, double);
+  vtkSetClampMacro(Specular, double, 0.0, 1.0);
+  vtkGetMacro(Specular, double);
+  /// h in [0, 1024]. Default 10.
+  vtkSetClampMacro(SpecularPower, double, 0.0, 1024.0);
+  vtkGetMacro(SpecularPower, double);
+  /// Two-sided lighting: normals facing away from the viewer are flipped. Default on.
+  vtkSetMacro(TwoSidedLighting, vtkTypeBool);
+  vtkGetMacro(TwoSidedLighting, vtkTypeBool);
+  vtkBooleanMacro(TwoSidedLighting, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Lights (world coordinates), intensity >= 0. A directional light is given by the direction
+  /// towards the light (L of eq. 1), a positional one by its position. With no light, a
+  /// headlight: directional, from the eye along the view direction, intensity 1.
+  void AddLight(const double vector[3], double intensity, bool positional);
+  void AddDirectionalLight(double x, double y, double z, double intensity);
+  void AddPositionalLight(double x, double y, double z, double intensity);
+  void RemoveAllLights();
+  int GetNumberOfLights() const;
+  ///@}
+
+  ///@{
+  /// Write the "Depth" array. Default off.
+  vtkSetMacro(ComputeDepth, vtkTypeBool);
+  vtkGetMacro(ComputeDepth, vtkTypeBool);
+  vtkBooleanMacro(ComputeDepth, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Front-to-back rays stop when what they can still add is below this, in normalised units,
+  /// [0, 1]; 0 never stops them. Default 1e-4.
+  vtkSetClampMacro(TerminationTolerance, double, 0.0, 1.0);
+  vtkGetMacro(TerminationTolerance, double);
+  ///@}
+
+  ///@{
+  /// Testing switches: early ray termination and empty-space skipping (both default on) never
+  /// change the image beyond TerminationTolerance (termination) or rounding (skipping).
+  vtkSetMacro(EarlyRayTermination, vtkTypeBool);
+  vtkGetMacro(EarlyRayTermination, vtkTypeBool);
+  vtkBooleanMacro(EarlyRayTermination, vtkTypeBool);
+  vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  ///@}
+
+  /// Includes the camera's and the transfer functions' modification times.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkConfocalRayCastFilter();
+  ~vtkConfocalRayCastFilter() override;
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkCamera* Camera = nullptr;
+  double Position[3] = { 0.0, 0.0, 1.0 };
+  double FocalPoint[3] = { 0.0, 0.0, 0.0 };
+  double ViewUp[3] = { 0.0, 1.0, 0.0 };
+  double ViewAngle = 30.0;
+  double ParallelScale = 1.0;
+  vtkTypeBool ParallelProjection = 0;
+  vtkTypeBool AutomaticCamera = 0;
+  int OutputSize[2] = { 256, 256 };
+  int Mode = MAXIMUM_INTENSITY;
+  int Traversal = BRESENHAM;
+  double SampleDistance = 1.0;
+  double ValueRange[2] = { 0.0, 0.0 };
+  double Threshold = 0.0;
+  double Transparency = 0.85;
+  double BackgroundIntensity = 0.0;
+  int OpacityModel = TRANSPARENCY_MODEL;
+  int EmissionModel = VALUE_EMISSION;
+  vtkTypeBool Shade = 0;
+  double AmbientLightIntensity = 0.2;
+  double Ambient = 0.2;
+  double Diffuse = 0.4;
+  double Specular = 0.4;
+  double SpecularPower = 10.0;
+  vtkTypeBool TwoSidedLighting = 1;
+  vtkTypeBool ComputeDepth = 0;
+  double TerminationTolerance = 1e-4;
+  vtkTypeBool EarlyRayTermination = 1;
+  vtkTypeBool EmptySpaceSkipping = 1;
+
+private:
+  vtkConfocalRayCastFilter(const vtkConfocalRayCastFilter&) = delete;
+  void operator=(const vtkConfocalRayCastFilter&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif
