@@ -336,6 +336,10 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
   {
     layout.FirstPageOfFile.push_back(
       layout.FirstPageOfFile.back() + static_cast<int>(f.Pages.size()));
+    for (const TiffPage& p : f.Pages)
+    {
+      layout.PageCompression.push_back(p.Compression);
+    }
   }
   const int totalPages = layout.FirstPageOfFile.back();
 

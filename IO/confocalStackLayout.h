@@ -61,6 +61,8 @@ struct StackLayout
   std::vector<int> PageOfPlane;
   /// File of a global page: file f holds pages [FirstPageOfFile[f], FirstPageOfFile[f + 1]).
   std::vector<int> FirstPageOfFile;
+  /// Compression tag of every global page (1: none).
+  std::vector<std::uint16_t> PageCompression;
 
   std::vector<std::string> ChannelNames; ///< one per channel (PageChannels * SamplesPerPage)
   double Spacing[3] = { 1.0, 1.0, 1.0 }; ///< micrometres, or pixels when uncalibrated

@@ -11,6 +11,8 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
@@ -19,6 +21,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <functional>
+#include <memory>
 #include <sys/stat.h>
 #include <vector>
 
@@ -95,15 +99,22 @@ std::string OneLine(std::string text)
 }
 
 // Reads channels [chBegin, chBegin + chCount) of one page to `data` (file row 0) with the
-// given strides (ystride may be negative). One scanline or one tile per call on purpose:
+// given strides (ystride may be negative). Compressed pages one scanline or one tile per call
+// on purpose:
 // OpenImageIO 2.4 reads several strips at once through a path that ignores decoding errors
 // (a corrupt Deflate or LZW strip comes back as zeros with success), and decodes several
 // Deflate tiles in parallel without waiting for their status; single scanlines and single tiles
 // report every libtiff/zlib error.
-bool ReadPage(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, int chBegin,
-  int chCount, OIIO::TypeDesc format, char* data, OIIO::stride_t xstride, OIIO::stride_t ystride)
+bool ReadPage(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, bool uncompressed,
+  int chBegin, int chCount, OIIO::TypeDesc format, char* data, OIIO::stride_t xstride,
+  OIIO::stride_t ystride)
 {
   const int chEnd = chBegin + chCount;
+  if (uncompressed)
+  {
+    // Nothing to decode, and the directory walker checked that every strip lies in the file.
+    return input.read_image(page, 0, chBegin, chEnd, format, data, xstride, ystride);
+  }
   if (spec.tile_width > 0 && spec.tile_height > 0)
   {
     for (int ty = 0; ty < spec.height; ty += spec.tile_height)
@@ -132,6 +143,118 @@ bool ReadPage(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, in
   }
   return true;
 }
+
+// Decodes pages (z, page channel) into the output array; one job per page, run by
+// vtkSMPTools. Each thread keeps its own open file. Errors go to Errors[job] (one line).
+struct PageReader
+{
+  struct Job
+  {
+    int Z;
+    int PageChannel;
+    int GlobalPage;
+  };
+  struct ThreadState
+  {
+    int File = -1;
+    std::shared_ptr<OIIO::ImageInput> Input;
+    std::vector<char> Page; // one page, for a sub-rectangle request
+  };
+
+  const confocal::StackLayout* Layout = nullptr;
+  const std::vector<std::string>* Files = nullptr;
+  OIIO::TypeDesc Format;
+  int ChBegin = 0;
+  int ChCount = 1;
+  bool FileLowerLeft = false;
+  int Extent[6] = { 0, -1, 0, -1, 0, -1 };
+  char* Base = nullptr;
+  OIIO::stride_t PixelStride = 0, RowStride = 0, SliceStride = 0;
+  std::function<int(int)> ComponentOfPageChannel;
+  std::vector<Job> Jobs;
+  std::vector<std::string> Errors;
+  vtkSMPThreadLocal<ThreadState> States;
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    ThreadState& state = this->States.Local();
+    for (vtkIdType j = begin; j < end; ++j)
+    {
+      this->Errors[static_cast<std::size_t>(j)] =
+        this->Read(this->Jobs[static_cast<std::size_t>(j)], state);
+    }
+  }
+
+  std::string Read(const Job& job, ThreadState& state) const
+  {
+    const confocal::StackLayout& layout = *this->Layout;
+    int file = 0, local = 0;
+    layout.Locate(job.GlobalPage, file, local);
+    const std::string& name = (*this->Files)[static_cast<std::size_t>(file)];
+    if (file != state.File)
+    {
+      state.File = -1;
+      state.Input.reset(OIIO::ImageInput::create("tiff").release());
+      OIIO::ImageSpec config, spec;
+      config.attribute("oiio:UnassociatedAlpha", 1); // keep alpha samples as stored
+      if (!state.Input || !state.Input->open(name, spec, config))
+      {
+        return name + ": cannot open (" +
+          (state.Input ? state.Input->geterror() : OIIO::geterror()) + ")";
+      }
+      state.File = file;
+    }
+    OIIO::ImageInput& input = *state.Input;
+    const OIIO::ImageSpec spec = input.spec_dimensions(local, 0);
+    if (spec.width != layout.Width || spec.height != layout.Height ||
+      spec.nchannels != layout.SamplesPerPage)
+    {
+      return name + ": page " + std::to_string(local) + " is not what its directory says (" +
+        std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
+        std::to_string(spec.nchannels) + " channels)";
+    }
+    const bool uncompressed = layout.PageCompression[static_cast<std::size_t>(job.GlobalPage)] == 1;
+    const auto es = static_cast<OIIO::stride_t>(this->Format.size());
+    const int* ext = this->Extent;
+    const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1;
+    char* slice = this->Base + (job.Z - ext[4]) * this->SliceStride +
+      this->ComponentOfPageChannel(job.PageChannel) * es;
+    bool ok;
+    if (nx == layout.Width && ny == layout.Height)
+    {
+      // Straight into the interleaved output, rows flipped by a negative row stride.
+      char* first = this->FileLowerLeft ? slice : slice + (ny - 1) * this->RowStride;
+      ok = ReadPage(input, local, spec, uncompressed, this->ChBegin, this->ChCount, this->Format,
+        first, this->PixelStride, this->FileLowerLeft ? this->RowStride : -this->RowStride);
+    }
+    else
+    {
+      const OIIO::stride_t pagePixel = es * this->ChCount;
+      state.Page.resize(static_cast<std::size_t>(pagePixel) * layout.Width * layout.Height);
+      ok = ReadPage(input, local, spec, uncompressed, this->ChBegin, this->ChCount, this->Format,
+        state.Page.data(), pagePixel, pagePixel * layout.Width);
+      for (int j = 0; ok && j < ny; ++j)
+      {
+        const int y = ext[2] + j;
+        const int row = this->FileLowerLeft ? y : layout.Height - 1 - y;
+        const char* src = state.Page.data() +
+          (static_cast<OIIO::stride_t>(row) * layout.Width + ext[0]) * pagePixel;
+        char* dst = slice + j * this->RowStride;
+        for (int i = 0; i < nx; ++i)
+        {
+          std::memcpy(
+            dst + i * this->PixelStride, src + i * pagePixel, static_cast<size_t>(pagePixel));
+        }
+      }
+    }
+    if (!ok)
+    {
+      return name + ": page " + std::to_string(local) + ": cannot decode the pixels (" +
+        input.geterror() + ")";
+    }
+    return std::string();
+  }
+};
 
 } // namespace
 
@@ -421,7 +544,6 @@ int vtkConfocalStackReader::RequestData(
     return 1; // nothing requested: an empty image
   }
   const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1, nz = ext[5] - ext[4] + 1;
-  const bool fullPlane = nx == layout.Width && ny == layout.Height;
 
   const int S = layout.SamplesPerPage;
   const int components = this->Channel >= 0 ? 1 : layout.NumberOfChannels();
@@ -442,10 +564,6 @@ int vtkConfocalStackReader::RequestData(
   const OIIO::stride_t pixelStride = es * components;
   const OIIO::stride_t rowStride = pixelStride * nx;
   const OIIO::stride_t sliceStride = rowStride * ny;
-  std::vector<char> page; // one page's wanted samples, for a sub-rectangle request
-
-  std::unique_ptr<OIIO::ImageInput> input;
-  int openFile = -1;
   auto fail = [&](const std::string& message)
   {
     vtkErrorMacro(<< OneLine(message));
@@ -453,69 +571,44 @@ int vtkConfocalStackReader::RequestData(
     return 0;
   };
 
-  for (int z = ext[4]; z <= ext[5]; ++z)
+  PageReader reader;
+  reader.Layout = &layout;
+  reader.Files = &in.Files;
+  reader.Format = format;
+  reader.ChBegin = chBegin;
+  reader.ChCount = chCount;
+  reader.FileLowerLeft = this->FileLowerLeft;
+  std::copy(ext, ext + 6, reader.Extent);
+  reader.Base = base;
+  reader.PixelStride = pixelStride;
+  reader.RowStride = rowStride;
+  reader.SliceStride = sliceStride;
+  reader.ComponentOfPageChannel = [&](int pc) { return this->Channel >= 0 ? 0 : pc * S; };
+
+  // Pages are decoded in parallel (one OpenImageIO reader per thread and file), a batch of
+  // slices at a time so that progress and abort are handled between batches.
+  const int batch = std::max(1, nz / 10);
+  for (int z0 = ext[4]; z0 <= ext[5]; z0 += batch)
   {
-    for (int pc = pcFirst; pc <= pcLast; ++pc)
+    const int z1 = std::min(ext[5], z0 + batch - 1);
+    reader.Jobs.clear();
+    for (int z = z0; z <= z1; ++z)
     {
-      int file = 0, local = 0;
-      const int global = layout.Page(pc, z, this->TimePoint);
-      layout.Locate(global, file, local);
-      const std::string& name = in.Files[static_cast<std::size_t>(file)];
-      if (file != openFile)
+      for (int pc = pcFirst; pc <= pcLast; ++pc)
       {
-        input = OIIO::ImageInput::create("tiff");
-        OIIO::ImageSpec config, spec;
-        config.attribute("oiio:UnassociatedAlpha", 1); // keep alpha samples as stored
-        if (!input || !input->open(name, spec, config))
-        {
-          return fail(
-            name + ": cannot open (" + (input ? input->geterror() : OIIO::geterror()) + ")");
-        }
-        openFile = file;
-      }
-      const OIIO::ImageSpec spec = input->spec_dimensions(local, 0);
-      if (spec.width != layout.Width || spec.height != layout.Height || spec.nchannels != S)
-      {
-        return fail(name + ": page " + std::to_string(local) + " is not what its directory says (" +
-          std::to_string(spec.width) + "x" + std::to_string(spec.height) + ", " +
-          std::to_string(spec.nchannels) + " channels)");
-      }
-      const int component = this->Channel >= 0 ? 0 : pc * S;
-      char* slice = base + (z - ext[4]) * sliceStride + component * es;
-      bool ok;
-      if (fullPlane)
-      {
-        // Straight into the interleaved output, rows flipped by a negative row stride.
-        char* first = this->FileLowerLeft ? slice : slice + (ny - 1) * rowStride;
-        ok = ReadPage(*input, local, spec, chBegin, chCount, format, first, pixelStride,
-          this->FileLowerLeft ? rowStride : -rowStride);
-      }
-      else
-      {
-        const OIIO::stride_t pagePixel = es * chCount;
-        page.resize(static_cast<std::size_t>(pagePixel) * layout.Width * layout.Height);
-        ok = ReadPage(*input, local, spec, chBegin, chCount, format, page.data(), pagePixel,
-          pagePixel * layout.Width);
-        for (int j = 0; ok && j < ny; ++j)
-        {
-          const int y = ext[2] + j;
-          const int row = this->FileLowerLeft ? y : layout.Height - 1 - y;
-          const char* src =
-            page.data() + (static_cast<OIIO::stride_t>(row) * layout.Width + ext[0]) * pagePixel;
-          char* dst = slice + j * rowStride;
-          for (int i = 0; i < nx; ++i)
-          {
-            std::memcpy(dst + i * pixelStride, src + i * pagePixel, static_cast<size_t>(pagePixel));
-          }
-        }
-      }
-      if (!ok)
-      {
-        return fail(name + ": page " + std::to_string(local) + ": cannot decode the pixels (" +
-          input->geterror() + ")");
+        reader.Jobs.push_back({ z, pc, layout.Page(pc, z, this->TimePoint) });
       }
     }
-    this->UpdateProgress(static_cast<double>(z - ext[4] + 1) / nz);
+    reader.Errors.assign(reader.Jobs.size(), std::string());
+    vtkSMPTools::For(0, static_cast<vtkIdType>(reader.Jobs.size()), 1, reader);
+    for (const std::string& error : reader.Errors)
+    {
+      if (!error.empty())
+      {
+        return fail(error);
+      }
+    }
+    this->UpdateProgress(static_cast<double>(z1 - ext[4] + 1) / nz);
     if (this->GetAbortExecute())
     {
       output->Initialize();
