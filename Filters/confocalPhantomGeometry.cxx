@@ -180,22 +180,6 @@ bool ClipQuadratic(double a, double b, double c, double& lo, double& hi)
   return lo <= hi;
 }
 
-// x-interval of the row (., y, z) in the ball |p - c| <= r.
-bool BallRow(const Vec3& c, double r, double y, double z, double& x0, double& x1)
-{
-  const double dy = y - c[1];
-  const double dz = z - c[2];
-  const double rest = r * r - dy * dy - dz * dz;
-  if (rest < 0)
-  {
-    return false;
-  }
-  const double half = std::sqrt(rest);
-  x0 = c[0] - half;
-  x1 = c[0] + half;
-  return true;
-}
-
 } // namespace
 
 Mat3 Multiply(const Mat3& a, const Mat3& b)
@@ -296,7 +280,13 @@ void Shape::Finish()
         }
         return sum;
       };
-      this->Quadric = { q(0, 0), q(0, 1), q(0, 2), q(1, 1), q(1, 2), q(2, 2) };
+      for (int i = 0; i < 3; ++i)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          this->Quadric[static_cast<size_t>(3 * i + j)] = q(i, j);
+        }
+      }
       for (int i = 0; i < 3; ++i)
       {
         double extent2 = 0;
@@ -347,15 +337,14 @@ bool Shape::Contains(const Vec3& p) const
   {
     case Ellipsoid:
     {
-      const double dx = p[0] - this->Center[0];
-      const double dy = p[1] - this->Center[1];
-      const double dz = p[2] - this->Center[2];
-      const auto& q = this->Quadric;
-      // Same arithmetic as IntersectRow's quadratic in dx.
-      const double a = q[0];
-      const double b = q[1] * dy + q[2] * dz;
-      const double c = q[3] * dy * dy + 2.0 * q[4] * dy * dz + q[5] * dz * dz - 1.0;
-      return (a * dx + 2.0 * b) * dx + c <= 0;
+      const Vec3 d = { p[0] - this->Center[0], p[1] - this->Center[1], p[2] - this->Center[2] };
+      const Mat3& q = this->Quadric;
+      double level = 0;
+      for (size_t i = 0; i < 3; ++i)
+      {
+        level += d[i] * (q[3 * i] * d[0] + q[3 * i + 1] * d[1] + q[3 * i + 2] * d[2]);
+      }
+      return level <= 1.0;
     }
     case Box:
     {
@@ -405,36 +394,45 @@ double Shape::SignedDistance(const Vec3& p) const
   return 0;
 }
 
-bool Shape::IntersectRow(double y, double z, double& x0, double& x1) const
+bool Shape::IntersectLine(int axis, const Vec3& point, double& t0, double& t1) const
 {
+  const size_t ax = static_cast<size_t>(axis);
   switch (this->ShapeKind)
   {
     case Ellipsoid:
     {
-      const double dy = y - this->Center[1];
-      const double dz = z - this->Center[2];
-      const auto& q = this->Quadric;
+      // (d + t e)^T Q (d + t e) <= 1 with d = point - Center, d[axis] = 0.
+      Vec3 d = { point[0] - this->Center[0], point[1] - this->Center[1],
+        point[2] - this->Center[2] };
+      d[ax] = 0;
+      const Mat3& q = this->Quadric;
+      double c = -1.0;
+      for (size_t i = 0; i < 3; ++i)
+      {
+        c += d[i] * (q[3 * i] * d[0] + q[3 * i + 1] * d[1] + q[3 * i + 2] * d[2]);
+      }
+      const double b = q[3 * ax] * d[0] + q[3 * ax + 1] * d[1] + q[3 * ax + 2] * d[2];
       double lo = -1e300, hi = 1e300;
-      if (!ClipQuadratic(q[0], q[1] * dy + q[2] * dz,
-            q[3] * dy * dy + 2.0 * q[4] * dy * dz + q[5] * dz * dz - 1.0, lo, hi))
+      if (!ClipQuadratic(q[4 * ax], b, c, lo, hi))
       {
         return false;
       }
-      x0 = this->Center[0] + lo;
-      x1 = this->Center[0] + hi;
+      t0 = this->Center[ax] + lo;
+      t1 = this->Center[ax] + hi;
       return true;
     }
     case Box:
     {
-      // local_i(t) = R_0i t + R_1i dy + R_2i dz with t = x - Center_x.
-      const double dy = y - this->Center[1];
-      const double dz = z - this->Center[2];
+      // local_i(t) = R_ai t + sum_j R_ji d_j with d = point - Center, d[axis] = 0.
+      Vec3 d = { point[0] - this->Center[0], point[1] - this->Center[1],
+        point[2] - this->Center[2] };
+      d[ax] = 0;
       const Mat3& r = this->Rotation;
       double lo = -1e300, hi = 1e300;
       for (size_t i = 0; i < 3; ++i)
       {
-        const double v = r[i];
-        const double u = r[3 + i] * dy + r[6 + i] * dz;
+        const double v = r[3 * ax + i];
+        const double u = r[i] * d[0] + r[3 + i] * d[1] + r[6 + i] * d[2];
         const double h = this->HalfSize[i];
         if (v == 0)
         {
@@ -444,21 +442,21 @@ bool Shape::IntersectRow(double y, double z, double& x0, double& x1) const
           }
           continue;
         }
-        double t0 = (-h - u) / v;
-        double t1 = (h - u) / v;
-        if (t0 > t1)
+        double s0 = (-h - u) / v;
+        double s1 = (h - u) / v;
+        if (s0 > s1)
         {
-          std::swap(t0, t1);
+          std::swap(s0, s1);
         }
-        lo = std::max(lo, t0);
-        hi = std::min(hi, t1);
+        lo = std::max(lo, s0);
+        hi = std::min(hi, s1);
       }
       if (lo > hi)
       {
         return false;
       }
-      x0 = this->Center[0] + lo;
-      x1 = this->Center[0] + hi;
+      t0 = this->Center[ax] + lo;
+      t1 = this->Center[ax] + hi;
       return true;
     }
     case Capsule:
@@ -475,55 +473,66 @@ bool Shape::IntersectRow(double y, double z, double& x0, double& x1) const
         lo = std::min(lo, s0);
         hi = std::max(hi, s1);
       };
-      double s0, s1;
-      if (BallRow(a, r, y, z, s0, s1))
+      for (const Vec3* end : { &a, &b })
       {
-        add(s0, s1);
-      }
-      if (BallRow(b, r, y, z, s0, s1))
-      {
-        add(s0, s1);
+        double rest = r * r;
+        for (size_t i = 0; i < 3; ++i)
+        {
+          if (i != ax)
+          {
+            rest -= (point[i] - (*end)[i]) * (point[i] - (*end)[i]);
+          }
+        }
+        if (rest >= 0)
+        {
+          add((*end)[ax] - std::sqrt(rest), (*end)[ax] + std::sqrt(rest));
+        }
       }
       const Vec3 d = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
       const double length2 = Dot(d, d);
       if (length2 > 0)
       {
-        // w(t) = w0 + t e_x with t = x - a_x; axial s(t) = (w0.d + t d_x) / |d|^2 in [0, 1];
-        // perpendicular part P + t E must have |P + t E| <= r.
-        const Vec3 w0 = { 0.0, y - a[1], z - a[2] };
+        // w(t) = w0 + t e with t = coordinate - a[axis]; axial s(t) = (w0.d + t d_axis) / |d|^2
+        // in [0, 1]; the perpendicular part P + t E must have |P + t E| <= r.
+        Vec3 w0 = { point[0] - a[0], point[1] - a[1], point[2] - a[2] };
+        w0[ax] = 0;
         const double w0d = Dot(w0, d);
-        const Vec3 p = { w0[0] - w0d / length2 * d[0], w0[1] - w0d / length2 * d[1],
-          w0[2] - w0d / length2 * d[2] };
-        const Vec3 e = { 1.0 - d[0] / length2 * d[0], -d[0] / length2 * d[1],
-          -d[0] / length2 * d[2] };
+        Vec3 e = { 0, 0, 0 };
+        e[ax] = 1;
+        Vec3 p, q;
+        for (size_t i = 0; i < 3; ++i)
+        {
+          p[i] = w0[i] - w0d / length2 * d[i];
+          q[i] = e[i] - d[ax] / length2 * d[i];
+        }
         double tlo = -1e300, thi = 1e300;
         bool ok = true;
-        if (d[0] == 0)
+        if (d[ax] == 0)
         {
           ok = w0d >= 0 && w0d <= length2;
         }
         else
         {
-          double t0 = -w0d / d[0];
-          double t1 = (length2 - w0d) / d[0];
-          if (t0 > t1)
+          double s0 = -w0d / d[ax];
+          double s1 = (length2 - w0d) / d[ax];
+          if (s0 > s1)
           {
-            std::swap(t0, t1);
+            std::swap(s0, s1);
           }
-          tlo = t0;
-          thi = t1;
+          tlo = s0;
+          thi = s1;
         }
-        if (ok && ClipQuadratic(Dot(e, e), Dot(p, e), Dot(p, p) - r * r, tlo, thi))
+        if (ok && ClipQuadratic(Dot(q, q), Dot(p, q), Dot(p, p) - r * r, tlo, thi))
         {
-          add(a[0] + tlo, a[0] + thi);
+          add(a[ax] + tlo, a[ax] + thi);
         }
       }
       if (!any)
       {
         return false;
       }
-      x0 = lo;
-      x1 = hi;
+      t0 = lo;
+      t1 = hi;
       return true;
     }
   }

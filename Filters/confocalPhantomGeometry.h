@@ -1,17 +1,18 @@
 /**
  * @file confocalPhantomGeometry.h
  * @brief The convex shapes of the phantom (ellipsoid, box, capsule): inside test, exact signed
- * distance, and the interval a grid row cuts out of them.
+ * distance, and the interval an axis-parallel line cuts out of them.
  *
- * All coordinates are physical (micrometres). A shape is a closed set; a row is the line
- * {(x, y, z) : x real} for fixed y, z, and IntersectRow() returns the x-interval of that line
- * inside the shape (a single interval: the shapes are convex). Rasterisation uses rows,
- * ground-truth queries use Contains() and SignedDistance(); both describe the same closed set.
+ * All coordinates are physical (micrometres). A shape is a closed set; IntersectLine() returns
+ * the interval that an axis-parallel line cuts out of it (one interval: the shapes are convex).
+ * Rasterisation uses lines, ground-truth queries use Contains() and SignedDistance(); both
+ * describe the same closed set.
  */
 #ifndef confocalPhantomGeometry_h
 #define confocalPhantomGeometry_h
 
 #include <array>
+#include <cstddef>
 
 namespace confocal
 {
@@ -64,12 +65,20 @@ public:
   bool Contains(const Vec3& p) const;
   /// Exact signed Euclidean distance to the surface: negative inside, positive outside.
   double SignedDistance(const Vec3& p) const;
-  /// The x-interval [x0, x1] of the row (., y, z) inside the shape; false if empty.
-  bool IntersectRow(double y, double z, double& x0, double& x1) const;
-  /// Whether the row (., y, z) can meet the bounding box.
-  bool RowInBounds(double y, double z) const
+  /// The line through `point` parallel to `axis` (0, 1, 2): the interval [t0, t1] of the
+  /// axis coordinate inside the shape (point[axis] is ignored); false if empty.
+  bool IntersectLine(int axis, const Vec3& point, double& t0, double& t1) const;
+  /// Whether that line can meet the bounding box.
+  bool LineInBounds(int axis, const Vec3& point) const
   {
-    return y >= this->Lower[1] && y <= this->Upper[1] && z >= this->Lower[2] && z <= this->Upper[2];
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      if (static_cast<int>(a) != axis && (point[a] < this->Lower[a] || point[a] > this->Upper[a]))
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
 private:
@@ -81,8 +90,8 @@ private:
   Mat3 Rotation = IdentityMatrix;
   Vec3 End{};
   double Radius = 0;
-  // Ellipsoid quadric Q = R diag(1/a^2) R^T: xx, xy, xz, yy, yz, zz.
-  std::array<double, 6> Quadric{};
+  // Ellipsoid quadric Q = R diag(1/a^2) R^T (row-major, symmetric).
+  Mat3 Quadric{};
   Vec3 Lower{};
   Vec3 Upper{};
 };

@@ -136,12 +136,12 @@ Levels LevelsFor(int channels)
   switch (channels)
   {
     case 1:
-      l.Cytoplasm = { 0.12, 0, 0 };
-      l.Membrane = { 0.55, 0, 0 };
+      l.Cytoplasm = { 0.2, 0, 0 };
+      l.Membrane = { 0.6, 0, 0 };
       l.Nucleus = { 1.0, 0, 0 };
       l.Micronucleus = { 0.95, 0, 0 };
       l.Vacuole = { 0.03, 0, 0 };
-      l.Filament = { 0.45, 0, 0 };
+      l.Filament = { 0.6, 0, 0 };
       break;
     case 2:
       l.Cytoplasm = { 0, 0.15, 0 };
@@ -168,27 +168,80 @@ std::array<double, 3> Difference(const std::array<double, 3>& a, const std::arra
   return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
 }
 
-std::vector<float> GaussianKernel(double sigmaVoxels, int& radius)
+// The reduction of one axis from n sub-samples per voxel to voxels (confocalPhantomModel.h).
+PhantomModel::AxisKernel MakeAxisKernel(double sigma, double spacing, int n)
 {
-  if (!(sigmaVoxels > 0))
+  PhantomModel::AxisKernel kernel;
+  std::vector<double> w;
+  if (!(sigma > 0))
   {
-    radius = 0;
-    return { 1.0f };
+    kernel.First = 0;
+    kernel.Last = n - 1;
+    w.assign(static_cast<size_t>(n), 1.0);
   }
-  radius = static_cast<int>(std::ceil(4.0 * sigmaVoxels));
-  std::vector<double> w(static_cast<size_t>(2 * radius + 1));
+  else
+  {
+    // Sub-sample i * n + t lies (t - (n - 1) / 2) h from the centre of voxel i, h = spacing / n.
+    const double h = spacing / n;
+    const double center = 0.5 * (n - 1);
+    kernel.First = static_cast<int>(std::floor(center - 4.0 * sigma / h));
+    kernel.Last = static_cast<int>(std::ceil(center + 4.0 * sigma / h));
+    for (int t = kernel.First; t <= kernel.Last; ++t)
+    {
+      const double d = (t - center) * h;
+      w.push_back(std::exp(-0.5 * d * d / (sigma * sigma)));
+    }
+  }
   double sum = 0;
-  for (int t = -radius; t <= radius; ++t)
-  {
-    w[static_cast<size_t>(t + radius)] = std::exp(-0.5 * t * t / (sigmaVoxels * sigmaVoxels));
-    sum += w[static_cast<size_t>(t + radius)];
-  }
-  std::vector<float> kernel;
   for (double v : w)
   {
-    kernel.push_back(static_cast<float>(v / sum));
+    sum += v;
+  }
+  kernel.Weights.clear();
+  for (double v : w)
+  {
+    kernel.Weights.push_back(static_cast<float>(v / sum));
   }
   return kernel;
+}
+
+// CDF of the standard normal truncated to [-4, 4] (0 below, 1 above): a table of 16385
+// values with linear interpolation (error < 1e-8).
+double TruncatedNormalCdf(double t)
+{
+  constexpr int n = 16384;
+  static const std::vector<double> table = []()
+  {
+    std::vector<double> v(n + 1);
+    const double low = 0.5 * std::erfc(4.0 / std::sqrt(2.0));
+    for (int i = 0; i <= n; ++i)
+    {
+      const double x = -4.0 + 8.0 * i / n;
+      v[static_cast<size_t>(i)] = (0.5 * std::erfc(-x / std::sqrt(2.0)) - low) / (1.0 - 2.0 * low);
+    }
+    v[0] = 0.0;
+    v[n] = 1.0;
+    return v;
+  }();
+  if (t <= -4.0)
+  {
+    return 0.0;
+  }
+  if (t >= 4.0)
+  {
+    return 1.0;
+  }
+  const double u = (t + 4.0) * (n / 8.0);
+  const int i = std::min(n - 1, static_cast<int>(u));
+  const double f = u - i;
+  return table[static_cast<size_t>(i)] +
+    f * (table[static_cast<size_t>(i) + 1] - table[static_cast<size_t>(i)]);
+}
+
+// floor(a / b) for b > 0 and any a.
+int FloorDivide(int a, int b)
+{
+  return a >= 0 ? a / b : -((-a + b - 1) / b);
 }
 
 template <typename T>
@@ -241,8 +294,8 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.CellSemiAxesMaximum = { 66, 19, 12.5 };
     p.MaximumTilt = 4;
     p.MembraneThickness = 1.2;
-    p.VacuolesPerCell = 14;
-    p.FilamentsPerCell = 12;
+    p.VacuolesPerCell = 18;
+    p.FilamentsPerCell = 30;
     p.FilamentRadius = 0.5;
     p.PsfSigmaXY = 0.5;
     p.PsfSigmaZ = 1.5;
@@ -260,15 +313,15 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.NumberOfChannels = 3;
     p.SampleType = PhantomParameters::UInt8;
     p.Scene = PhantomParameters::Cells;
-    p.NumberOfCells = 5;
+    p.NumberOfCells = 7;
     p.Arrangement = PhantomParameters::Random;
-    p.CellSemiAxesMinimum = { 30, 14, 12 };
-    p.CellSemiAxesMaximum = { 42, 18, 15 };
-    p.MaximumTilt = 20;
+    p.CellSemiAxesMinimum = { 28, 13, 11 };
+    p.CellSemiAxesMaximum = { 38, 16, 14 };
+    p.MaximumTilt = 25;
     p.MaximumOverlap = 0.03;
     p.MembraneThickness = 1.0;
     p.VacuolesPerCell = 10;
-    p.FilamentsPerCell = 14;
+    p.FilamentsPerCell = 24;
     p.FilamentRadius = 0.3;
     p.PsfSigmaXY = 0.25;
     p.PsfSigmaZ = 0.75;
@@ -292,8 +345,8 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.CellSemiAxesMaximum = { 88, 25, 13.5 };
     p.MaximumTilt = 4;
     p.MembraneThickness = 1.0;
-    p.VacuolesPerCell = 16;
-    p.FilamentsPerCell = 14;
+    p.VacuolesPerCell = 20;
+    p.FilamentsPerCell = 30;
     p.FilamentRadius = 0.35;
     p.PsfSigmaXY = 0.2;
     p.PsfSigmaZ = 0.6;
@@ -312,13 +365,13 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.SampleType = PhantomParameters::UInt16;
     p.Scene = PhantomParameters::Cells;
     p.NumberOfCells = 1;
-    p.Arrangement = PhantomParameters::Random;
+    p.Arrangement = PhantomParameters::Pair; // a single cell: centred
     p.CellSemiAxesMinimum = { 44, 32, 11 };
     p.CellSemiAxesMaximum = { 48, 35, 13 };
     p.MaximumTilt = 5;
     p.MembraneThickness = 0.8;
-    p.VacuolesPerCell = 10;
-    p.FilamentsPerCell = 16;
+    p.VacuolesPerCell = 12;
+    p.FilamentsPerCell = 30;
     p.FilamentRadius = 0.3;
     p.PsfSigmaXY = 0.3;
     p.PsfSigmaZ = 0.9;
@@ -478,12 +531,12 @@ PhantomModel::PhantomModel(const PhantomParameters& parameters)
   : Parameters(parameters)
 {
   const PhantomParameters& p = this->Parameters;
-  const double sigma[3] = { p.PsfSigmaXY / p.Spacing[0], p.PsfSigmaXY / p.Spacing[1],
-    p.PsfSigmaZ / p.Spacing[2] };
+  const double sigma[3] = { p.PsfSigmaXY, p.PsfSigmaXY, p.PsfSigmaZ };
   for (size_t a = 0; a < 3; ++a)
   {
-    this->Kernels[a] = GaussianKernel(sigma[a], this->KernelRadius[a]);
+    this->Kernels[a] = MakeAxisKernel(sigma[a], p.Spacing[a], p.Subsamples[a]);
   }
+  this->ZSigma = p.PsfSigmaZ;
   if (p.Signal > 0)
   {
     this->Gain = std::max(0.0, p.Signal / (p.SNR * p.SNR) - p.ReadNoise * p.ReadNoise / p.Signal);
@@ -660,8 +713,12 @@ bool PhantomModel::PlaceCell(int index, PhantomCell& cell, double& rejections)
       const double u = NextUniform(state);
       center[d] = hi[d] - lo[d] > 2 * half ? lo[d] + half + u * (hi[d] - lo[d] - 2 * half)
                                            : 0.5 * (lo[d] + hi[d]);
+      if (p.Arrangement == PhantomParameters::Pair && index == 0)
+      {
+        // The first cell of a pair (or a single cell) is centred; a pair is centred later.
+        center[d] = 0.5 * (lo[d] + hi[d]);
+      }
     }
-    // A single cell of a Pair arrangement is placed in the middle, the pair is centred later.
     const Shape candidate = Shape::MakeEllipsoid(center, semi, r);
     double overlap = 0;
     for (const PhantomCell& other : this->Cells)
@@ -773,7 +830,7 @@ void PhantomModel::BuildInterior(PhantomCell& cell)
       continue;
     }
     Vec3 direction = Normalized(Apply(
-      r, { 2 * NextRange(state, -1, 1), NextRange(state, -1, 1), 0.5 * NextRange(state, -1, 1) }));
+      r, { 2 * NextRange(state, -1, 1), NextRange(state, -1, 1), 0.15 * NextRange(state, -1, 1) }));
     const int segments = 12;
     const double step = NextRange(state, 0.35, 0.8) * inner[0] / segments;
     std::vector<Vec3> points = { start };
@@ -781,7 +838,7 @@ void PhantomModel::BuildInterior(PhantomCell& cell)
     {
       direction = Normalized(Add(direction,
         { 0.35 * NextRange(state, -1, 1), 0.35 * NextRange(state, -1, 1),
-          0.35 * NextRange(state, -1, 1) }));
+          0.1 * NextRange(state, -1, 1) }));
       const Vec3 next = Add(points.back(), Scale(direction, step));
       if (interior.SignedDistance(next) > -(fr + gap) || !clearOfNuclei(next, fr + gap))
       {
@@ -923,116 +980,159 @@ double PhantomModel::NoiseStandardDeviation(double signal) const
 
 int PhantomModel::SuggestedRowsPerBlock() const
 {
-  return std::clamp(8 * this->KernelRadius[1], 16, 64);
+  const AxisKernel& k = this->Kernels[1];
+  const int n = this->Parameters.Subsamples[1];
+  const int margin = (std::max(-k.First, k.Last - (n - 1)) + n - 1) / n; // voxels
+  return std::clamp(8 * margin, 16, 64);
 }
 
 //------------------------------------------------------------------------------------------------
 // Generation
 
-void PhantomModel::RasterizeRow(int j, int k, long long firstVoxel, int width,
-  const std::vector<int>& candidates, float* const* rows, Workspace& ws) const
+void PhantomModel::RasterizeFineRow(double y, long long fxFirst, int fxCount, int zFirst, int nz,
+  const std::vector<int>& candidates, float* reduced, std::array<int, 2>* ranges,
+  Workspace& ws) const
 {
+  // Every coordinate below comes from absolute sub-sample and slice indices, so that a voxel's
+  // value does not depend on the extent being generated.
   const PhantomParameters& p = this->Parameters;
-  const int channels = p.NumberOfChannels;
-  const int nx = p.Subsamples[0], ny = p.Subsamples[1], nz = p.Subsamples[2];
-  const size_t stride = static_cast<size_t>(width) + 2;
-  ws.Accumulator.assign(stride * static_cast<size_t>(channels), 0.0);
-  // Fine (sub-sample) x index g of position x: x_g = ox + ((g + 0.5) / nx - 0.5) sx.
-  const long long gMin = firstVoxel * nx;
-  const double gLast = static_cast<double>(width) * nx - 1;
-  const double toFine = nx / p.Spacing[0];
-  const double fineOffset = 0.5 * nx - 0.5 - static_cast<double>(gMin);
-
-  for (int my = 0; my < ny; ++my)
+  const size_t ch = static_cast<size_t>(p.NumberOfChannels);
+  const size_t row = static_cast<size_t>(fxCount);
+  std::fill(ranges, ranges + ch * static_cast<size_t>(nz), std::array<int, 2>{ 0, 0 });
+  if (candidates.empty())
   {
-    const double y = p.Origin[1] + (j + (my + 0.5) / ny - 0.5) * p.Spacing[1];
-    for (int mz = 0; mz < nz; ++mz)
+    return;
+  }
+  const int nx = p.Subsamples[0];
+  const double toFineX = nx / p.Spacing[0];
+  // Absolute fine x index of a position (before rounding); x of an absolute fine index.
+  auto fineX = [&](double x) { return (x - p.Origin[0]) * toFineX + 0.5 * nx - 0.5; };
+  auto xOf = [&](long long g)
+  { return p.Origin[0] + ((static_cast<double>(g) + 0.5) / nx - 0.5) * p.Spacing[0]; };
+  const double reach = this->ZSigma > 0 ? 4.0 * this->ZSigma : 0.5 * p.Spacing[2];
+  const double sliceStep = p.Spacing[2];
+  // Columns and slices the candidates can reach (one more on each side against rounding).
+  double xLow = 1e300, xHigh = -1e300, zLow = 1e300, zHigh = -1e300;
+  for (int index : candidates)
+  {
+    const PhantomStructure& s = this->Structures[static_cast<size_t>(index)];
+    xLow = std::min(xLow, s.Lower[0]);
+    xHigh = std::max(xHigh, s.Upper[0]);
+    zLow = std::min(zLow, s.Lower[2]);
+    zHigh = std::max(zHigh, s.Upper[2]);
+  }
+  auto clampIndex = [](double v, int lo, int hi)
+  { return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi))); };
+  const int gLow =
+    clampIndex(std::ceil(fineX(xLow)) - 1 - static_cast<double>(fxFirst), 0, fxCount);
+  const int gHigh =
+    clampIndex(std::floor(fineX(xHigh)) + 1 - static_cast<double>(fxFirst), -1, fxCount - 1);
+  const int kLow =
+    clampIndex(std::ceil((zLow - reach - p.Origin[2]) / sliceStep) - 1 - zFirst, 0, nz);
+  const int kHigh =
+    clampIndex(std::floor((zHigh + reach - p.Origin[2]) / sliceStep) + 1 - zFirst, -1, nz - 1);
+  if (gLow > gHigh || kLow > kHigh)
+  {
+    return;
+  }
+  for (size_t c = 0; c < ch; ++c)
+  {
+    for (int k = kLow; k <= kHigh; ++k)
     {
-      const double z = p.Origin[2] + (k + (mz + 0.5) / nz - 0.5) * p.Spacing[2];
-      for (int index : candidates)
+      float* dst = reduced + (c * static_cast<size_t>(nz) + static_cast<size_t>(k)) * row;
+      std::fill(dst + gLow, dst + gHigh + 1, 0.0f);
+      ranges[c * static_cast<size_t>(nz) + static_cast<size_t>(k)] = { gLow, gHigh + 1 };
+    }
+  }
+
+  // Structure by structure (so every voxel sums them in index order), column by column.
+  const int nzSub = p.Subsamples[2];
+  for (int index : candidates)
+  {
+    const PhantomStructure& s = this->Structures[static_cast<size_t>(index)];
+    const int first =
+      clampIndex(std::ceil(fineX(s.Lower[0])) - 1 - static_cast<double>(fxFirst), gLow, gHigh + 1);
+    const int last =
+      clampIndex(std::floor(fineX(s.Upper[0])) + 1 - static_cast<double>(fxFirst), gLow - 1, gHigh);
+    for (int g = first; g <= last; ++g)
+    {
+      const double x = xOf(fxFirst + g);
+      if (x < s.Lower[0] || x > s.Upper[0])
       {
-        const PhantomStructure& s = this->Structures[static_cast<size_t>(index)];
-        if (y < s.Lower[1] || y > s.Upper[1] || z < s.Lower[2] || z > s.Upper[2])
+        continue;
+      }
+      const Vec3 point = { x, y, 0.0 };
+      ws.Intervals.clear();
+      for (const Shape& shape : s.Shapes)
+      {
+        double z0, z1;
+        if (shape.LineInBounds(2, point) && shape.IntersectLine(2, point, z0, z1))
         {
-          continue;
+          ws.Intervals.push_back({ z0, z1 });
         }
-        ws.Ranges.clear();
-        for (const Shape& shape : s.Shapes)
+      }
+      if (ws.Intervals.empty())
+      {
+        continue;
+      }
+      if (ws.Intervals.size() > 1)
+      {
+        // A union of shapes: merge overlapping closed intervals.
+        std::sort(ws.Intervals.begin(), ws.Intervals.end());
+        size_t kept = 0;
+        for (size_t r = 1; r < ws.Intervals.size(); ++r)
         {
-          double x0, x1;
-          if (!shape.RowInBounds(y, z) || !shape.IntersectRow(y, z, x0, x1))
+          if (ws.Intervals[r][0] <= ws.Intervals[kept][1])
+          {
+            ws.Intervals[kept][1] = std::max(ws.Intervals[kept][1], ws.Intervals[r][1]);
+          }
+          else
+          {
+            ws.Intervals[++kept] = ws.Intervals[r];
+          }
+        }
+        ws.Intervals.resize(kept + 1);
+      }
+      for (const auto& interval : ws.Intervals)
+      {
+        const double z0 = interval[0], z1 = interval[1];
+        const int k0 = clampIndex(
+          std::ceil((z0 - reach - p.Origin[2]) / sliceStep) - 1 - zFirst, kLow, kHigh + 1);
+        const int k1 = clampIndex(
+          std::floor((z1 + reach - p.Origin[2]) / sliceStep) + 1 - zFirst, kLow - 1, kHigh);
+        for (int k = k0; k <= k1; ++k)
+        {
+          const double zk = p.Origin[2] + (zFirst + k) * sliceStep;
+          double v;
+          if (this->ZSigma > 0)
+          {
+            // Exact integral of the truncated Gaussian over [z0, z1].
+            v = TruncatedNormalCdf((z1 - zk) / this->ZSigma) -
+              TruncatedNormalCdf((z0 - zk) / this->ZSigma);
+          }
+          else
+          {
+            // Mean over the slice's sub-samples zk + ((m + 0.5) / n - 0.5) sliceStep.
+            const double m0 = std::max(0.0, std::ceil(((z0 - zk) / sliceStep + 0.5) * nzSub - 0.5));
+            const double m1 =
+              std::min(nzSub - 1.0, std::floor(((z1 - zk) / sliceStep + 0.5) * nzSub - 0.5));
+            v = m1 >= m0 ? (m1 - m0 + 1) / nzSub : 0.0;
+          }
+          if (v == 0)
           {
             continue;
           }
-          const double a = std::max(0.0, std::ceil((x0 - p.Origin[0]) * toFine + fineOffset));
-          const double b = std::min(gLast, std::floor((x1 - p.Origin[0]) * toFine + fineOffset));
-          if (a <= b)
+          float* dst = reduced + static_cast<size_t>(k) * row + static_cast<size_t>(g);
+          for (size_t c = 0; c < ch; ++c)
           {
-            ws.Ranges.push_back({ static_cast<long long>(a), static_cast<long long>(b) });
-          }
-        }
-        if (ws.Ranges.size() > 1)
-        {
-          // Union of the shapes: merge overlapping or adjacent sub-sample ranges.
-          std::sort(ws.Ranges.begin(), ws.Ranges.end());
-          size_t last = 0;
-          for (size_t r = 1; r < ws.Ranges.size(); ++r)
-          {
-            if (ws.Ranges[r][0] <= ws.Ranges[last][1] + 1)
+            const double w = s.Weight[c];
+            if (w != 0)
             {
-              ws.Ranges[last][1] = std::max(ws.Ranges[last][1], ws.Ranges[r][1]);
-            }
-            else
-            {
-              ws.Ranges[++last] = ws.Ranges[r];
-            }
-          }
-          ws.Ranges.resize(last + 1);
-        }
-        for (int c = 0; c < channels; ++c)
-        {
-          const double w = s.Weight[static_cast<size_t>(c)];
-          if (w == 0)
-          {
-            continue;
-          }
-          double* acc = ws.Accumulator.data() + stride * static_cast<size_t>(c);
-          // Difference form: voxel i receives w times its number of sub-samples in the range.
-          for (const auto& range : ws.Ranges)
-          {
-            const long long g0 = range[0], g1 = range[1];
-            const long long i0 = g0 / nx, i1 = g1 / nx;
-            if (i0 == i1)
-            {
-              const double add = w * static_cast<double>(g1 - g0 + 1);
-              acc[i0] += add;
-              acc[i0 + 1] -= add;
-            }
-            else
-            {
-              const double first = w * static_cast<double>((i0 + 1) * nx - g0);
-              const double full = w * nx;
-              const double end = w * static_cast<double>(g1 - i1 * nx + 1);
-              acc[i0] += first;
-              acc[i0 + 1] += full - first;
-              acc[i1] += end - full;
-              acc[i1 + 1] -= end;
+              dst[c * static_cast<size_t>(nz) * row] += static_cast<float>(w * v);
             }
           }
         }
       }
-    }
-  }
-  const double norm = 1.0 / (static_cast<double>(nx) * ny * nz);
-  for (int c = 0; c < channels; ++c)
-  {
-    const double* acc = ws.Accumulator.data() + stride * static_cast<size_t>(c);
-    float* row = rows[c];
-    double sum = 0;
-    for (int i = 0; i < width; ++i)
-    {
-      sum += acc[i];
-      row[i] = static_cast<float>(sum * norm);
     }
   }
 }
@@ -1042,7 +1142,7 @@ void PhantomModel::GenerateRows(
   const int extent[6], int firstRow, int lastRow, T* out, Workspace& ws) const
 {
   const PhantomParameters& p = this->Parameters;
-  const int channels = p.NumberOfChannels;
+  const size_t ch = static_cast<size_t>(p.NumberOfChannels);
   const int nx = extent[1] - extent[0] + 1;
   const int ny = extent[3] - extent[2] + 1;
   const int nz = extent[5] - extent[4] + 1;
@@ -1051,17 +1151,32 @@ void PhantomModel::GenerateRows(
   {
     return;
   }
-  const int rx = this->KernelRadius[0], ry = this->KernelRadius[1], rz = this->KernelRadius[2];
-  const int wx = nx + 2 * rx, wy = rows + 2 * ry, wz = nz + 2 * rz;
-  const size_t plane = static_cast<size_t>(wx) * static_cast<size_t>(wy);
-  const size_t channelSize = plane * static_cast<size_t>(wz);
-  ws.Density.resize(channelSize * static_cast<size_t>(channels));
+  const AxisKernel& kx = this->Kernels[0];
+  const AxisKernel& ky = this->Kernels[1];
+  const int sx = p.Subsamples[0], sy = p.Subsamples[1];
+  const int lx = kx.Last - kx.First + 1, ly = ky.Last - ky.First + 1;
+  // Voxel i of x (y) reads sub-samples i * n + [First, Last].
+  const long long fxFirst = static_cast<long long>(extent[0]) * sx + kx.First;
+  const int fxCount = (nx - 1) * sx + lx;
+  const long long fyFirst = static_cast<long long>(firstRow) * sy + ky.First;
+  const int fyCount = (rows - 1) * sy + ly;
 
-  // Structures that can meet this block (rows with margins, all slices with margins).
-  const double yLow = p.Origin[1] + (firstRow - ry - 0.5) * p.Spacing[1];
-  const double yHigh = p.Origin[1] + (lastRow + ry + 0.5) * p.Spacing[1];
-  const double zLow = p.Origin[2] + (extent[4] - rz - 0.5) * p.Spacing[2];
-  const double zHigh = p.Origin[2] + (extent[5] + rz + 0.5) * p.Spacing[2];
+  const size_t fineRow = static_cast<size_t>(fxCount);
+  const size_t slices = static_cast<size_t>(nz);
+  ws.Reduced.resize(ch * slices * fineRow);
+  ws.ReducedRanges.resize(ch * slices);
+  const size_t blockRow = static_cast<size_t>(nx);
+  ws.Block.resize(ch * static_cast<size_t>(fyCount) * slices * blockRow);
+  ws.BlockRanges.resize(ch * static_cast<size_t>(fyCount) * slices);
+  ws.Row.resize(blockRow);
+
+  // Structures that can meet the block.
+  auto yOf = [&p, sy](long long g)
+  { return p.Origin[1] + ((static_cast<double>(g) + 0.5) / sy - 0.5) * p.Spacing[1]; };
+  const double yLow = yOf(fyFirst), yHigh = yOf(fyFirst + fyCount - 1);
+  const double reach = this->ZSigma > 0 ? 4.0 * this->ZSigma : 0.5 * p.Spacing[2];
+  const double zLow = p.Origin[2] + extent[4] * p.Spacing[2] - reach;
+  const double zHigh = p.Origin[2] + extent[5] * p.Spacing[2] + reach;
   ws.Candidates.clear();
   for (size_t s = 0; s < this->Structures.size(); ++s)
   {
@@ -1073,88 +1188,81 @@ void PhantomModel::GenerateRows(
     }
   }
 
-  // 1. Sub-sampled density, rows with margins of the kernel radii.
-  float* rowPointers[3] = { nullptr, nullptr, nullptr };
-  for (int zz = 0; zz < wz; ++zz)
+  // Fine y-row by fine y-row: z-columns at every fine x (exact along z), then along x.
+  // Buffers are read only inside their non-zero spans [first, last) (empty: first == last).
+  for (int fy = 0; fy < fyCount; ++fy)
   {
-    for (int yy = 0; yy < wy; ++yy)
+    const double y = yOf(fyFirst + fy);
+    ws.RowCandidates.clear();
+    for (int index : ws.Candidates)
     {
-      for (int c = 0; c < channels; ++c)
+      const PhantomStructure& s = this->Structures[static_cast<size_t>(index)];
+      if (y >= s.Lower[1] && y <= s.Upper[1])
       {
-        rowPointers[c] = ws.Density.data() + channelSize * static_cast<size_t>(c) +
-          plane * static_cast<size_t>(zz) + static_cast<size_t>(wx) * static_cast<size_t>(yy);
+        ws.RowCandidates.push_back(index);
       }
-      this->RasterizeRow(firstRow - ry + yy, extent[4] - rz + zz,
-        static_cast<long long>(extent[0]) - rx, wx, ws.Candidates, rowPointers, ws);
     }
-  }
-
-  // 2. Blur along x in place: the first nx values of each row become the blurred ones.
-  const std::vector<float>& kx = this->Kernels[0];
-  const std::vector<float>& ky = this->Kernels[1];
-  const std::vector<float>& kz = this->Kernels[2];
-  ws.Row.resize(static_cast<size_t>(wx));
-  float* tmp = ws.Row.data();
-  if (rx > 0)
-  {
-    const size_t allRows = static_cast<size_t>(wy) * static_cast<size_t>(wz) * channels;
-    for (size_t r = 0; r < allRows; ++r)
+    this->RasterizeFineRow(y, fxFirst, fxCount, extent[4], nz, ws.RowCandidates, ws.Reduced.data(),
+      ws.ReducedRanges.data(), ws);
+    // Along x: voxel i reads fine samples i * sx + u, u = 0..lx-1 (relative to fxFirst).
+    for (size_t c = 0; c < ch; ++c)
     {
-      float* row = ws.Density.data() + static_cast<size_t>(wx) * r;
-      std::copy(row, row + wx, tmp);
-      std::fill(row, row + nx, 0.0f);
-      for (int t = 0; t <= 2 * rx; ++t)
+      for (size_t k = 0; k < slices; ++k)
       {
-        const float w = kx[static_cast<size_t>(t)];
-        const float* src = tmp + t;
-        for (int i = 0; i < nx; ++i)
+        const std::array<int, 2>& r = ws.ReducedRanges[c * slices + k];
+        const size_t blockIndex =
+          (c * static_cast<size_t>(fyCount) + static_cast<size_t>(fy)) * slices + k;
+        std::array<int, 2>& blockRange = ws.BlockRanges[blockIndex];
+        // Voxels that read a sample in [r0, r1): r0 - lx < i * sx < r1.
+        const int iLow = std::max(0, FloorDivide(r[0] - lx + sx, sx));
+        const int iHigh = std::min(nx, FloorDivide(r[1] - 1, sx) + 1);
+        if (r[0] >= r[1] || iLow >= iHigh)
         {
-          row[i] += w * src[i];
+          blockRange = { 0, 0 };
+          continue;
         }
-      }
-    }
-  }
-
-  // 3. Blur along y into Blurred, 4. along z into one row, then noise and quantisation.
-  const size_t blurredPlane = static_cast<size_t>(rows) * static_cast<size_t>(nx);
-  ws.Blurred.resize(blurredPlane * static_cast<size_t>(wz));
-  const std::uint64_t seedKey = Mix64(p.Seed ^ 0xBB67AE8584CAA73BULL);
-  const size_t outRow = static_cast<size_t>(nx) * static_cast<size_t>(channels);
-  for (int c = 0; c < channels; ++c)
-  {
-    const float* density = ws.Density.data() + channelSize * static_cast<size_t>(c);
-    for (int zz = 0; zz < wz; ++zz)
-    {
-      for (int yo = 0; yo < rows; ++yo)
-      {
-        float* dst = ws.Blurred.data() + blurredPlane * static_cast<size_t>(zz) +
-          static_cast<size_t>(nx) * static_cast<size_t>(yo);
-        std::fill(dst, dst + nx, 0.0f);
-        for (int t = 0; t <= 2 * ry; ++t)
+        blockRange = { iLow, iHigh };
+        const float* src = ws.Reduced.data() + (c * slices + k) * fineRow;
+        float* dst = ws.Block.data() + blockIndex * blockRow;
+        std::fill(dst + iLow, dst + iHigh, 0.0f);
+        for (int u = 0; u < lx; ++u)
         {
-          const float w = ky[static_cast<size_t>(t)];
-          const float* src = density + plane * static_cast<size_t>(zz) +
-            static_cast<size_t>(wx) * static_cast<size_t>(yo + t);
-          for (int i = 0; i < nx; ++i)
+          const float w = kx.Weights[static_cast<size_t>(u)];
+          for (int i = iLow; i < iHigh; ++i)
           {
-            dst[i] += w * src[i];
+            // Samples outside [r0, r1) are zero: skip them (same sum, no uninitialised reads).
+            const int g = i * sx + u;
+            if (g >= r[0] && g < r[1])
+            {
+              dst[i] += w * src[g];
+            }
           }
         }
       }
     }
-    const std::uint64_t family =
-      Mix64(seedKey + static_cast<std::uint64_t>(c + 1) * 0xD1B54A32D192ED03ULL);
+  }
+
+  // Along y (row j reads fine rows (j - firstRow) * sy + u), then noise and quantisation.
+  const std::uint64_t seedKey = Mix64(p.Seed ^ 0xBB67AE8584CAA73BULL);
+  const size_t outRow = static_cast<size_t>(nx) * ch;
+  float* tmp = ws.Row.data();
+  for (size_t c = 0; c < ch; ++c)
+  {
+    const std::uint64_t family = Mix64(seedKey + (c + 1) * 0xD1B54A32D192ED03ULL);
     for (int zo = 0; zo < nz; ++zo)
     {
       for (int yo = 0; yo < rows; ++yo)
       {
         std::fill(tmp, tmp + nx, 0.0f);
-        for (int t = 0; t <= 2 * rz; ++t)
+        for (int u = 0; u < ly; ++u)
         {
-          const float w = kz[static_cast<size_t>(t)];
-          const float* src = ws.Blurred.data() + blurredPlane * static_cast<size_t>(zo + t) +
-            static_cast<size_t>(nx) * static_cast<size_t>(yo);
-          for (int i = 0; i < nx; ++i)
+          const size_t blockIndex =
+            (c * static_cast<size_t>(fyCount) + static_cast<size_t>(yo * sy + u)) * slices +
+            static_cast<size_t>(zo);
+          const std::array<int, 2>& r = ws.BlockRanges[blockIndex];
+          const float w = ky.Weights[static_cast<size_t>(u)];
+          const float* src = ws.Block.data() + blockIndex * blockRow;
+          for (int i = r[0]; i < r[1]; ++i)
           {
             tmp[i] += w * src[i];
           }
@@ -1165,7 +1273,7 @@ void PhantomModel::GenerateRows(
           outRow *
             (static_cast<size_t>(zo) * static_cast<size_t>(ny) +
               static_cast<size_t>(j - extent[2])) +
-          static_cast<size_t>(c);
+          c;
         const std::uint64_t rowIndex = (static_cast<std::uint64_t>(k) << (2 * MaxIndexBits)) |
           (static_cast<std::uint64_t>(j) << MaxIndexBits);
         for (int i = 0; i < nx; ++i)
@@ -1187,7 +1295,7 @@ void PhantomModel::GenerateRows(
               value += p.ReadNoise * random.Normal();
             }
           }
-          dst[static_cast<size_t>(i) * static_cast<size_t>(channels)] = Quantize<T>(value);
+          dst[static_cast<size_t>(i) * ch] = Quantize<T>(value);
         }
       }
     }

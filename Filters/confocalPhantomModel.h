@@ -8,15 +8,21 @@
  * The model, in three steps (all lengths in micrometres, intensities in counts):
  * 1. Density. Each channel c has a density d_c(p) = sum over structures S of w_S,c * [p in S],
  *    a sum of constant levels on closed sets (tables in docs/phantom.md). Levels are multiples
- *    of 2^-24, so any sum of them over sub-samples is exact in double precision.
- *    A voxel's density is the mean of d_c over Subsamples[0] x [1] x [2] points on a regular
- *    sub-grid of the voxel (sub-sample m of n along an axis sits at (m + 0.5) / n - 0.5 voxel
- *    from the centre; n = 1 is the voxel centre itself).
- * 2. Blur. The voxel densities are convolved with a separable sampled Gaussian, sigma
- *    PsfSigmaXY (x, y) and PsfSigmaZ (z) in micrometres, i.e. sigma / spacing voxels, truncated
- *    at ceil(4 sigma) voxels and normalised to sum 1 per axis, on the infinite voxel lattice
- *    (structures outside the stack blur into it; no boundary condition). The clean volume is
- *    clean = Background + Signal * blurred density.
+ *    of 2^-24, so that every sum of them is exact in double precision.
+ *    It is sampled on a sub-sample lattice in x and y (and in z without PSF along z):
+ *    n = Subsamples[axis] points per voxel and axis, sub-sample m of voxel i at
+ *    origin + (i + (m + 0.5) / n - 0.5) * spacing (n = 1: the voxel centres).
+ * 2. Blur by a separable Gaussian PSF, PsfSigmaXY along x and y, PsfSigmaZ along z
+ *    (micrometres), truncated at 4 sigma and normalised to 1 (weights exp(-d^2 / (2 sigma^2))
+ *    at distance d, 0 beyond 4 sigma). Along z the convolution is exact: for each (x, y)
+ *    sub-sample every structure covers a z-interval [z0, z1] (shapes are convex) and adds
+ *    w * (F((z1 - z_k) / sigma) - F((z0 - z_k) / sigma)) to slice k, F the CDF of the
+ *    truncated normal. Along x and y it is a quadrature on the sub-samples: voxel i takes
+ *    the Gaussian of the distance from its centre to each sub-sample, normalised to sum 1;
+ *    with n = 1 that is the sampled Gaussian of sigma / spacing voxels. Without PSF
+ *    (sigma = 0) an axis takes the mean of the voxel's own n sub-samples (z too). The lattice
+ *    is infinite: structures outside the stack blur into it, there is no boundary condition.
+ *    The clean volume is clean = Background + Signal * blurred density.
  * 3. Noise. value = Background + Gain * N + ReadNoise * G with N ~ Poisson((clean -
  *    Background) / Gain) and G ~ Normal(0, 1), so that E[value] = clean and
  *    Var[value] = Gain (clean - Background) + ReadNoise^2. Gain is chosen such that a voxel at
@@ -168,23 +174,25 @@ public:
   double GetGain() const { return this->Gain; }
   /// Noise standard deviation at `signal` counts above Background: sqrt(Gain s + ReadNoise^2).
   double NoiseStandardDeviation(double signal) const;
-  /// Gaussian kernel radius in voxels along x, y, z.
-  std::array<int, 3> GetKernelRadius() const { return this->KernelRadius; }
-  /// Kernel weights along an axis, index t = -radius..radius at t + radius.
-  const std::vector<float>& GetKernel(int axis) const
+  /// The reduction of x (axis 0) or y (axis 1) (step 2): voxel i = sum over t in
+  /// [First, Last] of Weights[t - First] * sub-sample (i * n + t), n = Subsamples[axis].
+  struct AxisKernel
   {
-    return this->Kernels[static_cast<size_t>(axis)];
-  }
+    int First = 0;
+    int Last = 0;
+    std::vector<float> Weights{ 1.0f };
+  };
+  const AxisKernel& GetKernel(int axis) const { return this->Kernels[static_cast<size_t>(axis)]; }
 
   /// Scratch memory of one thread; reuse it across calls.
   struct Workspace
   {
-    std::vector<float> Density;
-    std::vector<float> Blurred;
+    std::vector<float> Reduced; // channels x z x fine x: one fine y-row, blurred along z
+    std::vector<float> Block;   // channels x fine y x z x x: blurred along z and x
     std::vector<float> Row;
-    std::vector<double> Accumulator;
-    std::vector<std::array<long long, 2>> Ranges;
-    std::vector<int> Candidates;
+    std::vector<std::array<int, 2>> ReducedRanges, BlockRanges; // non-zero spans
+    std::vector<std::array<double, 2>> Intervals;
+    std::vector<int> Candidates, RowCandidates;
   };
 
   /// Rows [firstRow, lastRow] (y voxel indices, inclusive) of the region `extent`
@@ -202,16 +210,17 @@ private:
   bool PlaceCell(int index, PhantomCell& cell, double& rejections);
   void BuildInterior(PhantomCell& cell);
   void AddCellStructures(int index, const PhantomCell& cell);
-  void RasterizeRow(int j, int k, long long firstVoxel, int width,
-    const std::vector<int>& candidates, float* const* rows, Workspace& ws) const;
+  void RasterizeFineRow(double y, long long fxFirst, int fxCount, int zFirst, int nz,
+    const std::vector<int>& candidates, float* reduced, std::array<int, 2>* ranges,
+    Workspace& ws) const;
 
   PhantomParameters Parameters;
   std::vector<PhantomCell> Cells;
   std::vector<PhantomStructure> Structures;
   std::vector<Shape> Boundaries;
   double Gain = 0;
-  std::array<int, 3> KernelRadius{};
-  std::array<std::vector<float>, 3> Kernels;
+  std::array<AxisKernel, 3> Kernels; // x, y (z only without PSF)
+  double ZSigma = 0;
   std::uint64_t GeometryState = 0;
 };
 
