@@ -7,3 +7,19 @@ confocal_add_gtest(TestConfocalStackReader
   SOURCES   TestConfocalStackReader.cxx
   LIBRARIES ${io_libraries}
   FIXTURES  tiff_fixtures)
+
+confocal_add_gtest(TestConfocalStackWriter
+  SOURCES   TestConfocalStackWriter.cxx
+  LIBRARIES ${io_libraries})
+
+# ImageJ 1.53t reads what the writer wrote (headless under Xvfb): label "imagej".
+if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
+  confocal_add_gtest(TestConfocalStackWriterImageJ
+    SOURCES   TestConfocalStackWriterImageJ.cxx
+    LIBRARIES ${io_libraries}
+    LABELS    imagej)
+  target_compile_definitions(TestConfocalStackWriterImageJ PRIVATE
+    "CONFOCAL_XVFB_RUN=\"${CONFOCAL_XVFB_RUN}\""
+    "CONFOCAL_JAVA=\"${CONFOCAL_JAVA}\""
+    "CONFOCAL_IMAGEJ_JAR=\"${CONFOCAL_IMAGEJ_JAR}\"")
+endif ()

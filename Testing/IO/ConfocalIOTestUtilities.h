@@ -226,7 +226,7 @@ private:
 };
 
 /// Runs a command line and returns its standard output (and its exit status in `status`).
-inline std::string Run(const std::string& command, int& status)
+inline std::string RunCommand(const std::string& command, int& status)
 {
   std::string output;
   FILE* pipe = ::popen(command.c_str(), "r");
