@@ -23,3 +23,8 @@ if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
     "CONFOCAL_JAVA=\"${CONFOCAL_JAVA}\""
     "CONFOCAL_IMAGEJ_JAR=\"${CONFOCAL_IMAGEJ_JAR}\"")
 endif ()
+
+confocal_add_gtest(TestConfocalIOKernels
+  SOURCES   TestConfocalIOKernels.cxx
+  LIBRARIES ${io_libraries}
+  FIXTURES  tiff_fixtures)

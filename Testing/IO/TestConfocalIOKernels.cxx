@@ -1,0 +1,378 @@
+// The VTK-free kernels of the IO module: units, ImageJ and OME-XML metadata, file series,
+// the TIFF directory walker and page placement. Expected values are written out by hand (from
+// the ImageJ/OME/TIFF specifications) or come from files tifffile wrote.
+#include "ConfocalIOTestUtilities.h"
+
+#include "confocalFileSeries.h"
+#include "confocalImageJ.h"
+#include "confocalOmeXml.h"
+#include "confocalStackLayout.h"
+#include "confocalTiffStructure.h"
+#include "confocalUnits.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace confocal;
+using confocal_test::Data;
+using confocal_test::Fixture;
+
+TEST(ConfocalUnits, MicrometresPerUnit)
+{
+  for (const char* um : { "um", "micron", "microns", "Micrometer", " µm ", "\\u00B5m", "\xce\xbcm",
+         "\xb5m", "micrometres" })
+  {
+    EXPECT_EQ(MicrometresPerUnit(um), 1.0) << um;
+  }
+  EXPECT_EQ(MicrometresPerUnit("nm"), 1e-3);
+  EXPECT_EQ(MicrometresPerUnit("mm"), 1e3);
+  EXPECT_EQ(MicrometresPerUnit("cm"), 1e4);
+  EXPECT_EQ(MicrometresPerUnit("m"), 1e6);
+  EXPECT_EQ(MicrometresPerUnit("inch"), 25400.0);
+  EXPECT_EQ(MicrometresPerUnit("\xc3\x85"), 1e-4); // Å
+  for (const char* none : { "", "pixel", "pixels", "reference frame", "furlong" })
+  {
+    EXPECT_EQ(MicrometresPerUnit(none), 0.0) << none;
+  }
+  EXPECT_EQ(MicrometresPerResolutionUnit(2), 25400.0);
+  EXPECT_EQ(MicrometresPerResolutionUnit(3), 10000.0);
+  EXPECT_EQ(MicrometresPerResolutionUnit(1), 0.0);
+}
+
+TEST(ConfocalImageJ, ParsesADescription)
+{
+  // ImageJ 1.53t's own text for a 2-channel, 5-slice, 3-frame composite.
+  const ImageJDescription d =
+    ParseImageJDescription("ImageJ=1.53t\nimages=30\nchannels=2\nslices=5\nframes=3\n"
+                           "hyperstack=true\nmode=composite\nunit=\\u00B5m\nspacing=0.35\n"
+                           "loop=false\nmin=0.0\nmax=4095.0\n");
+  EXPECT_TRUE(d.IsImageJ);
+  EXPECT_EQ(d.Version, "1.53t");
+  EXPECT_EQ(d.Images, 30);
+  EXPECT_EQ(d.Channels, 2);
+  EXPECT_EQ(d.Slices, 5);
+  EXPECT_EQ(d.Frames, 3);
+  EXPECT_TRUE(d.Hyperstack);
+  EXPECT_EQ(d.Mode, "composite");
+  EXPECT_EQ(d.Unit, "\\u00B5m");
+  EXPECT_TRUE(d.HasSpacing);
+  EXPECT_EQ(d.Spacing, 0.35);
+  EXPECT_TRUE(d.HasRange);
+  EXPECT_EQ(d.Max, 4095.0);
+  EXPECT_FALSE(ParseImageJDescription("{\"shape\": [2, 3]}").IsImageJ);
+  // ImageJ's defaults: no spacing means 1 unit.
+  const ImageJDescription plain = ParseImageJDescription("ImageJ=1.53c\nimages=30\nunit=\n");
+  EXPECT_EQ(plain.Spacing, 1.0);
+  EXPECT_FALSE(plain.HasSpacing);
+  EXPECT_EQ(plain.Unit, "");
+}
+
+TEST(ConfocalImageJ, FormatsWhatImageJWrites)
+{
+  ImageJHyperstack s;
+  s.Channels = 2;
+  s.Slices = 7;
+  s.Unit = "micron";
+  s.Spacing = 0.5;
+  EXPECT_EQ(FormatImageJDescription(s),
+    "ImageJ=1.53t\nimages=14\nchannels=2\nslices=7\nhyperstack=true\nmode=composite\n"
+    "unit=micron\nspacing=0.5\nloop=false\n");
+  s.Channels = 1;
+  s.Unit.clear();
+  s.HasRange = true;
+  s.Max = 4095;
+  EXPECT_EQ(FormatImageJDescription(s),
+    "ImageJ=1.53t\nimages=7\nchannels=1\nslices=7\nhyperstack=true\nloop=false\nmin=0.0\n"
+    "max=4095.0\n");
+  // The spacing is written so that it reads back exactly.
+  s.Unit = "micron";
+  s.Spacing = 0.1 + 0.2;
+  EXPECT_EQ(ParseImageJDescription(FormatImageJDescription(s)).Spacing, 0.1 + 0.2);
+}
+
+TEST(ConfocalImageJ, ReadsTifffilesIJMetadata)
+{
+  // tifffile stored Labels ["DAPI", "GFP"] in the IJMetadata tag of this (little-endian) file.
+  TiffStructure t;
+  ASSERT_EQ(ReadTiffStructure(Fixture("ij_hyperstack.tif"), t), "");
+  ImageJMetadata m;
+  ASSERT_TRUE(ParseImageJMetadata(t.Pages[0].IJMetadata, t.Pages[0].IJMetadataByteCounts, m));
+  EXPECT_EQ(m.Labels, (std::vector<std::string>{ "DAPI", "GFP" }));
+  EXPECT_FALSE(ParseImageJMetadata({ 1, 2, 3, 4, 5 }, { 5 }, m));
+}
+
+TEST(ConfocalOmeXml, ParsesTheFirstImage)
+{
+  const std::string xml =
+    "<?xml version=\"1.0\"?><!-- a comment <Pixels SizeX='1'/> -->"
+    "<ome:OME xmlns:ome=\"http://www.openmicroscopy.org/Schemas/OME/2016-06\">"
+    "<ome:Image ID=\"Image:0\" Name=\"cell &amp; nucleus\">"
+    "<ome:Pixels DimensionOrder='XYZCT' Type=\"uint16\" SizeX=\"64\" SizeY=\"32\" SizeZ=\"10\" "
+    "SizeC=\"2\" SizeT=\"1\" PhysicalSizeX=\"0.1\" PhysicalSizeXUnit=\"nm\" "
+    "PhysicalSizeZ=\"0.5\">"
+    "<ome:Channel ID=\"Channel:0:0\" Name=\"DAPI\" SamplesPerPixel=\"1\"/>"
+    "<ome:Channel ID=\"Channel:0:1\" Name=\"&#947;-tubulin\" SamplesPerPixel=\"1\">"
+    "<ome:LightPath/></ome:Channel>"
+    "<ome:TiffData IFD=\"0\" PlaneCount=\"20\"><ome:UUID FileName=\"cells.ome.tif\">urn:x"
+    "</ome:UUID></ome:TiffData></ome:Pixels></ome:Image>"
+    "<ome:Image ID=\"Image:1\"><ome:Pixels SizeX=\"8\" SizeY=\"8\" DimensionOrder=\"XYCZT\"/>"
+    "</ome:Image></ome:OME>";
+  OmeMetadata ome;
+  ASSERT_EQ(ParseOmeXml(xml, ome), "");
+  EXPECT_TRUE(ome.IsOme);
+  EXPECT_EQ(ome.NumberOfImages, 2);
+  EXPECT_EQ(ome.ImageName, "cell & nucleus");
+  const OmePixels& p = ome.Pixels;
+  EXPECT_EQ(p.SizeX, 64);
+  EXPECT_EQ(p.SizeY, 32);
+  EXPECT_EQ(p.SizeZ, 10);
+  EXPECT_EQ(p.SizeC, 2);
+  EXPECT_EQ(p.DimensionOrder, "XYZCT");
+  EXPECT_EQ(p.PhysicalSizeX, 0.1);
+  EXPECT_EQ(p.PhysicalSizeXUnit, "nm");
+  EXPECT_EQ(p.PhysicalSizeY, 0.0);
+  EXPECT_EQ(p.PhysicalSizeZUnit, "\xc2\xb5m"); // the default
+  ASSERT_EQ(p.Channels.size(), 2u);
+  EXPECT_EQ(p.Channels[1].Name, "\xce\xb3-tubulin");
+  ASSERT_EQ(p.TiffData.size(), 1u);
+  EXPECT_EQ(p.TiffData[0].PlaneCount, 20);
+  EXPECT_EQ(p.TiffData[0].FileName, "cells.ome.tif");
+
+  OmeMetadata notOme;
+  EXPECT_EQ(ParseOmeXml("<svg width='3'/>", notOme), "");
+  EXPECT_FALSE(notOme.IsOme);
+  EXPECT_NE(ParseOmeXml("<OME><Image><Pixels SizeX='2' SizeY='2' DimensionOrder='XYZZT'/>"
+                        "</Image></OME>",
+              notOme)
+              .find("DimensionOrder"),
+    std::string::npos);
+  EXPECT_NE(
+    ParseOmeXml("<OME><Image ID='a'>", notOme).find("no Image with a Pixels"), std::string::npos);
+}
+
+TEST(ConfocalOmeXml, PlacesPlanesByDimensionOrderAndTiffData)
+{
+  OmePixels p;
+  p.SizeZ = 3;
+  p.SizeC = 2;
+  p.SizeT = 2;
+  std::vector<int> page;
+  // XYZCT: z fastest, then c, then t: plane (c, z, t) is page z + 3 c + 6 t.
+  p.DimensionOrder = "XYZCT";
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  for (int t = 0; t < 2; ++t)
+    for (int z = 0; z < 3; ++z)
+      for (int c = 0; c < 2; ++c)
+      {
+        EXPECT_EQ(page[static_cast<std::size_t>(c + 2 * (z + 3 * t))], z + 3 * c + 6 * t);
+      }
+  // XYCZT: c fastest: page c + 2 z + 6 t.
+  p.DimensionOrder = "XYCZT";
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  EXPECT_EQ(page[1 + 2 * (2 + 3 * 1)], 1 + 2 * 2 + 6 * 1);
+  // XYTZC: t fastest: page t + 2 z + 6 c.
+  p.DimensionOrder = "XYTZC";
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  EXPECT_EQ(page[1 + 2 * (2 + 3 * 0)], 0 + 2 * 2 + 6 * 1);
+  // The page count must agree.
+  EXPECT_EQ(MapOmePlanes(p, 2, 11, "f.tif", page),
+    "OME-XML describes 12 planes (SizeC=2, SizeZ=3, SizeT=2) but the file has 11 pages");
+  // TiffData: two blocks, the second starting at t = 1, stored first in the file.
+  p.DimensionOrder = "XYZCT";
+  OmeTiffData a, b;
+  a.HasIFD = true;
+  a.IFD = 6;
+  a.PlaneCount = 6;
+  b.HasIFD = true;
+  b.IFD = 0;
+  b.FirstT = 1;
+  b.PlaneCount = 6;
+  p.TiffData = { a, b };
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  EXPECT_EQ(page[0], 6);                   // c 0, z 0, t 0
+  EXPECT_EQ(page[0 + 2 * (0 + 3 * 1)], 0); // c 0, z 0, t 1
+  b.PlaneCount = 5;                        // leaves plane (c 1, z 2, t 1) without a page
+  p.TiffData = { a, b };
+  EXPECT_NE(MapOmePlanes(p, 2, 12, "f.tif", page).find("maps no page to plane c=1 z=2 t=1"),
+    std::string::npos);
+  b.FileName = "other.ome.tif";
+  p.TiffData = { a, b };
+  EXPECT_NE(
+    MapOmePlanes(p, 2, 12, "/d/f.tif", page).find("multi-file OME-TIFF"), std::string::npos);
+}
+
+TEST(ConfocalFileSeries, NaturalOrder)
+{
+  std::vector<std::string> names = { "slice10.tif", "slice2.tif", "slice1.tif", "Slice3.tif",
+    "slice02.tif", "a/slice9.tif" };
+  NaturalSort(names);
+  EXPECT_EQ(names,
+    (std::vector<std::string>{
+      "Slice3.tif", "a/slice9.tif", "slice1.tif", "slice02.tif", "slice2.tif", "slice10.tif" }));
+  EXPECT_TRUE(NaturalLess("z_2_c1", "z_10_c0"));
+  EXPECT_FALSE(NaturalLess("x", "x"));
+}
+
+TEST(ConfocalFileSeries, ExpandsPatterns)
+{
+  std::vector<std::string> names;
+  ASSERT_EQ(ExpandFilePattern("/d/slice_%03d.tif", 8, 11, names), "");
+  EXPECT_EQ(names,
+    (std::vector<std::string>{
+      "/d/slice_008.tif", "/d/slice_009.tif", "/d/slice_010.tif", "/d/slice_011.tif" }));
+  ASSERT_EQ(ExpandFilePattern("100%%_z%d.tif", 9, 10, names), "");
+  EXPECT_EQ(names, (std::vector<std::string>{ "100%_z9.tif", "100%_z10.tif" }));
+  ASSERT_EQ(ExpandFilePattern("z%-3i|", -1, -1, names), "");
+  EXPECT_EQ(names[0], "z-1 |");
+  EXPECT_NE(ExpandFilePattern("%s.tif", 0, 1, names).find("other than %d"), std::string::npos);
+  EXPECT_NE(ExpandFilePattern("a.tif", 0, 1, names).find("exactly one"), std::string::npos);
+  EXPECT_NE(ExpandFilePattern("%d_%d.tif", 0, 1, names).find("exactly one"), std::string::npos);
+  EXPECT_NE(ExpandFilePattern("%d.tif", 3, 2, names).find("empty"), std::string::npos);
+}
+
+TEST(ConfocalFileSeries, FindsGaps)
+{
+  EXPECT_EQ(FindSeriesGap({ "s_08.tif", "s_09.tif", "s_10.tif" }), 0u);
+  EXPECT_EQ(FindSeriesGap({ "s_1.tif", "s_2.tif", "s_4.tif", "s_5.tif" }), 2u);
+  EXPECT_EQ(FindSeriesGap({ "red.tif", "green.tif" }), 0u); // not numbered
+  EXPECT_EQ(FindSeriesGap({ "a_1.tif", "b_3.tif" }), 0u);   // not one series
+  EXPECT_EQ(FindSeriesGap({ "c1_z1.tif", "c1_z2.tif", "c1_z3.tif" }), 0u);
+}
+
+TEST(ConfocalTiffStructure, PagesOfThirdPartyFiles)
+{
+  TiffStructure t;
+  ASSERT_EQ(ReadTiffStructure(Data("_blobs_3d_fiji_skeleton.tif"), t), "");
+  EXPECT_TRUE(t.BigEndian);
+  EXPECT_FALSE(t.BigTiff);
+  ASSERT_EQ(t.Pages.size(), 30u);
+  EXPECT_EQ(t.Pages[29].Width, 32u);
+  EXPECT_EQ(t.Pages[29].Height, 32u);
+  EXPECT_EQ(t.Pages[0].BitsPerSample, 8);
+  EXPECT_EQ(t.Pages[0].ImageDescription.rfind("ImageJ=1.53c\nimages=30\nslices=30\n", 0), 0u);
+
+  ASSERT_EQ(ReadTiffStructure(Data("multipage_rgb.tif"), t), "");
+  ASSERT_EQ(t.Pages.size(), 2u);
+  EXPECT_EQ(t.Pages[1].SamplesPerPixel, 3);
+  EXPECT_EQ(t.Pages[1].PlanarConfiguration, 2);
+  EXPECT_EQ(t.Pages[1].SampleFormat, 3);
+  EXPECT_EQ(t.Pages[1].BitsPerSample, 64);
+  EXPECT_EQ(DescribeSampleType(t.Pages[1]), "float64");
+
+  ASSERT_EQ(ReadTiffStructure(Data("multipage.tif"), t), "");
+  EXPECT_TRUE(t.Pages[0].HasResolution);
+  EXPECT_EQ(t.Pages[0].XResolution, 72.0);
+  EXPECT_EQ(t.Pages[0].ResolutionUnit, 2);
+
+  ASSERT_EQ(ReadTiffStructure(Fixture("plain_bigtiff.tif"), t), "");
+  EXPECT_TRUE(t.BigTiff);
+  EXPECT_EQ(t.Pages.size(), 3u);
+  ASSERT_EQ(ReadTiffStructure(Fixture("plain_tiles_be_float.tif"), t), "");
+  EXPECT_TRUE(t.Pages[0].Tiled);
+  EXPECT_EQ(t.Pages[0].DataBlocks, 9u); // ceil(45 / 16) * ceil(37 / 16)
+}
+
+TEST(ConfocalTiffStructure, Rationals)
+{
+  std::uint32_t n = 0, d = 0;
+  ToTiffRational(1 / 0.3, n, d);
+  EXPECT_EQ(n, 3333333333u);
+  EXPECT_EQ(d, 1000000000u);
+  ToTiffRational(1 / 1.24, n, d);
+  EXPECT_EQ(n, 1000000000u);
+  EXPECT_EQ(d, 1240000000u);
+  ToTiffRational(5.0, n, d);
+  EXPECT_EQ(static_cast<double>(n) / d, 5.0);
+  ToTiffRational(0.0, n, d);
+  EXPECT_EQ(n, 1u);
+  EXPECT_EQ(d, 1u);
+}
+
+namespace
+{
+TiffPage GreyPage(std::uint32_t w, std::uint32_t h, std::uint16_t bits = 16)
+{
+  TiffPage p;
+  p.Width = w;
+  p.Height = h;
+  p.BitsPerSample = bits;
+  p.Photometric = 1;
+  return p;
+}
+} // namespace
+
+TEST(ConfocalStackLayout, ImageJDescriptionThatDoesNotAddUpIsAPlainStack)
+{
+  TiffStructure t;
+  for (int k = 0; k < 6; ++k)
+  {
+    t.Pages.push_back(GreyPage(4, 3));
+  }
+  t.Pages[0].ImageDescription = "ImageJ=1.53t\nimages=6\nchannels=4\nslices=2\n";
+  StackLayout layout;
+  ASSERT_EQ(BuildStackLayout({ t }, { "s.tif" }, layout), "");
+  EXPECT_EQ(layout.Slices, 6);
+  EXPECT_EQ(layout.PageChannels, 1);
+  ASSERT_EQ(layout.Warnings.size(), 1u);
+  EXPECT_NE(layout.Warnings[0].find("do not make images=6"), std::string::npos);
+}
+
+TEST(ConfocalStackLayout, CalibrationPriority)
+{
+  // OME-XML beats the ImageJ-like resolution tags; ImageJ's unit beats ResolutionUnit.
+  TiffStructure t;
+  t.Pages.push_back(GreyPage(4, 3));
+  t.Pages[0].HasResolution = true;
+  t.Pages[0].XResolution = 2.0;
+  t.Pages[0].YResolution = 4.0;
+  t.Pages[0].ResolutionUnit = 3; // cm: 5000 um x 2500 um, z = x
+  StackLayout layout;
+  ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
+  EXPECT_EQ(layout.SpacingSource, "TIFF resolution tags");
+  EXPECT_EQ(layout.Spacing[0], 5000.0);
+  EXPECT_EQ(layout.Spacing[1], 2500.0);
+  EXPECT_EQ(layout.Spacing[2], 5000.0);
+
+  t.Pages[0].ImageDescription = "ImageJ=1.53t\nunit=nm\nspacing=300\n";
+  ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
+  EXPECT_EQ(layout.SpacingSource, "ImageJ");
+  EXPECT_DOUBLE_EQ(layout.Spacing[0], 0.5e-3);
+  EXPECT_DOUBLE_EQ(layout.Spacing[1], 0.25e-3);
+  EXPECT_DOUBLE_EQ(layout.Spacing[2], 0.3);
+
+  // ImageJ without a unit takes the ResolutionUnit (cm) for x, y and spacing=.
+  t.Pages[0].ImageDescription = "ImageJ=1.53t\nspacing=0.01\n";
+  ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
+  EXPECT_DOUBLE_EQ(layout.Spacing[2], 100.0);
+
+  t.Pages[0].ImageDescription =
+    "<OME><Image><Pixels SizeX='4' SizeY='3' DimensionOrder='XYZCT' PhysicalSizeX='0.2' "
+    "PhysicalSizeZ='1' PhysicalSizeZUnit='mm'/></Image></OME>";
+  ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
+  EXPECT_EQ(layout.SpacingSource, "OME-XML");
+  EXPECT_DOUBLE_EQ(layout.Spacing[0], 0.2);
+  EXPECT_DOUBLE_EQ(layout.Spacing[1], 0.2); // Y missing: equal to X
+  EXPECT_DOUBLE_EQ(layout.Spacing[2], 1000.0);
+
+  // ImageJ with unit=pixel is uncalibrated even with resolution tags.
+  t.Pages[0].ImageDescription = "ImageJ=1.53t\nunit=pixel\n";
+  t.Pages[0].ResolutionUnit = 1;
+  ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
+  EXPECT_EQ(layout.SpacingUnit, "pixel");
+  EXPECT_EQ(layout.Spacing[0], 1.0);
+}
+
+TEST(ConfocalStackLayout, SignificantBitsFromImageJRange)
+{
+  TiffStructure t;
+  t.Pages.push_back(GreyPage(4, 3));
+  t.Pages[0].ImageDescription = "ImageJ=1.53t\nmin=0.0\nmax=1023.0\n";
+  StackLayout layout;
+  ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
+  EXPECT_EQ(layout.SignificantBits, 10);
+  t.Pages[0].ImageDescription = "ImageJ=1.53t\nmin=0.0\nmax=3000.0\n"; // a display choice
+  ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
+  EXPECT_EQ(layout.SignificantBits, 16);
+}
