@@ -1,1 +1,18 @@
-# Example programs
+# Example programs. The command-line helpers they share live in Common/.
+add_library(confocal_program_support STATIC
+  Common/confocalCommandLine.cxx
+  Common/confocalProgramSupport.cxx)
+target_include_directories(confocal_program_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/Common")
+target_link_libraries(confocal_program_support
+  PUBLIC  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+  PRIVATE OpenImageIO::OpenImageIO confocal_warnings)
+
+# confocal-render: the command line users live in.
+add_executable(confocal-render
+  ConfocalRender/confocal-render.cxx
+  ConfocalRender/confocalRenderOptions.cxx)
+target_compile_definitions(confocal-render PRIVATE "CONFOCALDVR_VERSION=\"${PROJECT_VERSION}\"")
+target_link_libraries(confocal-render PRIVATE
+  confocal_program_support confocal_warnings
+  ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering)
+install(TARGETS confocal-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

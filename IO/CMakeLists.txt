@@ -9,6 +9,7 @@ set(classes
 # the TIFF directory walker, ImageJ and OME-XML metadata, units, file series, page placement.
 set(nowrap_classes
   vtkConfocalStackMetadata
+  vtkConfocalThreads
   confocalFileSeries
   confocalImageJ
   confocalOmeXml

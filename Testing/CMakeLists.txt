@@ -25,8 +25,8 @@ set_tests_properties(fixtures.write PROPERTIES FIXTURES_SETUP tiff_fixtures)
 # Builds one GoogleTest executable and registers each of its tests with CTest.
 function (confocal_add_gtest name)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBRARIES;FIXTURES;LABELS" ${ARGN})
-  add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main confocal_warnings
+  add_executable(${name} ${arg_SOURCES} "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/Common/confocalTestMain.cxx")
+  target_link_libraries(${name} PRIVATE GTest::gtest confocal_warnings ConfocalDVR::IO
     ${arg_LIBRARIES})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/Common")
   target_compile_definitions(${name} PRIVATE

@@ -1,0 +1,237 @@
+#include "confocalCommandLine.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace confocal
+{
+
+CommandLine::CommandLine(std::string program, std::string synopsis, std::string description)
+  : ProgramName(std::move(program))
+  , Synopsis(std::move(synopsis))
+  , Description(std::move(description))
+{
+}
+
+void CommandLine::AddOption(const std::string& name, const std::string& alias,
+  const std::string& metavar, const std::string& help, std::function<void(const std::string&)> set)
+{
+  Entry entry;
+  entry.Name = name;
+  entry.Alias = alias;
+  entry.Metavar = metavar;
+  entry.Help = help;
+  entry.TakesValue = true;
+  entry.Set = std::move(set);
+  this->Entries.push_back(std::move(entry));
+}
+
+void CommandLine::AddFlag(const std::string& name, const std::string& alias,
+  const std::string& help, std::function<void()> set)
+{
+  Entry entry;
+  entry.Name = name;
+  entry.Alias = alias;
+  entry.Help = help;
+  entry.Set = [set = std::move(set)](const std::string&) { set(); };
+  this->Entries.push_back(std::move(entry));
+}
+
+void CommandLine::AddSection(const std::string& title)
+{
+  Entry entry;
+  entry.Name = title;
+  entry.IsSection = true;
+  this->Entries.push_back(std::move(entry));
+}
+
+const CommandLine::Entry* CommandLine::Find(const std::string& name) const
+{
+  for (const Entry& entry : this->Entries)
+  {
+    if (!entry.IsSection && (entry.Name == name || (!entry.Alias.empty() && entry.Alias == name)))
+    {
+      return &entry;
+    }
+  }
+  return nullptr;
+}
+
+std::vector<std::string> CommandLine::Parse(int argc, const char* const* argv) const
+{
+  std::vector<std::string> positional;
+  bool optionsEnded = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    std::string argument = argv[i];
+    if (optionsEnded || argument.size() < 2 || argument[0] != '-')
+    {
+      positional.push_back(argument);
+      continue;
+    }
+    if (argument == "--")
+    {
+      optionsEnded = true;
+      continue;
+    }
+    std::string value;
+    bool hasInlineValue = false;
+    const std::size_t equals = argument.find('=');
+    if (argument.rfind("--", 0) == 0 && equals != std::string::npos)
+    {
+      value = argument.substr(equals + 1);
+      argument = argument.substr(0, equals);
+      hasInlineValue = true;
+    }
+    const Entry* entry = this->Find(argument);
+    if (!entry)
+    {
+      throw UsageError("unknown option '" + argument + "' (see --help)");
+    }
+    if (entry->TakesValue)
+    {
+      if (!hasInlineValue)
+      {
+        if (i + 1 >= argc)
+        {
+          throw UsageError("option " + entry->Name + " needs a value " + entry->Metavar);
+        }
+        value = argv[++i];
+      }
+    }
+    else if (hasInlineValue)
+    {
+      throw UsageError("option " + entry->Name + " takes no value");
+    }
+    entry->Set(value);
+  }
+  return positional;
+}
+
+std::string CommandLine::Help() const
+{
+  std::ostringstream text;
+  text << "usage: " << this->ProgramName << " " << this->Synopsis << "\n\n"
+       << this->Description << "\n";
+  for (const Entry& entry : this->Entries)
+  {
+    if (entry.IsSection)
+    {
+      text << "\n" << entry.Name << ":\n";
+      continue;
+    }
+    std::string head = "  " + entry.Name;
+    if (!entry.Alias.empty())
+    {
+      head = "  " + entry.Alias + ", " + entry.Name;
+    }
+    if (entry.TakesValue)
+    {
+      head += " " + entry.Metavar;
+    }
+    // Help text starts in column 30, continuation lines are indented likewise.
+    const std::string indent(30, ' ');
+    text << head;
+    if (head.size() + 2 > indent.size())
+    {
+      text << "\n" << indent;
+    }
+    else
+    {
+      text << std::string(indent.size() - head.size(), ' ');
+    }
+    for (char c : entry.Help)
+    {
+      text << c;
+      if (c == '\n')
+      {
+        text << indent;
+      }
+    }
+    text << "\n";
+  }
+  if (!this->Epilog.empty())
+  {
+    text << "\n" << this->Epilog << "\n";
+  }
+  return text.str();
+}
+
+double ParseNumber(const std::string& text, const std::string& what)
+{
+  errno = 0;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+  {
+    throw UsageError(what + ": '" + text + "' is not a finite number");
+  }
+  return value;
+}
+
+int ParseInteger(const std::string& text, const std::string& what)
+{
+  errno = 0;
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE ||
+    value < -2147483647L || value > 2147483647L)
+  {
+    throw UsageError(what + ": '" + text + "' is not an integer");
+  }
+  return static_cast<int>(value);
+}
+
+std::vector<std::string> SplitList(const std::string& text, char separator)
+{
+  std::vector<std::string> items;
+  std::string item;
+  std::istringstream stream(text);
+  while (std::getline(stream, item, separator))
+  {
+    items.push_back(item);
+  }
+  if (!text.empty() && text.back() == separator)
+  {
+    items.emplace_back();
+  }
+  return items;
+}
+
+std::vector<double> ParseNumbers(
+  const std::string& text, std::size_t count, const std::string& what)
+{
+  std::vector<double> values;
+  for (const std::string& item : SplitList(text))
+  {
+    values.push_back(ParseNumber(item, what));
+  }
+  if ((count > 0 && values.size() != count) || values.empty())
+  {
+    throw UsageError(what + ": expected " + (count > 0 ? std::to_string(count) : "some") +
+      " comma-separated numbers, got '" + text + "'");
+  }
+  return values;
+}
+
+int ParseChoice(
+  const std::string& text, const std::vector<std::string>& choices, const std::string& what)
+{
+  for (std::size_t i = 0; i < choices.size(); ++i)
+  {
+    if (text == choices[i])
+    {
+      return static_cast<int>(i);
+    }
+  }
+  std::string list;
+  for (const std::string& choice : choices)
+  {
+    list += (list.empty() ? "" : "|") + choice;
+  }
+  throw UsageError(what + ": '" + text + "' is not one of " + list);
+}
+
+} // namespace confocal

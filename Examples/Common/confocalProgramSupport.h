@@ -1,0 +1,93 @@
+/**
+ * @file confocalProgramSupport.h
+ * @brief What the example programs share around a VTK pipeline: one-line error messages from
+ * vtkErrorMacro, a terminal progress bar, JSON output, and picture files written atomically
+ * with OpenImageIO.
+ */
+#ifndef confocalProgramSupport_h
+#define confocalProgramSupport_h
+
+#include "vtkCommand.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+class vtkImageData;
+
+namespace confocal
+{
+
+/// A failure the program reports in one line and exits with status 1.
+struct RunError : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/**
+ * Collects the errors of the algorithms it watches instead of letting VTK print them. The
+ * message of vtkErrorMacro ("ERROR: In file, line n\nvtkClass (0x...): text") is reduced to its
+ * text. Check() throws RunError with the first one.
+ */
+class ErrorCollector : public vtkCommand
+{
+public:
+  static ErrorCollector* New() { return new ErrorCollector; }
+  void Watch(vtkAlgorithm* algorithm);
+  void Execute(vtkObject* caller, unsigned long event, void* callData) override;
+  /// Throws RunError if an error was reported; `context` prefixes the message if given.
+  void Check(const std::string& context = std::string()) const;
+  const std::vector<std::string>& GetMessages() const { return this->Messages; }
+
+private:
+  std::vector<std::string> Messages;
+};
+
+/// Draws "label [=====>    ]  45%" on standard error while algorithms progress, when standard
+/// error is a terminal and the bar is enabled.
+class ProgressBar : public vtkCommand
+{
+public:
+  static ProgressBar* New() { return new ProgressBar; }
+  void Watch(vtkAlgorithm* algorithm, const std::string& label);
+  void Execute(vtkObject* caller, unsigned long event, void* callData) override;
+  void SetEnabled(bool enabled) { this->Enabled = enabled; }
+  /// Ends the current line if a bar was drawn.
+  void Finish();
+
+private:
+  bool Enabled = true;
+  bool Drawn = false;
+  int LastPercent = -1;
+  std::vector<std::pair<vtkAlgorithm*, std::string>> Labels;
+};
+
+/// Builds a JSON text by hand: objects, arrays, numbers, strings (escaped).
+class Json
+{
+public:
+  static std::string String(const std::string& text);
+  static std::string Number(double value);
+  static std::string Array(const std::vector<std::string>& items);
+  /// `members` are (key, already-encoded value) pairs, printed in order.
+  static std::string Object(
+    const std::vector<std::pair<std::string, std::string>>& members, int indent = 0);
+};
+
+/**
+ * Writes the "RGB" float picture (3 components in [0, 1], VTK rows bottom-up) as an 8-bit PNG
+ * or a 16-bit TIFF (chosen by the file's extension), top row first. The file appears whole or
+ * not at all: it is written under a temporary name and renamed.
+ */
+void WritePicture(vtkImageData* rgb, const std::string& fileName);
+/// Writes the point scalars of a 2D image unchanged as a 32-bit float TIFF, one channel per
+/// component, top row first, atomically.
+void WriteFloatTiff(vtkImageData* image, const std::string& fileName);
+
+/// The file name's extension in lower case, without the dot ("png", "tif").
+std::string LowerCaseExtension(const std::string& fileName);
+
+} // namespace confocal
+
+#endif
