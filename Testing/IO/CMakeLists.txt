@@ -28,3 +28,16 @@ confocal_add_gtest(TestConfocalIOKernels
   SOURCES   TestConfocalIOKernels.cxx
   LIBRARIES ${io_libraries}
   FIXTURES  tiff_fixtures)
+
+# The ParaView proxy (paraview-plugin/xml/ConfocalReaders.xml) through pvbatch: needs the
+# ConfocalDVR plugin built in this build tree.
+if (ParaView_FOUND)
+  find_program(CONFOCAL_PVBATCH NAMES pvbatch)
+  if (CONFOCAL_PVBATCH)
+    add_test(NAME TestConfocalStackReader.ParaViewProxy
+      COMMAND "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConfocalReaderParaView.py"
+        "$<TARGET_FILE:ConfocalDVR>" "${CONFOCAL_FIXTURES_DIR}")
+    set_tests_properties(TestConfocalStackReader.ParaViewProxy PROPERTIES
+      FIXTURES_REQUIRED tiff_fixtures LABELS paraview)
+  endif ()
+endif ()

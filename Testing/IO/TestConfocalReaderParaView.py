@@ -1,0 +1,116 @@
+"""The ConfocalStackReader proxy of the ParaView plugin, run by pvbatch:
+
+    pvbatch TestConfocalReaderParaView.py PLUGIN FIXTURES_DIR
+
+Loads the plugin, reads fixtures written by write_fixtures.py through the proxy and checks the
+extent, spacing, channels and voxels against the oracles (NAME.raw / NAME.expect, tifffile's
+reading). Prints one line per check and exits 1 if any failed.
+"""
+import os
+import sys
+
+import numpy as np
+from paraview.simple import *  # noqa: F401,F403 (pvbatch's usual namespace)
+from paraview import servermanager
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+PLUGIN, FIXTURES = sys.argv[1], sys.argv[2]
+failures = []
+passed = 0
+
+
+def check(what, ok, detail=''):
+    global passed
+    if ok:
+        passed += 1
+        print(f'ok   {what}')
+    else:
+        failures.append(what)
+        print(f'FAIL {what} {detail}')
+
+
+def oracle(base):
+    """(array T Z C Y X, spacing, channel names) from write_fixtures.py's files."""
+    meta = {}
+    channels = []
+    with open(os.path.join(FIXTURES, base + '.expect'), encoding='utf-8') as f:
+        for line in f:
+            key, _, value = line.rstrip('\n').partition(' ')
+            if key == 'channel':
+                channels.append(value)
+            else:
+                meta[key] = value
+    shape = [int(n) for n in meta['shape'].split()]
+    data = np.fromfile(os.path.join(FIXTURES, base + '.raw'),
+                       dtype=np.dtype(meta['dtype']).newbyteorder('<')).reshape(shape)
+    spacing = [float(s) for s in meta['spacing'].split()]
+    return data, spacing, channels
+
+
+def voxels(image):
+    """The Intensity array as (Z, C, Y, X) with Y in file order (the reader flips rows)."""
+    nx, ny, nz = image.GetDimensions()
+    a = vtk_to_numpy(image.GetPointData().GetArray('Intensity'))
+    a = a.reshape(nz, ny, nx, -1)[:, ::-1]
+    return np.transpose(a, (0, 3, 1, 2))
+
+
+LoadPlugin(PLUGIN, remote=False, ns=globals())
+
+# An ImageJ hyperstack: 2 channels, 3 slices, 2 frames, spacing 0.2 x 0.25 x 1.5 um.
+data, spacing, names = oracle('ij_hyperstack')
+r = ConfocalStackReader(FileName=os.path.join(FIXTURES, 'ij_hyperstack.tif'))
+r.UpdatePipeline()
+extent = list(r.GetDataInformation().GetExtent())
+check('extent', extent == [0, 19, 0, 23, 0, 2], extent)
+image = servermanager.Fetch(r)
+check('spacing', np.allclose(image.GetSpacing(), spacing, rtol=1e-9), image.GetSpacing())
+check('voxels of time point 0', np.array_equal(voxels(image), data[0]))
+r.UpdatePropertyInformation()
+check('channel names', list(r.GetProperty('ChannelNames')) == names,
+      list(r.GetProperty('ChannelNames')))
+check('spacing unit', r.GetProperty('SpacingUnit').GetElement(0) == 'um')
+check('time point range', list(r.GetProperty('TimePointRangeInfo')) == [0, 1])
+check('channel range', list(r.GetProperty('ChannelRangeInfo')) == [-1, 1])
+
+r.TimePoint = 1
+r.Channel = 1
+r.UpdatePipeline()
+image = servermanager.Fetch(r)
+check('Channel and TimePoint', np.array_equal(voxels(image)[:, 0], data[1, :, 1]))
+
+r.OverrideSpacing = 1
+r.DataSpacing = [0.1, 0.1, 0.5]
+r.UpdatePipeline()
+image = servermanager.Fetch(r)
+check('OverrideSpacing', np.allclose(image.GetSpacing(), [0.1, 0.1, 0.5]), image.GetSpacing())
+Delete(r)
+
+# A numbered series through FilePattern and FileRange.
+data, spacing, names = oracle('series/padded')
+p = ConfocalStackReader(FilePattern=os.path.join(FIXTURES, 'series', 'padded_%03d.tif'),
+                        FileRange=[0, 4])
+p.UpdatePipeline()
+image = servermanager.Fetch(p)
+check('pattern extent', list(p.GetDataInformation().GetExtent()) == [0, 8, 0, 6, 0, 4])
+check('pattern voxels', np.array_equal(voxels(image), data[0]))
+Delete(p)
+
+# Several files given as FileName form a series, in natural order.
+data, spacing, names = oracle('series/slice')
+files = [os.path.join(FIXTURES, 'series', f'slice_{k}.tif') for k in (11, 2, 0, 1, 3, 4, 5, 6,
+                                                                       7, 8, 9, 10)]
+s = ConfocalStackReader(FileName=files)
+s.UpdatePipeline()
+image = servermanager.Fetch(s)
+check('file list voxels', np.array_equal(voxels(image), data[0]))
+check('file list spacing', np.allclose(image.GetSpacing(), spacing), image.GetSpacing())
+Delete(s)
+
+# The reader factory knows the extensions.
+factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
+check('reader factory', factory.CanReadFile(os.path.join(FIXTURES, 'ome_xyczt_um.ome.tif'),
+                                            servermanager.ActiveConnection.Session))
+
+print(f'{passed} passed, {len(failures)} failed')
+sys.exit(1 if failures else 0)
