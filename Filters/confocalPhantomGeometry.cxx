@@ -236,7 +236,9 @@ Shape Shape::MakeEllipsoid(const Vec3& center, const Vec3& semiAxes, const Mat3&
 
 Shape Shape::MakeSphere(const Vec3& center, double radius)
 {
-  return MakeEllipsoid(center, { radius, radius, radius }, IdentityMatrix);
+  Shape shape = MakeEllipsoid(center, { radius, radius, radius }, IdentityMatrix);
+  shape.Radius = radius;
+  return shape;
 }
 
 Shape Shape::MakeBox(const Vec3& center, const Vec3& halfSize, const Mat3& rotation)

@@ -55,6 +55,7 @@ public:
   const Vec3& GetHalfSize() const { return this->HalfSize; }
   const Mat3& GetRotation() const { return this->Rotation; }
   const Vec3& GetEnd() const { return this->End; }
+  /// Capsule radius, or the radius of a sphere made by MakeSphere() (0 for other shapes).
   double GetRadius() const { return this->Radius; }
   /// Axis-aligned bounding box.
   const Vec3& GetLower() const { return this->Lower; }

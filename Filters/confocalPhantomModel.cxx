@@ -1243,7 +1243,8 @@ void PhantomModel::GenerateRows(
   }
 
   // Along y (row j reads fine rows (j - firstRow) * sy + u), then noise and quantisation.
-  const std::uint64_t seedKey = Mix64(p.Seed ^ 0xBB67AE8584CAA73BULL);
+  const std::uint64_t seedKey =
+    Mix64(Mix64(p.Seed ^ 0xBB67AE8584CAA73BULL) + p.NoiseRealization * 0x3C6EF372FE94F82BULL);
   const size_t outRow = static_cast<size_t>(nx) * ch;
   float* tmp = ws.Row.data();
   for (size_t c = 0; c < ch; ++c)

@@ -95,7 +95,10 @@ struct PhantomParameters
   double SNR = 8;         ///< Signal / noise standard deviation at density 1
   double ReadNoise = 2;   ///< counts, standard deviation of the Gaussian read-out noise
   bool Noise = true;      ///< false: the clean volume
-  std::uint64_t Seed = 1;
+  std::uint64_t Seed = 1; ///< geometry and noise
+  /// Independent noise draws of the same geometry: the noise streams depend on (Seed,
+  /// NoiseRealization), the geometry on Seed only.
+  std::uint64_t NoiseRealization = 0;
 };
 
 /// Names of the presets: paramecium-18, tobacco-100, paramecium-56, euplotes-2x27, sphere,

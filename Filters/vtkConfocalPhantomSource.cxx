@@ -192,6 +192,7 @@ confocal::PhantomParameters vtkConfocalPhantomSource::GetParameters() const
   p.ReadNoise = this->ReadNoise;
   p.Noise = this->Noise != 0;
   p.Seed = static_cast<std::uint64_t>(this->Seed);
+  p.NoiseRealization = static_cast<std::uint64_t>(this->NoiseRealization);
   return p;
 }
 
@@ -226,6 +227,8 @@ void vtkConfocalPhantomSource::SetParameters(const confocal::PhantomParameters& 
   this->ReadNoise = p.ReadNoise;
   this->Noise = p.Noise ? 1 : 0;
   this->Seed = static_cast<int>(std::min<std::uint64_t>(p.Seed, VTK_INT_MAX));
+  this->NoiseRealization =
+    static_cast<int>(std::min<std::uint64_t>(p.NoiseRealization, VTK_INT_MAX));
   this->Modified();
 }
 
@@ -415,4 +418,5 @@ void vtkConfocalPhantomSource::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ReadNoise: " << this->ReadNoise << " counts\n";
   os << indent << "Noise: " << (this->Noise ? "On" : "Off") << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "NoiseRealization: " << this->NoiseRealization << "\n";
 }

@@ -212,6 +212,12 @@ public:
   ///@}
 
   ///@{
+  /// Independent noise draws over the same geometry and clean volume (0..VTK_INT_MAX).
+  vtkSetClampMacro(NoiseRealization, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NoiseRealization, int);
+  ///@}
+
+  ///@{
   /**
    * Ground truth of the current parameters (the scene is rebuilt when they change).
    * GetCellEllipsoid(): centre (um), semi-axes (um) and rotation (row-major; column j is the
@@ -272,6 +278,7 @@ protected:
   double ReadNoise;
   vtkTypeBool Noise;
   int Seed;
+  int NoiseRealization;
 
 private:
   vtkConfocalPhantomSource(const vtkConfocalPhantomSource&) = delete;
