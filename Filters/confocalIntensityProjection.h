@@ -54,10 +54,34 @@ struct ProjectionLayout
   std::size_t OutputHeight() const { return this->Dimensions[this->AxisV()]; }
 };
 
-/// The accumulator type of a sum: 64-bit integers for integer data, double otherwise.
+/// The accumulator of a sum that can never overflow: 64-bit integers for integer data, double
+/// otherwise.
 template <typename T>
 using ProjectionSum = std::conditional_t<std::is_integral<T>::value,
   std::conditional_t<std::is_signed<T>::value, std::int64_t, std::uint64_t>, double>;
+
+/// A 32-bit accumulator for integer data of at most 16 bits; exact while SumFitsIn32Bits().
+template <typename T>
+using ProjectionNarrowSum =
+  std::conditional_t<std::is_signed<T>::value, std::int32_t, std::uint32_t>;
+
+/// Whether `slabLength` values of type T always sum without overflow in ProjectionNarrowSum<T>.
+/// Narrow accumulators let the compiler vectorise the widening additions (4x fewer bytes).
+template <typename T>
+constexpr bool SumFitsIn32Bits(std::size_t slabLength)
+{
+  if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
+  {
+    using N = ProjectionNarrowSum<T>;
+    const auto largest = static_cast<std::uint64_t>(std::max<std::int64_t>(
+      std::numeric_limits<T>::max(), -std::int64_t(std::numeric_limits<T>::lowest())));
+    return slabLength * largest <= static_cast<std::uint64_t>(std::numeric_limits<N>::max());
+  }
+  else
+  {
+    return false;
+  }
+}
 
 /// The output type of each mode: the input type for FIP and MIP, double for SIP and AIP.
 template <typename T, ProjectionMode Mode>
@@ -66,10 +90,13 @@ using ProjectionOutput =
 
 namespace detail
 {
-// Folds `count` contiguous values into the accumulators (one per value).
+// Folds `count` contiguous values into as many accumulators; for FIP returns the number of
+// new hits.
 template <ProjectionMode Mode, typename T, typename A>
-inline void FoldRow(const T* row, std::size_t count, A* acc, unsigned char* found, double threshold)
+inline std::size_t FoldRow(
+  const T* row, std::size_t count, A* acc, unsigned char* found, double threshold)
 {
+  std::size_t hits = 0;
   if constexpr (Mode == ProjectionMode::Maximum)
   {
     for (std::size_t k = 0; k < count; ++k)
@@ -85,6 +112,7 @@ inline void FoldRow(const T* row, std::size_t count, A* acc, unsigned char* foun
       {
         acc[k] = static_cast<A>(row[k]);
         found[k] = 1;
+        ++hits;
       }
     }
   }
@@ -95,23 +123,65 @@ inline void FoldRow(const T* row, std::size_t count, A* acc, unsigned char* foun
       acc[k] += static_cast<A>(row[k]);
     }
   }
+  return hits;
 }
 
-template <ProjectionMode Mode, typename T>
-using Accumulator =
-  std::conditional_t<Mode == ProjectionMode::Sum || Mode == ProjectionMode::Average,
-    ProjectionSum<T>, T>;
+// Reduces the values row[0], row[stride], ... (`count` of them, in walking order).
+template <ProjectionMode Mode, typename T, typename A>
+inline A ReduceStrided(const T* row, std::ptrdiff_t stride, std::size_t count, double threshold);
 
-template <ProjectionMode Mode, typename T>
-inline Accumulator<Mode, T> InitialValue()
+// The same for contiguous values (one channel, walked forwards): a loop the compiler vectorises.
+template <ProjectionMode Mode, typename T, typename A>
+inline A ReduceContiguous(const T* row, std::size_t count, double threshold)
 {
-  if constexpr (Mode == ProjectionMode::Maximum)
+  if constexpr (Mode == ProjectionMode::First)
   {
-    return std::numeric_limits<T>::lowest();
+    return ReduceStrided<Mode, T, A>(row, 1, count, threshold);
   }
   else
   {
-    return Accumulator<Mode, T>(0);
+    A result = Mode == ProjectionMode::Maximum ? std::numeric_limits<A>::lowest() : A(0);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      result = Mode == ProjectionMode::Maximum ? std::max(result, static_cast<A>(row[i]))
+                                               : result + static_cast<A>(row[i]);
+    }
+    return result;
+  }
+}
+
+template <ProjectionMode Mode, typename T, typename A>
+inline A ReduceStrided(const T* row, std::ptrdiff_t stride, std::size_t count, double threshold)
+{
+  if constexpr (Mode == ProjectionMode::Maximum)
+  {
+    A result = std::numeric_limits<A>::lowest();
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      result = std::max(result, static_cast<A>(row[static_cast<std::ptrdiff_t>(i) * stride]));
+    }
+    return result;
+  }
+  else if constexpr (Mode == ProjectionMode::First)
+  {
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      const T value = row[static_cast<std::ptrdiff_t>(i) * stride];
+      if (static_cast<double>(value) > threshold)
+      {
+        return static_cast<A>(value);
+      }
+    }
+    return A(0);
+  }
+  else
+  {
+    A result = 0;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      result += static_cast<A>(row[static_cast<std::ptrdiff_t>(i) * stride]);
+    }
+    return result;
   }
 }
 } // namespace detail
@@ -120,66 +190,81 @@ inline Accumulator<Mode, T> InitialValue()
  * Projects output rows [vBegin, vEnd) of `layout` from `volume` into `output`, which holds
  * OutputWidth() * OutputHeight() * Components values of ProjectionOutput<T, Mode>.
  * `threshold` is used by FIP only: values strictly above it count as hits (compared in double,
- * which holds every value of the supported types exactly).
+ * which holds every value of the supported types exactly). `A` is the accumulator: T for FIP
+ * and MIP; for SIP and AIP ProjectionSum<T>, or ProjectionNarrowSum<T> when
+ * SumFitsIn32Bits<T>(slab length).
  */
-template <ProjectionMode Mode, typename T>
+template <ProjectionMode Mode, typename T, typename A>
 void ProjectRows(const T* volume, const ProjectionLayout& layout, double threshold,
   bool fromHighEnd, ProjectionOutput<T, Mode>* output, std::size_t vBegin, std::size_t vEnd)
 {
-  using A = detail::Accumulator<Mode, T>;
   const std::size_t nx = layout.Dimensions[0];
   const std::size_t ny = layout.Dimensions[1];
   const std::size_t nc = layout.Components;
   const std::size_t rowValues = layout.OutputWidth() * nc;
   const std::size_t slab = layout.SlabLength();
-
-  std::vector<A> acc(rowValues);
-  std::vector<unsigned char> found(Mode == ProjectionMode::First ? rowValues : 0);
-  // The slab indices in walking order (FIP depends on it; the other modes do not).
-  auto sliceAt = [&](std::size_t step)
-  { return fromHighEnd ? layout.SlabEnd - step : layout.SlabBegin + step; };
-
-  for (std::size_t v = vBegin; v < vEnd; ++v)
+  const A initial = Mode == ProjectionMode::Maximum ? std::numeric_limits<A>::lowest() : A(0);
+  auto store = [&](ProjectionOutput<T, Mode>* out, A value)
   {
-    std::fill(acc.begin(), acc.end(), detail::InitialValue<Mode, T>());
-    std::fill(found.begin(), found.end(), static_cast<unsigned char>(0));
-    if (layout.Axis == 0)
+    if constexpr (Mode == ProjectionMode::Average)
     {
-      // Columns run along rows of the volume: reduce each row (y = u, z = v) over x.
-      for (std::size_t y = 0; y < ny; ++y)
-      {
-        const T* row = volume + (v * ny + y) * nx * nc;
-        for (std::size_t step = 0; step < slab; ++step)
-        {
-          detail::FoldRow<Mode>(row + sliceAt(step) * nc, nc, acc.data() + y * nc,
-            found.empty() ? nullptr : found.data() + y * nc, threshold);
-        }
-      }
+      *out = static_cast<double>(value) / static_cast<double>(slab);
     }
     else
     {
-      // Columns cross rows of the volume: fold whole rows (x = u) into the accumulators.
-      for (std::size_t step = 0; step < slab; ++step)
+      *out = static_cast<ProjectionOutput<T, Mode>>(value);
+    }
+  };
+
+  if (layout.Axis == 0)
+  {
+    // Columns run along rows of the volume: reduce each row (y = u, z = v) over x, per channel.
+    const std::size_t first = fromHighEnd ? layout.SlabEnd : layout.SlabBegin;
+    const std::ptrdiff_t stride =
+      fromHighEnd ? -static_cast<std::ptrdiff_t>(nc) : static_cast<std::ptrdiff_t>(nc);
+    for (std::size_t v = vBegin; v < vEnd; ++v)
+    {
+      for (std::size_t y = 0; y < ny; ++y)
       {
-        const std::size_t w = sliceAt(step);
-        const std::size_t y = layout.Axis == 1 ? w : v;
-        const std::size_t z = layout.Axis == 1 ? v : w;
-        detail::FoldRow<Mode>(volume + (z * ny + y) * nx * nc, rowValues, acc.data(),
-          found.empty() ? nullptr : found.data(), threshold);
+        const T* row = volume + ((v * ny + y) * nx + first) * nc;
+        if (stride == 1)
+        {
+          store(output + v * ny + y, detail::ReduceContiguous<Mode, T, A>(row, slab, threshold));
+          continue;
+        }
+        for (std::size_t c = 0; c < nc; ++c)
+        {
+          store(output + (v * ny + y) * nc + c,
+            detail::ReduceStrided<Mode, T, A>(row + c, stride, slab, threshold));
+        }
       }
     }
+    return;
+  }
 
-    ProjectionOutput<T, Mode>* out = output + v * rowValues;
+  // Columns cross rows of the volume: fold whole rows (x = u) into a row of accumulators.
+  std::vector<A> acc(rowValues);
+  std::vector<unsigned char> found(Mode == ProjectionMode::First ? rowValues : 0);
+  for (std::size_t v = vBegin; v < vEnd; ++v)
+  {
+    std::fill(acc.begin(), acc.end(), initial);
+    std::fill(found.begin(), found.end(), static_cast<unsigned char>(0));
+    std::size_t hits = 0;
+    for (std::size_t step = 0; step < slab; ++step)
+    {
+      const std::size_t w = fromHighEnd ? layout.SlabEnd - step : layout.SlabBegin + step;
+      const std::size_t y = layout.Axis == 1 ? w : v;
+      const std::size_t z = layout.Axis == 1 ? v : w;
+      hits += detail::FoldRow<Mode>(
+        volume + (z * ny + y) * nx * nc, rowValues, acc.data(), found.data(), threshold);
+      if (Mode == ProjectionMode::First && hits == rowValues)
+      {
+        break; // every column of this row has its first hit
+      }
+    }
     for (std::size_t k = 0; k < rowValues; ++k)
     {
-      if constexpr (Mode == ProjectionMode::Average)
-      {
-        out[k] = static_cast<double>(acc[k]) / static_cast<double>(slab);
-      }
-      else
-      {
-        out[k] = static_cast<ProjectionOutput<T, Mode>>(acc[k]);
-      }
+      store(output + v * rowValues + k, acc[k]);
     }
   }
 }

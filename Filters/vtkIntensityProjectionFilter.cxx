@@ -20,8 +20,8 @@ vtkStandardNewMacro(vtkIntensityProjectionFilter);
 
 namespace
 {
-// Runs the kernel for one scalar type and mode over all output rows, in parallel.
-template <confocal::ProjectionMode Mode, typename T>
+// Runs the kernel for one scalar type, mode and accumulator over all output rows, in parallel.
+template <confocal::ProjectionMode Mode, typename T, typename A>
 void Project(const T* in, const confocal::ProjectionLayout& layout, double threshold,
   bool fromHighEnd, void* out)
 {
@@ -29,9 +29,23 @@ void Project(const T* in, const confocal::ProjectionLayout& layout, double thres
   vtkSMPTools::For(0, static_cast<vtkIdType>(layout.OutputHeight()),
     [&](vtkIdType v0, vtkIdType v1)
     {
-      confocal::ProjectRows<Mode>(in, layout, threshold, fromHighEnd, output,
+      confocal::ProjectRows<Mode, T, A>(in, layout, threshold, fromHighEnd, output,
         static_cast<std::size_t>(v0), static_cast<std::size_t>(v1));
     });
+}
+
+// Sums take 32-bit accumulators when they cannot overflow them, else 64-bit ones.
+template <confocal::ProjectionMode Mode, typename T>
+void ProjectSum(const T* in, const confocal::ProjectionLayout& layout, void* out)
+{
+  if (confocal::SumFitsIn32Bits<T>(layout.SlabLength()))
+  {
+    Project<Mode, T, confocal::ProjectionNarrowSum<T>>(in, layout, 0.0, false, out);
+  }
+  else
+  {
+    Project<Mode, T, confocal::ProjectionSum<T>>(in, layout, 0.0, false, out);
+  }
 }
 
 template <typename T>
@@ -42,16 +56,16 @@ void ProjectAny(int mode, const T* in, const confocal::ProjectionLayout& layout,
   switch (mode)
   {
     case vtkIntensityProjectionFilter::FIRST:
-      Project<ProjectionMode::First>(in, layout, threshold, fromHighEnd, out);
+      Project<ProjectionMode::First, T, T>(in, layout, threshold, fromHighEnd, out);
       break;
     case vtkIntensityProjectionFilter::MAXIMUM:
-      Project<ProjectionMode::Maximum>(in, layout, threshold, fromHighEnd, out);
+      Project<ProjectionMode::Maximum, T, T>(in, layout, threshold, fromHighEnd, out);
       break;
     case vtkIntensityProjectionFilter::SUM:
-      Project<ProjectionMode::Sum>(in, layout, threshold, fromHighEnd, out);
+      ProjectSum<ProjectionMode::Sum>(in, layout, out);
       break;
     default:
-      Project<ProjectionMode::Average>(in, layout, threshold, fromHighEnd, out);
+      ProjectSum<ProjectionMode::Average>(in, layout, out);
       break;
   }
 }

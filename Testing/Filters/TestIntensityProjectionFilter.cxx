@@ -234,6 +234,29 @@ TEST(IntensityProjection, SumDoesNotOverflow)
   EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(1, 0, 0, 0), 65535.0);
 }
 
+TEST(IntensityProjection, SumsAtTheEdgeOfTheNarrowAccumulator)
+{
+  // 65537 * 65535 = 2^32 - 1 still fits 32-bit accumulators; 65538 slices need 64 bits. For
+  // int16, -32768 per slice must stay exact (signed accumulation).
+  for (int slices : { 65537, 65538 })
+  {
+    for (int type : { VTK_UNSIGNED_SHORT, VTK_SHORT })
+    {
+      vtkNew<vtkImageData> image;
+      image->SetDimensions(1, 1, slices);
+      image->AllocateScalars(type, 1);
+      image->GetPointData()->GetScalars()->Fill(type == VTK_SHORT ? -32768 : 65535);
+      vtkNew<vtkIntensityProjectionFilter> filter;
+      filter->SetInputData(image);
+      filter->SetModeToSum();
+      filter->Update();
+      const double expected = (type == VTK_SHORT ? -32768.0 : 65535.0) * slices;
+      EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), expected)
+        << slices << " slices of type " << type;
+    }
+  }
+}
+
 TEST(IntensityProjection, FirstWithoutHitIsZeroAndNegativeThresholdHitsFirstSlice)
 {
   vtkNew<vtkImageData> image;
