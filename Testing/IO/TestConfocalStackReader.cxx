@@ -19,7 +19,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
+#include <utility>
 
 using confocal_test::CompareVoxels;
 using confocal_test::Data;
@@ -135,31 +137,42 @@ std::string ReadError(const std::string& file)
 
 // ---- files that must read exactly as tifffile reads them ---------------------------------
 
-std::string FixtureTestName(const ::testing::TestParamInfo<const char*>& param)
+// Groups of fixtures (one CTest test per group: each test process costs ~0.25 s to start).
+void CheckFixtures(std::initializer_list<const char*> bases)
 {
-  std::string name = param.param;
-  std::replace(name.begin(), name.end(), '.', '_');
-  return name;
+  for (const char* base : bases)
+  {
+    CheckFile(Fixture(std::string(base) + ".tif"), base);
+  }
 }
 
-class ReaderFixtureTest : public ::testing::TestWithParam<const char*>
+TEST(ConfocalStackReaderFixtures, ImageJ)
 {
-};
-
-TEST_P(ReaderFixtureTest, MatchesTifffile)
-{
-  const std::string base = GetParam();
-  CheckFile(Fixture(base + ".tif"), base);
+  CheckFixtures({ "ij_hyperstack", "ij_micro_be", "ij_nm_float", "ij_12bit", "ij_rgb",
+    "ij_uncalibrated_int16" });
 }
 
-INSTANTIATE_TEST_SUITE_P(Fixtures, ReaderFixtureTest,
-  ::testing::Values("ij_hyperstack", "ij_micro_be", "ij_nm_float", "ij_12bit", "ij_rgb",
-    "ij_uncalibrated_int16", "ome_xyczt_um.ome", "ome_xyzct_nm.ome", "ome_rgb_planar_be.ome",
-    "ome_tiffdata_reversed.ome", "plain_none", "plain_deflate", "plain_lzw", "plain_packbits",
-    "plain_tiles_be_float", "plain_rgb_planar_cm", "plain_rgb_contig_inch", "plain_int8",
-    "plain_int32", "plain_uint32", "plain_float16", "plain_miniswhite", "plain_bigtiff",
-    "plain_packed12", "oiio_stack"),
-  FixtureTestName);
+TEST(ConfocalStackReaderFixtures, OmeTiff)
+{
+  CheckFixtures({ "ome_xyczt_um.ome", "ome_xyzct_nm.ome", "ome_rgb_planar_be.ome",
+    "ome_tiffdata_reversed.ome" });
+}
+
+TEST(ConfocalStackReaderFixtures, Compression)
+{
+  CheckFixtures({ "plain_none", "plain_deflate", "plain_lzw", "plain_packbits" });
+}
+
+TEST(ConfocalStackReaderFixtures, LayoutAndByteOrder)
+{
+  CheckFixtures({ "plain_tiles_be_float", "plain_rgb_planar_cm", "plain_rgb_contig_inch",
+    "plain_bigtiff", "plain_miniswhite", "oiio_stack" });
+}
+
+TEST(ConfocalStackReaderFixtures, SampleTypes)
+{
+  CheckFixtures({ "plain_int8", "plain_int32", "plain_uint32", "plain_float16", "plain_packed12" });
+}
 
 // The third-party files of Testing/Data (scikit-image's, see its README).
 TEST(ConfocalStackReader, ImageJBigEndianZStack)
@@ -450,51 +463,43 @@ TEST(ConfocalStackReader, PrintSelfPrintsEveryParameter)
 
 // ---- bad input: one line naming the file and the problem, empty output --------------------
 
-struct BadInput
+// Reads each file, which must fail with "<file>: " and then the expected text.
+void CheckBadFiles(std::initializer_list<std::pair<const char*, const char*>> cases)
 {
-  const char* File;     // under the fixtures directory
-  const char* Expected; // text the message must contain (after "<file>: ")
-};
-
-std::string BadInputTestName(const ::testing::TestParamInfo<BadInput>& param)
-{
-  std::string name = param.param.File;
-  return name.substr(0, name.find('.'));
+  for (const auto& c : cases)
+  {
+    const std::string file = Fixture(c.first);
+    SCOPED_TRACE(file);
+    const std::string message = ReadError(file);
+    EXPECT_EQ(message.rfind(file + ": ", 0), 0u) << message;
+    EXPECT_NE(message.find(c.second), std::string::npos) << message;
+  }
 }
 
-void PrintTo(const BadInput& input, std::ostream* os)
+TEST(ConfocalStackReaderErrors, NotATiffOrTruncated)
 {
-  *os << input.File;
+  CheckBadFiles({ { "no_such_file.tif", "cannot open the file (No such file" },
+    { "bad_png.tif", "not a TIFF file (it is a PNG image)" }, { "bad_text.tif", "not a TIFF file" },
+    { "bad_empty.tif", "the file is empty" }, { "bad_truncated.tif", "the file is truncated" },
+    { "bad_truncated_pixels.tif", "page 5's pixel data ends at byte" } });
 }
 
-class ReaderErrorTest : public ::testing::TestWithParam<BadInput>
+TEST(ConfocalStackReaderErrors, PagesThatDifferOrAreUnsupported)
 {
-};
-
-TEST_P(ReaderErrorTest, NamesFileAndProblem)
-{
-  const std::string file = Fixture(GetParam().File);
-  const std::string message = ReadError(file);
-  EXPECT_EQ(message.rfind(file + ": ", 0), 0u) << message;
-  EXPECT_NE(message.find(GetParam().Expected), std::string::npos) << message;
+  CheckBadFiles({ { "bad_page_sizes.tif", "page 4 is 12x15, page 0 is 12x16" },
+    { "bad_page_types.tif", "page 2 is uint8, page 0 is uint16" },
+    { "bad_1bit.tif", "1-bit, which is not supported" },
+    { "bad_palette.tif", "palette, which is not supported" },
+    { "bad_complex.tif", "complex float32, which is not supported" } });
 }
 
-INSTANTIATE_TEST_SUITE_P(BadFiles, ReaderErrorTest,
-  ::testing::Values(BadInput{ "no_such_file.tif", "cannot open the file (No such file" },
-    BadInput{ "bad_png.tif", "not a TIFF file (it is a PNG image)" },
-    BadInput{ "bad_text.tif", "not a TIFF file" }, BadInput{ "bad_empty.tif", "empty" },
-    BadInput{ "bad_truncated.tif", "the file is truncated" },
-    BadInput{ "bad_truncated_pixels.tif", "page 5's pixel data ends at byte" },
-    BadInput{ "bad_page_sizes.tif", "page 4 is 12x15, page 0 is 12x16" },
-    BadInput{ "bad_page_types.tif", "page 2 is uint8, page 0 is uint16" },
-    BadInput{ "bad_1bit.tif", "1-bit, which is not supported" },
-    BadInput{ "bad_palette.tif", "palette, which is not supported" },
-    BadInput{ "bad_complex.tif", "complex float32, which is not supported" },
-    BadInput{ "bad_ome_pages.ome.tif",
-      "OME-XML describes 8 planes (SizeC=1, SizeZ=8, SizeT=1) but the file has 6 pages" },
-    BadInput{
-      "bad_imagej_pages.tif", "the ImageJ description says images=10 but the file has 6 pages" }),
-  BadInputTestName);
+TEST(ConfocalStackReaderErrors, MetadataThatDisagreesWithThePages)
+{
+  CheckBadFiles({ { "bad_ome_pages.ome.tif",
+                    "OME-XML describes 8 planes (SizeC=1, SizeZ=8, SizeT=1) but the file has 6 "
+                    "pages" },
+    { "bad_imagej_pages.tif", "the ImageJ description says images=10 but the file has 6 pages" } });
+}
 
 TEST(ConfocalStackReaderErrors, SeriesWithAGap)
 {
