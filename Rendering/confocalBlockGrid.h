@@ -6,10 +6,10 @@
  * points [8 bx, 8 bx + 8] x [8 by, 8 by + 8] x [8 bz, 8 bz + 8] clipped to the volume: the
  * block's own 8^3 voxels plus the next point on each axis, so that the range also bounds every
  * trilinear sample whose cell starts in the block. The sampler reads NaN as 0: a NaN makes the
- * block's minimum NaN, which normalises to 0, and is ignored by the maximum. Raw values are stored,
- * not normalised ones, so the grid survives a change of value range or transfer function; it is
- * rebuilt only when the volume changes. Memory: 2 floats per channel per 512 voxels. VTK-free; the
- * caller parallelises Build() over slabs of blocks.
+ * block's minimum -inf, which normalises to 0, and is ignored by the maximum. Raw values are
+ * stored, not normalised ones, so the grid survives a change of value range or transfer function;
+ * it is rebuilt only when the volume changes. Memory: 2 floats per channel per 512 voxels.
+ * VTK-free; the caller parallelises Build() over slabs of blocks.
  */
 #ifndef confocalBlockGrid_h
 #define confocalBlockGrid_h
@@ -17,6 +17,7 @@
 #include "confocalVoxelTraversal.h" // for BlockLayout
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -62,6 +63,7 @@ public:
         {
           const int b[3] = { bx, by, bz };
           float lo[MaxChannels], hi[MaxChannels];
+          bool nan[MaxChannels] = {};
           std::fill(lo, lo + nc, std::numeric_limits<float>::infinity());
           std::fill(hi, hi + nc, -std::numeric_limits<float>::infinity());
           const int x0 = bx * Size, x1 = std::min(x0 + Size, d[0] - 1);
@@ -77,11 +79,17 @@ public:
                 for (int c = 0; c < nc; ++c)
                 {
                   const float v = static_cast<float>(p[c]);
-                  lo[c] = !(v >= lo[c]) ? v : lo[c]; // a NaN sticks: normalised, it is 0
-                  hi[c] = v > hi[c] ? v : hi[c];     // a NaN is ignored
+                  lo[c] = v < lo[c] ? v : lo[c]; // comparisons with NaN are false:
+                  hi[c] = v > hi[c] ? v : hi[c]; // NaN is ignored here...
+                  nan[c] = nan[c] || std::isnan(v);
                 }
               }
             }
+          }
+          for (int c = 0; c < nc; ++c)
+          {
+            // ... and read as 0 by the sampler: -inf normalises to 0.
+            lo[c] = nan[c] ? -std::numeric_limits<float>::infinity() : lo[c];
           }
           const std::size_t base = static_cast<std::size_t>(this->Layout.Index(b)) * nc;
           std::copy(lo, lo + nc, this->Min.begin() + static_cast<std::ptrdiff_t>(base));

@@ -2,3 +2,14 @@
 confocal_add_gtest(TestConfocalPseudocolorFilter
   SOURCES   TestConfocalPseudocolorFilter.cxx
   LIBRARIES ConfocalDVR::Rendering ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel)
+
+# The ray caster: VTK-free kernels tested directly, then vtkConfocalRayCastFilter.
+foreach (kernel_test IN ITEMS Camera Traversal Compositing Phong BlockGrid)
+  confocal_add_gtest(TestRayCast${kernel_test}
+    SOURCES   TestRayCast${kernel_test}.cxx
+    LIBRARIES ConfocalDVR::Rendering)
+endforeach ()
+confocal_add_gtest(TestConfocalRayCastFilter
+  SOURCES   TestConfocalRayCastFilter.cxx
+  LIBRARIES ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+            VTK::RenderingCore)

@@ -1,0 +1,217 @@
+// Tests of the empty-space skipping structures: confocal::BlockGrid against brute-force
+// minima and maxima, confocal::TransferTable against its definition, the sampler's
+// normalisation, trilinear interpolation and gradients (eq. 13) against closed forms.
+#include "confocalBlockGrid.h"
+#include "confocalTransferTable.h"
+#include "confocalVolumeGeometry.h"
+#include "confocalVolumeSampler.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace confocal;
+
+TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
+{
+  std::mt19937 rng(8);
+  const int dims[3] = { 21, 9, 17 }, nc = 2;
+  std::vector<short> data(static_cast<std::size_t>(dims[0] * dims[1] * dims[2] * nc));
+  for (short& v : data)
+  {
+    v = static_cast<short>(static_cast<int>(rng() % 2000) - 1000);
+  }
+  const std::ptrdiff_t inc[3] = { nc, nc * dims[0], nc * dims[0] * dims[1] };
+  BlockGrid grid, split;
+  grid.Allocate(dims, nc);
+  grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
+  split.Allocate(dims, nc);
+  split.Build(data.data(), inc, 1, split.GetLayout().Dims[2]); // any order of slabs
+  split.Build(data.data(), inc, 0, 1);
+  const BlockLayout& layout = grid.GetLayout();
+  EXPECT_EQ(layout.Dims[0], 3);
+  EXPECT_EQ(layout.Dims[1], 2);
+  EXPECT_EQ(layout.Dims[2], 3);
+  for (int bz = 0; bz < layout.Dims[2]; ++bz)
+  {
+    for (int by = 0; by < layout.Dims[1]; ++by)
+    {
+      for (int bx = 0; bx < layout.Dims[0]; ++bx)
+      {
+        const int b[3] = { bx, by, bz };
+        const int block = layout.Index(b);
+        for (int c = 0; c < nc; ++c)
+        {
+          float lo = 1e9f, hi = -1e9f;
+          for (int z = 8 * bz; z <= std::min(8 * bz + 8, dims[2] - 1); ++z)
+          {
+            for (int y = 8 * by; y <= std::min(8 * by + 8, dims[1] - 1); ++y)
+            {
+              for (int x = 8 * bx; x <= std::min(8 * bx + 8, dims[0] - 1); ++x)
+              {
+                const float v =
+                  data[static_cast<std::size_t>(x * inc[0] + y * inc[1] + z * inc[2] + c)];
+                lo = std::min(lo, v);
+                hi = std::max(hi, v);
+              }
+            }
+          }
+          EXPECT_EQ(grid.GetMin(block, c), lo);
+          EXPECT_EQ(grid.GetMax(block, c), hi);
+          EXPECT_EQ(split.GetMin(block, c), lo);
+          EXPECT_EQ(split.GetMax(block, c), hi);
+        }
+      }
+    }
+  }
+}
+
+TEST(RayCastBlockGrid, NaNReadsAsZero)
+{
+  const int dims[3] = { 4, 4, 4 };
+  std::vector<float> data(64, 5.0f);
+  data[10] = std::numeric_limits<float>::quiet_NaN();
+  const std::ptrdiff_t inc[3] = { 1, 4, 16 };
+  BlockGrid grid;
+  grid.Allocate(dims, 1);
+  grid.Build(data.data(), inc, 0, 1);
+  const ValueScale scale = ValueScale::FromRange(0.0, 10.0);
+  EXPECT_EQ(scale(grid.GetMin(0, 0)), 0.0f); // the NaN voxel, read as 0, is in the range
+  EXPECT_EQ(grid.GetMax(0, 0), 5.0f);
+  EXPECT_EQ(scale(std::numeric_limits<float>::quiet_NaN()), 0.0f);
+}
+
+TEST(RayCastBlockGrid, TransferTableFollowsItsDefinition)
+{
+  const int n = TransferTable::Size;
+  std::vector<float> alpha(n);
+  for (int i = 0; i < n; ++i)
+  {
+    const double v = static_cast<double>(i) / (n - 1);
+    alpha[static_cast<std::size_t>(i)] =
+      v < 0.25 ? 0.0f : (v > 0.75 ? 1.0f : static_cast<float>(v - 0.25));
+  }
+  TransferTable table;
+  table.SetOpacity(alpha.data());
+  // κ = -ln(1 - α) between nodes, interpolated.
+  for (const float v : { 0.3f, 0.5f, 0.7f })
+  {
+    const double alphaV = static_cast<double>(v) - 0.25;
+    EXPECT_NEAR(table.GetExtinction(v), -std::log(1.0 - alphaV), 1e-4);
+    EXPECT_NEAR(table.GetTransparency(v, 2.5), std::pow(1.0 - alphaV, 2.5), 1e-4);
+  }
+  EXPECT_EQ(table.GetExtinction(0.1f), 0.0f);
+  EXPECT_EQ(table.GetTransparency(0.9f, 1e-3), 0.0f); // α = 1: opaque in any length
+  EXPECT_EQ(table.GetTransparency(0.9f, 0.0), 1.0f);  // ... but not in none (no NaN)
+  table.SetFixedLength(0.5);
+  EXPECT_NEAR(table.GetFixedTransparency(0.5f), std::pow(0.75, 0.5), 1e-4);
+  // AnyOpacity against brute force over fine value intervals.
+  for (int a = 0; a < 100; ++a)
+  {
+    for (int b = a; b < 100; b += 7)
+    {
+      const float lo = a / 100.0f, hi = b / 100.0f;
+      bool any = false;
+      for (float v = lo; v <= hi; v += 1e-4f)
+      {
+        any = any || table.GetExtinction(v) > 0.0f;
+      }
+      any = any || table.GetExtinction(hi) > 0.0f;
+      if (any)
+      {
+        EXPECT_TRUE(table.AnyOpacity(lo, hi)) << lo << " " << hi;
+      }
+      if (hi < 0.24f)
+      {
+        EXPECT_FALSE(table.AnyOpacity(lo, hi)) << lo << " " << hi;
+      }
+    }
+  }
+}
+
+TEST(RayCastSampler, NormalisationTrilinearAndGradients)
+{
+  // G(i, j, k) = 10 + 2 i + 3 j - k: trilinear interpolation is exact, central differences are
+  // the gradient, also one-sided on the border.
+  const int dims[3] = { 5, 4, 3 };
+  std::vector<double> data(60);
+  for (int k = 0; k < 3; ++k)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      for (int i = 0; i < 5; ++i)
+      {
+        data[static_cast<std::size_t>(i + 5 * (j + 4 * k))] = 10.0 + 2 * i + 3 * j - k;
+      }
+    }
+  }
+  VolumeView<double> view;
+  view.Data = data.data();
+  view.Dims[0] = 5;
+  view.Dims[1] = 4;
+  view.Dims[2] = 3;
+  view.Inc[0] = 1;
+  view.Inc[1] = 5;
+  view.Inc[2] = 20;
+  view.Scales[0] = ValueScale::FromRange(0.0, 40.0);
+  const double p[3] = { 1.25, 2.5, 0.75 };
+  float v;
+  const TrilinearCell cell = LocateCell(dims, p);
+  TrilinearValues(view, cell, &v);
+  EXPECT_NEAR(v, (10.0 + 2 * 1.25 + 3 * 2.5 - 0.75) / 40.0, 1e-6);
+  for (int i = 0; i < 5; ++i)
+  {
+    const Vec3 g = VoxelGradient(view, i, 3, 2, 0);
+    EXPECT_NEAR(g[0], 2.0 / 40.0, 1e-7);
+    EXPECT_NEAR(g[1], 3.0 / 40.0, 1e-7);
+    EXPECT_NEAR(g[2], -1.0 / 40.0, 1e-7);
+  }
+  const Vec3 g = TrilinearGradient(view, cell, 0);
+  EXPECT_NEAR(g[0], 2.0 / 40.0, 1e-7);
+  EXPECT_NEAR(g[2], -1.0 / 40.0, 1e-7);
+  // Outside the outermost points the cell clamps: the half-voxel border repeats the face.
+  const double outside[3] = { -0.4, 3.4, 2.3 };
+  TrilinearValues(view, LocateCell(dims, outside), &v);
+  EXPECT_NEAR(v, (10.0 + 0 + 9 - 2) / 40.0, 1e-6);
+  // Values beyond the range clamp to [0, 1]; an empty range is a step.
+  EXPECT_EQ(ValueScale::FromRange(0.0, 40.0)(100.0f), 1.0f);
+  EXPECT_EQ(ValueScale::FromRange(0.0, 40.0)(-3.0f), 0.0f);
+  EXPECT_EQ(ValueScale::FromRange(5.0, 5.0)(5.0f), 0.0f);
+  EXPECT_EQ(ValueScale::FromRange(5.0, 5.0)(5.5f), 1.0f);
+}
+
+TEST(RayCastGeometry, WorldAndIndexSpace)
+{
+  const int dims[3] = { 10, 20, 5 };
+  const double first[3] = { 1.0, -2.0, 3.0 }, spacing[3] = { 0.5, 0.25, 2.0 };
+  const double rotation[9] = { 0, -1, 0, 1, 0, 0, 0, 0, 1 }; // 90 degrees about z
+  VolumeGeometry g;
+  ASSERT_TRUE(VolumeGeometry::Make(dims, first, spacing, rotation, g).empty());
+  const Vec3 index(3.0, 4.0, 1.5);
+  const Vec3 world = g.IndexToPoint(index);
+  EXPECT_NEAR(world[0], 1.0 - 4.0 * 0.25, 1e-15);
+  EXPECT_NEAR(world[1], -2.0 + 3.0 * 0.5, 1e-15);
+  EXPECT_NEAR(world[2], 3.0 + 1.5 * 2.0, 1e-15);
+  const Vec3 back = g.PointToIndex(world);
+  for (int a = 0; a < 3; ++a)
+  {
+    EXPECT_NEAR(back[a], index[a], 1e-13);
+  }
+  EXPECT_DOUBLE_EQ(g.VoxelUnit, 0.25);
+  // A gradient of one value per index step along i is 1 / 0.5 per world unit, along world y.
+  const Vec3 gw = g.GradientToWorld(Vec3(1.0, 0.0, 0.0));
+  EXPECT_NEAR(gw[0], 0.0, 1e-15);
+  EXPECT_NEAR(gw[1], 2.0, 1e-15);
+  double bounds[6];
+  g.Bounds(bounds);
+  EXPECT_NEAR(bounds[4], 3.0 - 1.0, 1e-15);
+  EXPECT_NEAR(bounds[5], 3.0 + 4.5 * 2.0, 1e-15);
+  EXPECT_NEAR(bounds[2], -2.0 - 0.25, 1e-15);
+  const double zero[3] = { 1.0, 0.0, 1.0 };
+  EXPECT_FALSE(VolumeGeometry::Make(dims, first, zero, nullptr, g).empty());
+  const int none[3] = { 0, 1, 1 };
+  EXPECT_FALSE(VolumeGeometry::Make(none, first, spacing, nullptr, g).empty());
+}
