@@ -1260,5 +1260,61 @@ TEST(PhantomSource, ParaViewXmlOffersEveryPreset)
   }
   EXPECT_EQ(listed, presets);
   EXPECT_NE(xml.find("class=\"vtkConfocalPhantomSource\""), std::string::npos);
+
+  // Every numeric property's default_values are the default preset's (paramecium-18) values.
+  vtkNew<vtkConfocalPhantomSource> source;
+  auto v3 = [](const auto* v)
+  {
+    return std::vector<double>{ static_cast<double>(v[0]), static_cast<double>(v[1]),
+      static_cast<double>(v[2]) };
+  };
+  auto v1 = [](double v) { return std::vector<double>{ v }; };
+  std::map<std::string, std::vector<double>> current = { { "SetDimensions",
+                                                           v3(source->GetDimensions()) },
+    { "SetSpacing", v3(source->GetSpacing()) }, { "SetOrigin", v3(source->GetOrigin()) },
+    { "SetNumberOfChannels", v1(source->GetNumberOfChannels()) },
+    { "SetOutputScalarType", v1(source->GetOutputScalarType()) },
+    { "SetNoise", v1(source->GetNoise()) }, { "SetSNR", v1(source->GetSNR()) },
+    { "SetReadNoise", v1(source->GetReadNoise()) },
+    { "SetBackground", v1(source->GetBackground()) }, { "SetSignal", v1(source->GetSignal()) },
+    { "SetSeed", v1(source->GetSeed()) },
+    { "SetNoiseRealization", v1(source->GetNoiseRealization()) },
+    { "SetPsfSigmaXY", v1(source->GetPsfSigmaXY()) },
+    { "SetPsfSigmaZ", v1(source->GetPsfSigmaZ()) }, { "SetScene", v1(source->GetScene()) },
+    { "SetNumberOfCells", v1(source->GetNumberOfCells()) },
+    { "SetCellArrangement", v1(source->GetCellArrangement()) },
+    { "SetCellSemiAxesMinimum", v3(source->GetCellSemiAxesMinimum()) },
+    { "SetCellSemiAxesMaximum", v3(source->GetCellSemiAxesMaximum()) },
+    { "SetMaximumTilt", v1(source->GetMaximumTilt()) },
+    { "SetMaximumOverlap", v1(source->GetMaximumOverlap()) },
+    { "SetMembraneThickness", v1(source->GetMembraneThickness()) },
+    { "SetVacuolesPerCell", v1(source->GetVacuolesPerCell()) },
+    { "SetFilamentsPerCell", v1(source->GetFilamentsPerCell()) },
+    { "SetFilamentRadius", v1(source->GetFilamentRadius()) },
+    { "SetSubsamples", v3(source->GetSubsamples()) } };
+  size_t found = 0;
+  for (size_t at = xml.find("command=\""); at != std::string::npos;
+       at = xml.find("command=\"", at + 1))
+  {
+    const size_t start = at + std::strlen("command=\"");
+    const std::string command = xml.substr(start, xml.find('"', start) - start);
+    if (command == "SetPreset")
+    {
+      continue;
+    }
+    ASSERT_TRUE(current.count(command)) << command << " has no test entry";
+    const size_t defaults = xml.find("default_values=\"", at);
+    ASSERT_NE(defaults, std::string::npos);
+    const size_t first = defaults + std::strlen("default_values=\"");
+    std::istringstream values(xml.substr(first, xml.find('"', first) - first));
+    std::vector<double> parsed;
+    for (double d; values >> d;)
+    {
+      parsed.push_back(d);
+    }
+    EXPECT_EQ(parsed, current[command]) << command;
+    ++found;
+  }
+  EXPECT_EQ(found, current.size());
   EXPECT_NE(xml.find("<ShowInMenu category=\"Confocal\""), std::string::npos);
 }
