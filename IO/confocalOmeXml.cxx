@@ -392,8 +392,8 @@ std::string ParseOmeXml(const std::string& xml, OmeMetadata& ome)
   return std::string();
 }
 
-std::string MapOmePlanes(const OmePixels& pixels, int pageChannels, int pageCount,
-  const std::string& fileName, std::vector<int>& pageOfPlane)
+std::string MapOmePlanes(
+  const OmePixels& pixels, int pageChannels, int pageCount, std::vector<int>& pageOfPlane)
 {
   const int Z = pixels.SizeZ, T = pixels.SizeT, C = pageChannels;
   const long long planes = static_cast<long long>(C) * Z * T;
@@ -451,14 +451,26 @@ std::string MapOmePlanes(const OmePixels& pixels, int pageChannels, int pageCoun
     return std::string();
   }
 
-  const std::string base = BaseName(fileName);
+  // Planes named after one file are in this one, whatever its name now (files get renamed);
+  // planes spread over several files are a multi-file data set.
+  std::string other;
   for (const OmeTiffData& td : pixels.TiffData)
   {
-    if (!td.FileName.empty() && BaseName(td.FileName) != base)
+    if (!td.FileName.empty())
     {
-      return "OME-XML puts planes in another file (" + td.FileName +
-        "): multi-file OME-TIFF is not supported";
+      if (other.empty())
+      {
+        other = BaseName(td.FileName);
+      }
+      else if (BaseName(td.FileName) != other)
+      {
+        return "OME-XML spreads the planes over several files (" + other + ", " +
+          BaseName(td.FileName) + "): multi-file OME-TIFF is not supported";
+      }
     }
+  }
+  for (const OmeTiffData& td : pixels.TiffData)
+  {
     if (td.FirstC >= C || td.FirstZ >= Z || td.FirstT >= T)
     {
       std::ostringstream msg;

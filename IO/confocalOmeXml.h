@@ -66,13 +66,14 @@ struct OmeMetadata
 /// ("OME-XML has no Pixels element", "OME-XML: DimensionOrder XYZZT is invalid", ...).
 std::string ParseOmeXml(const std::string& xml, OmeMetadata& ome);
 
-/// Places the planes of `pixels` in the pages of the file `fileName` (its base name is compared
-/// with TiffData UUID FileName). `pageChannels` is the number of pages per (z, t): SizeC divided
-/// by the samples per page. On success `pageOfPlane[c + pageChannels * (z + SizeZ * t)]` is the
-/// page that holds channel plane c of slice z at time t, and "" is returned; else the problem
-/// (e.g. "OME-XML describes 30 planes (SizeC=3, SizeZ=10, SizeT=1) but the file has 27 pages").
-std::string MapOmePlanes(const OmePixels& pixels, int pageChannels, int pageCount,
-  const std::string& fileName, std::vector<int>& pageOfPlane);
+/// Places the planes of `pixels` in the pages of a file with `pageCount` pages.
+/// `pageChannels` is the number of pages per (z, t): SizeC divided by the samples per page. On
+/// success `pageOfPlane[c + pageChannels * (z + SizeZ * t)]` is the page that holds channel
+/// plane c of slice z at time t, and "" is returned; else the problem (e.g. "OME-XML describes
+/// 30 planes (SizeC=3, SizeZ=10, SizeT=1) but the file has 27 pages"). TiffData that name one
+/// file (UUID FileName) are taken to be this file, even renamed; several names are refused.
+std::string MapOmePlanes(
+  const OmePixels& pixels, int pageChannels, int pageCount, std::vector<int>& pageOfPlane);
 
 } // namespace confocal
 

@@ -397,8 +397,8 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
     layout.PageChannels = px.SizeC / S;
     layout.Slices = px.SizeZ;
     layout.TimePoints = px.SizeT;
-    if (const std::string problem = MapOmePlanes(px, layout.PageChannels,
-          static_cast<int>(files[0].Pages.size()), name0, layout.PageOfPlane);
+    if (const std::string problem = MapOmePlanes(
+          px, layout.PageChannels, static_cast<int>(files[0].Pages.size()), layout.PageOfPlane);
         !problem.empty())
     {
       return name0 + ": " + problem;

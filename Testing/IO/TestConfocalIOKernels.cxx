@@ -161,7 +161,7 @@ TEST(ConfocalOmeXml, PlacesPlanesByDimensionOrderAndTiffData)
   std::vector<int> page;
   // XYZCT: z fastest, then c, then t: plane (c, z, t) is page z + 3 c + 6 t.
   p.DimensionOrder = "XYZCT";
-  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, page), "");
   for (int t = 0; t < 2; ++t)
     for (int z = 0; z < 3; ++z)
       for (int c = 0; c < 2; ++c)
@@ -170,14 +170,14 @@ TEST(ConfocalOmeXml, PlacesPlanesByDimensionOrderAndTiffData)
       }
   // XYCZT: c fastest: page c + 2 z + 6 t.
   p.DimensionOrder = "XYCZT";
-  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, page), "");
   EXPECT_EQ(page[1 + 2 * (2 + 3 * 1)], 1 + 2 * 2 + 6 * 1);
   // XYTZC: t fastest: page t + 2 z + 6 c.
   p.DimensionOrder = "XYTZC";
-  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, page), "");
   EXPECT_EQ(page[1 + 2 * (2 + 3 * 0)], 0 + 2 * 2 + 6 * 1);
   // The page count must agree.
-  EXPECT_EQ(MapOmePlanes(p, 2, 11, "f.tif", page),
+  EXPECT_EQ(MapOmePlanes(p, 2, 11, page),
     "OME-XML describes 12 planes (SizeC=2, SizeZ=3, SizeT=2) but the file has 11 pages");
   // TiffData: two blocks, the second starting at t = 1, stored first in the file.
   p.DimensionOrder = "XYZCT";
@@ -190,17 +190,22 @@ TEST(ConfocalOmeXml, PlacesPlanesByDimensionOrderAndTiffData)
   b.FirstT = 1;
   b.PlaneCount = 6;
   p.TiffData = { a, b };
-  ASSERT_EQ(MapOmePlanes(p, 2, 12, "f.tif", page), "");
+  ASSERT_EQ(MapOmePlanes(p, 2, 12, page), "");
   EXPECT_EQ(page[0], 6);                   // c 0, z 0, t 0
   EXPECT_EQ(page[0 + 2 * (0 + 3 * 1)], 0); // c 0, z 0, t 1
   b.PlaneCount = 5;                        // leaves plane (c 1, z 2, t 1) without a page
   p.TiffData = { a, b };
-  EXPECT_NE(MapOmePlanes(p, 2, 12, "f.tif", page).find("maps no page to plane c=1 z=2 t=1"),
-    std::string::npos);
+  EXPECT_NE(
+    MapOmePlanes(p, 2, 12, page).find("maps no page to plane c=1 z=2 t=1"), std::string::npos);
+  b.PlaneCount = 6;
+  a.FileName = "renamed.ome.tif"; // one file name: this file, renamed
+  b.FileName = "renamed.ome.tif";
+  p.TiffData = { a, b };
+  EXPECT_EQ(MapOmePlanes(p, 2, 12, page), "");
   b.FileName = "other.ome.tif";
   p.TiffData = { a, b };
-  EXPECT_NE(
-    MapOmePlanes(p, 2, 12, "/d/f.tif", page).find("multi-file OME-TIFF"), std::string::npos);
+  EXPECT_NE(MapOmePlanes(p, 2, 12, page).find("several files (renamed.ome.tif, other.ome.tif)"),
+    std::string::npos);
 }
 
 TEST(ConfocalFileSeries, NaturalOrder)
