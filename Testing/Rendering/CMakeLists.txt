@@ -13,3 +13,7 @@ confocal_add_gtest(TestConfocalRayCastFilter
   SOURCES   TestConfocalRayCastFilter.cxx
   LIBRARIES ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
             VTK::RenderingCore)
+confocal_add_gtest(TestConfocalRayCastFilterRobustness
+  SOURCES   TestConfocalRayCastFilterRobustness.cxx
+  LIBRARIES ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
+            VTK::RenderingCore)
