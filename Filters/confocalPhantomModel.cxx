@@ -299,7 +299,7 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.FilamentRadius = 0.5;
     p.PsfSigmaXY = 0.5;
     p.PsfSigmaZ = 1.5;
-    p.Subsamples = { 2, 2, 5 };
+    p.Subsamples = { 2, 2, 1 }; // z is integrated exactly
     p.Background = 12;
     p.Signal = 200;
     p.SNR = 8;
@@ -325,7 +325,7 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.FilamentRadius = 0.3;
     p.PsfSigmaXY = 0.25;
     p.PsfSigmaZ = 0.75;
-    p.Subsamples = { 1, 1, 2 };
+    p.Subsamples = { 1, 1, 1 };
     p.Background = 8;
     p.Signal = 180;
     p.SNR = 2.5;
@@ -350,7 +350,7 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.FilamentRadius = 0.35;
     p.PsfSigmaXY = 0.2;
     p.PsfSigmaZ = 0.6;
-    p.Subsamples = { 1, 1, 3 };
+    p.Subsamples = { 1, 1, 1 };
     p.Background = 10;
     p.Signal = 190;
     p.SNR = 10;
@@ -375,7 +375,7 @@ bool ApplyPhantomPreset(const std::string& name, PhantomParameters& parameters)
     p.FilamentRadius = 0.3;
     p.PsfSigmaXY = 0.3;
     p.PsfSigmaZ = 0.9;
-    p.Subsamples = { 1, 1, 4 };
+    p.Subsamples = { 1, 1, 1 };
     p.Background = 100;
     p.Signal = 2500;
     p.SNR = 12;
@@ -993,8 +993,10 @@ void PhantomModel::RasterizeFineRow(double y, long long fxFirst, int fxCount, in
   const std::vector<int>& candidates, float* reduced, std::array<int, 2>* ranges,
   Workspace& ws) const
 {
-  // Every coordinate below comes from absolute sub-sample and slice indices, so that a voxel's
-  // value does not depend on the extent being generated.
+  // Adds this fine row's z-blurred density to `reduced`, which is all zeros on entry, and
+  // returns the span of columns it wrote per channel and slice in `ranges`. Every coordinate
+  // comes from absolute sub-sample and slice indices, so that a voxel's value does not depend
+  // on the extent being generated.
   const PhantomParameters& p = this->Parameters;
   const size_t ch = static_cast<size_t>(p.NumberOfChannels);
   const size_t row = static_cast<size_t>(fxCount);
@@ -1035,16 +1037,6 @@ void PhantomModel::RasterizeFineRow(double y, long long fxFirst, int fxCount, in
   {
     return;
   }
-  for (size_t c = 0; c < ch; ++c)
-  {
-    for (int k = kLow; k <= kHigh; ++k)
-    {
-      float* dst = reduced + (c * static_cast<size_t>(nz) + static_cast<size_t>(k)) * row;
-      std::fill(dst + gLow, dst + gHigh + 1, 0.0f);
-      ranges[c * static_cast<size_t>(nz) + static_cast<size_t>(k)] = { gLow, gHigh + 1 };
-    }
-  }
-
   // Structure by structure (so every voxel sums them in index order), column by column.
   const int nzSub = p.Subsamples[2];
   for (int index : candidates)
@@ -1129,6 +1121,15 @@ void PhantomModel::RasterizeFineRow(double y, long long fxFirst, int fxCount, in
             if (w != 0)
             {
               dst[c * static_cast<size_t>(nz) * row] += static_cast<float>(w * v);
+              std::array<int, 2>& r = ranges[c * static_cast<size_t>(nz) + static_cast<size_t>(k)];
+              if (r[0] >= r[1])
+              {
+                r = { g, g + 1 };
+              }
+              else
+              {
+                r = { std::min(r[0], g), std::max(r[1], g + 1) };
+              }
             }
           }
         }
@@ -1163,7 +1164,8 @@ void PhantomModel::GenerateRows(
 
   const size_t fineRow = static_cast<size_t>(fxCount);
   const size_t slices = static_cast<size_t>(nz);
-  ws.Reduced.resize(ch * slices * fineRow);
+  // Reduced is all zeros between fine rows (RasterizeFineRow adds, the x pass clears).
+  ws.Reduced.resize(ch * slices * fineRow, 0.0f);
   ws.ReducedRanges.resize(ch * slices);
   const size_t blockRow = static_cast<size_t>(nx);
   ws.Block.resize(ch * static_cast<size_t>(fyCount) * slices * blockRow);
@@ -1216,7 +1218,7 @@ void PhantomModel::GenerateRows(
         // Voxels that read a sample in [r0, r1): r0 - lx < i * sx < r1.
         const int iLow = std::max(0, FloorDivide(r[0] - lx + sx, sx));
         const int iHigh = std::min(nx, FloorDivide(r[1] - 1, sx) + 1);
-        if (r[0] >= r[1] || iLow >= iHigh)
+        if (r[0] >= r[1])
         {
           blockRange = { 0, 0 };
           continue;
@@ -1225,19 +1227,29 @@ void PhantomModel::GenerateRows(
         const float* src = ws.Reduced.data() + (c * slices + k) * fineRow;
         float* dst = ws.Block.data() + blockIndex * blockRow;
         std::fill(dst + iLow, dst + iHigh, 0.0f);
+        // Outside [r0, r1) the buffer is zero, so reading there adds exact zeros.
         for (int u = 0; u < lx; ++u)
         {
           const float w = kx.Weights[static_cast<size_t>(u)];
-          for (int i = iLow; i < iHigh; ++i)
+          const float* s = src + u;
+          if (sx == 1)
           {
-            // Samples outside [r0, r1) are zero: skip them (same sum, no uninitialised reads).
-            const int g = i * sx + u;
-            if (g >= r[0] && g < r[1])
+            for (int i = iLow; i < iHigh; ++i)
             {
-              dst[i] += w * src[g];
+              dst[i] += w * s[i];
+            }
+          }
+          else
+          {
+            for (int i = iLow; i < iHigh; ++i)
+            {
+              dst[i] += w * s[static_cast<size_t>(i) * static_cast<size_t>(sx)];
             }
           }
         }
+        // Back to all zeros for the next fine row.
+        std::fill(ws.Reduced.data() + (c * slices + k) * fineRow + r[0],
+          ws.Reduced.data() + (c * slices + k) * fineRow + r[1], 0.0f);
       }
     }
   }

@@ -68,6 +68,7 @@ struct PhantomParameters
     Float32 = 2
   };
 
+  // The defaults are the paramecium-18 preset.
   std::array<int, 3> Dimensions{ 490, 490, 18 }; ///< voxels
   Vec3 Spacing{ 0.4, 0.4, 2.5 };                 ///< micrometres
   Vec3 Origin{ 0, 0, 0 };                        ///< micrometres, centre of voxel (0, 0, 0)
@@ -77,23 +78,24 @@ struct PhantomParameters
   SceneKind Scene = Cells;
   int NumberOfCells = 2;
   ArrangementKind Arrangement = Pair;
-  Vec3 CellSemiAxesMinimum{ 60, 17, 12 }; ///< micrometres: long axis, width, height
-  Vec3 CellSemiAxesMaximum{ 70, 20, 14 }; ///< micrometres
-  double MaximumTilt = 10;                ///< degrees, long axis out of the xy plane
+  Vec3 CellSemiAxesMinimum{ 58, 16, 11 };   ///< micrometres: long axis, width, height
+  Vec3 CellSemiAxesMaximum{ 66, 19, 12.5 }; ///< micrometres
+  double MaximumTilt = 4;                   ///< degrees, cell axes out of the xy plane
   double MaximumOverlap = 0.05;   ///< fraction of the smaller cell's volume (Random arrangement)
-  double MembraneThickness = 1.0; ///< micrometres
-  int VacuolesPerCell = 12;
-  int FilamentsPerCell = 10;
-  double FilamentRadius = 0.4; ///< micrometres
+  double MembraneThickness = 1.2; ///< micrometres
+  int VacuolesPerCell = 18;
+  int FilamentsPerCell = 30;
+  double FilamentRadius = 0.5; ///< micrometres
 
-  double PsfSigmaXY = 0.5;                  ///< micrometres (0: no blur)
-  double PsfSigmaZ = 1.5;                   ///< micrometres (0: no blur)
-  std::array<int, 3> Subsamples{ 1, 1, 4 }; ///< per voxel and axis, 1..8
+  double PsfSigmaXY = 0.5; ///< micrometres (0: no blur)
+  double PsfSigmaZ = 1.5;  ///< micrometres (0: no blur)
+  /// Sub-samples per voxel and axis, 1..8 (z: only without PSF along z).
+  std::array<int, 3> Subsamples{ 2, 2, 1 };
 
-  double Background = 10; ///< counts: clean value of empty space
+  double Background = 12; ///< counts: clean value of empty space
   double Signal = 200;    ///< counts above Background at density 1
   double SNR = 8;         ///< Signal / noise standard deviation at density 1
-  double ReadNoise = 2;   ///< counts, standard deviation of the Gaussian read-out noise
+  double ReadNoise = 2.5; ///< counts, standard deviation of the Gaussian read-out noise
   bool Noise = true;      ///< false: the clean volume
   std::uint64_t Seed = 1; ///< geometry and noise
   /// Independent noise draws of the same geometry: the noise streams depend on (Seed,

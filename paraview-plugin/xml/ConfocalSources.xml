@@ -226,7 +226,7 @@
       </DoubleVectorProperty>
 
       <IntVectorProperty name="Subsamples" command="SetSubsamples" number_of_elements="3"
-                         default_values="2 2 5" panel_visibility="advanced">
+                         default_values="2 2 1" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1 1 1" max="8 8 8"/>
         <Documentation>
           Sub-samples per voxel along x, y (and z when PSF Sigma Z is 0): the density is
