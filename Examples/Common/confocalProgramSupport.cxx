@@ -2,6 +2,7 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
 
@@ -20,7 +21,10 @@ namespace confocal
 
 void ErrorCollector::Watch(vtkAlgorithm* algorithm)
 {
+  // The executive adds its own "Algorithm ... returned failure for request" after the
+  // algorithm's message: collect it too, so that it is not printed.
   algorithm->AddObserver(vtkCommand::ErrorEvent, this);
+  algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this);
 }
 
 void ErrorCollector::Execute(vtkObject*, unsigned long event, void* callData)
@@ -196,6 +200,12 @@ void WriteAtomically(const std::string& fileName, int width, int height, int cha
     throw RunError(fileName + ": cannot write this kind of file (use .png or .tif)");
   }
   OIIO::ImageSpec spec(width, height, channels, format);
+  if (extension == "tif" || extension == "tiff")
+  {
+    // OIIO's default deflate with a (floating-point) predictor is misread by ImageJ 1.53t and
+    // needs the imagecodecs package in tifffile: write plain strips every reader knows.
+    spec.attribute("compression", "none");
+  }
   if (!out->open(temporary, spec) || !out->write_image(format, pixels) || !out->close())
   {
     const std::string reason = out->geterror();

@@ -1,0 +1,144 @@
+"""End-to-end tests of confocal-render: exit codes, messages, and outputs checked against
+independent computations (numpy on the volume tifffile reads back, tifffile's own metadata).
+
+Run by CTest as: python3 test_confocal_render.py CONFOCAL_RENDER TEMP_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+import unittest
+
+import numpy as np
+import tifffile
+
+RENDER = None
+TEMP = None
+
+
+def run(*args, expect=0):
+    result = subprocess.run([RENDER, *args], capture_output=True, text=True, timeout=300)
+    if result.returncode != expect:
+        raise AssertionError(
+            f"confocal-render {' '.join(args)} exited {result.returncode}, expected {expect}\n"
+            f"stdout: {result.stdout}\nstderr: {result.stderr}")
+    return result
+
+
+def temp(name):
+    return os.path.join(TEMP, name)
+
+
+class CommandLine(unittest.TestCase):
+    def test_help_lists_every_option(self):
+        out = run("--help").stdout
+        for flag in ["--phantom", "--mode", "--axis", "--threshold", "--channel", "--colors",
+                     "--window", "--info", "--write-volume", "--float", "--json", "--help"]:
+            self.assertIn(flag, out)
+
+    def test_usage_errors_exit_2_with_one_line(self):
+        for args in (["--bogus"], ["--mode", "xip", "-o", temp("x.png")], ["--threads", "0"],
+                     [], ["--axis"], ["--window", "1", "-o", temp("x.png")]):
+            result = run(*args, expect=2)
+            self.assertTrue(result.stderr.startswith("confocal-render: "), result.stderr)
+
+    def test_missing_file_exits_1_naming_it(self):
+        result = run(temp("no-such-stack.tif"), "-o", temp("x.png"), expect=1)
+        self.assertIn("no-such-stack.tif", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertFalse(os.path.exists(temp("x.png")))
+
+    def test_unwritable_output_leaves_nothing(self):
+        target = temp("missing-dir/out.png")
+        result = run("--phantom", "sphere", "-o", target, expect=1)
+        self.assertIn("out.png", result.stderr)
+        self.assertFalse(os.path.exists(target))
+        self.assertFalse(os.path.isdir(temp("missing-dir")))
+
+
+class Outputs(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        # The euplotes phantom (two 16-bit channels) as an ImageJ hyperstack, read back by
+        # tifffile: the oracle's copy of the volume.
+        cls.volume_path = temp("cli_euplotes.tif")
+        run("--phantom", "euplotes-2x27", "--write-volume", cls.volume_path, "--mode", "aip",
+            "--float", "-o", temp("cli_euplotes_aip.tif"))
+        with tifffile.TiffFile(cls.volume_path) as tif:
+            cls.volume = tif.asarray()  # (Z, C, Y, X), top row first
+            cls.imagej = tif.imagej_metadata
+
+    def test_written_volume_is_an_imagej_hyperstack(self):
+        self.assertEqual(self.volume.shape, (27, 2, 460, 450))
+        self.assertEqual(self.volume.dtype, np.uint16)
+        self.assertEqual(self.imagej["channels"], 2)
+        self.assertEqual(self.imagej["slices"], 27)
+        info = json.loads(run("--phantom", "euplotes-2x27", "--info").stdout)
+        self.assertAlmostEqual(self.imagej["spacing"], info["spacing"][2], places=6)
+
+    def test_projections_equal_numpy_on_the_written_volume(self):
+        expected = {"aip": self.volume.mean(axis=0), "mip": self.volume.max(axis=0),
+                    "sip": self.volume.astype(np.float64).sum(axis=0)}
+        for mode, reference in expected.items():
+            out = temp(f"cli_euplotes_{mode}.tif")
+            run("--phantom", "euplotes-2x27", "--mode", mode, "--float", "-o", out)
+            ours = tifffile.imread(out)  # (Y, X, C) float32
+            self.assertEqual(ours.shape, (460, 450, 2))
+            np.testing.assert_allclose(np.moveaxis(ours, -1, 0), reference, rtol=1e-6,
+                                       err_msg=mode)
+
+    def test_projection_along_x_and_a_slab(self):
+        out = temp("cli_euplotes_x.tif")
+        run("--phantom", "euplotes-2x27", "--mode", "mip", "--axis", "x", "--float",
+            "--channel", "1", "-o", out)
+        ours = tifffile.imread(out)  # (Z, Y) rows = z going up, i.e. last slice first
+        reference = self.volume[:, 1].max(axis=2)  # (Z, Y), Y top row first
+        # The picture's rows run along z, top row = highest z; columns along y upwards, i.e.
+        # the file's rows bottom-up.
+        np.testing.assert_array_equal(ours, reference[::-1, ::-1])
+        out = temp("cli_euplotes_slab.tif")
+        run("--phantom", "euplotes-2x27", "--mode", "sip", "--slab", "3,7", "--float", "-o", out)
+        np.testing.assert_allclose(np.moveaxis(tifffile.imread(out), -1, 0),
+                                   self.volume[3:8].astype(np.float64).sum(axis=0), rtol=1e-6)
+
+    def test_png_and_json(self):
+        out = temp("cli_paramecium.png")
+        result = run("--mode", "mip", "--colors", "green", "--json", "-o", out)
+        report = json.loads(result.stdout)
+        self.assertEqual(report["mode"], "mip")
+        self.assertIn("project", report["timings_s"])
+        with open(out, "rb") as png:
+            self.assertEqual(png.read(8), b"\x89PNG\r\n\x1a\n")
+        # oiiotool (a third-party reader) sees an 8-bit RGB image of the stack's size.
+        info = subprocess.run(["oiiotool", "--info", "-v", out], capture_output=True,
+                              text=True).stdout
+        self.assertIn("490 x  490, 3 channel, uint8", info)
+
+    def test_info_of_a_tifffile_hyperstack(self):
+        path = temp("cli_info.tif")
+        data = np.arange(3 * 2 * 5 * 7, dtype=np.uint16).reshape(3, 2, 5, 7)
+        tifffile.imwrite(path, data, imagej=True, resolution=(1 / 0.25, 1 / 0.25),
+                         metadata={"spacing": 1.5, "unit": "um", "axes": "ZCYX"})
+        info = json.loads(run(path, "--info").stdout)
+        self.assertEqual(info["dimensions"], [7, 5, 3])
+        np.testing.assert_allclose(info["spacing"], [0.25, 0.25, 1.5])
+        self.assertEqual(info["unit"], "um")
+        self.assertEqual(len(info["channels"]), 2)
+        self.assertEqual(info["scalar_type"], "uint16")
+        self.assertEqual(info["range"], [[float(data[:, 0].min()), float(data[:, 0].max())],
+                                         [float(data[:, 1].min()), float(data[:, 1].max())]])
+
+    def test_channel_selection_by_name_and_colour_count(self):
+        info = json.loads(run("--phantom", "euplotes-2x27", "--info").stdout)
+        name = info["channels"][0]
+        run("--phantom", "euplotes-2x27", "--channel", name, "-o", temp("cli_nucleus.png"))
+        result = run("--phantom", "euplotes-2x27", "--channel", "nope", "-o",
+                     temp("cli_nope.png"), expect=2)
+        self.assertIn("nope", result.stderr)
+        run("--phantom", "euplotes-2x27", "--colors", "red", "-o", temp("cli_c.png"), expect=2)
+
+
+if __name__ == "__main__":
+    RENDER, TEMP = sys.argv[1], sys.argv[2]
+    os.makedirs(TEMP, exist_ok=True)
+    unittest.main(argv=[sys.argv[0], "-v"])
