@@ -8,4 +8,8 @@ set(xml_files
 paraview_add_plugin(ConfocalDVR
   VERSION            "${PROJECT_VERSION}"
   MODULES            ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
-  SERVER_MANAGER_XML ${xml_files})
+  SERVER_MANAGER_XML ${xml_files}
+  SOURCES            ConfocalDVRPluginStartup.cxx ConfocalDVRPluginStartup.h
+  INITIALIZERS       ConfocalDVRPluginStartup
+  EXTRA_INCLUDES     ConfocalDVRPluginStartup.h)
+target_include_directories(ConfocalDVR PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,0 +1,8 @@
+#include "ConfocalDVRPluginStartup.h"
+
+#include "vtkConfocalThreads.h"
+
+void ConfocalDVRPluginStartup()
+{
+  vtkConfocalThreads::UseParallelBackend();
+}
