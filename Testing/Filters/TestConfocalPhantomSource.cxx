@@ -590,6 +590,23 @@ TEST(PhantomSource, PresetsHaveTheDocumentedShapes)
   tobacco->SetPreset("tobacco-100");
   EXPECT_GE(tobacco->GetSNR(), 2.0);
   EXPECT_LE(tobacco->GetSNR(), 3.0);
+  // PhantomParameters' defaults are paramecium-18 too.
+  confocal::PhantomParameters defaults, preset;
+  ASSERT_TRUE(confocal::ApplyPhantomPreset("paramecium-18", preset));
+  EXPECT_EQ(defaults.Dimensions, preset.Dimensions);
+  EXPECT_EQ(defaults.Spacing, preset.Spacing);
+  EXPECT_EQ(defaults.CellSemiAxesMinimum, preset.CellSemiAxesMinimum);
+  EXPECT_EQ(defaults.CellSemiAxesMaximum, preset.CellSemiAxesMaximum);
+  EXPECT_EQ(defaults.Subsamples, preset.Subsamples);
+  EXPECT_EQ(defaults.NumberOfCells, preset.NumberOfCells);
+  EXPECT_EQ(defaults.MembraneThickness, preset.MembraneThickness);
+  EXPECT_EQ(defaults.VacuolesPerCell, preset.VacuolesPerCell);
+  EXPECT_EQ(defaults.FilamentsPerCell, preset.FilamentsPerCell);
+  EXPECT_EQ(defaults.FilamentRadius, preset.FilamentRadius);
+  EXPECT_EQ(defaults.MaximumTilt, preset.MaximumTilt);
+  EXPECT_EQ(defaults.Background, preset.Background);
+  EXPECT_EQ(defaults.ReadNoise, preset.ReadNoise);
+  EXPECT_EQ(defaults.SNR, preset.SNR);
   // The default is paramecium-18; presets can be changed afterwards.
   vtkNew<vtkConfocalPhantomSource> byDefault;
   EXPECT_STREQ(byDefault->GetPreset(), "paramecium-18");
