@@ -119,19 +119,27 @@ struct RenderTarget
  * The block grid seen by one rendering: per block and channel the normalised range, and a bit
  * per channel saying whether a sample in the block can contribute in this mode: above the
  * threshold (FIP, transparency model), non-zero (SIP, AIP), with some opacity (transfer-function
- * model). MIP compares the normalised maximum with the ray's current maximum. Trilinear samples
- * are interpolated in float and may exceed their corners by a rounding error: for them the
- * ranges are widened by a margin of 1e-5.
+ * model). MIP compares the normalised maximum with the ray's current maximum.
+ *
+ * Trilinear samples are nested float lerps a + w (b - a), w in [0, 1]. When b - a is exact (the
+ * corners are integers below 2^24: voxels of up to 16 bits), each lerp stays between its two
+ * inputs, so a sample never leaves the range of its eight corners and skipping is exact. For
+ * other types b - a may round and a sample exceed its corners by an ulp: their ranges are
+ * widened by a relative 1e-6, and skipping may then differ from no skipping by rounding.
  */
 class SkipGrid
 {
 public:
-  void Build(const BlockGrid& grid, const ValueScale* scales, const RenderSettings& settings)
+  /// `exactInterpolation`: trilinear samples never leave the range of their corners (true for
+  /// integer voxels of up to 16 bits, see above).
+  void Build(const BlockGrid& grid, const ValueScale* scales, const RenderSettings& settings,
+    bool exactInterpolation)
   {
     this->Layout = grid.GetLayout();
     const int nb = grid.GetNumberOfBlocks(), nc = grid.GetNumberOfChannels();
     this->Channels = nc;
-    this->Margin = settings.Traversal == TraversalMethod::Trilinear ? 1e-5f : 0.0f;
+    const float margin =
+      settings.Traversal == TraversalMethod::Trilinear && !exactInterpolation ? 1e-6f : 0.0f;
     this->NormalisedMax.resize(static_cast<std::size_t>(nb) * nc);
     this->Occupancy.assign(static_cast<std::size_t>(nb), 0);
     const bool transferFunction = settings.Opacity == OpacityModel::TransferFunction &&
@@ -144,8 +152,8 @@ public:
       std::uint8_t bits = 0;
       for (int c = 0; c < nc; ++c)
       {
-        const float lo = scales[c](grid.GetMin(b, c)) - this->Margin;
-        const float hi = scales[c](grid.GetMax(b, c)) + this->Margin;
+        const float lo0 = scales[c](grid.GetMin(b, c)), hi0 = scales[c](grid.GetMax(b, c));
+        const float lo = lo0 - margin * lo0, hi = hi0 + margin * hi0;
         this->NormalisedMax[static_cast<std::size_t>(b) * nc + c] = hi;
         bool occupied;
         if (transferFunction)
@@ -180,7 +188,6 @@ public:
 private:
   BlockLayout Layout;
   int Channels = 0;
-  float Margin = 0.0f;
   std::vector<float> NormalisedMax;
   std::vector<std::uint8_t> Occupancy;
 };

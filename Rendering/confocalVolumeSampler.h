@@ -163,27 +163,46 @@ inline void TrilinearValues(const VolumeView<T>& view, const TrilinearCell& cell
 }
 
 /// The gradient (value per index step) at a trilinear sample: the trilinear interpolation of
-/// the eq. 13 gradients at the cell's eight corners.
+/// the eq. 13 gradients (VoxelGradient) at the cell's eight corners, with the neighbours' offsets
+/// and spans computed once per axis.
 template <typename T>
 inline Vec3 TrilinearGradient(const VolumeView<T>& view, const TrilinearCell& cell, int c)
 {
-  Vec3 g;
-  for (int corner = 0; corner < 8; ++corner)
+  std::ptrdiff_t at[3][2], lo[3][2], hi[3][2];
+  float inverseSpan[3][2], w[3][2];
+  for (int a = 0; a < 3; ++a)
   {
-    double w = 1.0;
-    int ijk[3];
-    for (int a = 0; a < 3; ++a)
+    const int n = view.Dims[a];
+    w[a][0] = 1.0f - cell.W[a];
+    w[a][1] = cell.W[a];
+    for (int side = 0; side < 2; ++side)
     {
-      const bool upper = (corner >> a) & 1;
-      ijk[a] = upper ? cell.I1[a] : cell.I0[a];
-      w *= static_cast<double>(upper ? cell.W[a] : 1.0f - cell.W[a]);
-    }
-    if (w != 0.0)
-    {
-      g += w * VoxelGradient(view, ijk[0], ijk[1], ijk[2], c);
+      const int i = side ? cell.I1[a] : cell.I0[a];
+      const int l = std::max(i - 1, 0), h = std::min(i + 1, n - 1);
+      at[a][side] = i * view.Inc[a];
+      lo[a][side] = l * view.Inc[a];
+      hi[a][side] = h * view.Inc[a];
+      inverseSpan[a][side] = h > l ? 1.0f / static_cast<float>(h - l) : 0.0f;
     }
   }
-  return g;
+  const T* p = view.Data + c;
+  const ValueScale scale = view.Scales[c];
+  auto value = [p, scale](std::ptrdiff_t offset) { return scale(static_cast<float>(p[offset])); };
+  float g[3] = { 0.0f, 0.0f, 0.0f };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const int x = corner & 1, y = (corner >> 1) & 1, z = (corner >> 2) & 1;
+    const float weight = w[0][x] * w[1][y] * w[2][z];
+    if (weight == 0.0f)
+    {
+      continue;
+    }
+    const std::ptrdiff_t ox = at[0][x], oy = at[1][y], oz = at[2][z];
+    g[0] += weight * (value(hi[0][x] + oy + oz) - value(lo[0][x] + oy + oz)) * inverseSpan[0][x];
+    g[1] += weight * (value(ox + hi[1][y] + oz) - value(ox + lo[1][y] + oz)) * inverseSpan[1][y];
+    g[2] += weight * (value(ox + oy + hi[2][z]) - value(ox + oy + lo[2][z])) * inverseSpan[2][z];
+  }
+  return Vec3(static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2]));
 }
 
 } // namespace confocal

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkConfocalRayCastFilter);
@@ -155,7 +156,8 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, vtkConfocalRay
       cache.Type = type;
       std::copy(view.Dims, view.Dims + 3, cache.Dims);
     }
-    skip.Build(cache.Grid, view.Scales, job.Settings);
+    constexpr bool exactInterpolation = std::is_integral<T>::value && sizeof(T) <= 2;
+    skip.Build(cache.Grid, view.Scales, job.Settings, exactInterpolation);
   }
 
   const confocal::RayCaster<T> caster(

@@ -17,3 +17,8 @@ confocal_add_gtest(TestConfocalRayCastFilterRobustness
   SOURCES   TestConfocalRayCastFilterRobustness.cxx
   LIBRARIES ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
             VTK::RenderingCore)
+
+# Not a test: wall-clock timings of the ray caster (see docs/rendering.md).
+add_executable(RayCastTiming RayCastTiming.cxx)
+target_link_libraries(RayCastTiming PRIVATE confocal_warnings ConfocalDVR::Rendering ConfocalDVR::IO VTK::CommonCore
+  VTK::CommonDataModel VTK::CommonExecutionModel)
