@@ -253,16 +253,29 @@ float Quantize<float>(double value)
   return static_cast<float>(value);
 }
 
+// Rounds half up and clamps to [0, top]: floor(value + 0.5) without calling floor (for
+// v >= 0 the truncating conversion is floor).
+template <typename T>
+T RoundAndClamp(double value, double top)
+{
+  const double v = value + 0.5;
+  if (!(v > 0.0))
+  {
+    return 0;
+  }
+  return v >= top ? static_cast<T>(top) : static_cast<T>(static_cast<long long>(v));
+}
+
 template <>
 unsigned char Quantize<unsigned char>(double value)
 {
-  return static_cast<unsigned char>(std::clamp(std::floor(value + 0.5), 0.0, 255.0));
+  return RoundAndClamp<unsigned char>(value, 255.0);
 }
 
 template <>
 unsigned short Quantize<unsigned short>(double value)
 {
-  return static_cast<unsigned short>(std::clamp(std::floor(value + 0.5), 0.0, 65535.0));
+  return RoundAndClamp<unsigned short>(value, 65535.0);
 }
 
 } // namespace

@@ -10,8 +10,9 @@
  *
  * Samplers:
  * - Uniform(): (0, 1), 53 random bits, never 0 or 1;
- * - Normal(): the inverse normal CDF of one uniform (P. J. Acklam's rational approximation,
- *   relative error < 1.2e-9), so a normal sample costs one draw;
+ * - Normal(): G. Marsaglia and W. W. Tsang's ziggurat with 256 layers ("The ziggurat method
+ *   for generating random variables", J. Stat. Software 5, 2000), exact; one draw for 99 % of
+ *   the samples;
  * - Poisson(lambda): inversion by sequential search for lambda < 10, W. Hörmann's transformed
  *   rejection with squeeze (PTRS, "The transformed rejection method for generating Poisson
  *   random variables", Insurance: Mathematics and Economics 12, 1993) above. Both are exact.
@@ -57,8 +58,38 @@ public:
   /// Uniform in the open interval (0, 1).
   double Uniform() { return static_cast<double>(this->Next() >> 11) * 0x1.0p-53 + 0x1.0p-54; }
 
-  /// Standard normal sample (one draw).
-  double Normal() { return InverseNormalCdf(this->Uniform()); }
+  /// Standard normal sample (ziggurat).
+  double Normal()
+  {
+    const ZigguratTables& z = Ziggurat();
+    for (;;)
+    {
+      const std::uint64_t bits = this->Next();
+      const int layer = static_cast<int>(bits & 0xFF);
+      const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0; // [-1, 1)
+      const double x = u * z.X[layer];
+      if (std::fabs(x) < z.X[layer + 1])
+      {
+        return x; // inside the layer's rectangle under the curve
+      }
+      if (layer == 0)
+      {
+        // The tail beyond r (Marsaglia 1964).
+        double t, y;
+        do
+        {
+          t = -std::log(this->Uniform()) / z.X[1];
+          y = -std::log(this->Uniform());
+        } while (2.0 * y < t * t);
+        return u < 0 ? -(z.X[1] + t) : z.X[1] + t;
+      }
+      // The wedge between the rectangle and the curve.
+      if (z.F[layer] + this->Uniform() * (z.F[layer + 1] - z.F[layer]) < std::exp(-0.5 * x * x))
+      {
+        return x;
+      }
+    }
+  }
 
   /// Poisson sample of mean lambda (0 for lambda <= 0).
   long long Poisson(double lambda)
@@ -82,12 +113,10 @@ public:
       }
       return k;
     }
-    // PTRS (Hörmann 1993), exact for lambda >= 10.
-    const double sqrtLambda = std::sqrt(lambda);
-    const double logLambda = std::log(lambda);
-    const double b = 0.931 + 2.53 * sqrtLambda;
+    // PTRS (Hörmann 1993), exact for lambda >= 10. The logarithms are needed only by the
+    // rare final test.
+    const double b = 0.931 + 2.53 * std::sqrt(lambda);
     const double a = -0.059 + 0.02483 * b;
-    const double invAlpha = 1.1239 + 1.1328 / (b - 3.4);
     const double vr = 0.9277 - 3.6224 / (b - 2.0);
     for (;;)
     {
@@ -104,40 +133,24 @@ public:
       {
         continue;
       }
+      const double invAlpha = 1.1239 + 1.1328 / (b - 3.4);
       if (std::log(v) + std::log(invAlpha) - std::log(a / (us * us) + b) <=
-        -lambda + static_cast<double>(k) * logLambda - LogFactorial(k))
+        -lambda + static_cast<double>(k) * std::log(lambda) - LogFactorial(k))
       {
         return k;
       }
     }
   }
 
-  /// Inverse of the standard normal CDF for p in (0, 1) (Acklam; relative error < 1.2e-9).
-  static double InverseNormalCdf(double p)
+  /// Ziggurat layers: layer i spans [0, X[i]] under the density, its part [0, X[i + 1]] lies
+  /// entirely below it; X[0] is the base layer's width (it holds the tail), X[1] = r,
+  /// X[256] = 0; F = exp(-X^2 / 2).
+  struct ZigguratTables
   {
-    static constexpr double a[] = { -3.969683028665376e+01, 2.209460984245205e+02,
-      -2.759285104469687e+02, 1.383577518672690e+02, -3.066479806614716e+01,
-      2.506628277459239e+00 };
-    static constexpr double b[] = { -5.447609879822406e+01, 1.615858368580409e+02,
-      -1.556989798598866e+02, 6.680131188771972e+01, -1.328068155288572e+01 };
-    static constexpr double c[] = { -7.784894002430293e-03, -3.223964580411365e-01,
-      -2.400758277161838e+00, -2.549732539343734e+00, 4.374664141464968e+00,
-      2.938163982698783e+00 };
-    static constexpr double d[] = { 7.784695709041462e-03, 3.224671290700398e-01,
-      2.445134137142996e+00, 3.754408661907416e+00 };
-    constexpr double low = 0.02425;
-    if (p < low || p > 1.0 - low)
-    {
-      const double q = std::sqrt(-2.0 * std::log(p < low ? p : 1.0 - p));
-      const double x = (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
-        ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
-      return p < low ? x : -x;
-    }
-    const double q = p - 0.5;
-    const double r = q * q;
-    return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
-      (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
-  }
+    double X[257];
+    double F[257];
+  };
+  static const ZigguratTables& Ziggurat();
 
 private:
   std::uint64_t Key;

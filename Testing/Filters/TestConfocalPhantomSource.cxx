@@ -244,11 +244,26 @@ TEST(PhantomRandom, UniformAndNormalMoments)
   EXPECT_NEAR(sn / n, 0.0, 5 / std::sqrt(n));
   EXPECT_NEAR(sn2 / n, 1.0, 5 * std::sqrt(2.0 / n));
   EXPECT_NEAR(below / static_cast<double>(n), 0.025, 5 * std::sqrt(0.025 * 0.975 / n));
-  // Quantiles of the standard normal (tables), central and tail branches.
-  EXPECT_NEAR(confocal::CounterRandom::InverseNormalCdf(0.975), 1.959963984540054, 1e-8);
-  EXPECT_NEAR(confocal::CounterRandom::InverseNormalCdf(0.5), 0.0, 1e-12);
-  EXPECT_NEAR(confocal::CounterRandom::InverseNormalCdf(0.001), -3.090232306167813, 1e-8);
-  EXPECT_NEAR(confocal::CounterRandom::InverseNormalCdf(1e-9), -5.997807015007686, 1e-7);
+  // The normal CDF (erfc) at several points, tails included (ziggurat layers and tail).
+  const int m = 400000;
+  const double points[] = { -3.7, -3.0, -2.0, -1.0, -0.3, 0.0, 0.3, 1.0, 2.0, 3.0, 3.7 };
+  int counts[11] = {};
+  for (int i = 0; i < m; ++i)
+  {
+    confocal::CounterRandom random(confocal::StreamKey(54321, static_cast<std::uint64_t>(i)));
+    const double z = random.Normal();
+    for (int p = 0; p < 11; ++p)
+    {
+      counts[p] += z < points[p] ? 1 : 0;
+    }
+  }
+  for (int p = 0; p < 11; ++p)
+  {
+    const double expected = 0.5 * std::erfc(-points[p] / std::sqrt(2.0));
+    EXPECT_NEAR(counts[p] / static_cast<double>(m), expected,
+      5 * std::sqrt(expected * (1 - expected) / m) + 1e-6)
+      << points[p];
+  }
 }
 
 TEST(PhantomRandom, LogFactorialMatchesLgamma)
