@@ -10,6 +10,14 @@
 
 using namespace confocal;
 
+namespace
+{
+void Add(FrontToBack& accumulator, const SlabSample& s)
+{
+  accumulator.Add(static_cast<double>(s.Emission), static_cast<double>(s.Transparency));
+}
+}
+
 TEST(RayCastCompositing, ConstantSamplesGiveTheGeometricSeries)
 {
   // n samples of value v and transparency t: I = I0 t^n + v (1 - t^n) / (1 - t).
@@ -89,8 +97,8 @@ TEST(RayCastCompositing, CuttingASlabChangesNothing)
       const SlabSample front = TransparencySample(v, t, logT, f);
       const SlabSample back = TransparencySample(v, t, logT, 1.0 - f);
       FrontToBack cut;
-      cut.Add(front.Emission, front.Transparency);
-      cut.Add(back.Emission, back.Transparency);
+      Add(cut, front);
+      Add(cut, back);
       EXPECT_NEAR(cut.I, whole.Emission, 1e-6);
       EXPECT_NEAR(cut.T, whole.Transparency, 1e-6);
     }
@@ -112,7 +120,7 @@ TEST(RayCastCompositing, ExtinctionSlabsIntegrateTheUniformMedium)
     for (int k = 0; k < n; ++k)
     {
       const SlabSample s = ExtinctionSample(static_cast<float>(g / tau), t);
-      ftb.Add(s.Emission, s.Transparency);
+      Add(ftb, s);
     }
     const double expected =
       i0 * std::exp(-tau * length) + g / tau * (1.0 - std::exp(-tau * length));
@@ -141,10 +149,10 @@ TEST(RayCastCompositing, TerminationBoundHoldsForAnyRemainder)
     FrontToBack all, prefix;
     for (std::size_t i = 0; i < m; ++i)
     {
-      all.Add(samples[i].Emission, samples[i].Transparency);
+      Add(all, samples[i]);
       if (i < cut)
       {
-        prefix.Add(samples[i].Emission, samples[i].Transparency);
+        Add(prefix, samples[i]);
       }
     }
     const double remainder = all.Result(i0) - prefix.I;
