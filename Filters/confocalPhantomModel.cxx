@@ -624,11 +624,8 @@ void PhantomModel::BuildCells()
   for (int index = 0; index < p.NumberOfCells; ++index)
   {
     PhantomCell cell;
-    double rejections = 0;
-    if (this->PlaceCell(index, cell, rejections))
-    {
-      this->Cells.push_back(cell);
-    }
+    this->PlaceCell(index, cell);
+    this->Cells.push_back(cell);
   }
   // Interiors once all bodies are final (a pair re-orients its first cell).
   for (size_t index = 0; index < this->Cells.size(); ++index)
@@ -642,7 +639,7 @@ void PhantomModel::BuildCells()
   }
 }
 
-bool PhantomModel::PlaceCell(int index, PhantomCell& cell, double& rejections)
+void PhantomModel::PlaceCell(int index, PhantomCell& cell)
 {
   const PhantomParameters& p = this->Parameters;
   std::uint64_t& state = this->GeometryState;
@@ -704,9 +701,8 @@ bool PhantomModel::PlaceCell(int index, PhantomCell& cell, double& rejections)
           Shape::MakeEllipsoid(Add(a.GetCenter(), shift), a.GetHalfSize(), a.GetRotation());
         cell.Body = Shape::MakeEllipsoid(Add(b.GetCenter(), shift), semi, rb);
       }
-      rejections += overflow > 0 ? 1 : 0;
     }
-    return true;
+    return;
   }
 
   // Random placement: inside the volume if it fits, overlapping earlier cells by at most
@@ -747,10 +743,8 @@ bool PhantomModel::PlaceCell(int index, PhantomCell& cell, double& rejections)
     {
       break;
     }
-    rejections += 1;
   }
   cell.Body = best;
-  return true;
 }
 
 void PhantomModel::BuildInterior(PhantomCell& cell)

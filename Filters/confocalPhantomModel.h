@@ -212,7 +212,7 @@ public:
 
 private:
   void BuildCells();
-  bool PlaceCell(int index, PhantomCell& cell, double& rejections);
+  void PlaceCell(int index, PhantomCell& cell);
   void BuildInterior(PhantomCell& cell);
   void AddCellStructures(int index, const PhantomCell& cell);
   void RasterizeFineRow(double y, long long fxFirst, int fxCount, int zFirst, int nz,

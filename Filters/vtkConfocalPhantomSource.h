@@ -169,7 +169,8 @@ public:
   ///@}
 
   ///@{
-  /// Sub-samples per voxel along x, y, z (1..8): a voxel's density is the mean over them.
+  /// Sub-samples per voxel along x, y, z (1..8): the density is sampled on this finer lattice
+  /// and reduced by the PSF (z only without PSF along z, which is integrated exactly).
   vtkSetVector3Macro(Subsamples, int);
   vtkGetVector3Macro(Subsamples, int);
   ///@}
