@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace confocal
@@ -49,51 +50,60 @@ public:
   /**
    * Fills the blocks of the slab bz in [zBegin, zEnd). `data` has element strides inc (inc[0]
    * = number of channels), as VolumeView. Slabs are independent: any split gives the same grid.
+   * Two passes: the range of every row segment [8 bx, 8 bx + 8] (streaming through the slab's
+   * rows, comparing native values), then of the 9 x 9 segments of each block.
    */
   template <typename T>
   void Build(const T* data, const std::ptrdiff_t inc[3], int zBegin, int zEnd)
   {
-    const int* d = this->VolumeDims;
-    const int nc = this->Channels;
+    const int nx = this->VolumeDims[0], ny = this->VolumeDims[1], nz = this->VolumeDims[2];
+    const int nbx = this->Layout.Dims[0], nby = this->Layout.Dims[1], nc = this->Channels;
+    std::vector<float> rowMin, rowMax; // [z - z0][y][bx][c]
     for (int bz = zBegin; bz < zEnd; ++bz)
     {
-      for (int by = 0; by < this->Layout.Dims[1]; ++by)
+      const int z0 = bz * Size, z1 = std::min(z0 + Size, nz - 1);
+      const std::size_t rows = static_cast<std::size_t>(z1 - z0 + 1) * ny;
+      rowMin.resize(rows * nbx * nc);
+      rowMax.resize(rows * nbx * nc);
+      std::size_t r = 0;
+      for (int z = z0; z <= z1; ++z)
       {
-        for (int bx = 0; bx < this->Layout.Dims[0]; ++bx)
+        for (int y = 0; y < ny; ++y)
         {
-          const int b[3] = { bx, by, bz };
-          float lo[MaxChannels], hi[MaxChannels];
-          bool nan[MaxChannels] = {};
-          std::fill(lo, lo + nc, std::numeric_limits<float>::infinity());
-          std::fill(hi, hi + nc, -std::numeric_limits<float>::infinity());
-          const int x0 = bx * Size, x1 = std::min(x0 + Size, d[0] - 1);
-          const int y0 = by * Size, y1 = std::min(y0 + Size, d[1] - 1);
-          const int z0 = bz * Size, z1 = std::min(z0 + Size, d[2] - 1);
-          for (int z = z0; z <= z1; ++z)
+          const T* row = data + y * inc[1] + z * inc[2];
+          for (int bx = 0; bx < nbx; ++bx)
           {
-            for (int y = y0; y <= y1; ++y)
+            const int x0 = bx * Size, x1 = std::min(x0 + Size, nx - 1);
+            for (int c = 0; c < nc; ++c, ++r)
             {
-              const T* p = data + x0 * inc[0] + y * inc[1] + z * inc[2];
-              for (int x = x0; x <= x1; ++x, p += inc[0])
-              {
-                for (int c = 0; c < nc; ++c)
-                {
-                  const float v = static_cast<float>(p[c]);
-                  lo[c] = v < lo[c] ? v : lo[c]; // comparisons with NaN are false:
-                  hi[c] = v > hi[c] ? v : hi[c]; // NaN is ignored here...
-                  nan[c] = nan[c] || std::isnan(v);
-                }
-              }
+              SegmentRange(row + x0 * inc[0] + c, x1 - x0 + 1, inc[0], rowMin[r], rowMax[r]);
             }
           }
+        }
+      }
+      for (int by = 0; by < nby; ++by)
+      {
+        const int y0 = by * Size, y1 = std::min(y0 + Size, ny - 1);
+        for (int bx = 0; bx < nbx; ++bx)
+        {
+          const int b[3] = { bx, by, bz };
+          const std::size_t base = static_cast<std::size_t>(this->Layout.Index(b)) * nc;
           for (int c = 0; c < nc; ++c)
           {
-            // ... and read as 0 by the sampler: -inf normalises to 0.
-            lo[c] = nan[c] ? -std::numeric_limits<float>::infinity() : lo[c];
+            float lo = std::numeric_limits<float>::infinity();
+            float hi = -std::numeric_limits<float>::infinity();
+            for (int z = 0; z <= z1 - z0; ++z)
+            {
+              for (int y = y0; y <= y1; ++y)
+              {
+                const std::size_t i = ((static_cast<std::size_t>(z) * ny + y) * nbx + bx) * nc + c;
+                lo = std::min(lo, rowMin[i]);
+                hi = std::max(hi, rowMax[i]);
+              }
+            }
+            this->Min[base + c] = lo;
+            this->Max[base + c] = hi;
           }
-          const std::size_t base = static_cast<std::size_t>(this->Layout.Index(b)) * nc;
-          std::copy(lo, lo + nc, this->Min.begin() + static_cast<std::ptrdiff_t>(base));
-          std::copy(hi, hi + nc, this->Max.begin() + static_cast<std::ptrdiff_t>(base));
         }
       }
     }
@@ -115,6 +125,42 @@ public:
   }
 
 private:
+  /// The range of n values `stride` apart, as float. Integers compare natively (float
+  /// conversion is monotone, so the range converts exactly); for floating-point values a NaN
+  /// (read as 0 by the sampler) makes the minimum -inf, which normalises to 0, and is ignored
+  /// by the maximum.
+  template <typename T>
+  static void SegmentRange(const T* p, int n, std::ptrdiff_t stride, float& lo, float& hi)
+  {
+    if constexpr (std::is_floating_point<T>::value)
+    {
+      float l = std::numeric_limits<float>::infinity();
+      float h = -std::numeric_limits<float>::infinity();
+      bool nan = false;
+      for (int i = 0; i < n; ++i)
+      {
+        const float v = static_cast<float>(p[i * stride]);
+        l = v < l ? v : l;
+        h = v > h ? v : h;
+        nan = nan || std::isnan(v);
+      }
+      lo = nan ? -std::numeric_limits<float>::infinity() : l;
+      hi = h;
+    }
+    else
+    {
+      T l = p[0], h = p[0];
+      for (int i = 1; i < n; ++i)
+      {
+        const T v = p[i * stride];
+        l = v < l ? v : l;
+        h = v > h ? v : h;
+      }
+      lo = static_cast<float>(l);
+      hi = static_cast<float>(h);
+    }
+  }
+
   BlockLayout Layout;
   int VolumeDims[3] = { 0, 0, 0 };
   int Channels = 0;

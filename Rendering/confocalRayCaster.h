@@ -201,13 +201,36 @@ struct PixelValue
   float Depth;
 };
 
-/// The sample evaluation of the voxel traversals: the voxel's own values and eq. 13 gradient.
+struct CompositeConstants;
+
+/// What every integrator of one ray knows.
+struct RayContext
+{
+  const RenderSettings* Settings = nullptr;
+  const SkipGrid* Skip = nullptr;
+  const VolumeGeometry* Geometry = nullptr;
+  Vec3 Origin, Direction;     ///< world ray
+  double Length = 0.0;        ///< T1 - T0, world units
+  double NominalLength = 1.0; ///< the length of one whole sample of the traversal
+  const CompositeConstants* Composite = nullptr;
+  std::vector<float>* Record = nullptr; ///< back-to-front samples, the thread's buffer
+};
+
+/**
+ * The sample evaluation of the voxel traversals: the voxel's own values and eq. 13 gradient.
+ *
+ * An evaluator is made per ray from the volume and the ray (RayContext: world origin and
+ * direction, the settings) and answers two calls per sample: Values() for every channel, then,
+ * when shading, Gradient() for a channel. A neighbourhood filter (the paper's eq. 14-16: weights
+ * from the distance of each neighbour to the ray) is a third evaluator with the same calls; the
+ * block grid's apron must then grow by the neighbourhood's radius.
+ */
 template <typename T>
 class VoxelEvaluator
 {
 public:
   using Sample = VoxelSample;
-  explicit VoxelEvaluator(const VolumeView<T>& view)
+  VoxelEvaluator(const VolumeView<T>& view, const RayContext&)
     : View(view)
   {
   }
@@ -229,25 +252,20 @@ class TrilinearEvaluator
 {
 public:
   using Sample = PointSample;
-  explicit TrilinearEvaluator(const VolumeView<T>& view)
+  TrilinearEvaluator(const VolumeView<T>& view, const RayContext&)
     : View(view)
   {
   }
-  void Values(const PointSample& s, float* values)
+  void Values(const PointSample& s, float* values) { TrilinearValues(this->View, s.Cell, values); }
+  /// Value per index step.
+  Vec3 Gradient(const PointSample& s, int c) const
   {
-    this->Cell = LocateCell(this->View.Dims, s.Position);
-    TrilinearValues(this->View, this->Cell, values);
-  }
-  /// Value per index step; call after Values() for the same sample.
-  Vec3 Gradient(const PointSample&, int c) const
-  {
-    return TrilinearGradient(this->View, this->Cell, c);
+    return TrilinearGradient(this->View, s.Cell, c);
   }
   static Vec3 IndexPoint(const PointSample& s) { return Vec3(s.Position); }
 
 private:
   const VolumeView<T>& View;
-  TrilinearCell Cell{};
 };
 
 /// Per-execution constants of compositing, shared by all rays.
@@ -296,19 +314,6 @@ struct CompositeConstants
       this->AllDirectional = this->AllDirectional && !light.Positional;
     }
   }
-};
-
-/// What every integrator of one ray knows.
-struct RayContext
-{
-  const RenderSettings* Settings = nullptr;
-  const SkipGrid* Skip = nullptr;
-  const VolumeGeometry* Geometry = nullptr;
-  Vec3 Origin, Direction;     ///< world ray
-  double Length = 0.0;        ///< T1 - T0, world units
-  double NominalLength = 1.0; ///< the length of one whole sample of the traversal
-  const CompositeConstants* Composite = nullptr;
-  std::vector<float>* Record = nullptr; ///< back-to-front samples, the thread's buffer
 };
 
 /// FIP: per channel the first sample above the threshold.
@@ -864,7 +869,7 @@ private:
           context.Length = ray.T1 - ray.T0;
           Traversal traversal;
           this->SetupTraversal(traversal, ray, context);
-          Integrator integrator(context, typename Integrator::EvaluatorType(this->View));
+          Integrator integrator(context, typename Integrator::EvaluatorType(this->View, context));
           traversal.Walk(integrator, layout);
           integrator.Finish(pixel);
           if (!composite)

@@ -49,12 +49,14 @@ struct VoxelSample
   double Distance; ///< world distance from the ray's start to the sample (see each traversal)
 };
 
-/// A sample at a point (trilinear traversal).
+/// A sample at a point (trilinear traversal), with its interpolation cell (see LocateCell),
+/// which the traversal needs for block skipping and the evaluator for the sample.
 struct PointSample
 {
   double Position[3]; ///< continuous index
   double Length;
   double Distance;
+  TrilinearCell Cell;
 };
 
 /// Blocks of (1 << Shift)^3 voxels for empty-space skipping: voxel i is in block i >> Shift.
@@ -501,6 +503,7 @@ public:
       sample.Position[a] = this->Ray.Entry[a] + s * this->Ray.Direction[a];
     }
     sample.Distance = this->Ray.T0 + s;
+    sample.Cell = LocateCell(this->Dims, sample.Position);
   }
 
   template <class Visitor>
@@ -535,12 +538,12 @@ public:
   }
 
 private:
-  /// The block of the cell a sample interpolates in (see LocateCell: clamped, then floor).
-  void BlockOf(const PointSample& sample, int shift, int b[3]) const
+  /// The block of the cell a sample interpolates in.
+  static void BlockOf(const PointSample& sample, int shift, int b[3])
   {
     for (int a = 0; a < 3; ++a)
     {
-      b[a] = CellIndex(sample.Position[a], this->Dims[a]) >> shift;
+      b[a] = sample.Cell.I0[a] >> shift;
     }
   }
 
