@@ -24,6 +24,10 @@ if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
     "CONFOCAL_IMAGEJ_JAR=\"${CONFOCAL_IMAGEJ_JAR}\"")
 endif ()
 
+confocal_add_gtest(TestConfocalStackMetadata
+  SOURCES   TestConfocalStackMetadata.cxx
+  LIBRARIES ${io_libraries})
+
 confocal_add_gtest(TestConfocalIOKernels
   SOURCES   TestConfocalIOKernels.cxx
   LIBRARIES ${io_libraries}

@@ -1,0 +1,62 @@
+// Tests of vtkConfocalStackMetadata (the stack layout in field data) and vtkConfocalThreads.
+#include "vtkConfocalStackMetadata.h"
+#include "vtkConfocalThreads.h"
+
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkSMPTools.h"
+#include "vtkStringArray.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+
+TEST(ConfocalStackMetadata, RoundTripThroughFieldDataAndComponentNames)
+{
+  vtkConfocalStackMetadata metadata;
+  metadata.ChannelNames = { "nucleus", "structures" };
+  metadata.SpacingUnit = "um";
+  metadata.SignificantBits = 12;
+  vtkNew<vtkImageData> image;
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetNumberOfComponents(2);
+  metadata.WriteTo(image, scalars);
+
+  EXPECT_STREQ(scalars->GetComponentName(0), "nucleus");
+  EXPECT_STREQ(scalars->GetComponentName(1), "structures");
+  auto* names = vtkStringArray::SafeDownCast(
+    image->GetFieldData()->GetAbstractArray(vtkConfocalStackMetadata::ChannelNamesArrayName));
+  ASSERT_NE(names, nullptr);
+  EXPECT_EQ(names->GetNumberOfValues(), 2);
+
+  const vtkConfocalStackMetadata back = vtkConfocalStackMetadata::ReadFrom(image, 3);
+  ASSERT_EQ(back.ChannelNames.size(), 3u);
+  EXPECT_EQ(back.ChannelNames[1], "structures");
+  EXPECT_EQ(back.ChannelNames[2], "channel 2"); // more channels than stored names
+  EXPECT_EQ(back.SpacingUnit, "um");
+  EXPECT_EQ(back.SignificantBits, 12);
+}
+
+TEST(ConfocalStackMetadata, DefaultsWithoutFieldData)
+{
+  vtkNew<vtkImageData> image;
+  const vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(image, 1);
+  EXPECT_EQ(metadata.ChannelNames.front(), "channel 0");
+  EXPECT_EQ(metadata.SpacingUnit, "pixel");
+  EXPECT_EQ(metadata.SignificantBits, 0);
+  EXPECT_EQ(vtkConfocalStackMetadata::ReadFrom(nullptr, 2).ChannelNames.size(), 2u);
+}
+
+TEST(ConfocalThreads, ParallelBackendUnlessTheUserChose)
+{
+  // The test main already called UseParallelBackend(); calling again is harmless.
+  const char* backend = vtkConfocalThreads::UseParallelBackend();
+  EXPECT_STREQ(backend, vtkSMPTools::GetBackend());
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    EXPECT_STRNE(backend, "Sequential");
+  }
+}
