@@ -75,17 +75,15 @@ Options Parse(int argc, char** argv, std::string& help)
   Options o;
   confocal::CommandLine cli("phong-spheres", "[-o out.png] [--size WxH] [--depth N] [--samples K]",
     "Renders the paper's Fig. 5 (five balls, three lights, eq. 1) with a recursive Phong ray\n"
-    "tracer: grey levels, one ray per pixel, hard shadows, mirror reflection weighted by s.");
+    "tracer: grey levels, hard shadows, mirror reflection weighted by s (docs/phong-spheres.md).");
   cli.AddOption("--output", "-o", "FILE",
     "the picture (default phong-spheres.png; .tif gives 16 bits)",
     [&](const std::string& v) { o.Output = v; });
   cli.AddOption("--size", "", "WxH", "width x height in pixels (default 480x360)",
     [&](const std::string& v) { ParseSize(v, o); });
-  cli.AddOption("--depth", "", "N",
-    "surfaces met per ray (default 5 as in Fig. 5; 1: no reflection; 0: black)",
+  cli.AddOption("--depth", "", "N", "surfaces per ray (default 5; 1: no mirrors; 0: black)",
     [&](const std::string& v) { o.Depth = ParseBounded(v, "--depth", 0, MaximumDepth); });
-  cli.AddOption("--samples", "", "K",
-    "K x K rays per pixel, averaged (default 1: one ray through each pixel centre)",
+  cli.AddOption("--samples", "", "K", "K x K rays per pixel, averaged (default 1)",
     [&](const std::string& v)
     { o.Samples = ParseBounded(v, "--samples", 1, confocal::MaximumSamples); });
   cli.AddOption("--threads", "", "N", "threads (default: the number of cores)",
