@@ -101,7 +101,8 @@ struct RenderSettings
   bool SkipEmptySpace = true;
   int Channels = 1;
   Rgb ChannelColors[MaxChannels];
-  const TransferTable* Tables[MaxChannels] = {}; ///< the transfer-function model's tables
+  /// The transfer-function model's tables, one per channel (required by that model).
+  const TransferTable* Tables[MaxChannels] = {};
 };
 
 /// Where the pixels go: W x H row-major (j = 0 the bottom row), Intensity with one value per

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -321,6 +322,67 @@ TEST(ConfocalRayCastRobustness, AxisPermutationInvariance)
       EXPECT_LT(MaxAbsDifference(x.Depth, y.Depth), 1e-4) << mode << " " << traversal;
     }
   }
+}
+
+// A direction matrix rotates the volume in the world: rendering it from the rotated camera
+// gives the unrotated picture (normals included).
+TEST(ConfocalRayCastRobustness, DirectionMatrixIsRespected)
+{
+  const int dims[3] = { 12, 9, 7 };
+  const double spacing[3] = { 0.8, 1.3, 2.0 }, origin[3] = { 2.0, -1.0, 3.0 };
+  auto f = [](int i, int j, int k, int)
+  { return ((i * 13 + j * 7 + k * 5) % 11) * 20.0 + 2.0 * i; };
+  auto plain = MakeVolume<unsigned char>(dims, spacing, origin, 1, f);
+  auto rotated = MakeVolume<unsigned char>(dims, spacing, origin, 1, f);
+  // 90 degrees about z through the origin point: (x, y, z) -> (-y, x, z) relative to it.
+  rotated->SetDirectionMatrix(0, -1, 0, 1, 0, 0, 0, 0, 1);
+  auto rotate = [&](const double p[3], double q[3], bool vector)
+  {
+    const double x = p[0] - (vector ? 0.0 : origin[0]), y = p[1] - (vector ? 0.0 : origin[1]);
+    q[0] = -y + (vector ? 0.0 : origin[0]);
+    q[1] = x + (vector ? 0.0 : origin[1]);
+    q[2] = p[2];
+  };
+  const double position[3] = { 30.0, 25.0, 40.0 }, focal[3] = { 6.0, 4.0, 9.0 },
+               up[3] = { 0.0, 1.0, 0.3 };
+  double rp[3], rf[3], ru[3];
+  rotate(position, rp, false);
+  rotate(focal, rf, false);
+  rotate(up, ru, true);
+  vtkNew<vtkConfocalRayCastFilter> a, b;
+  for (vtkConfocalRayCastFilter* filter : { a.Get(), b.Get() })
+  {
+    filter->SetOutputSize(18, 14);
+    filter->SetThreshold(0.2);
+    filter->ComputeDepthOn();
+  }
+  a->SetPosition(position[0], position[1], position[2]);
+  a->SetFocalPoint(focal[0], focal[1], focal[2]);
+  a->SetViewUp(up[0], up[1], up[2]);
+  b->SetPosition(rp);
+  b->SetFocalPoint(rf);
+  b->SetViewUp(ru);
+  for (int mode : { 1, 5 })
+  {
+    for (int traversal = 0; traversal < 3; ++traversal)
+    {
+      for (vtkConfocalRayCastFilter* filter : { a.Get(), b.Get() })
+      {
+        filter->SetMode(mode);
+        filter->SetTraversal(traversal);
+        filter->SetShade(mode == 5);
+        filter->RemoveAllLights(); // the headlight turns with the camera
+      }
+      const Image x = Render(a, plain);
+      const Image y = Render(b, rotated);
+      ASSERT_TRUE(x.Ok && y.Ok);
+      EXPECT_LT(MaxAbsDifference(x.Intensity, y.Intensity), 2e-5) << mode << " " << traversal;
+      EXPECT_LT(MaxAbsDifference(x.Depth, y.Depth), 1e-4) << mode << " " << traversal;
+      EXPECT_GT(*std::max_element(x.Intensity.begin(), x.Intensity.end()), 0.5f); // not empty
+    }
+  }
+  // Without the rotated camera the picture differs: the matrix is not ignored.
+  EXPECT_GT(MaxAbsDifference(Render(a, plain).Intensity, Render(a, rotated).Intensity), 0.1);
 }
 
 // Hard cameras and volumes: nothing is NaN or infinite, nothing hangs or reads out of bounds
