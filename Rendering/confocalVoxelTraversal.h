@@ -317,6 +317,10 @@ public:
         this->TDelta[a] = 0.0;
       }
     }
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Speed[a] = std::abs(ray.Direction[a]);
+    }
     this->T0 = ray.T0;
     this->T1 = ray.T1;
     this->Nominal = fastest > 0.0 ? 1.0 / fastest : 0.0;
@@ -422,7 +426,7 @@ private:
       }
       // The number of crossings at or before exitTime, by the same formula as the walk.
       std::int64_t n = k[a];
-      const double estimate = std::floor((exitTime - this->TFirst[a]) / this->TDelta[a]) + 1.0;
+      const double estimate = std::floor((exitTime - this->TFirst[a]) * this->Speed[a]) + 1.0;
       if (estimate > static_cast<double>(n))
       {
         n = static_cast<std::int64_t>(std::min(estimate, 1e15));
@@ -451,6 +455,7 @@ private:
   int S[3] = { 0, 0, 0 };
   double TFirst[3] = { 0, 0, 0 };
   double TDelta[3] = { 0, 0, 0 };
+  double Speed[3] = { 0, 0, 0 }; ///< |D_a| = 1 / TDelta[a]: for estimates only
   double T0 = 0.0, T1 = 0.0, Nominal = 0.0, MinimumLength = 0.0;
 };
 
@@ -486,18 +491,7 @@ public:
   /// Sample k: whole steps have Length == Step exactly (the transparency model relies on it).
   void Sample(std::int64_t k, PointSample& sample) const
   {
-    double s;
-    if (k + 1 < this->Count)
-    {
-      s = (static_cast<double>(k) + 0.5) * this->Step;
-      sample.Length = this->Step;
-    }
-    else
-    {
-      const double s0 = static_cast<double>(k) * this->Step;
-      sample.Length = (this->Ray.T1 - this->Ray.T0) - s0;
-      s = s0 + 0.5 * sample.Length;
-    }
+    const double s = this->Midpoint(k, sample.Length);
     for (int a = 0; a < 3; ++a)
     {
       sample.Position[a] = this->Ray.Entry[a] + s * this->Ray.Direction[a];
@@ -538,6 +532,19 @@ public:
   }
 
 private:
+  /// The distance of sample k's midpoint from the entry, and the sample's length.
+  double Midpoint(std::int64_t k, double& length) const
+  {
+    if (k + 1 < this->Count)
+    {
+      length = this->Step;
+      return (static_cast<double>(k) + 0.5) * this->Step;
+    }
+    const double s0 = static_cast<double>(k) * this->Step;
+    length = (this->Ray.T1 - this->Ray.T0) - s0;
+    return s0 + 0.5 * length;
+  }
+
   /// The block of the cell a sample interpolates in.
   static void BlockOf(const PointSample& sample, int shift, int b[3])
   {
@@ -547,13 +554,21 @@ private:
     }
   }
 
+  /// Whether sample k's cell is in block b: the position by Sample()'s formula, the cell by
+  /// LocateCell()'s (CellIndex), without the rest of the sample.
   bool InBlock(std::int64_t k, const int b[3], int shift) const
   {
-    PointSample sample;
-    this->Sample(k, sample);
-    int c[3];
-    this->BlockOf(sample, shift, c);
-    return c[0] == b[0] && c[1] == b[1] && c[2] == b[2];
+    double length;
+    const double s = this->Midpoint(k, length);
+    for (int a = 0; a < 3; ++a)
+    {
+      const double p = this->Ray.Entry[a] + s * this->Ray.Direction[a];
+      if ((CellIndex(p, this->Dims[a]) >> shift) != b[a])
+      {
+        return false;
+      }
+    }
+    return true;
   }
 
   std::int64_t ExitSample(std::int64_t k, const int b[3], int shift) const
