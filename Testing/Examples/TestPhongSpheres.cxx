@@ -777,7 +777,9 @@ namespace
 {
 int RunProgram(const std::string& arguments, std::string* output = nullptr)
 {
-  const std::string log = std::string(CONFOCAL_TEST_TEMP_DIR) + "/phong-spheres.log";
+  // One log per test: CTest runs the tests of this file in parallel processes.
+  const std::string log = std::string(CONFOCAL_TEST_TEMP_DIR) + "/phong-spheres-" +
+    ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".log";
   const std::string command =
     std::string("\"") + PHONG_SPHERES_EXECUTABLE + "\" " + arguments + " > \"" + log + "\" 2>&1";
   const int status = std::system(command.c_str());
