@@ -40,6 +40,7 @@
 #include "confocalVoxelTraversal.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -120,27 +121,24 @@ struct RenderTarget
  * The block grid seen by one rendering: per block and channel the normalised range, and a bit
  * per channel saying whether a sample in the block can contribute in this mode: above the
  * threshold (FIP, transparency model), non-zero (SIP, AIP), with some opacity (transfer-function
- * model). MIP compares the normalised maximum with the ray's current maximum.
+ * model). MIP compares the normalised maximum with the ray's current maximum. A voxel sample is
+ * one of the block's values, so these tests are exact.
  *
- * Trilinear samples are nested float lerps a + w (b - a), w in [0, 1]. When b - a is exact (the
- * corners are integers below 2^24: voxels of up to 16 bits), each lerp stays between its two
- * inputs, so a sample never leaves the range of its eight corners and skipping is exact. For
- * other types b - a may round and a sample exceed its corners by an ulp: their ranges are
- * widened by a relative 1e-6, and skipping may then differ from no skipping by rounding.
+ * A trilinear sample is three nested float lerps a + w (b - a) of the corners' raw values;
+ * rounding can take it outside the corners' range, by at most about 4.5 ulp of the largest
+ * magnitude M (1.5 ulp per level). The raw range of a non-constant block is therefore widened by
+ * 16 FLT_EPSILON M before normalisation (a constant block interpolates exactly), which keeps
+ * skipping exact for every type at the price of a few blocks whose maximum equals the ray's.
  */
 class SkipGrid
 {
 public:
-  /// `exactInterpolation`: trilinear samples never leave the range of their corners (true for
-  /// integer voxels of up to 16 bits, see above).
-  void Build(const BlockGrid& grid, const ValueScale* scales, const RenderSettings& settings,
-    bool exactInterpolation)
+  void Build(const BlockGrid& grid, const ValueScale* scales, const RenderSettings& settings)
   {
     this->Layout = grid.GetLayout();
     const int nb = grid.GetNumberOfBlocks(), nc = grid.GetNumberOfChannels();
     this->Channels = nc;
-    const float margin =
-      settings.Traversal == TraversalMethod::Trilinear && !exactInterpolation ? 1e-6f : 0.0f;
+    const bool trilinear = settings.Traversal == TraversalMethod::Trilinear;
     this->NormalisedMax.resize(static_cast<std::size_t>(nb) * nc);
     this->Occupancy.assign(static_cast<std::size_t>(nb), 0);
     const bool transferFunction = settings.Opacity == OpacityModel::TransferFunction &&
@@ -153,21 +151,26 @@ public:
       std::uint8_t bits = 0;
       for (int c = 0; c < nc; ++c)
       {
-        const float lo0 = scales[c](grid.GetMin(b, c)), hi0 = scales[c](grid.GetMax(b, c));
-        const float lo = lo0 - margin * lo0, hi = hi0 + margin * hi0;
+        float rlo = grid.GetMin(b, c), rhi = grid.GetMax(b, c);
+        if (trilinear && rlo != rhi)
+        {
+          const float margin = 16.0f * FLT_EPSILON * std::max(std::abs(rlo), std::abs(rhi));
+          if (std::isfinite(margin))
+          {
+            rlo -= margin;
+            rhi += margin;
+          }
+        }
+        const float lo = scales[c](rlo), hi = scales[c](rhi);
         this->NormalisedMax[static_cast<std::size_t>(b) * nc + c] = hi;
         bool occupied;
         if (transferFunction)
         {
           occupied = settings.Tables[c] && settings.Tables[c]->AnyOpacity(lo, hi);
         }
-        else if (sum)
-        {
-          occupied = scales[c](grid.GetMax(b, c)) > 0.0f;
-        }
         else
         {
-          occupied = hi > settings.Threshold;
+          occupied = hi > (sum ? 0.0f : settings.Threshold);
         }
         bits = static_cast<std::uint8_t>(bits | (occupied ? 1u << c : 0u));
       }
@@ -180,7 +183,7 @@ public:
   {
     return this->Occupancy[static_cast<std::size_t>(block)];
   }
-  /// The block's normalised maximum of channel c, margin included.
+  /// The block's normalised maximum of channel c (bounding trilinear samples too).
   float GetMaximum(int block, int c) const
   {
     return this->NormalisedMax[static_cast<std::size_t>(block) * this->Channels + c];

@@ -26,7 +26,6 @@
 #include <cmath>
 #include <sstream>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkConfocalRayCastFilter);
@@ -156,8 +155,7 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, vtkConfocalRay
       cache.Type = type;
       std::copy(view.Dims, view.Dims + 3, cache.Dims);
     }
-    constexpr bool exactInterpolation = std::is_integral<T>::value && sizeof(T) <= 2;
-    skip.Build(cache.Grid, view.Scales, job.Settings, exactInterpolation);
+    skip.Build(cache.Grid, view.Scales, job.Settings);
   }
 
   const confocal::RayCaster<T> caster(

@@ -7,6 +7,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkSMPTools.h"
@@ -132,11 +133,10 @@ TEST(ConfocalRayCastRobustness, BackToFrontEqualsFrontToBack)
   }
 }
 
-// Skipping empty blocks changes nothing (exactly for the voxel traversals, to rounding for
-// trilinear samples); early termination changes nothing beyond its tolerance.
+// Skipping empty blocks changes nothing, bit for bit, for every traversal and scalar type;
+// early termination changes nothing beyond its tolerance.
 TEST(ConfocalRayCastRobustness, SkippingAndTerminationChangeNothing)
 {
-  auto volume = Cell(2);
   vtkNew<vtkConfocalRayCastFilter> filter;
   Oblique(filter, -0.5, 0.2, 1.0);
   filter->SetThreshold(0.25);
@@ -144,54 +144,71 @@ TEST(ConfocalRayCastRobustness, SkippingAndTerminationChangeNothing)
   filter->SetBackgroundIntensity(0.3);
   filter->SetOpacityTransferFunction(0, Ramp());
   filter->ComputeDepthOn();
-  for (int mode = 0; mode <= 5; ++mode)
+  // The cell in uint8, and in float with an offset and a range that does not start at 0 (so
+  // that trilinear rounding near the block ranges matters).
+  auto bytes = Cell(2);
+  vtkNew<vtkImageData> floats;
+  floats->CopyStructure(bytes);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfComponents(2);
+  values->SetNumberOfTuples(bytes->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < 2 * bytes->GetNumberOfPoints(); ++i)
   {
-    for (int traversal = 0; traversal < 3; ++traversal)
+    values->SetValue(i,
+      0.37f * static_cast<float>(bytes->GetPointData()->GetScalars()->GetComponent(i / 2, i % 2)) +
+        1000.1f);
+  }
+  floats->GetPointData()->SetScalars(values);
+  for (vtkImageData* volume : { static_cast<vtkImageData*>(bytes), floats.Get() })
+  {
+    filter->SetValueRange(
+      volume == bytes ? 0.0 : 1000.1 + 0.37 * 9.0, volume == bytes ? 0.0 : 1000.1 + 0.37 * 250.0);
+    for (int mode = 0; mode <= 5; ++mode)
     {
-      for (const int opacity : { 0, 1 })
+      for (int traversal = 0; traversal < 3; ++traversal)
       {
-        if (opacity == 1 && mode < 4)
+        for (const int opacity : { 0, 1 })
         {
-          continue;
-        }
-        filter->SetMode(mode);
-        filter->SetTraversal(traversal);
-        filter->SetOpacityModel(opacity);
-        filter->SetShade(mode >= 4 && traversal != 1);
-        filter->EmptySpaceSkippingOn();
-        filter->EarlyRayTerminationOn();
-        filter->SetTerminationTolerance(1e-4);
-        const Image fast = Render(filter, volume);
-        filter->EmptySpaceSkippingOff();
-        const Image noSkip = Render(filter, volume);
-        filter->EarlyRayTerminationOff();
-        const Image slow = Render(filter, volume);
-        ASSERT_TRUE(fast.Ok && noSkip.Ok && slow.Ok);
-        std::ostringstream what;
-        what << "mode " << mode << " traversal " << traversal << " opacity " << opacity;
-        // Skipping alone: identical.
-        filter->EmptySpaceSkippingOn();
-        const Image skipOnly = Render(filter, volume);
-        if (traversal == 2)
-        {
-          EXPECT_LT(MaxAbsDifference(skipOnly.Intensity, slow.Intensity), 1e-6) << what.str();
-        }
-        else
-        {
+          if (opacity == 1 && mode < 4)
+          {
+            continue;
+          }
+          filter->SetMode(mode);
+          filter->SetTraversal(traversal);
+          filter->SetOpacityModel(opacity);
+          filter->SetShade(mode >= 4 && traversal != 1);
+          filter->EmptySpaceSkippingOn();
+          filter->EarlyRayTerminationOn();
+          filter->SetTerminationTolerance(1e-4);
+          const Image fast = Render(filter, volume);
+          filter->EmptySpaceSkippingOff();
+          const Image noSkip = Render(filter, volume);
+          filter->EarlyRayTerminationOff();
+          const Image slow = Render(filter, volume);
+          ASSERT_TRUE(fast.Ok && noSkip.Ok && slow.Ok);
+          std::ostringstream what;
+          what << "mode " << mode << " traversal " << traversal << " opacity " << opacity;
+          what << (volume == bytes ? " uint8" : " float");
+          // Skipping alone: identical.
+          filter->EmptySpaceSkippingOn();
+          const Image skipOnly = Render(filter, volume);
           EXPECT_EQ(skipOnly.Intensity, slow.Intensity) << what.str();
           EXPECT_EQ(skipOnly.Rgba, slow.Rgba) << what.str();
+          EXPECT_EQ(skipOnly.Depth, slow.Depth) << what.str();
+          // Termination: within the tolerance (exact for FIP and MIP, which stop only when
+          // nothing can change).
+          const double bound = mode >= 4 ? 1e-4 + 1e-6 : 0.0;
+          EXPECT_LE(MaxAbsDifference(fast.Intensity, slow.Intensity), bound) << what.str();
+          EXPECT_LE(
+            MaxAbsDifference(noSkip.Intensity, slow.Intensity), mode >= 4 ? 1e-4 + 1e-6 : 0.0)
+            << what.str();
+          EXPECT_EQ(fast.Depth, slow.Depth) << what.str();
         }
-        EXPECT_EQ(skipOnly.Depth, slow.Depth) << what.str();
-        // Termination: within the tolerance (exact for FIP and MIP, which stop only when
-        // nothing can change).
-        const double bound = mode >= 4 ? 1e-4 + 1e-6 : (traversal == 2 ? 1e-6 : 0.0);
-        EXPECT_LE(MaxAbsDifference(fast.Intensity, slow.Intensity), bound) << what.str();
-        EXPECT_LE(MaxAbsDifference(noSkip.Intensity, slow.Intensity), mode >= 4 ? 1e-4 + 1e-6 : 0.0)
-          << what.str();
-        EXPECT_EQ(fast.Depth, slow.Depth) << what.str();
       }
     }
   }
+  filter->SetValueRange(0.0, 0.0);
+  auto volume = bytes;
   // A tighter tolerance: differences at rounding level.
   filter->SetModeToFrontToBack();
   filter->SetTraversalToBresenham();
@@ -427,8 +444,7 @@ TEST(ConfocalRayCastRobustness, HardCameras)
       check(face);
       if (mode == 1)
       {
-        EXPECT_FLOAT_EQ(
-          face.I(0, 0), traversal == 2 ? 0.86f : 0.86f); // column x = 0, y = 2: 80 + 2 + 4
+        EXPECT_FLOAT_EQ(face.I(0, 0), 0.86f); // column x = 0, y = 2: 80 + 2 + 4
       }
       // Grazing the box along an edge (x = -1/2, y = -1/2): a single line, no crash.
       filter->SetFocalPoint(-0.5, -0.5, 2.0);
