@@ -60,19 +60,15 @@ template <typename T>
 using ProjectionSum = std::conditional_t<std::is_integral<T>::value,
   std::conditional_t<std::is_signed<T>::value, std::int64_t, std::uint64_t>, double>;
 
-/// A 32-bit accumulator for integer data of at most 16 bits; exact while SumFitsIn32Bits().
-template <typename T>
-using ProjectionNarrowSum =
-  std::conditional_t<std::is_signed<T>::value, std::int32_t, std::uint32_t>;
-
-/// Whether `slabLength` values of type T always sum without overflow in ProjectionNarrowSum<T>.
-/// Narrow accumulators let the compiler vectorise the widening additions (4x fewer bytes).
-template <typename T>
-constexpr bool SumFitsIn32Bits(std::size_t slabLength)
+/// Whether `slabLength` values of type T always sum without overflow in the integer type N.
+/// Narrow accumulators let the compiler vectorise the widening additions with fewer bytes
+/// (16 bits for 8-bit data over at most 257 slices, 32 bits for 16-bit data over 65537).
+template <typename T, typename N>
+constexpr bool SumFitsIn(std::size_t slabLength)
 {
-  if constexpr (std::is_integral<T>::value && sizeof(T) <= 2)
+  if constexpr (std::is_integral<T>::value && sizeof(T) < sizeof(N) &&
+    std::is_signed<T>::value == std::is_signed<N>::value)
   {
-    using N = ProjectionNarrowSum<T>;
     const auto largest = static_cast<std::uint64_t>(std::max<std::int64_t>(
       std::numeric_limits<T>::max(), -std::int64_t(std::numeric_limits<T>::lowest())));
     return slabLength * largest <= static_cast<std::uint64_t>(std::numeric_limits<N>::max());
@@ -128,29 +124,6 @@ inline std::size_t FoldRow(
 
 // Reduces the values row[0], row[stride], ... (`count` of them, in walking order).
 template <ProjectionMode Mode, typename T, typename A>
-inline A ReduceStrided(const T* row, std::ptrdiff_t stride, std::size_t count, double threshold);
-
-// The same for contiguous values (one channel, walked forwards): a loop the compiler vectorises.
-template <ProjectionMode Mode, typename T, typename A>
-inline A ReduceContiguous(const T* row, std::size_t count, double threshold)
-{
-  if constexpr (Mode == ProjectionMode::First)
-  {
-    return ReduceStrided<Mode, T, A>(row, 1, count, threshold);
-  }
-  else
-  {
-    A result = Mode == ProjectionMode::Maximum ? std::numeric_limits<A>::lowest() : A(0);
-    for (std::size_t i = 0; i < count; ++i)
-    {
-      result = Mode == ProjectionMode::Maximum ? std::max(result, static_cast<A>(row[i]))
-                                               : result + static_cast<A>(row[i]);
-    }
-    return result;
-  }
-}
-
-template <ProjectionMode Mode, typename T, typename A>
 inline A ReduceStrided(const T* row, std::ptrdiff_t stride, std::size_t count, double threshold)
 {
   if constexpr (Mode == ProjectionMode::Maximum)
@@ -191,8 +164,8 @@ inline A ReduceStrided(const T* row, std::ptrdiff_t stride, std::size_t count, d
  * OutputWidth() * OutputHeight() * Components values of ProjectionOutput<T, Mode>.
  * `threshold` is used by FIP only: values strictly above it count as hits (compared in double,
  * which holds every value of the supported types exactly). `A` is the accumulator: T for FIP
- * and MIP; for SIP and AIP ProjectionSum<T>, or ProjectionNarrowSum<T> when
- * SumFitsIn32Bits<T>(slab length).
+ * and MIP; for SIP and AIP ProjectionSum<T>, or a narrower integer N where SumFitsIn<T, N>(slab
+ * length).
  */
 template <ProjectionMode Mode, typename T, typename A>
 void ProjectRows(const T* volume, const ProjectionLayout& layout, double threshold,
@@ -216,9 +189,10 @@ void ProjectRows(const T* volume, const ProjectionLayout& layout, double thresho
     }
   };
 
-  if (layout.Axis == 0)
+  if (layout.Axis == 0 && Mode == ProjectionMode::First)
   {
-    // Columns run along rows of the volume: reduce each row (y = u, z = v) over x, per channel.
+    // Columns run along rows of the volume and FIP depends on the walking order: walk each
+    // channel of each row (y = u, z = v) and stop at its first hit.
     const std::size_t first = fromHighEnd ? layout.SlabEnd : layout.SlabBegin;
     const std::ptrdiff_t stride =
       fromHighEnd ? -static_cast<std::ptrdiff_t>(nc) : static_cast<std::ptrdiff_t>(nc);
@@ -227,15 +201,43 @@ void ProjectRows(const T* volume, const ProjectionLayout& layout, double thresho
       for (std::size_t y = 0; y < ny; ++y)
       {
         const T* row = volume + ((v * ny + y) * nx + first) * nc;
-        if (stride == 1)
-        {
-          store(output + v * ny + y, detail::ReduceContiguous<Mode, T, A>(row, slab, threshold));
-          continue;
-        }
         for (std::size_t c = 0; c < nc; ++c)
         {
           store(output + (v * ny + y) * nc + c,
             detail::ReduceStrided<Mode, T, A>(row + c, stride, slab, threshold));
+        }
+      }
+    }
+    return;
+  }
+  if (layout.Axis == 0)
+  {
+    // MIP, SIP, AIP along rows of the volume: the order does not matter, so fold each row's
+    // interleaved channels in chunks of 32 voxels into 32 * nc lanes (a contiguous, vectorised
+    // loop), then reduce the lanes of each channel.
+    const std::size_t lanes = 32 * nc;
+    const std::size_t values = slab * nc;
+    const std::size_t whole = values / lanes * lanes;
+    std::vector<A> lane(lanes);
+    for (std::size_t v = vBegin; v < vEnd; ++v)
+    {
+      for (std::size_t y = 0; y < ny; ++y)
+      {
+        const T* row = volume + ((v * ny + y) * nx + layout.SlabBegin) * nc;
+        std::fill(lane.begin(), lane.end(), initial);
+        for (std::size_t offset = 0; offset < whole; offset += lanes)
+        {
+          detail::FoldRow<Mode>(row + offset, lanes, lane.data(), nullptr, threshold);
+        }
+        detail::FoldRow<Mode>(row + whole, values - whole, lane.data(), nullptr, threshold);
+        for (std::size_t c = 0; c < nc; ++c)
+        {
+          A result = lane[c];
+          for (std::size_t k = c + nc; k < lanes; k += nc)
+          {
+            result = Mode == ProjectionMode::Maximum ? std::max(result, lane[k]) : result + lane[k];
+          }
+          store(output + (v * ny + y) * nc + c, result);
         }
       }
     }

@@ -34,13 +34,19 @@ void Project(const T* in, const confocal::ProjectionLayout& layout, double thres
     });
 }
 
-// Sums take 32-bit accumulators when they cannot overflow them, else 64-bit ones.
+// Sums take the narrowest integer accumulator they cannot overflow (see SumFitsIn).
 template <confocal::ProjectionMode Mode, typename T>
 void ProjectSum(const T* in, const confocal::ProjectionLayout& layout, void* out)
 {
-  if (confocal::SumFitsIn32Bits<T>(layout.SlabLength()))
+  using Narrow16 = std::conditional_t<std::is_signed<T>::value, std::int16_t, std::uint16_t>;
+  using Narrow32 = std::conditional_t<std::is_signed<T>::value, std::int32_t, std::uint32_t>;
+  if (confocal::SumFitsIn<T, Narrow16>(layout.SlabLength()))
   {
-    Project<Mode, T, confocal::ProjectionNarrowSum<T>>(in, layout, 0.0, false, out);
+    Project<Mode, T, Narrow16>(in, layout, 0.0, false, out);
+  }
+  else if (confocal::SumFitsIn<T, Narrow32>(layout.SlabLength()))
+  {
+    Project<Mode, T, Narrow32>(in, layout, 0.0, false, out);
   }
   else
   {

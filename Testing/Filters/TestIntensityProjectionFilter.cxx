@@ -234,26 +234,33 @@ TEST(IntensityProjection, SumDoesNotOverflow)
   EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(1, 0, 0, 0), 65535.0);
 }
 
-TEST(IntensityProjection, SumsAtTheEdgeOfTheNarrowAccumulator)
+TEST(IntensityProjection, SumsAtTheEdgesOfTheNarrowAccumulators)
 {
-  // 65537 * 65535 = 2^32 - 1 still fits 32-bit accumulators; 65538 slices need 64 bits. For
-  // int16, -32768 per slice must stay exact (signed accumulation).
-  for (int slices : { 65537, 65538 })
+  // The largest magnitude of each type, over slab lengths on both sides of where 16-bit
+  // (8-bit data) and 32-bit (16-bit data) accumulators stop being exact: 255 * 257 = 2^16 - 1,
+  // 128 * 256 = 2^15, 65535 * 65537 = 2^32 - 1, 32768 * 65536 = 2^31.
+  struct Edge
   {
-    for (int type : { VTK_UNSIGNED_SHORT, VTK_SHORT })
-    {
-      vtkNew<vtkImageData> image;
-      image->SetDimensions(1, 1, slices);
-      image->AllocateScalars(type, 1);
-      image->GetPointData()->GetScalars()->Fill(type == VTK_SHORT ? -32768 : 65535);
-      vtkNew<vtkIntensityProjectionFilter> filter;
-      filter->SetInputData(image);
-      filter->SetModeToSum();
-      filter->Update();
-      const double expected = (type == VTK_SHORT ? -32768.0 : 65535.0) * slices;
-      EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), expected)
-        << slices << " slices of type " << type;
-    }
+    int Type;
+    double Value;
+    int Slices;
+  };
+  for (const Edge& edge :
+    { Edge{ VTK_UNSIGNED_CHAR, 255, 257 }, Edge{ VTK_UNSIGNED_CHAR, 255, 258 },
+      Edge{ VTK_SIGNED_CHAR, -128, 255 }, Edge{ VTK_SIGNED_CHAR, -128, 256 },
+      Edge{ VTK_UNSIGNED_SHORT, 65535, 65537 }, Edge{ VTK_UNSIGNED_SHORT, 65535, 65538 },
+      Edge{ VTK_SHORT, -32768, 65535 }, Edge{ VTK_SHORT, -32768, 65536 } })
+  {
+    vtkNew<vtkImageData> image;
+    image->SetDimensions(1, 1, edge.Slices);
+    image->AllocateScalars(edge.Type, 1);
+    image->GetPointData()->GetScalars()->Fill(edge.Value);
+    vtkNew<vtkIntensityProjectionFilter> filter;
+    filter->SetInputData(image);
+    filter->SetModeToSum();
+    filter->Update();
+    EXPECT_EQ(filter->GetOutput()->GetScalarComponentAsDouble(0, 0, 0, 0), edge.Value * edge.Slices)
+      << edge.Slices << " slices of type " << edge.Type;
   }
 }
 
