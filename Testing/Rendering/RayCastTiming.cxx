@@ -4,9 +4,10 @@
 //
 // Renders a synthetic cell (a membrane shell, a nucleus, vesicles, noise; uint8, size^3) into an
 // image x image picture with the default microscope view (central, 30 degrees), for each mode
-// and traversal, and prints the median wall time of `repeats` runs with the default number of
-// threads and with one thread, plus the number of rays and samples per second. The block grid
-// is built once (first run, reported separately), as in an interactive session.
+// and traversal, and prints the median (and the best) wall time of `repeats` runs with the
+// default number of threads and the median with one thread. On a shared machine the best of
+// several runs is the better estimate of the uncontended time. The block grid is built once
+// (first run, reported separately), as in an interactive session.
 #include "vtkConfocalRayCastFilter.h"
 #include "vtkConfocalThreads.h"
 
@@ -126,8 +127,8 @@ int main(int argc, char* argv[])
     { "FtB transfer fn + Phong", vtkConfocalRayCastFilter::FRONT_TO_BACK, 1, true },
     { "FtB transparency + Phong", vtkConfocalRayCastFilter::FRONT_TO_BACK, 0, true } };
   const char* traversals[] = { "Bresenham", "Exact", "Trilinear" };
-  std::printf(
-    "%-26s %-10s %10s %10s %8s\n", "mode", "traversal", "N threads", "1 thread", "speed-up");
+  std::printf("%-26s %-10s %10s %10s %10s %8s\n", "mode", "traversal", "N threads", "(best)",
+    "1 thread", "speed-up");
   for (const Case& c : cases)
   {
     if (!only.empty() && std::string(c.Name).find(only) == std::string::npos)
@@ -153,8 +154,9 @@ int main(int argc, char* argv[])
             one.push_back(Seconds(filter));
           }
         });
-      std::printf("%-26s %-10s %9.3fs %9.3fs %7.2fx\n", c.Name, traversals[traversal], Median(many),
-        Median(one), Median(one) / Median(many));
+      std::printf("%-26s %-10s %9.3fs %9.3fs %9.3fs %7.2fx\n", c.Name, traversals[traversal],
+        Median(many), *std::min_element(many.begin(), many.end()), Median(one),
+        Median(one) / Median(many));
     }
   }
   if (!only.empty())
