@@ -402,6 +402,37 @@ TEST(ConfocalRayCastRobustness, DirectionMatrixIsRespected)
   EXPECT_GT(MaxAbsDifference(Render(a, plain).Intensity, Render(a, rotated).Intensity), 0.1);
 }
 
+// An extent that does not start at 0: the same points in the world give the same picture.
+TEST(ConfocalRayCastRobustness, ExtentOffsetIsRespected)
+{
+  const int dims[3] = { 8, 8, 4 };
+  const double spacing[3] = { 1.0, 0.5, 2.0 }, origin[3] = { 3.0, -2.0, 1.0 };
+  auto f = [](int i, int j, int k, int) { return ((i * 5 + j * 3 + k * 7) % 9) * 25.0; };
+  auto zero = MakeVolume<unsigned char>(dims, spacing, origin, 1, f);
+  auto shifted = MakeVolume<unsigned char>(dims, spacing, origin, 1, f);
+  shifted->SetExtent(2, 9, -3, 4, 5, 8);
+  // Point (2, -3, 5) of the shifted image is where point (0, 0, 0) of the other one is.
+  shifted->SetOrigin(
+    origin[0] - 2 * spacing[0], origin[1] + 3 * spacing[1], origin[2] - 5 * spacing[2]);
+  vtkNew<vtkConfocalRayCastFilter> filter;
+  filter->SetOutputSize(16, 16);
+  filter->SetPosition(20.0, 12.0, 30.0);
+  filter->SetFocalPoint(6.5, -0.25, 4.0);
+  for (int mode : { 1, 5 })
+  {
+    for (int traversal = 0; traversal < 3; ++traversal)
+    {
+      filter->SetMode(mode);
+      filter->SetTraversal(traversal);
+      const Image a = Render(filter, zero);
+      const Image b = Render(filter, shifted);
+      ASSERT_TRUE(a.Ok && b.Ok);
+      EXPECT_LT(MaxAbsDifference(a.Intensity, b.Intensity), 1e-6);
+      EXPECT_GT(*std::max_element(a.Intensity.begin(), a.Intensity.end()), 0.5f);
+    }
+  }
+}
+
 // Hard cameras and volumes: nothing is NaN or infinite, nothing hangs or reads out of bounds
 // (run under AddressSanitizer), and where the answer is known it is right.
 TEST(ConfocalRayCastRobustness, HardCameras)
