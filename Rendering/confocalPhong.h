@@ -17,7 +17,6 @@
 #include "confocalVec3.h"
 
 #include <cmath>
-#include <vector>
 
 namespace confocal
 {
