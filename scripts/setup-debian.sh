@@ -38,8 +38,10 @@ if [ "$sdk" = paraview ]; then
     libglew-dev libgl-dev libx11-dev libeigen3-dev libexpat1-dev libfreetype-dev libjpeg-dev
     libpng-dev libtiff-dev liblz4-dev liblzma-dev libxml2-dev libdouble-conversion-dev
     libutfcpp-dev)
+  conflicting=(python3-vtk9 libvtk9-dev)
 else
   packages+=(libvtk9-dev)
+  conflicting=(python3-paraview paraview-dev)
 fi
 
 if [ "$list_only" = 1 ]; then
@@ -53,8 +55,15 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+# apt does not remove the other SDK by itself (its resolver gives up on the conflict): ask it to.
+remove=()
+for p in "${conflicting[@]}"; do
+  if dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+    remove+=("$p")
+  fi
+done
 
-if [ ${#missing[@]} -eq 0 ]; then
+if [ ${#missing[@]} -eq 0 ] && [ ${#remove[@]} -eq 0 ]; then
   echo "setup-debian.sh: all ${#packages[@]} packages are installed ($sdk SDK)"
   exit 0
 fi
@@ -69,10 +78,16 @@ if [ "$(id -u)" -ne 0 ]; then
   fi
 fi
 
-echo "setup-debian.sh: installing ${#missing[@]} missing package(s): ${missing[*]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup-debian.sh: installing ${#missing[@]} missing package(s): ${missing[*]}"
+fi
+if [ ${#remove[@]} -gt 0 ]; then
+  echo "setup-debian.sh: removing the other SDK: ${remove[*]}"
+fi
+apt_args=("${missing[@]}" "${remove[@]/%/-}") # "name-" tells apt-get install to remove it
 export DEBIAN_FRONTEND=noninteractive
 echo "+ apt-get update"
 "${sudo[@]}" apt-get update -q
-echo "+ apt-get install -y --no-install-recommends ${missing[*]}"
-"${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+echo "+ apt-get install -y --no-install-recommends ${apt_args[*]}"
+"${sudo[@]}" apt-get install -y -q --no-install-recommends "${apt_args[@]}"
 echo "setup-debian.sh: done"
