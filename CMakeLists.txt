@@ -37,7 +37,10 @@ if (ParaView_FOUND)
 else ()
   message(STATUS "ConfocalDVR: ParaView not found; building without the plugin")
 endif ()
-find_package(VTK 9.1 REQUIRED COMPONENTS ${confocal_vtk_components})
+# Without the plugin (CONFOCAL_WITH_PARAVIEW off) the ParaView SDK's VTK still serves, if it is
+# the VTK installed: its CMake package lives under ParaView's.
+find_package(VTK 9.1 REQUIRED COMPONENTS ${confocal_vtk_components}
+  HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
 message(STATUS "ConfocalDVR: VTK ${VTK_VERSION}")
 find_package(OpenImageIO REQUIRED)
 find_package(Threads REQUIRED)

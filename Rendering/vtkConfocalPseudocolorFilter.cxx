@@ -171,7 +171,7 @@ int vtkConfocalPseudocolorFilter::RequestData(
         for (int c = 0; c < channels; ++c)
         {
           const size_t k = static_cast<size_t>(c);
-          windowed[k] = windows[k](values[k][static_cast<size_t>(i)]);
+          windowed[k] = windows[k](static_cast<double>(values[k][static_cast<size_t>(i)]));
         }
         const confocal::Rgb mixed =
           confocal::MixChannels(windowed.data(), colours.data(), channels);
