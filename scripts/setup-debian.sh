@@ -2,23 +2,31 @@
 # Installs every Debian 12 package that ConfocalDVR's build, tests and examples need.
 # Idempotent: packages already installed are left alone, and nothing runs when none is missing.
 #
-#   scripts/setup-debian.sh            ParaView 5.11 SDK (bundles VTK 9.2): everything, plugin too
-#   scripts/setup-debian.sh --vtk91    Debian's VTK 9.1 instead (no plugin). The two SDKs conflict
-#                                      (python3-paraview vs python3-vtk9): installing one removes
-#                                      the other.
-#   scripts/setup-debian.sh --list     print the package list and exit
+#   scripts/setup-debian.sh --paraview  ParaView 5.11 SDK (bundles VTK 9.2): everything, plugin too
+#   scripts/setup-debian.sh --vtk91     Debian's VTK 9.1 instead (no plugin). The two SDKs conflict
+#                                       (python3-paraview vs python3-vtk9): choosing one removes
+#                                       the other.
+#   scripts/setup-debian.sh             the SDK already installed (as build.sh does), else ParaView
+#   scripts/setup-debian.sh --list      print the package list and exit
 set -euo pipefail
 
-sdk=paraview
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q 'install ok installed'; }
+
+sdk=
 list_only=0
 for arg in "$@"; do
   case "$arg" in
+    --paraview) sdk=paraview ;;
     --vtk91) sdk=vtk91 ;;
     --list) list_only=1 ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
     *) echo "setup-debian.sh: unknown option '$arg'" >&2; exit 2 ;;
   esac
 done
+# Without a choice, keep the SDK that is there: build.sh and run-tests.sh must not switch it.
+if [ -z "$sdk" ]; then
+  if installed libvtk9-dev && ! installed paraview-dev; then sdk=vtk91; else sdk=paraview; fi
+fi
 
 # Build tools, image I/O, tests and benchmarks.
 packages=(cmake ninja-build g++ make pkg-config git
@@ -51,14 +59,14 @@ fi
 
 missing=()
 for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+  if ! installed "$p"; then
     missing+=("$p")
   fi
 done
 # apt does not remove the other SDK by itself (its resolver gives up on the conflict): ask it to.
 remove=()
 for p in "${conflicting[@]}"; do
-  if dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed'; then
+  if installed "$p"; then
     remove+=("$p")
   fi
 done
