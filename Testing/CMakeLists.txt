@@ -45,6 +45,14 @@ function (confocal_add_gtest name)
     PROPERTIES ${properties})
 endfunction ()
 
+# confocal_skip_paraview_test(<name>): a pvbatch test in a build without the plugin. CTest lists
+# it as "Not Run (Disabled)" instead of leaving it out silently.
+function (confocal_skip_paraview_test name)
+  add_test(NAME ${name} COMMAND "${CMAKE_COMMAND}" -E echo
+    "${name} needs the ParaView plugin (ParaView 5.11 SDK not found or CONFOCAL_WITH_PARAVIEW off)")
+  set_tests_properties(${name} PROPERTIES DISABLED TRUE LABELS paraview)
+endfunction ()
+
 add_subdirectory(IO)
 add_subdirectory(Filters)
 add_subdirectory(Rendering)
@@ -52,4 +60,6 @@ add_subdirectory(Examples)
 add_subdirectory(Benchmarks)
 if (ParaView_FOUND)
   add_subdirectory(ParaView)
+else ()
+  confocal_skip_paraview_test(paraview.plugin.pipeline)
 endif ()

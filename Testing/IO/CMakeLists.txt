@@ -44,4 +44,6 @@ if (ParaView_FOUND)
     set_tests_properties(TestConfocalStackReader.ParaViewProxy PROPERTIES
       FIXTURES_REQUIRED tiff_fixtures LABELS paraview)
   endif ()
+else ()
+  confocal_skip_paraview_test(TestConfocalStackReader.ParaViewProxy)
 endif ()
