@@ -6,20 +6,25 @@
 
 #include "vtkConfocalPhantomSource.h"
 #include "vtkConfocalPseudocolorFilter.h"
+#include "vtkConfocalRayCastFilter.h"
 #include "vtkConfocalStackMetadata.h"
 #include "vtkConfocalStackReader.h"
 #include "vtkConfocalStackWriter.h"
 #include "vtkConfocalThreads.h"
 #include "vtkIntensityProjectionFilter.h"
 
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <iostream>
 
@@ -27,6 +32,7 @@ namespace
 {
 using confocal::Json;
 using confocal::RunError;
+using Member = std::pair<std::string, std::string>;
 
 class Stopwatch
 {
@@ -217,6 +223,200 @@ vtkSmartPointer<vtkImageData> KeepComponents(
   return result;
 }
 
+// The data's finite range over all channels (the default --range).
+std::array<double, 2> DataRange(vtkImageData* volume)
+{
+  vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+  double range[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
+  for (int c = 0; c < scalars->GetNumberOfComponents(); ++c)
+  {
+    double channel[2];
+    scalars->GetFiniteRange(channel, c);
+    range[0] = std::min(range[0], channel[0]);
+    range[1] = std::max(range[1], channel[1]);
+  }
+  if (!(range[1] > range[0]))
+  {
+    // A constant (or empty) volume: map its value to 1, as the ray caster does.
+    return { std::min(0.0, range[0]), range[0] > 0 ? range[0] : 1.0 };
+  }
+  return { range[0], range[1] };
+}
+
+// The 2D projection of Fig. 6 along an axis.
+vtkSmartPointer<vtkImageData> Project(const confocal::RenderOptions& o, vtkImageData* volume,
+  confocal::ErrorCollector* errors, confocal::ProgressBar* progress, std::vector<Member>& report)
+{
+  vtkNew<vtkIntensityProjectionFilter> projection;
+  errors->Watch(projection);
+  progress->Watch(projection, "projecting");
+  projection->SetInputData(volume);
+  projection->SetMode(confocal::ParseChoice(o.Mode, { "fip", "mip", "sip", "aip" }, "--mode"));
+  projection->SetAxis(*o.Axis);
+  if (o.Slab)
+  {
+    projection->SetSlabRange((*o.Slab)[0], (*o.Slab)[1]);
+  }
+  projection->SetThreshold(o.Threshold);
+  projection->SetFromHighEnd(o.FromHighEnd);
+  projection->Update();
+  progress->Finish();
+  errors->Check();
+  report.emplace_back("axis", Json::String(std::string(1, "xyz"[*o.Axis])));
+  return projection->GetOutput();
+}
+
+// Direct volume rendering along the camera's rays.
+vtkSmartPointer<vtkImageData> Render(const confocal::RenderOptions& o, vtkImageData* volume,
+  confocal::ErrorCollector* errors, confocal::ProgressBar* progress, std::vector<Member>& report)
+{
+  vtkNew<vtkConfocalRayCastFilter> caster;
+  errors->Watch(caster);
+  progress->Watch(caster, "rendering");
+  caster->SetInputData(volume);
+  caster->SetMode(
+    confocal::ParseChoice(o.Mode, { "fip", "mip", "sip", "aip", "btf", "ftb" }, "--mode"));
+  caster->SetTraversal(
+    confocal::ParseChoice(o.Traversal, { "bresenham", "exact", "trilinear" }, "--traversal"));
+  caster->SetSampleDistance(o.Step);
+  caster->SetOutputSize(o.Size[0], o.Size[1]);
+
+  // Data values map to [0, 1] through one range for all channels, so that --threshold and
+  // --opacity, given in data units, mean the same for every channel.
+  const std::array<double, 2> range = o.Range ? *o.Range : DataRange(volume);
+  const auto normalised = [&range](double value)
+  { return std::clamp((value - range[0]) / (range[1] - range[0]), 0.0, 1.0); };
+  caster->SetValueRange(range[0], range[1]);
+  caster->SetThreshold(normalised(o.Threshold));
+  caster->SetBackgroundIntensity(o.Ambient);
+  if (o.Transparency)
+  {
+    caster->SetTransparency(*o.Transparency);
+  }
+  vtkNew<vtkPiecewiseFunction> opacity;
+  if (!o.Opacity.empty())
+  {
+    for (const auto& point : o.Opacity)
+    {
+      opacity->AddPoint(normalised(point[0]), point[1]);
+    }
+    caster->SetOpacityModelToTransferFunction();
+    const int channels = volume->GetPointData()->GetScalars()->GetNumberOfComponents();
+    for (int c = 0; c < channels; ++c)
+    {
+      caster->SetOpacityTransferFunction(c, opacity);
+    }
+  }
+  caster->SetShade(o.Shade);
+  if (o.Phong)
+  {
+    caster->SetAmbientLightIntensity((*o.Phong)[0]);
+    caster->SetAmbient((*o.Phong)[1]);
+    caster->SetDiffuse((*o.Phong)[2]);
+    caster->SetSpecular((*o.Phong)[3]);
+    caster->SetSpecularPower((*o.Phong)[4]);
+  }
+  for (const auto& light : o.Lights)
+  {
+    caster->AddDirectionalLight(light[0], light[1], light[2], light[3]);
+  }
+
+  // The camera: the default view that frames the volume, then the user's changes.
+  vtkNew<vtkCamera> camera;
+  camera->SetParallelProjection(o.Parallel);
+  camera->SetViewAngle(o.ViewAngle);
+  caster->SetCamera(camera);
+  if (!caster->ResetCamera(volume))
+  {
+    throw RunError("the volume is empty");
+  }
+  camera->Azimuth(o.Azimuth);
+  camera->Elevation(o.Elevation);
+  camera->OrthogonalizeViewUp();
+  if (o.Zoom != 1.0)
+  {
+    o.Parallel ? camera->Zoom(o.Zoom) : camera->Dolly(o.Zoom);
+  }
+  if (o.FocalPoint)
+  {
+    camera->SetFocalPoint(o.FocalPoint->data());
+  }
+  if (o.CameraPosition)
+  {
+    camera->SetPosition(o.CameraPosition->data());
+  }
+  if (o.ViewUp)
+  {
+    camera->SetViewUp(o.ViewUp->data());
+  }
+
+  caster->Update();
+  progress->Finish();
+  errors->Check();
+  const auto vector = [](const double* v) {
+    return Json::Array({ Json::Number(v[0]), Json::Number(v[1]), Json::Number(v[2]) });
+  };
+  report.emplace_back("traversal", Json::String(o.Traversal));
+  report.emplace_back("range", Json::Array({ Json::Number(range[0]), Json::Number(range[1]) }));
+  report.emplace_back("camera",
+    Json::Object({ { "position", vector(camera->GetPosition()) },
+                   { "focal_point", vector(camera->GetFocalPoint()) },
+                   { "view_up", vector(camera->GetViewUp()) },
+                   { "projection", Json::String(o.Parallel ? "parallel" : "central") },
+                   { "view_angle", Json::Number(camera->GetViewAngle()) },
+                   { "parallel_scale", Json::Number(camera->GetParallelScale()) } },
+      2));
+  return caster->GetOutput();
+}
+
+// The picture: the selected channels windowed and mixed in their colours, written to a file.
+std::vector<std::string> WriteColouredPicture(const confocal::RenderOptions& o, vtkImageData* image,
+  const std::vector<int>& channels, confocal::ErrorCollector* errors)
+{
+  vtkNew<vtkConfocalPseudocolorFilter> colour;
+  errors->Watch(colour);
+  colour->SetInputData(image);
+  const int components = image->GetPointData()->GetScalars()->GetNumberOfComponents();
+  const std::vector<confocal::Rgb> defaults =
+    confocal::DefaultChannelColors(static_cast<int>(channels.size()));
+  if (!o.Colors.empty() && o.Colors.size() != channels.size())
+  {
+    throw confocal::UsageError("--colors: " + std::to_string(o.Colors.size()) + " colours for " +
+      std::to_string(channels.size()) + " shown channels");
+  }
+  for (int c = 0; c < components; ++c)
+  {
+    colour->SetChannelVisibility(c, false);
+  }
+  for (size_t k = 0; k < channels.size(); ++k)
+  {
+    confocal::Rgb rgb = defaults[k];
+    if (!o.Colors.empty() && !confocal::ParseColor(o.Colors[k], rgb))
+    {
+      throw confocal::UsageError("--colors: unknown colour '" + o.Colors[k] + "'");
+    }
+    colour->SetChannelVisibility(channels[k], true);
+    colour->SetChannelColor(channels[k], rgb[0], rgb[1], rgb[2]);
+    if (o.Window)
+    {
+      colour->SetChannelWindow(channels[k], (*o.Window)[0], (*o.Window)[1]);
+    }
+  }
+  colour->SetAutoWindow(!o.Window);
+  colour->SetLowPercentile(o.Percentiles[0]);
+  colour->SetHighPercentile(o.Percentiles[1]);
+  colour->Update();
+  errors->Check();
+  confocal::WritePicture(colour->GetOutput(), o.Output);
+  std::vector<std::string> windows;
+  for (int c : channels)
+  {
+    const auto w = colour->GetUsedWindow(c);
+    windows.push_back(Json::Array({ Json::Number(w[0]), Json::Number(w[1]) }));
+  }
+  return windows;
+}
+
 int Run(const confocal::RenderOptions& o)
 {
   vtkConfocalThreads::UseParallelBackend(o.Threads);
@@ -224,7 +424,8 @@ int Run(const confocal::RenderOptions& o)
   vtkNew<confocal::ProgressBar> progress;
   progress->SetEnabled(o.Progress);
   Stopwatch stopwatch;
-  std::vector<std::pair<std::string, std::string>> timings;
+  std::vector<Member> timings;
+  std::vector<Member> report;
 
   vtkSmartPointer<vtkAlgorithm> source = MakeSource(o);
   const std::string input = InputName(o);
@@ -261,91 +462,37 @@ int Run(const confocal::RenderOptions& o)
   }
   const std::vector<int> channels = SelectChannels(o.Channels, volume);
 
-  vtkNew<vtkIntensityProjectionFilter> projection;
-  errors->Watch(projection);
-  progress->Watch(projection, "projecting");
-  projection->SetInputData(volume);
-  projection->SetMode(confocal::ParseChoice(o.Mode, { "fip", "mip", "sip", "aip" }, "--mode"));
-  projection->SetAxis(o.Axis);
-  if (o.Slab)
-  {
-    projection->SetSlabRange((*o.Slab)[0], (*o.Slab)[1]);
-  }
-  projection->SetThreshold(o.Threshold);
-  projection->SetFromHighEnd(o.FromHighEnd);
-  projection->Update();
-  progress->Finish();
-  errors->Check();
-  timings.emplace_back("project", Json::Number(stopwatch.Lap()));
+  vtkSmartPointer<vtkImageData> image = o.Axis ? Project(o, volume, errors, progress, report)
+                                               : Render(o, volume, errors, progress, report);
+  timings.emplace_back(o.Axis ? "project" : "render", Json::Number(stopwatch.Lap()));
 
   std::vector<std::string> windows;
   if (o.Float)
   {
-    confocal::WriteFloatTiff(KeepComponents(projection->GetOutput(), channels), o.Output);
+    confocal::WriteFloatTiff(KeepComponents(image, channels), o.Output);
   }
   else
   {
-    vtkNew<vtkConfocalPseudocolorFilter> colour;
-    errors->Watch(colour);
-    colour->SetInputConnection(projection->GetOutputPort());
-    const int components =
-      projection->GetOutput()->GetPointData()->GetScalars()->GetNumberOfComponents();
-    const std::vector<confocal::Rgb> defaults =
-      confocal::DefaultChannelColors(static_cast<int>(channels.size()));
-    if (!o.Colors.empty() && o.Colors.size() != channels.size())
-    {
-      throw confocal::UsageError("--colors: " + std::to_string(o.Colors.size()) + " colours for " +
-        std::to_string(channels.size()) + " shown channels");
-    }
-    for (int c = 0; c < components; ++c)
-    {
-      colour->SetChannelVisibility(c, false);
-    }
-    for (size_t k = 0; k < channels.size(); ++k)
-    {
-      confocal::Rgb rgb = defaults[k];
-      if (!o.Colors.empty() && !confocal::ParseColor(o.Colors[k], rgb))
-      {
-        throw confocal::UsageError("--colors: unknown colour '" + o.Colors[k] + "'");
-      }
-      colour->SetChannelVisibility(channels[k], true);
-      colour->SetChannelColor(channels[k], rgb[0], rgb[1], rgb[2]);
-      if (o.Window)
-      {
-        colour->SetChannelWindow(channels[k], (*o.Window)[0], (*o.Window)[1]);
-      }
-    }
-    colour->SetAutoWindow(!o.Window);
-    colour->SetLowPercentile(o.Percentiles[0]);
-    colour->SetHighPercentile(o.Percentiles[1]);
-    colour->Update();
-    errors->Check();
-    for (int c : channels)
-    {
-      const auto w = colour->GetUsedWindow(c);
-      windows.push_back(Json::Array({ Json::Number(w[0]), Json::Number(w[1]) }));
-    }
-    confocal::WritePicture(colour->GetOutput(), o.Output);
+    windows = WriteColouredPicture(o, image, channels, errors);
   }
   timings.emplace_back("colour_and_write", Json::Number(stopwatch.Lap()));
 
   if (o.Json)
   {
-    int dims[3];
-    projection->GetOutput()->GetDimensions(dims);
     std::vector<std::string> channelList;
     for (int c : channels)
     {
       channelList.push_back(Json::Number(c));
     }
-    std::cout << Json::Object({ { "input", Json::String(input) }, { "mode", Json::String(o.Mode) },
-                   { "axis", Json::String(std::string(1, "xyz"[o.Axis])) },
-                   { "threshold", Json::Number(o.Threshold) },
-                   { "channels", Json::Array(channelList) }, { "windows", Json::Array(windows) },
-                   { "output", Json::String(o.Output) },
-                   { "threads", Json::Number(vtkSMPTools::GetEstimatedNumberOfThreads()) },
-                   { "timings_s", Json::Object(timings, 2) } })
-              << "\n";
+    std::vector<Member> members = { { "input", Json::String(input) },
+      { "mode", Json::String(o.Mode) }, { "threshold", Json::Number(o.Threshold) } };
+    members.insert(members.end(), report.begin(), report.end());
+    members.insert(members.end(),
+      { { "channels", Json::Array(channelList) }, { "windows", Json::Array(windows) },
+        { "output", Json::String(o.Output) },
+        { "threads", Json::Number(vtkSMPTools::GetEstimatedNumberOfThreads()) },
+        { "timings_s", Json::Object(timings, 2) } });
+    std::cout << Json::Object(members) << "\n";
   }
   return 0;
 }

@@ -31,9 +31,9 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
   cli.AddOption("--seed", "", "N", "phantom noise seed (default 1)",
     [&](const std::string& v) { o.Seed = ParseInteger(v, "--seed"); });
   cli.AddFlag("--clean", "", "the phantom's noise-free volume", [&] { o.Clean = true; });
-  cli.AddOption("--range", "", "FIRST,LAST",
+  cli.AddOption("--files", "", "FIRST,LAST",
     "with INPUT a printf pattern such as slice_%03d.tif: the file numbers",
-    [&](const std::string& v) { o.FileRange = ParseIntegerPair(v, "--range"); });
+    [&](const std::string& v) { o.FileRange = ParseIntegerPair(v, "--files"); });
   cli.AddOption("--spacing", "", "X,Y,Z", "voxel size in micrometres, overriding the file's",
     [&](const std::string& v)
     {
@@ -50,20 +50,24 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
   cli.AddOption("--frame", "", "T", "time point to read from a time series (default 0)",
     [&](const std::string& v) { o.Frame = ParseInteger(v, "--frame"); });
 
-  cli.AddSection("Projection (the paper's Fig. 6)");
+  cli.AddSection("What to compute");
   cli.AddOption("--mode", "", "MODE",
-    "fip (first value above --threshold), mip (maximum), sip (sum) or aip (average)\n"
-    "along each column (default mip)",
+    "fip (first value above --threshold), mip (maximum), sip (sum), aip (average)\n"
+    "along each ray or column; btf / ftb: back-to-front / front-to-back\n"
+    "compositing (eq. 5 / eq. 6; volume rendering only). Default mip",
     [&](const std::string& v)
     {
-      ParseChoice(v, { "fip", "mip", "sip", "aip" }, "--mode");
+      ParseChoice(v, { "fip", "mip", "sip", "aip", "btf", "ftb" }, "--mode");
       o.Mode = v;
     });
-  cli.AddOption("--axis", "", "x|y|z", "the axis the columns run along (default z)",
+  cli.AddOption("--axis", "", "x|y|z",
+    "project along an axis of the stack (the paper's Fig. 6) instead of\n"
+    "rendering the volume along the camera's rays",
     [&](const std::string& v) {
       o.Axis = ParseChoice(v, { "x", "y", "z" }, "--axis");
     });
-  cli.AddOption("--slab", "", "FIRST,LAST", "only slices FIRST..LAST (indices along the axis)",
+  cli.AddOption("--slab", "", "FIRST,LAST",
+    "--axis: only slices FIRST..LAST (indices along the axis)",
     [&](const std::string& v)
     {
       o.Slab = ParseIntegerPair(v, "--slab");
@@ -73,10 +77,183 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
       }
     });
   cli.AddOption("--threshold", "", "T",
-    "fip: values strictly above T count (data units, default 0)",
+    "fip, and btf/ftb's transparency model: values strictly above T count\n"
+    "(data units, default 0)",
     [&](const std::string& v) { o.Threshold = ParseNumber(v, "--threshold"); });
-  cli.AddFlag(
-    "--from-end", "", "fip: walk the columns from the last slice", [&] { o.FromHighEnd = true; });
+  cli.AddFlag("--from-end", "", "--axis fip: walk the columns from the last slice",
+    [&] { o.FromHighEnd = true; });
+
+  cli.AddSection("Volume rendering (when --axis is not given)");
+  cli.AddOption("--traversal", "", "NAME",
+    "bresenham (3D Bresenham, the paper's §3.1; default), exact (every voxel a\n"
+    "ray crosses, weighted by its chord) or trilinear (samples every --step)",
+    [&](const std::string& v)
+    {
+      ParseChoice(v, { "bresenham", "exact", "trilinear" }, "--traversal");
+      o.Traversal = v;
+    });
+  cli.AddOption("--step", "", "S",
+    "trilinear sample distance in voxels (smallest spacing), default 1",
+    [&](const std::string& v)
+    {
+      o.Step = ParseNumber(v, "--step");
+      if (!(o.Step >= 0.001 && o.Step <= 1000))
+      {
+        throw UsageError("--step: need 0.001 <= S <= 1000, got '" + v + "'");
+      }
+    });
+  cli.AddOption("--size", "", "WxH", "output image size in pixels (default 512x512)",
+    [&](const std::string& v)
+    {
+      const std::size_t x = v.find('x');
+      if (x == std::string::npos)
+      {
+        throw UsageError("--size: expected WxH such as 512x512, got '" + v + "'");
+      }
+      const int w = ParseInteger(v.substr(0, x), "--size");
+      const int h = ParseInteger(v.substr(x + 1), "--size");
+      if (w < 1 || h < 1 || w > 32768 || h > 32768)
+      {
+        throw UsageError("--size: width and height must be 1..32768, got '" + v + "'");
+      }
+      o.Size = { w, h };
+    });
+  cli.AddOption("--range", "", "LOW,HIGH",
+    "data values mapped to 0 and 1 (default: the data's min and max over all\n"
+    "channels); --ambient, --phong, the output values are in these units",
+    [&](const std::string& v)
+    {
+      const std::vector<double> r = ParseNumbers(v, 2, "--range");
+      if (!(r[1] > r[0]))
+      {
+        throw UsageError("--range: need LOW < HIGH, got '" + v + "'");
+      }
+      o.Range = std::array<double, 2>{ r[0], r[1] };
+    });
+  cli.AddOption("--transparency", "", "t",
+    "btf/ftb: transparency t of a sample above the threshold (default 0.85)",
+    [&](const std::string& v)
+    {
+      const double t = ParseNumber(v, "--transparency");
+      if (t < 0 || t > 1)
+      {
+        throw UsageError("--transparency: need 0 <= t <= 1, got '" + v + "'");
+      }
+      o.Transparency = t;
+    });
+  cli.AddOption("--ambient", "", "I0",
+    "btf/ftb: light entering from behind, I0 of eq. 5-6 (normalised, default 0)",
+    [&](const std::string& v)
+    {
+      o.Ambient = ParseNumber(v, "--ambient");
+      if (o.Ambient < 0)
+      {
+        throw UsageError("--ambient: need I0 >= 0, got '" + v + "'");
+      }
+    });
+  cli.AddOption("--opacity", "", "V:O,...",
+    "btf/ftb with a transfer function instead of the transparency model:\n"
+    "opacity O per micrometre at data value V, linear in between",
+    [&](const std::string& v)
+    {
+      o.Opacity.clear();
+      for (const std::string& point : SplitList(v))
+      {
+        const std::vector<std::string> vo = SplitList(point, ':');
+        if (vo.size() != 2)
+        {
+          throw UsageError("--opacity: expected VALUE:OPACITY pairs, got '" + point + "'");
+        }
+        const double opacity = ParseNumber(vo[1], "--opacity");
+        if (opacity < 0 || opacity > 1)
+        {
+          throw UsageError("--opacity: opacities must be in [0, 1], got '" + point + "'");
+        }
+        o.Opacity.push_back({ ParseNumber(vo[0], "--opacity"), opacity });
+      }
+    });
+  cli.AddFlag("--shade", "", "btf/ftb: Phong illumination (eq. 1) with gradient normals",
+    [&] { o.Shade = true; });
+  cli.AddOption("--light", "", "X,Y,Z[,I]",
+    "a directional light: direction towards it (world), intensity I (default 1);\n"
+    "repeatable. Without one, a headlight",
+    [&](const std::string& v)
+    {
+      const std::vector<double> l = ParseNumbers(v, 0, "--light");
+      if (l.size() != 3 && l.size() != 4)
+      {
+        throw UsageError("--light: expected X,Y,Z or X,Y,Z,I, got '" + v + "'");
+      }
+      if (l[0] == 0 && l[1] == 0 && l[2] == 0)
+      {
+        throw UsageError("--light: the direction must not be zero");
+      }
+      o.Lights.push_back({ l[0], l[1], l[2], l.size() == 4 ? l[3] : 1.0 });
+    });
+  cli.AddOption("--phong", "", "Ia,a,d,s,h",
+    "Phong terms: ambient light, ambient, diffuse, specular, shininess\n"
+    "(default 0.2,0.2,0.4,0.4,10: the paper's Fig. 15-18)",
+    [&](const std::string& v)
+    {
+      const std::vector<double> p = ParseNumbers(v, 5, "--phong");
+      if (p[0] < 0 || p[1] < 0 || p[1] > 1 || p[2] < 0 || p[2] > 1 || p[3] < 0 || p[3] > 1 ||
+        p[4] < 0 || p[4] > 1024)
+      {
+        throw UsageError("--phong: need Ia >= 0, a, d, s in [0, 1], h in [0, 1024]");
+      }
+      o.Phong = std::array<double, 5>{ p[0], p[1], p[2], p[3], p[4] };
+    });
+
+  cli.AddSection("Camera (volume rendering; world coordinates in micrometres)");
+  cli.AddOption("--projection", "", "central|parallel", "central (default, eq. 7) or parallel",
+    [&](const std::string& v) {
+      o.Parallel = ParseChoice(v, { "central", "parallel" }, "--projection") == 1;
+    });
+  cli.AddOption("--view-angle", "", "DEG",
+    "vertical view angle of the central projection (default 30)",
+    [&](const std::string& v)
+    {
+      o.ViewAngle = ParseNumber(v, "--view-angle");
+      if (!(o.ViewAngle > 0 && o.ViewAngle < 180))
+      {
+        throw UsageError("--view-angle: need 0 < DEG < 180, got '" + v + "'");
+      }
+    });
+  auto vector3 = [](const std::string& v, const std::string& what)
+  {
+    const std::vector<double> x = ParseNumbers(v, 3, what);
+    return std::array<double, 3>{ x[0], x[1], x[2] };
+  };
+  cli.AddOption("--camera-position", "", "X,Y,Z", "the eye (may be inside the volume)",
+    [&](const std::string& v) { o.CameraPosition = vector3(v, "--camera-position"); });
+  cli.AddOption("--focal-point", "", "X,Y,Z", "the point looked at (default the volume's centre)",
+    [&](const std::string& v) { o.FocalPoint = vector3(v, "--focal-point"); });
+  cli.AddOption("--view-up", "", "X,Y,Z", "the up direction of the picture (default 0,1,0)",
+    [&](const std::string& v) { o.ViewUp = vector3(v, "--view-up"); });
+  cli.AddOption("--azimuth", "", "DEG",
+    "turn the default view about the view-up (vtkCamera::Azimuth)",
+    [&](const std::string& v) { o.Azimuth = ParseNumber(v, "--azimuth"); });
+  cli.AddOption("--elevation", "", "DEG",
+    "tilt the default view up or down, within (-90, 90) (vtkCamera::Elevation)",
+    [&](const std::string& v)
+    {
+      o.Elevation = ParseNumber(v, "--elevation");
+      if (!(o.Elevation > -90 && o.Elevation < 90))
+      {
+        throw UsageError("--elevation: need -90 < DEG < 90, got '" + v + "'");
+      }
+    });
+  cli.AddOption("--zoom", "", "F",
+    "magnify by F > 0: move the eye F times closer (central) or scale the\n"
+    "view (parallel)",
+    [&](const std::string& v)
+    {
+      o.Zoom = ParseNumber(v, "--zoom");
+      if (!(o.Zoom > 0 && o.Zoom <= 1e6))
+      {
+        throw UsageError("--zoom: need F > 0, got '" + v + "'");
+      }
+    });
 
   cli.AddSection("Display");
   cli.AddOption("--channel", "", "LIST",
@@ -87,7 +264,8 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
     "yellow, grey (default grey for one channel, red,green for two, r,g,b for three)",
     [&](const std::string& v) { o.Colors = SplitList(v); });
   cli.AddOption("--window", "", "auto|LOW,HIGH",
-    "intensity window in data units (default auto: percentiles per channel)",
+    "intensity window in the output's units: data units for --axis, normalised\n"
+    "for volume rendering (default auto: percentiles per channel)",
     [&](const std::string& v)
     {
       if (v == "auto")
@@ -152,9 +330,15 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
   {
     throw UsageError("no output: give -o FILE (or --info)");
   }
+  const bool compositing = o.Mode == "btf" || o.Mode == "ftb";
+  if (o.Axis && compositing)
+  {
+    throw UsageError(
+      "--mode " + o.Mode + " composites along rays: it needs volume rendering, not --axis");
+  }
   if (o.FileRange && o.Inputs.size() != 1)
   {
-    throw UsageError("--range needs exactly one INPUT pattern");
+    throw UsageError("--files needs exactly one INPUT pattern");
   }
 }
 

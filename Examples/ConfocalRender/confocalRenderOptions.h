@@ -26,17 +26,35 @@ struct RenderOptions
   std::optional<std::array<double, 3>> Spacing;
   int Frame = 0;
 
-  // What to compute.
-  std::string Mode = "mip"; // fip|mip|sip|aip
-  int Axis = 2;
+  // What to compute: an axis projection (Fig. 6) when --axis is given, else volume rendering.
+  std::string Mode = "mip"; // fip|mip|sip|aip, and btf|ftb for volume rendering
+  std::optional<int> Axis;
   std::optional<std::array<int, 2>> Slab;
-  double Threshold = 0.0;
+  double Threshold = 0.0; // data units
   bool FromHighEnd = false;
+
+  // Volume rendering: traversal, values, compositing, shading.
+  std::string Traversal = "bresenham";
+  double Step = 1.0;
+  std::array<int, 2> Size{ { 512, 512 } };
+  std::optional<std::array<double, 2>> Range; // data units mapped to [0, 1]
+  std::optional<double> Transparency;
+  double Ambient = 0.0;                       // I0, normalised units
+  std::vector<std::array<double, 2>> Opacity; // (data value, opacity per µm) points
+  bool Shade = false;
+  std::vector<std::array<double, 4>> Lights;  // direction towards the light, intensity
+  std::optional<std::array<double, 5>> Phong; // Ia, a, d, s, h
+
+  // Volume rendering: the camera, relative to the default view that frames the volume.
+  bool Parallel = false;
+  double ViewAngle = 30.0;
+  std::optional<std::array<double, 3>> CameraPosition, FocalPoint, ViewUp;
+  double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
 
   // How to show it.
   std::vector<std::string> Channels;           // names or indices; empty = all
   std::vector<std::string> Colors;             // per shown channel
-  std::optional<std::array<double, 2>> Window; // data units; unset = automatic
+  std::optional<std::array<double, 2>> Window; // output units; unset = automatic
   std::array<double, 2> Percentiles{ { 0.1, 99.9 } };
 
   // Outputs.

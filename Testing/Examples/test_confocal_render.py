@@ -38,7 +38,16 @@ class CommandLine(unittest.TestCase):
 
     def test_usage_errors_exit_2_with_one_line(self):
         for args in (["--bogus"], ["--mode", "xip", "-o", temp("x.png")], ["--threads", "0"],
-                     [], ["--axis"], ["--window", "1", "-o", temp("x.png")]):
+                     [], ["--axis"], ["--window", "1", "-o", temp("x.png")],
+                     ["--view-angle", "0", "-o", temp("x.png")],
+                     ["--view-angle", "180", "-o", temp("x.png")],
+                     ["--step", "0", "-o", temp("x.png")], ["--size", "0x10", "-o", temp("x.png")],
+                     ["--size", "100000x100000", "-o", temp("x.png")],
+                     ["--elevation", "90", "-o", temp("x.png")],
+                     ["--opacity", "10:2", "-o", temp("x.png")],
+                     ["--light", "0,0,0", "-o", temp("x.png")],
+                     ["--mode", "btf", "--axis", "z", "-o", temp("x.png")],
+                     ["--range", "5,5", "-o", temp("x.png")]):
             result = run(*args, expect=2)
             self.assertTrue(result.stderr.startswith("confocal-render: "), result.stderr)
 
@@ -56,14 +65,59 @@ class CommandLine(unittest.TestCase):
         self.assertFalse(os.path.isdir(temp("missing-dir")))
 
 
+class VolumeRendering(unittest.TestCase):
+    def test_parallel_mip_through_voxel_centres_equals_the_axis_projection(self):
+        # Two independent code paths: the ray caster along -z with pixels on the voxel centres
+        # (parallel projection, image size = slice size, view height = stack height) and the
+        # column projection of Fig. 6.
+        info = json.loads(run("--phantom", "euplotes-2x27", "--info").stdout)
+        nx, ny, _ = info["dimensions"]
+        dy = info["spacing"][1]
+        # The default parallel scale depends on the picture's aspect ratio: probe at the size used.
+        probe = json.loads(run("--phantom", "euplotes-2x27", "--projection", "parallel", "--json",
+                               "--size", f"{nx}x{ny}", "-o", temp("probe.png")).stdout)
+        zoom = probe["camera"]["parallel_scale"] / (ny * dy / 2)
+        rendered = temp("dvr_parallel_mip.tif")
+        report = json.loads(run("--phantom", "euplotes-2x27", "--projection", "parallel",
+                                "--zoom", repr(zoom), "--size", f"{nx}x{ny}", "--mode", "mip",
+                                "--range", "0,65535", "--float", "--json", "-o", rendered).stdout)
+        self.assertAlmostEqual(report["camera"]["parallel_scale"], ny * dy / 2, places=6)
+        projected = temp("axis_mip.tif")
+        run("--phantom", "euplotes-2x27", "--axis", "z", "--mode", "mip", "--float", "-o", projected)
+        ours = tifffile.imread(rendered).astype(np.float64) * 65535  # normalised by --range
+        np.testing.assert_allclose(ours, tifffile.imread(projected), rtol=0, atol=1e-2)
+
+    def test_compositing_modes_and_camera_inside(self):
+        for args in (["--mode", "btf", "--threshold", "40"],
+                     ["--mode", "ftb", "--shade", "--light", "1,1,1,0.5", "--phong", "0.2,0.2,0.4,0.4,10"],
+                     ["--mode", "ftb", "--opacity", "30:0,255:0.2", "--traversal", "trilinear",
+                      "--step", "0.5"],
+                     ["--mode", "aip", "--traversal", "exact", "--azimuth", "40", "--elevation", "20"],
+                     # a camera inside the stack, looking along +x (the paper's Fig. 18)
+                     ["--mode", "btf", "--threshold", "40", "--camera-position", "60,100,20",
+                      "--focal-point", "160,100,20", "--view-up", "0,0,1", "--view-angle", "40"]):
+            out = temp("dvr_modes.tif")
+            run(*args, "--size", "64x48", "--float", "-o", out)
+            image = tifffile.imread(out)
+            self.assertEqual(image.shape, (48, 64), args)
+            self.assertTrue(np.isfinite(image).all(), args)
+            self.assertGreater(image.max(), 0, args)
+
+    def test_view_up_along_the_view_direction_is_an_error(self):
+        result = run("--view-up", "0,0,1", "-o", temp("x.png"), expect=1)
+        self.assertIn("view", result.stderr.lower())
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertFalse(os.path.exists(temp("x.png")))
+
+
 class Outputs(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         # The euplotes phantom (two 16-bit channels) as an ImageJ hyperstack, read back by
         # tifffile: the oracle's copy of the volume.
         cls.volume_path = temp("cli_euplotes.tif")
-        run("--phantom", "euplotes-2x27", "--write-volume", cls.volume_path, "--mode", "aip",
-            "--float", "-o", temp("cli_euplotes_aip.tif"))
+        run("--phantom", "euplotes-2x27", "--write-volume", cls.volume_path, "--axis", "z",
+            "--mode", "aip", "--float", "-o", temp("cli_euplotes_aip.tif"))
         with tifffile.TiffFile(cls.volume_path) as tif:
             cls.volume = tif.asarray()  # (Z, C, Y, X), top row first
             cls.imagej = tif.imagej_metadata
@@ -81,7 +135,7 @@ class Outputs(unittest.TestCase):
                     "sip": self.volume.astype(np.float64).sum(axis=0)}
         for mode, reference in expected.items():
             out = temp(f"cli_euplotes_{mode}.tif")
-            run("--phantom", "euplotes-2x27", "--mode", mode, "--float", "-o", out)
+            run("--phantom", "euplotes-2x27", "--axis", "z", "--mode", mode, "--float", "-o", out)
             ours = tifffile.imread(out)  # (Y, X, C) float32
             self.assertEqual(ours.shape, (460, 450, 2))
             np.testing.assert_allclose(np.moveaxis(ours, -1, 0), reference, rtol=1e-6,
@@ -97,13 +151,14 @@ class Outputs(unittest.TestCase):
         # the file's rows bottom-up.
         np.testing.assert_array_equal(ours, reference[::-1, ::-1])
         out = temp("cli_euplotes_slab.tif")
-        run("--phantom", "euplotes-2x27", "--mode", "sip", "--slab", "3,7", "--float", "-o", out)
+        run("--phantom", "euplotes-2x27", "--axis", "z", "--mode", "sip", "--slab", "3,7",
+            "--float", "-o", out)
         np.testing.assert_allclose(np.moveaxis(tifffile.imread(out), -1, 0),
                                    self.volume[3:8].astype(np.float64).sum(axis=0), rtol=1e-6)
 
     def test_png_and_json(self):
         out = temp("cli_paramecium.png")
-        result = run("--mode", "mip", "--colors", "green", "--json", "-o", out)
+        result = run("--axis", "z", "--mode", "mip", "--colors", "green", "--json", "-o", out)
         report = json.loads(result.stdout)
         self.assertEqual(report["mode"], "mip")
         self.assertIn("project", report["timings_s"])
