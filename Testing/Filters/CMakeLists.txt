@@ -6,6 +6,8 @@ confocal_add_gtest(TestConfocalPhantomSource
 # Axis projections (Fig. 6): brute force and ImageJ's Z Project.
 confocal_add_gtest(TestIntensityProjectionFilter
   SOURCES   TestIntensityProjectionFilter.cxx
-  LIBRARIES ConfocalDVR::Filters ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel
-            OpenImageIO::OpenImageIO
+  LIBRARIES ConfocalDVR::Filters ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel)
+confocal_add_gtest(TestIntensityProjectionImageJ
+  SOURCES   TestIntensityProjectionImageJ.cxx
+  LIBRARIES ConfocalDVR::Filters VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO
   LABELS    imagej)
