@@ -11,3 +11,24 @@ target_compile_definitions(BenchmarkProjection PRIVATE
 add_test(NAME benchmark.projection.smoke
   COMMAND BenchmarkProjection --presets=paramecium-18 --benchmark_min_time=0.01)
 set_tests_properties(benchmark.projection.smoke PROPERTIES LABELS benchmark)
+
+# Ray casting against VTK's volume mappers, speed against error (docs/benchmarks.md). VTK's
+# OpenGL needs an X display: the smoke run goes through xvfb-run; without it the program finds
+# no display and the test is skipped (exit code 77).
+add_executable(BenchmarkRayCast BenchmarkRayCast.cxx BenchmarkRayCastScenes.cxx
+  BenchmarkRayCastRenderers.cxx)
+target_link_libraries(BenchmarkRayCast PRIVATE benchmark::benchmark confocal_warnings
+  ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore
+  VTK::CommonDataModel VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::IOImage VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS BenchmarkRayCast
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+if (CONFOCAL_XVFB_RUN)
+  add_test(NAME benchmark.raycast.smoke
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24"
+      "$<TARGET_FILE:BenchmarkRayCast>" --smoke --benchmark_min_time=0.01)
+else ()
+  add_test(NAME benchmark.raycast.smoke COMMAND BenchmarkRayCast --smoke)
+endif ()
+set_tests_properties(benchmark.raycast.smoke PROPERTIES LABELS benchmark SKIP_RETURN_CODE 77
+  ENVIRONMENT LP_NUM_THREADS=2)

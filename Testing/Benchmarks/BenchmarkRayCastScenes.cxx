@@ -1,0 +1,244 @@
+#include "BenchmarkRayCastScenes.h"
+
+#include "vtkConfocalPhantomSource.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkImageExtractComponents.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace bench
+{
+namespace
+{
+void FillBounds(Volume& volume)
+{
+  double spacing[3], first[3];
+  int extent[6];
+  volume.Image->GetSpacing(spacing);
+  volume.Image->GetExtent(extent);
+  volume.Image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], first);
+  for (int a = 0; a < 3; ++a)
+  {
+    const double last = first[a] + (extent[2 * a + 1] - extent[2 * a]) * spacing[a];
+    volume.Bounds[2 * a] = first[a] - 0.5 * spacing[a];
+    volume.Bounds[2 * a + 1] = last + 0.5 * spacing[a];
+  }
+  volume.VoxelSize = std::min({ spacing[0], spacing[1], spacing[2] });
+}
+} // namespace
+
+Volume MakeSyntheticCell(int n)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(n, n, n);
+  image->SetSpacing(1.0, 1.0, 1.0);
+  vtkNew<vtkUnsignedCharArray> scalars;
+  scalars->SetName("Intensity");
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
+  unsigned char* p = scalars->GetPointer(0);
+  // The formula of RayCastTiming.cxx, voxel for voxel.
+  const double c = 0.5 * (n - 1), r = 0.42 * n;
+  unsigned state = 12345u;
+  for (int k = 0; k < n; ++k)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const double x = (i - c) / r, y = (j - c) / (0.8 * r), z = (k - c) / (0.6 * r);
+        const double d = std::sqrt(x * x + y * y + z * z);
+        double v = 0.0;
+        v += 180.0 * std::exp(-std::pow((d - 1.0) / 0.04, 2)); // membrane
+        const double xn = x - 0.2, yn = y + 0.1;
+        const double dn = std::sqrt(xn * xn + yn * yn + z * z);
+        v += dn < 0.35 ? 220.0 * (1.0 - dn / 0.35 * 0.3) : 0.0; // nucleus
+        const double xv = std::sin(9.0 * x) * std::sin(7.0 * y) * std::sin(8.0 * z);
+        v += d < 0.95 && xv > 0.7 ? 120.0 : 0.0; // vesicles
+        state = state * 1664525u + 1013904223u;
+        v += d < 1.05 ? static_cast<double>(state >> 28) : 0.0; // noise inside the cell
+        *p++ = static_cast<unsigned char>(std::min(255.0, v));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(scalars);
+
+  Volume volume;
+  std::ostringstream name;
+  name << "cell-" << n;
+  volume.Name = name.str();
+  std::ostringstream description;
+  description << n << "^3 uint8, spacing 1 um: the synthetic cell of RayCastTiming (membrane, "
+              << "nucleus, vesicles, noise), v = raw / 255";
+  volume.Description = description.str();
+  volume.Image = image;
+  volume.Range[0] = 0.0;
+  volume.Range[1] = 255.0;
+  FillBounds(volume);
+  return volume;
+}
+
+Volume MakePhantom(const std::string& preset, int channel)
+{
+  vtkNew<vtkConfocalPhantomSource> source;
+  source->SetPreset(preset.c_str());
+  if (preset != (source->GetPreset() ? source->GetPreset() : ""))
+  {
+    throw std::runtime_error("unknown phantom preset \"" + preset + "\"");
+  }
+  source->Update();
+  vtkSmartPointer<vtkImageData> image = source->GetOutput();
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const int channels = scalars->GetNumberOfComponents();
+  if (channel < 0)
+  {
+    channel = channels > 1 ? 1 : 0;
+  }
+  if (channel >= channels)
+  {
+    throw std::runtime_error("preset \"" + preset + "\" has no channel " + std::to_string(channel));
+  }
+  std::string channelName = scalars->GetComponentName(channel) ? scalars->GetComponentName(channel)
+                                                               : std::to_string(channel);
+  if (channels > 1)
+  {
+    vtkNew<vtkImageExtractComponents> extract;
+    extract->SetInputData(image);
+    extract->SetComponents(channel);
+    extract->Update();
+    image = extract->GetOutput();
+    image->GetPointData()->GetScalars()->SetName("Intensity");
+  }
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* spacing = image->GetSpacing();
+
+  Volume volume;
+  volume.Name = preset + (channels > 1 ? "/" + channelName : std::string());
+  std::ostringstream description;
+  description << "phantom preset " << preset << ": " << dims[0] << " x " << dims[1] << " x "
+              << dims[2] << " " << image->GetPointData()->GetScalars()->GetDataTypeAsString()
+              << ", spacing " << spacing[0] << " x " << spacing[1] << " x " << spacing[2] << " um";
+  if (channels > 1)
+  {
+    description << ", channel " << channel << " (" << channelName << ") of " << channels;
+  }
+  const double top = source->GetBackground() + source->GetSignal();
+  description << ", v = raw / " << top << " (Background + Signal)";
+  volume.Description = description.str();
+  volume.Image = image;
+  volume.Range[0] = 0.0;
+  volume.Range[1] = top;
+  FillBounds(volume);
+  return volume;
+}
+
+const std::vector<Look>& AllLooks()
+{
+  static const std::vector<Look> looks = { Look::Composite, Look::Shaded, Look::ShadedSpecular,
+    Look::Maximum };
+  return looks;
+}
+
+const char* LookName(Look look)
+{
+  switch (look)
+  {
+    case Look::Composite:
+      return "composite";
+    case Look::Shaded:
+      return "composite + shading (a, d)";
+    case Look::ShadedSpecular:
+      return "composite + shading (a, d, s)";
+    case Look::Maximum:
+      return "MIP";
+  }
+  return "?";
+}
+
+Optics OpticsOf(Look look)
+{
+  Optics optics;
+  switch (look)
+  {
+    case Look::Composite:
+    case Look::Maximum:
+      break;
+    case Look::Shaded:
+      optics.Shade = true;
+      optics.UnitEmission = true;
+      optics.Ambient = 0.3;
+      optics.Diffuse = 0.7;
+      break;
+    case Look::ShadedSpecular:
+      optics.Shade = true;
+      optics.UnitEmission = true;
+      optics.Ambient = 0.2;
+      optics.Diffuse = 0.5;
+      optics.Specular = 0.3;
+      optics.SpecularPower = 10.0;
+      break;
+  }
+  return optics;
+}
+
+vtkSmartPointer<vtkCamera> MakeCamera(const Volume& volume, bool central)
+{
+  const double* b = volume.Bounds;
+  const double centre[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double radius = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+      (b[5] - b[4]) * (b[5] - b[4]));
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->SetViewAngle(30.0);
+  const double distance =
+    central ? radius / std::sin(0.5 * camera->GetViewAngle() * M_PI / 180.0) : 1000.0 * radius;
+  camera->SetFocalPoint(centre);
+  camera->SetPosition(centre[0], centre[1], centre[2] + distance);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->Azimuth(30.0);
+  camera->Elevation(25.0);
+  camera->OrthogonalizeViewUp();
+  camera->SetParallelProjection(central ? 0 : 1);
+  camera->SetParallelScale(radius);
+  camera->SetClippingRange(
+    std::max(distance - 2.0 * radius, 1e-3 * radius), distance + 2.0 * radius);
+  return camera;
+}
+
+double RmsDifference(const std::vector<float>& a, const std::vector<float>& b)
+{
+  if (a.size() != b.size() || a.empty())
+  {
+    throw std::runtime_error("images of different sizes");
+  }
+  double sum = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    const double d = static_cast<double>(a[i]) - static_cast<double>(b[i]);
+    sum += d * d;
+  }
+  return std::sqrt(sum / static_cast<double>(a.size()));
+}
+
+std::vector<float> Quantized8(const std::vector<float>& image)
+{
+  std::vector<float> out(image.size());
+  std::transform(image.begin(), image.end(), out.begin(),
+    [](float v)
+    {
+      const float clamped = std::min(std::max(v, 0.0f), 1.0f);
+      return std::round(clamped * 255.0f) / 255.0f;
+    });
+  return out;
+}
+
+} // namespace bench
