@@ -249,6 +249,24 @@ vtkColorTransferFunction* vtkConfocalRayCastFilter::GetColorTransferFunction(int
   return c >= 0 && c < MaxChannels ? this->Internals->Color[c].Get() : nullptr;
 }
 
+void vtkConfocalRayCastFilter::SetOpacityTransferFunctionForAllChannels(
+  vtkPiecewiseFunction* function)
+{
+  for (int c = 0; c < MaxChannels; ++c)
+  {
+    this->SetOpacityTransferFunction(c, function);
+  }
+}
+
+void vtkConfocalRayCastFilter::SetColorTransferFunctionForAllChannels(
+  vtkColorTransferFunction* function)
+{
+  for (int c = 0; c < MaxChannels; ++c)
+  {
+    this->SetColorTransferFunction(c, function);
+  }
+}
+
 void vtkConfocalRayCastFilter::SetChannelColor(int c, double r, double g, double b)
 {
   if (c < 0 || c >= MaxChannels)
@@ -311,6 +329,13 @@ void vtkConfocalRayCastFilter::AddPositionalLight(double x, double y, double z, 
 {
   const double v[3] = { x, y, z };
   this->AddLight(v, intensity, true);
+}
+
+void vtkConfocalRayCastFilter::AddLight(
+  double x, double y, double z, double intensity, double positional)
+{
+  const double v[3] = { x, y, z };
+  this->AddLight(v, intensity, positional != 0.0);
 }
 
 void vtkConfocalRayCastFilter::RemoveAllLights()

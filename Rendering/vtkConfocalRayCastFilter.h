@@ -240,6 +240,10 @@ public:
   /// Per channel: RGB as a function of v (transfer-function model only). Optional.
   void SetColorTransferFunction(int channel, vtkColorTransferFunction* function);
   vtkColorTransferFunction* GetColorTransferFunction(int channel);
+  /// The same function for every channel (0 to MaximumNumberOfChannels - 1); nullptr removes
+  /// them. For ParaView's server-manager XML, which passes an object without a channel index.
+  void SetOpacityTransferFunctionForAllChannels(vtkPiecewiseFunction* function);
+  void SetColorTransferFunctionForAllChannels(vtkColorTransferFunction* function);
   ///@}
 
   ///@{
@@ -282,6 +286,9 @@ public:
   void AddLight(const double vector[3], double intensity, bool positional);
   void AddDirectionalLight(double x, double y, double z, double intensity);
   void AddPositionalLight(double x, double y, double z, double intensity);
+  /// AddLight with plain values, one repeatable tuple of ParaView's XML: positional != 0 makes
+  /// (x, y, z) a position, else the direction towards the light.
+  void AddLight(double x, double y, double z, double intensity, double positional);
   void RemoveAllLights();
   int GetNumberOfLights() const;
   ///@}
