@@ -1,5 +1,7 @@
 #include "confocalCommandLine.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -232,6 +234,20 @@ int ParseChoice(
     list += (list.empty() ? "" : "|") + choice;
   }
   throw UsageError(what + ": '" + text + "' is not one of " + list);
+}
+
+std::string LowerCaseExtension(const std::string& fileName)
+{
+  const std::size_t dot = fileName.find_last_of('.');
+  const std::size_t slash = fileName.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
+  {
+    return std::string();
+  }
+  std::string extension = fileName.substr(dot + 1);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
 }
 
 } // namespace confocal

@@ -67,6 +67,8 @@ int ParseInteger(const std::string& text, const std::string& what);
 std::vector<double> ParseNumbers(
   const std::string& text, std::size_t count, const std::string& what);
 std::vector<std::string> SplitList(const std::string& text, char separator = ',');
+/// The file name's extension in lower case, without the dot ("png", "tif"); "" if none.
+std::string LowerCaseExtension(const std::string& fileName);
 /// `text` must be one of `choices`; returns its index.
 int ParseChoice(
   const std::string& text, const std::vector<std::string>& choices, const std::string& what);

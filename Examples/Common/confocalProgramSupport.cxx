@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <unistd.h>
 
@@ -64,17 +65,10 @@ void ProgressBar::Watch(vtkAlgorithm* algorithm, const std::string& label)
 
 void ProgressBar::Execute(vtkObject* caller, unsigned long event, void* callData)
 {
-  if (event != vtkCommand::ProgressEvent || !this->Enabled || !isatty(STDERR_FILENO))
+  if (event != vtkCommand::ProgressEvent)
   {
     return;
   }
-  const double progress = callData ? *static_cast<double*>(callData) : 0.0;
-  const int percent = static_cast<int>(std::lround(100.0 * std::clamp(progress, 0.0, 1.0)));
-  if (percent == this->LastPercent)
-  {
-    return;
-  }
-  this->LastPercent = percent;
   std::string label = "working";
   for (const auto& entry : this->Labels)
   {
@@ -83,6 +77,21 @@ void ProgressBar::Execute(vtkObject* caller, unsigned long event, void* callData
       label = entry.second;
     }
   }
+  this->Show(label, callData ? *static_cast<double*>(callData) : 0.0);
+}
+
+void ProgressBar::Show(const std::string& label, double fraction)
+{
+  if (!this->Enabled || !isatty(STDERR_FILENO))
+  {
+    return;
+  }
+  const int percent = static_cast<int>(std::lround(100.0 * std::clamp(fraction, 0.0, 1.0)));
+  if (percent == this->LastPercent)
+  {
+    return;
+  }
+  this->LastPercent = percent;
   const int width = 30;
   const int filled = percent * width / 100;
   std::cerr << "\r" << std::left << std::setw(12) << label << " [" << std::string(filled, '=')
@@ -171,20 +180,6 @@ std::string Json::Object(
   return text + std::string(static_cast<std::size_t>(indent), ' ') + "}";
 }
 
-std::string LowerCaseExtension(const std::string& fileName)
-{
-  const std::size_t dot = fileName.find_last_of('.');
-  const std::size_t slash = fileName.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-  {
-    return std::string();
-  }
-  std::string extension = fileName.substr(dot + 1);
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return extension;
-}
-
 namespace
 {
 // Writes `pixels` (top row first, `channels` interleaved values of `format`) to `fileName`
@@ -232,22 +227,21 @@ void PlaneSize(vtkImageData* image, int& width, int& height)
 }
 } // namespace
 
-void WritePicture(vtkImageData* rgb, const std::string& fileName)
+namespace
+{
+// The picture's pixels, top row first, quantised to `bits` (8 or 16) per channel.
+template <typename T>
+std::vector<T> QuantisedPixels(
+  vtkImageData* rgb, const std::string& fileName, int& width, int& height)
 {
   vtkDataArray* scalars = rgb->GetPointData()->GetScalars();
   if (!scalars || scalars->GetNumberOfComponents() != 3)
   {
     throw RunError(fileName + ": internal error: the picture is not RGB");
   }
-  int width, height;
   PlaneSize(rgb, width, height);
-  const std::string extension = LowerCaseExtension(fileName);
-  const bool sixteenBits = extension == "tif" || extension == "tiff";
-  const double scale = sixteenBits ? 65535.0 : 255.0;
-  std::vector<unsigned short> wide;
-  std::vector<unsigned char> narrow;
-  (sixteenBits ? wide.resize(static_cast<std::size_t>(width) * height * 3)
-               : narrow.resize(static_cast<std::size_t>(width) * height * 3));
+  const double scale = static_cast<double>(std::numeric_limits<T>::max());
+  std::vector<T> pixels(static_cast<std::size_t>(width) * height * 3);
   for (int row = 0; row < height; ++row)
   {
     const vtkIdType sourceRow = height - 1 - row; // VTK's rows go up, files' rows go down
@@ -256,25 +250,67 @@ void WritePicture(vtkImageData* rgb, const std::string& fileName)
       for (int k = 0; k < 3; ++k)
       {
         const double v = std::clamp(scalars->GetComponent(sourceRow * width + x, k), 0.0, 1.0);
-        const std::size_t index = (static_cast<std::size_t>(row) * width + x) * 3 + k;
-        if (sixteenBits)
-        {
-          wide[index] = static_cast<unsigned short>(std::lround(v * scale));
-        }
-        else
-        {
-          narrow[index] = static_cast<unsigned char>(std::lround(v * scale));
-        }
+        pixels[(static_cast<std::size_t>(row) * width + x) * 3 + k] =
+          static_cast<T>(std::lround(v * scale));
       }
     }
   }
-  if (sixteenBits)
+  return pixels;
+}
+} // namespace
+
+void WritePicture(vtkImageData* rgb, const std::string& fileName)
+{
+  const std::string extension = LowerCaseExtension(fileName);
+  int width, height;
+  if (extension == "tif" || extension == "tiff")
   {
-    WriteAtomically(fileName, width, height, 3, OIIO::TypeDesc::UINT16, wide.data());
+    const auto pixels = QuantisedPixels<unsigned short>(rgb, fileName, width, height);
+    WriteAtomically(fileName, width, height, 3, OIIO::TypeDesc::UINT16, pixels.data());
   }
   else
   {
-    WriteAtomically(fileName, width, height, 3, OIIO::TypeDesc::UINT8, narrow.data());
+    const auto pixels = QuantisedPixels<unsigned char>(rgb, fileName, width, height);
+    WriteAtomically(fileName, width, height, 3, OIIO::TypeDesc::UINT8, pixels.data());
+  }
+}
+
+void WriteAnimatedGif(const std::vector<vtkSmartPointer<vtkImageData>>& frames,
+  const std::string& fileName, double framesPerSecond)
+{
+  if (frames.empty())
+  {
+    throw RunError(fileName + ": no frames to write");
+  }
+  const std::string temporary = fileName + ".partial." + std::to_string(getpid()) + ".gif";
+  auto out = OIIO::ImageOutput::create(temporary);
+  if (!out || !out->supports("multiimage"))
+  {
+    throw RunError(fileName + ": this OpenImageIO cannot write animated GIFs");
+  }
+  std::vector<std::vector<unsigned char>> pixels;
+  int width = 0, height = 0;
+  for (const auto& frame : frames)
+  {
+    pixels.push_back(QuantisedPixels<unsigned char>(frame, fileName, width, height));
+  }
+  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+  const int rate[2] = { static_cast<int>(std::lround(framesPerSecond * 100)), 100 };
+  spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+  spec.attribute("oiio:LoopCount", 0); // loop forever
+  const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
+  bool ok = out->open(temporary, static_cast<int>(specs.size()), specs.data());
+  for (std::size_t f = 0; ok && f < pixels.size(); ++f)
+  {
+    ok = (f == 0 || out->open(temporary, spec, OIIO::ImageOutput::AppendSubimage)) &&
+      out->write_image(OIIO::TypeDesc::UINT8, pixels[f].data());
+  }
+  ok = out->close() && ok;
+  if (!ok || std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    const std::string reason = out->geterror();
+    std::remove(temporary.c_str());
+    throw RunError(fileName + ": cannot write: " + (reason.empty() ? "rename failed" : reason));
   }
 }
 

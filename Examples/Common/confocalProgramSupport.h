@@ -7,6 +7,8 @@
 #ifndef confocalProgramSupport_h
 #define confocalProgramSupport_h
 
+#include "confocalCommandLine.h" // for LowerCaseExtension
+
 #include "vtkCommand.h"
 #include "vtkSmartPointer.h"
 
@@ -53,6 +55,8 @@ public:
   void Watch(vtkAlgorithm* algorithm, const std::string& label);
   void Execute(vtkObject* caller, unsigned long event, void* callData) override;
   void SetEnabled(bool enabled) { this->Enabled = enabled; }
+  /// Draws the bar for `fraction` of the work with `label`, e.g. for a sequence of frames.
+  void Show(const std::string& label, double fraction);
   /// Ends the current line if a bar was drawn.
   void Finish();
 
@@ -81,12 +85,15 @@ public:
  * not at all: it is written under a temporary name and renamed.
  */
 void WritePicture(vtkImageData* rgb, const std::string& fileName);
+/**
+ * Writes "RGB" float pictures (as for WritePicture) as the frames of one animated GIF that
+ * loops forever, `framesPerSecond` frames a second; atomically, like WritePicture.
+ */
+void WriteAnimatedGif(const std::vector<vtkSmartPointer<vtkImageData>>& frames,
+  const std::string& fileName, double framesPerSecond);
 /// Writes the point scalars of a 2D image unchanged as a 32-bit float TIFF, one channel per
 /// component, top row first, atomically.
 void WriteFloatTiff(vtkImageData* image, const std::string& fileName);
-
-/// The file name's extension in lower case, without the dot ("png", "tif").
-std::string LowerCaseExtension(const std::string& fileName);
 
 } // namespace confocal
 

@@ -1,5 +1,6 @@
 // confocal-render: renders a confocal z-stack or the built-in phantom to a picture.
 // See `confocal-render --help` and README.md.
+#include "confocalFileSeries.h"
 #include "confocalProgramSupport.h"
 #include "confocalPseudocolor.h"
 #include "confocalRenderOptions.h"
@@ -266,71 +267,29 @@ vtkSmartPointer<vtkImageData> Project(const confocal::RenderOptions& o, vtkImage
   return projection->GetOutput();
 }
 
-// Direct volume rendering along the camera's rays.
-vtkSmartPointer<vtkImageData> Render(const confocal::RenderOptions& o, vtkImageData* volume,
-  confocal::ErrorCollector* errors, confocal::ProgressBar* progress, std::vector<Member>& report)
+// The ray caster set up from the options: values, compositing, shading, and its camera in the
+// default view that frames the volume, changed as the user asked.
+struct VolumeRenderer
 {
-  vtkNew<vtkConfocalRayCastFilter> caster;
-  errors->Watch(caster);
-  progress->Watch(caster, "rendering");
-  caster->SetInputData(volume);
-  caster->SetMode(
-    confocal::ParseChoice(o.Mode, { "fip", "mip", "sip", "aip", "btf", "ftb" }, "--mode"));
-  caster->SetTraversal(
-    confocal::ParseChoice(o.Traversal, { "bresenham", "exact", "trilinear" }, "--traversal"));
-  caster->SetSampleDistance(o.Step);
-  caster->SetOutputSize(o.Size[0], o.Size[1]);
+  vtkNew<vtkConfocalRayCastFilter> Caster;
+  vtkNew<vtkCamera> Camera;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  std::array<double, 2> Range{ { 0, 1 } };
+};
 
-  // Data values map to [0, 1] through one range for all channels, so that --threshold and
-  // --opacity, given in data units, mean the same for every channel.
-  const std::array<double, 2> range = o.Range ? *o.Range : DataRange(volume);
-  const auto normalised = [&range](double value)
-  { return std::clamp((value - range[0]) / (range[1] - range[0]), 0.0, 1.0); };
-  caster->SetValueRange(range[0], range[1]);
-  caster->SetThreshold(normalised(o.Threshold));
-  caster->SetBackgroundIntensity(o.Ambient);
-  if (o.Transparency)
-  {
-    caster->SetTransparency(*o.Transparency);
-  }
-  vtkNew<vtkPiecewiseFunction> opacity;
-  if (!o.Opacity.empty())
-  {
-    for (const auto& point : o.Opacity)
-    {
-      opacity->AddPoint(normalised(point[0]), point[1]);
-    }
-    caster->SetOpacityModelToTransferFunction();
-    const int channels = volume->GetPointData()->GetScalars()->GetNumberOfComponents();
-    for (int c = 0; c < channels; ++c)
-    {
-      caster->SetOpacityTransferFunction(c, opacity);
-    }
-  }
-  caster->SetShade(o.Shade);
-  if (o.Phong)
-  {
-    caster->SetAmbientLightIntensity((*o.Phong)[0]);
-    caster->SetAmbient((*o.Phong)[1]);
-    caster->SetDiffuse((*o.Phong)[2]);
-    caster->SetSpecular((*o.Phong)[3]);
-    caster->SetSpecularPower((*o.Phong)[4]);
-  }
-  for (const auto& light : o.Lights)
-  {
-    caster->AddDirectionalLight(light[0], light[1], light[2], light[3]);
-  }
-
-  // The camera: the default view that frames the volume, then the user's changes.
-  vtkNew<vtkCamera> camera;
+// The default view that frames the volume, turned by `azimuth` about its view-up, then the
+// user's elevation, zoom and explicit position, focal point and view-up.
+void PlaceCamera(
+  const confocal::RenderOptions& o, vtkImageData* volume, double azimuth, VolumeRenderer& r)
+{
+  vtkCamera* camera = r.Camera;
   camera->SetParallelProjection(o.Parallel);
   camera->SetViewAngle(o.ViewAngle);
-  caster->SetCamera(camera);
-  if (!caster->ResetCamera(volume))
+  if (!r.Caster->ResetCamera(volume))
   {
     throw RunError("the volume is empty");
   }
-  camera->Azimuth(o.Azimuth);
+  camera->Azimuth(azimuth);
   camera->Elevation(o.Elevation);
   camera->OrthogonalizeViewUp();
   if (o.Zoom != 1.0)
@@ -349,29 +308,128 @@ vtkSmartPointer<vtkImageData> Render(const confocal::RenderOptions& o, vtkImageD
   {
     camera->SetViewUp(o.ViewUp->data());
   }
+}
 
-  caster->Update();
-  progress->Finish();
-  errors->Check();
+void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, VolumeRenderer& r)
+{
+  vtkConfocalRayCastFilter* caster = r.Caster;
+  caster->SetInputData(volume);
+  caster->SetMode(
+    confocal::ParseChoice(o.Mode, { "fip", "mip", "sip", "aip", "btf", "ftb" }, "--mode"));
+  caster->SetTraversal(
+    confocal::ParseChoice(o.Traversal, { "bresenham", "exact", "trilinear" }, "--traversal"));
+  caster->SetSampleDistance(o.Step);
+  caster->SetOutputSize(o.Size[0], o.Size[1]);
+
+  // Data values map to [0, 1] through one range for all channels, so that --threshold and
+  // --opacity, given in data units, mean the same for every channel.
+  r.Range = o.Range ? *o.Range : DataRange(volume);
+  const std::array<double, 2> range = r.Range;
+  const auto normalised = [&range](double value)
+  { return std::clamp((value - range[0]) / (range[1] - range[0]), 0.0, 1.0); };
+  caster->SetValueRange(range[0], range[1]);
+  caster->SetThreshold(normalised(o.Threshold));
+  caster->SetBackgroundIntensity(o.Ambient);
+  if (o.Transparency)
+  {
+    caster->SetTransparency(*o.Transparency);
+  }
+  if (!o.Opacity.empty())
+  {
+    for (const auto& point : o.Opacity)
+    {
+      r.Opacity->AddPoint(normalised(point[0]), point[1]);
+    }
+    caster->SetOpacityModelToTransferFunction();
+    const int channels = volume->GetPointData()->GetScalars()->GetNumberOfComponents();
+    for (int c = 0; c < channels; ++c)
+    {
+      caster->SetOpacityTransferFunction(c, r.Opacity);
+    }
+  }
+  caster->SetShade(o.Shade);
+  if (o.Phong)
+  {
+    caster->SetAmbientLightIntensity((*o.Phong)[0]);
+    caster->SetAmbient((*o.Phong)[1]);
+    caster->SetDiffuse((*o.Phong)[2]);
+    caster->SetSpecular((*o.Phong)[3]);
+    caster->SetSpecularPower((*o.Phong)[4]);
+  }
+  for (const auto& light : o.Lights)
+  {
+    caster->AddDirectionalLight(light[0], light[1], light[2], light[3]);
+  }
+
+  r.Caster->SetCamera(r.Camera);
+  PlaceCamera(o, volume, o.Azimuth, r);
+}
+
+void DescribeRenderer(
+  const confocal::RenderOptions& o, VolumeRenderer& r, std::vector<Member>& report)
+{
   const auto vector = [](const double* v) {
     return Json::Array({ Json::Number(v[0]), Json::Number(v[1]), Json::Number(v[2]) });
   };
   report.emplace_back("traversal", Json::String(o.Traversal));
-  report.emplace_back("range", Json::Array({ Json::Number(range[0]), Json::Number(range[1]) }));
+  report.emplace_back("range", Json::Array({ Json::Number(r.Range[0]), Json::Number(r.Range[1]) }));
   report.emplace_back("camera",
-    Json::Object({ { "position", vector(camera->GetPosition()) },
-                   { "focal_point", vector(camera->GetFocalPoint()) },
-                   { "view_up", vector(camera->GetViewUp()) },
+    Json::Object({ { "position", vector(r.Camera->GetPosition()) },
+                   { "focal_point", vector(r.Camera->GetFocalPoint()) },
+                   { "view_up", vector(r.Camera->GetViewUp()) },
                    { "projection", Json::String(o.Parallel ? "parallel" : "central") },
-                   { "view_angle", Json::Number(camera->GetViewAngle()) },
-                   { "parallel_scale", Json::Number(camera->GetParallelScale()) } },
+                   { "view_angle", Json::Number(r.Camera->GetViewAngle()) },
+                   { "parallel_scale", Json::Number(r.Camera->GetParallelScale()) } },
       2));
-  return caster->GetOutput();
 }
 
-// The picture: the selected channels windowed and mixed in their colours, written to a file.
-std::vector<std::string> WriteColouredPicture(const confocal::RenderOptions& o, vtkImageData* image,
-  const std::vector<int>& channels, confocal::ErrorCollector* errors)
+// Direct volume rendering along the camera's rays.
+vtkSmartPointer<vtkImageData> Render(const confocal::RenderOptions& o, vtkImageData* volume,
+  confocal::ErrorCollector* errors, confocal::ProgressBar* progress, std::vector<Member>& report)
+{
+  VolumeRenderer r;
+  errors->Watch(r.Caster);
+  progress->Watch(r.Caster, "rendering");
+  SetUpRenderer(o, volume, r);
+  r.Caster->Update();
+  progress->Finish();
+  errors->Check();
+  DescribeRenderer(o, r, report);
+  return r.Caster->GetOutput();
+}
+
+// N views orbiting the volume, 360/N degrees of azimuth apart (the paper's video).
+std::vector<vtkSmartPointer<vtkImageData>> RenderTurntable(const confocal::RenderOptions& o,
+  vtkImageData* volume, confocal::ErrorCollector* errors, confocal::ProgressBar* progress,
+  std::vector<Member>& report)
+{
+  VolumeRenderer r;
+  errors->Watch(r.Caster);
+  SetUpRenderer(o, volume, r);
+  DescribeRenderer(o, r, report);
+  std::vector<vtkSmartPointer<vtkImageData>> frames;
+  for (int k = 0; k < o.Turntable; ++k)
+  {
+    progress->Show("turntable", static_cast<double>(k) / o.Turntable);
+    // Each view from the default one, so that the orbit is about the stack's vertical even
+    // with --elevation, and frame k is the view at azimuth + 360 k / N.
+    PlaceCamera(o, volume, o.Azimuth + 360.0 * k / o.Turntable, r);
+    r.Caster->Update();
+    errors->Check("frame " + std::to_string(k));
+    auto frame = vtkSmartPointer<vtkImageData>::New();
+    frame->DeepCopy(r.Caster->GetOutput());
+    frames.push_back(frame);
+  }
+  progress->Show("turntable", 1.0);
+  progress->Finish();
+  return frames;
+}
+
+// Windows the selected channels and mixes them in their colours: an "RGB" picture. `windows`
+// (data units of the image, one per selected channel) replace the automatic windows if given.
+vtkSmartPointer<vtkImageData> Colour(const confocal::RenderOptions& o, vtkImageData* image,
+  const std::vector<int>& channels, const std::vector<std::array<double, 2>>& windows,
+  confocal::ErrorCollector* errors, std::vector<std::string>* usedWindows)
 {
   vtkNew<vtkConfocalPseudocolorFilter> colour;
   errors->Watch(colour);
@@ -397,22 +455,54 @@ std::vector<std::string> WriteColouredPicture(const confocal::RenderOptions& o, 
     }
     colour->SetChannelVisibility(channels[k], true);
     colour->SetChannelColor(channels[k], rgb[0], rgb[1], rgb[2]);
-    if (o.Window)
+    if (!windows.empty())
     {
-      colour->SetChannelWindow(channels[k], (*o.Window)[0], (*o.Window)[1]);
+      colour->SetChannelWindow(channels[k], windows[k][0], windows[k][1]);
     }
   }
-  colour->SetAutoWindow(!o.Window);
+  colour->SetAutoWindow(windows.empty());
   colour->SetLowPercentile(o.Percentiles[0]);
   colour->SetHighPercentile(o.Percentiles[1]);
   colour->Update();
   errors->Check();
-  confocal::WritePicture(colour->GetOutput(), o.Output);
-  std::vector<std::string> windows;
+  if (usedWindows)
+  {
+    usedWindows->clear();
+    for (int c : channels)
+    {
+      const auto w = colour->GetUsedWindow(c);
+      usedWindows->push_back(Json::Array({ Json::Number(w[0]), Json::Number(w[1]) }));
+    }
+  }
+  vtkSmartPointer<vtkImageData> picture = colour->GetOutput();
+  return picture;
+}
+
+// The windows of a turntable: --window, or percentiles of each channel over all frames (one
+// window for the whole film, so that it does not flicker).
+std::vector<std::array<double, 2>> FilmWindows(const confocal::RenderOptions& o,
+  const std::vector<vtkSmartPointer<vtkImageData>>& frames, const std::vector<int>& channels)
+{
+  std::vector<std::array<double, 2>> windows;
   for (int c : channels)
   {
-    const auto w = colour->GetUsedWindow(c);
-    windows.push_back(Json::Array({ Json::Number(w[0]), Json::Number(w[1]) }));
+    if (o.Window)
+    {
+      windows.push_back(*o.Window);
+      continue;
+    }
+    std::vector<float> values;
+    for (const auto& frame : frames)
+    {
+      vtkDataArray* scalars = frame->GetPointData()->GetScalars();
+      for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+      {
+        values.push_back(static_cast<float>(scalars->GetComponent(i, c)));
+      }
+    }
+    const confocal::Window w =
+      confocal::PercentileWindow(std::move(values), o.Percentiles[0], o.Percentiles[1]);
+    windows.push_back({ w.Low, w.High });
   }
   return windows;
 }
@@ -462,18 +552,48 @@ int Run(const confocal::RenderOptions& o)
   }
   const std::vector<int> channels = SelectChannels(o.Channels, volume);
 
-  vtkSmartPointer<vtkImageData> image = o.Axis ? Project(o, volume, errors, progress, report)
-                                               : Render(o, volume, errors, progress, report);
-  timings.emplace_back(o.Axis ? "project" : "render", Json::Number(stopwatch.Lap()));
-
   std::vector<std::string> windows;
-  if (o.Float)
+  if (o.Turntable > 0)
   {
-    confocal::WriteFloatTiff(KeepComponents(image, channels), o.Output);
+    const auto frames = RenderTurntable(o, volume, errors, progress, report);
+    timings.emplace_back("render", Json::Number(stopwatch.Lap()));
+    const std::vector<std::array<double, 2>> film = FilmWindows(o, frames, channels);
+    std::vector<vtkSmartPointer<vtkImageData>> pictures;
+    for (const auto& frame : frames)
+    {
+      pictures.push_back(Colour(o, frame, channels, film, errors, &windows));
+    }
+    if (confocal::LowerCaseExtension(o.Output) == "gif")
+    {
+      confocal::WriteAnimatedGif(pictures, o.Output, o.FramesPerSecond);
+    }
+    else
+    {
+      std::vector<std::string> names;
+      confocal::ExpandFilePattern(o.Output, 0, o.Turntable - 1, names); // checked by the parser
+      for (std::size_t k = 0; k < pictures.size(); ++k)
+      {
+        confocal::WritePicture(pictures[k], names[k]);
+      }
+    }
+    report.emplace_back("frames", Json::Number(o.Turntable));
   }
   else
   {
-    windows = WriteColouredPicture(o, image, channels, errors);
+    vtkSmartPointer<vtkImageData> image = o.Axis ? Project(o, volume, errors, progress, report)
+                                                 : Render(o, volume, errors, progress, report);
+    timings.emplace_back(o.Axis ? "project" : "render", Json::Number(stopwatch.Lap()));
+    if (o.Float)
+    {
+      confocal::WriteFloatTiff(KeepComponents(image, channels), o.Output);
+    }
+    else
+    {
+      const std::vector<std::array<double, 2>> fixed = o.Window
+        ? std::vector<std::array<double, 2>>(channels.size(), *o.Window)
+        : std::vector<std::array<double, 2>>();
+      confocal::WritePicture(Colour(o, image, channels, fixed, errors, &windows), o.Output);
+    }
   }
   timings.emplace_back("colour_and_write", Json::Number(stopwatch.Lap()));
 

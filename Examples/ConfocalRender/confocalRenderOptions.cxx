@@ -1,5 +1,7 @@
 #include "confocalRenderOptions.h"
 
+#include "confocalFileSeries.h"
+
 namespace confocal
 {
 
@@ -288,6 +290,27 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
       o.Percentiles = { p[0], p[1] };
     });
 
+  cli.AddOption("--turntable", "", "N",
+    "N views orbiting the volume, 360/N degrees of --azimuth apart (the paper's\n"
+    "video); -o is an animated .gif or a pattern such as frames/turn_%03d.png",
+    [&](const std::string& v)
+    {
+      o.Turntable = ParseInteger(v, "--turntable");
+      if (o.Turntable < 1 || o.Turntable > 3600)
+      {
+        throw UsageError("--turntable: need 1..3600 frames, got '" + v + "'");
+      }
+    });
+  cli.AddOption("--fps", "", "F", "--turntable to a .gif: frames per second (default 12)",
+    [&](const std::string& v)
+    {
+      o.FramesPerSecond = ParseNumber(v, "--fps");
+      if (!(o.FramesPerSecond >= 0.1 && o.FramesPerSecond <= 100))
+      {
+        throw UsageError("--fps: need 0.1..100, got '" + v + "'");
+      }
+    });
+
   cli.AddSection("Output");
   cli.AddOption("--output", "-o", "FILE",
     "the picture: .png (8-bit RGB) or .tif (16-bit RGB); with --float a .tif of\n"
@@ -335,6 +358,27 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
   {
     throw UsageError(
       "--mode " + o.Mode + " composites along rays: it needs volume rendering, not --axis");
+  }
+  if (o.Turntable > 0)
+  {
+    if (o.Axis)
+    {
+      throw UsageError("--turntable orbits the camera: it needs volume rendering, not --axis");
+    }
+    if (o.Float)
+    {
+      throw UsageError("--turntable writes pictures: --float is not supported with it");
+    }
+    std::vector<std::string> names;
+    if (LowerCaseExtension(o.Output) != "gif")
+    {
+      const std::string problem = ExpandFilePattern(o.Output, 0, o.Turntable - 1, names);
+      if (!problem.empty())
+      {
+        throw UsageError("--turntable: -o must be a .gif or a pattern such as turn_%03d.png: " +
+          o.Output + ": " + problem);
+      }
+    }
   }
   if (o.FileRange && o.Inputs.size() != 1)
   {

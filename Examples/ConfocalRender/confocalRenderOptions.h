@@ -50,6 +50,8 @@ struct RenderOptions
   double ViewAngle = 30.0;
   std::optional<std::array<double, 3>> CameraPosition, FocalPoint, ViewUp;
   double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
+  int Turntable = 0; // frames orbiting the volume; 0 = one picture
+  double FramesPerSecond = 12.0;
 
   // How to show it.
   std::vector<std::string> Channels;           // names or indices; empty = all

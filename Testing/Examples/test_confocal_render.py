@@ -10,6 +10,7 @@ import sys
 import unittest
 
 import numpy as np
+import PIL.Image
 import tifffile
 
 RENDER = None
@@ -102,6 +103,32 @@ class VolumeRendering(unittest.TestCase):
             self.assertEqual(image.shape, (48, 64), args)
             self.assertTrue(np.isfinite(image).all(), args)
             self.assertGreater(image.max(), 0, args)
+
+    def test_turntable_frames_are_the_views_at_their_azimuths(self):
+        common = ["--mode", "mip", "--size", "96x64", "--window", "0,1", "--elevation", "20"]
+        pattern = temp("turn_%02d.png")
+        run(*common, "--turntable", "6", "-o", pattern)
+        for k in range(6):
+            single = temp("turn_single.png")
+            run(*common, "--azimuth", repr(60.0 * k), "-o", single)
+            frame = np.asarray(PIL.Image.open(pattern % k), dtype=np.int16)
+            view = np.asarray(PIL.Image.open(single), dtype=np.int16)
+            np.testing.assert_array_equal(frame, view, err_msg=f"frame {k}")
+        gif = temp("turn.gif")
+        run(*common, "--turntable", "6", "--fps", "10", "-o", gif)
+        with PIL.Image.open(gif) as animation:
+            self.assertEqual(animation.n_frames, 6)
+            self.assertEqual(animation.info.get("loop"), 0)
+            self.assertEqual(animation.info.get("duration"), 100)
+            animation.seek(3)
+            frame = np.asarray(animation.convert("RGB"), dtype=np.int16)
+        # GIF quantises to a palette: frame 3 (composited by PIL) is close to the PNG frame.
+        png = np.asarray(PIL.Image.open(pattern % 3).convert("RGB"), dtype=np.int16)
+        self.assertLess(np.abs(frame - png).mean(), 2.0)
+        for args in (["--turntable", "6", "--axis", "z", "-o", gif],
+                     ["--turntable", "6", "-o", temp("turn.png")],
+                     ["--turntable", "6", "-o", temp("turn_%s.png")]):
+            run(*args, expect=2)
 
     def test_view_up_along_the_view_direction_is_an_error(self):
         result = run("--view-up", "0,0,1", "-o", temp("x.png"), expect=1)
