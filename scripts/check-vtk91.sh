@@ -64,6 +64,27 @@ mkdir -p "$(dirname "$root")"
 exec 9>"$root.lock"
 flock -n 9 || die "another check-vtk91.sh is using $root ($root.lock)"
 
+# On exit, whatever happened: undo our mounts (in reverse order), say if the check failed.
+mounts=()
+cleanup() {
+  local status=$? i _
+  for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do
+    echo "+ umount ${mounts[i]}"
+    # After an interrupt, compilers may still be exiting: give them a few seconds.
+    for _ in 1 2 3 4 5 6; do
+      umount "${mounts[i]}" 2>/dev/null && continue 2
+      sleep 1
+    done
+    echo "check-vtk91: ${mounts[i]} still busy, detaching it (umount -l)" >&2
+    umount -l "${mounts[i]}" || true
+  done
+  if [ "$status" -ne 0 ]; then echo "check-vtk91: FAILED (exit status $status)" >&2; fi
+  exit "$status"
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
 start=$SECONDS
 
 # 1. The root: made once, reused after. debootstrap writes to DIR.partial, renamed when complete,
@@ -101,20 +122,9 @@ EOF
   say "root made in $(elapsed $((SECONDS - t)))"
 fi
 
-# 2. Mounts, each undone on exit (in reverse order); what was already mounted is left alone.
-mounts=()
-cleanup() {
-  local status=$? i
-  for ((i = ${#mounts[@]} - 1; i >= 0; i--)); do
-    echo "+ umount ${mounts[i]}"
-    umount "${mounts[i]}" || { echo "check-vtk91: ${mounts[i]} busy, detaching it" >&2;
-      umount -l "${mounts[i]}" || true; }
-  done
-  exit "$status"
-}
-trap cleanup EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
+# 2. Mounts in the root (undone on exit); what was already mounted is left alone. A bind mount
+# is made a slave: on a host whose mounts are shared (systemd), a mount below it (/dev/shm)
+# would otherwise show up on the host's /dev too.
 mount_in_root() { # <target below the root> <mount arguments...>
   local target="$root$1"
   shift
@@ -125,6 +135,7 @@ mount_in_root() { # <target below the root> <mount arguments...>
   mkdir -p "$target"
   run mount "$@" "$target"
   mounts+=("$target")
+  if [ "$1" = --bind ]; then run mount --make-slave "$target"; fi
 }
 mount_in_root /proc -t proc proc
 mount_in_root /sys -t sysfs sysfs
