@@ -3,12 +3,14 @@
 set(xml_files
   xml/ConfocalReaders.xml
   xml/ConfocalSources.xml
-  xml/ConfocalFilters.xml)
+  xml/ConfocalFilters.xml
+  xml/ConfocalRendering.xml)
 
 paraview_add_plugin(ConfocalDVR
   VERSION            "${PROJECT_VERSION}"
   MODULES            ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
   SERVER_MANAGER_XML ${xml_files}
+  PYTHON_MODULES     confocaldvr.py
   SOURCES            ConfocalDVRPluginStartup.cxx ConfocalDVRPluginStartup.h
   INITIALIZERS       ConfocalDVRPluginStartup
   EXTRA_INCLUDES     ConfocalDVRPluginStartup.h)

@@ -4,3 +4,30 @@ add_test(NAME paraview.plugin.pipeline
   COMMAND "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginPipeline.py"
     "$<TARGET_FILE:ConfocalDVR>" "${CONFOCAL_TEST_TEMP_DIR}/paraview")
 set_tests_properties(paraview.plugin.pipeline PROPERTIES LABELS paraview)
+
+# The renderer, pseudocolour and writer proxies against closed forms and confocal-render.
+add_test(NAME paraview.plugin.rendering
+  COMMAND "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginRendering.py"
+    "$<TARGET_FILE:ConfocalDVR>" "$<TARGET_FILE:confocal-render>"
+    "${CONFOCAL_TEST_TEMP_DIR}/paraview-rendering")
+set_tests_properties(paraview.plugin.rendering PROPERTIES LABELS paraview)
+
+# Screenshots of ParaView's render views need an X display.
+if (CONFOCAL_XVFB_RUN)
+  add_test(NAME paraview.plugin.screenshot
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginScreenshot.py"
+      "$<TARGET_FILE:ConfocalDVR>" "$<TARGET_FILE:confocal-render>"
+      "${CONFOCAL_TEST_TEMP_DIR}/paraview-screenshot")
+  set_tests_properties(paraview.plugin.screenshot PROPERTIES LABELS "paraview;xvfb")
+else ()
+  confocal_skip_paraview_test(paraview.plugin.screenshot)
+endif ()
+
+# cmake --install into a temporary prefix, then load the plugin from there (PV_PLUGIN_PATH,
+# path, PV_PLUGIN_CONFIG_FILE).
+add_test(NAME paraview.plugin.install
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_install.py"
+    "${CMAKE_COMMAND}" "${CONFOCAL_PVBATCH}" "${CMAKE_BINARY_DIR}"
+    "${CONFOCAL_TEST_TEMP_DIR}/paraview-install")
+set_tests_properties(paraview.plugin.install PROPERTIES LABELS paraview)
