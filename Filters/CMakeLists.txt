@@ -12,8 +12,15 @@ set(projection_classes
 set(projection_kernel_headers
   confocalIntensityProjection.h)
 
+# The paper's neighbourhood filter (§3.2, eq. 14-16) along one direction; its kernel is shared
+# with the ray caster's fast path.
+set(hanning_classes
+  vtkHanningLineFilter)
+set(hanning_kernels
+  confocalHanningFilter)
+
 vtk_module_add_module(ConfocalDVR::Filters
-  CLASSES        ${phantom_classes} ${projection_classes}
-  NOWRAP_CLASSES ${phantom_kernels}
+  CLASSES        ${phantom_classes} ${projection_classes} ${hanning_classes}
+  NOWRAP_CLASSES ${phantom_kernels} ${hanning_kernels}
   NOWRAP_HEADERS ${projection_kernel_headers})
 vtk_module_compile_options(ConfocalDVR::Filters PRIVATE ${CONFOCAL_WARNING_FLAGS})

@@ -5,7 +5,8 @@ set(colour_kernel_headers
   confocalPseudocolor.h)
 
 # Direct volume rendering along arbitrary rays (§2.2-3.2): camera, traversals (3D Bresenham,
-# exact voxel walk, trilinear), compositing (eq. 5-6), Phong (eq. 1), empty-space skipping.
+# exact voxel walk, trilinear), compositing (eq. 5-6), Phong (eq. 1), empty-space skipping, the
+# Hanning neighbourhood filter (eq. 14-16; its kernel is in Filters).
 set(raycast_classes
   vtkConfocalRayCastFilter)
 set(raycast_kernels
@@ -14,6 +15,8 @@ set(raycast_kernels
 set(raycast_kernel_headers
   confocalBlockGrid.h
   confocalCompositing.h
+  confocalFilteredVolume.h
+  confocalHanningSampler.h
   confocalPhong.h
   confocalRayBox.h
   confocalRayCaster.h

@@ -5,11 +5,13 @@
  * Block (bx, by, bz) holds, per channel, the smallest and largest raw value (as float) of the
  * points [8 bx, 8 bx + 8] x [8 by, 8 by + 8] x [8 bz, 8 bz + 8] clipped to the volume: the
  * block's own 8^3 voxels plus the next point on each axis, so that the range also bounds every
- * trilinear sample whose cell starts in the block. The sampler reads NaN as 0: a NaN makes the
- * block's minimum -inf, which normalises to 0, and is ignored by the maximum. Raw values are
- * stored, not normalised ones, so the grid survives a change of value range or transfer function;
- * it is rebuilt only when the volume changes. Memory: 2 floats per channel per 512 voxels.
- * VTK-free; the caller parallelises Build() over slabs of blocks.
+ * trilinear sample whose cell starts in the block. With an apron a > 0 the points
+ * [8 bx - a, 8 bx + 8 + a] (and so on): the range then also bounds every weighted mean over
+ * neighbourhoods of radius a around those points (the Hanning filter of eq. 14-16). The sampler
+ * reads NaN as 0: a NaN makes the block's minimum -inf, which normalises to 0, and is ignored by
+ * the maximum. Raw values are stored, not normalised ones, so the grid survives a change of value
+ * range or transfer function; it is rebuilt only when the volume changes. Memory: 2 floats per
+ * channel per 512 voxels. VTK-free; the caller parallelises Build() over slabs of blocks.
  */
 #ifndef confocalBlockGrid_h
 #define confocalBlockGrid_h
@@ -32,10 +34,12 @@ public:
   static constexpr int Shift = 3;
   static constexpr int Size = 1 << Shift;
 
-  /// Sizes the grid for a volume of dims points and `channels` channels.
-  void Allocate(const int dims[3], int channels)
+  /// Sizes the grid for a volume of dims points and `channels` channels, blocks widened by
+  /// `apron` points on every side.
+  void Allocate(const int dims[3], int channels, int apron = 0)
   {
     this->Channels = channels;
+    this->Apron = apron;
     this->Layout.Shift = Shift;
     for (int a = 0; a < 3; ++a)
     {
@@ -58,10 +62,12 @@ public:
   {
     const int nx = this->VolumeDims[0], ny = this->VolumeDims[1], nz = this->VolumeDims[2];
     const int nbx = this->Layout.Dims[0], nby = this->Layout.Dims[1], nc = this->Channels;
+    const int apron = this->Apron;
     std::vector<float> rowMin, rowMax; // [z - z0][y][bx][c]
     for (int bz = zBegin; bz < zEnd; ++bz)
     {
-      const int z0 = bz * Size, z1 = std::min(z0 + Size, nz - 1);
+      const int z0 = std::max(bz * Size - apron, 0);
+      const int z1 = std::min(bz * Size + Size + apron, nz - 1);
       const std::size_t rows = static_cast<std::size_t>(z1 - z0 + 1) * ny;
       rowMin.resize(rows * nbx * nc);
       rowMax.resize(rows * nbx * nc);
@@ -73,7 +79,8 @@ public:
           const T* row = data + y * inc[1] + z * inc[2];
           for (int bx = 0; bx < nbx; ++bx)
           {
-            const int x0 = bx * Size, x1 = std::min(x0 + Size, nx - 1);
+            const int x0 = std::max(bx * Size - apron, 0);
+            const int x1 = std::min(bx * Size + Size + apron, nx - 1);
             for (int c = 0; c < nc; ++c, ++r)
             {
               SegmentRange(row + x0 * inc[0] + c, x1 - x0 + 1, inc[0], rowMin[r], rowMax[r]);
@@ -83,7 +90,8 @@ public:
       }
       for (int by = 0; by < nby; ++by)
       {
-        const int y0 = by * Size, y1 = std::min(y0 + Size, ny - 1);
+        const int y0 = std::max(by * Size - apron, 0);
+        const int y1 = std::min(by * Size + Size + apron, ny - 1);
         for (int bx = 0; bx < nbx; ++bx)
         {
           const int b[3] = { bx, by, bz };
@@ -114,6 +122,7 @@ public:
     return this->Layout.Dims[0] * this->Layout.Dims[1] * this->Layout.Dims[2];
   }
   int GetNumberOfChannels() const { return this->Channels; }
+  int GetApron() const { return this->Apron; }
   const BlockLayout& GetLayout() const { return this->Layout; }
   float GetMin(int block, int c) const
   {
@@ -164,6 +173,7 @@ private:
   BlockLayout Layout;
   int VolumeDims[3] = { 0, 0, 0 };
   int Channels = 0;
+  int Apron = 0;
   std::vector<float> Min, Max;
 };
 

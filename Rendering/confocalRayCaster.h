@@ -9,8 +9,10 @@
  *   traversal -> sample evaluation (values, gradient) -> classification -> accumulation
  *
  * - sample evaluation (VoxelEvaluator, TrilinearEvaluator) reads the voxels in place
- *   (confocalVolumeSampler.h); a neighbourhood filter of the paper's eq. 14-16 is another
- *   evaluator with the same two calls;
+ *   (confocalVolumeSampler.h); with the paper's neighbourhood filter (eq. 14-16) the Hanning
+ *   evaluators replace them: the exact path sums the (2n+1)^3 neighbours of every sample, the
+ *   fast path reads the volume pre-filtered along the view direction (confocalHanningSampler.h,
+ *   confocalFilteredVolume.h);
  * - the integrators implement the modes: FIP (the first sample above the threshold, its value),
  *   MIP (the largest sample), SIP (sum of v_i ℓ_i, ℓ_i the world length a sample stands for),
  *   AIP (SIP / L with L the length of the ray inside the volume: the mean along the ray), and
@@ -30,6 +32,7 @@
 
 #include "confocalBlockGrid.h"
 #include "confocalCompositing.h"
+#include "confocalHanningSampler.h"
 #include "confocalPhong.h"
 #include "confocalPseudocolor.h"
 #include "confocalRayBox.h"
@@ -81,6 +84,25 @@ enum class EmissionModel : int
 /// The Depth of a pixel whose ray has no contributing sample.
 constexpr float NoDepth = -1.0f;
 
+/// The paper's neighbourhood filter (eq. 14-16): on when N > 0 and Radius > 0 (with Radius 0
+/// every weight vanishes and the filter is the identity).
+struct HanningSettings
+{
+  int N = 0;           ///< the neighbourhood is (2N + 1)^3 voxels
+  double Radius = 0.0; ///< r_max, world units
+  bool Fast = true;    ///< pre-filtered volume (FilteredVolume) instead of per-sample sums
+
+  bool Active() const { return this->N > 0 && this->Radius > 0.0; }
+  /// How far rounding can take a filtered sample (float sums of up to (2N + 1)^3 terms, a
+  /// division, trilinear lerps) beyond its neighbours' normalised range.
+  float RoundingMargin() const
+  {
+    const int side = 2 * this->N + 1;
+    return this->Active() ? (2.0f * static_cast<float>(side * side * side) + 16.0f) * FLT_EPSILON
+                          : 0.0f;
+  }
+};
+
 /// Everything that decides the picture besides the volume and the camera. Values (Threshold,
 /// BackgroundIntensity, the output) are in normalised units of the value range.
 struct RenderSettings
@@ -104,6 +126,7 @@ struct RenderSettings
   Rgb ChannelColors[MaxChannels];
   /// The transfer-function model's tables, one per channel (required by that model).
   const TransferTable* Tables[MaxChannels] = {};
+  HanningSettings Hanning;
 };
 
 /// Where the pixels go: W x H row-major (j = 0 the bottom row), Intensity with one value per
@@ -129,6 +152,10 @@ struct RenderTarget
  * magnitude M (1.5 ulp per level). The raw range of a non-constant block is therefore widened by
  * 16 FLT_EPSILON M before normalisation (a constant block interpolates exactly), which keeps
  * skipping exact for every type at the price of a few blocks whose maximum equals the ray's.
+ *
+ * With the Hanning filter a sample is a weighted mean over a neighbourhood of radius n (in
+ * voxels per axis): the block grid must then be built with an apron of n points (BlockGrid's
+ * apron), and the normalised range is widened by HanningSettings::RoundingMargin().
  */
 class SkipGrid
 {
@@ -161,7 +188,11 @@ public:
             rhi += margin;
           }
         }
-        const float lo = scales[c](rlo), hi = scales[c](rhi);
+        // A filtered sample of a block whose values are all 0 is exactly 0 (no margin).
+        const float margin = settings.Hanning.RoundingMargin();
+        const float lo = std::max(scales[c](rlo) - margin, 0.0f);
+        float hi = scales[c](rhi);
+        hi = hi > 0.0f ? std::min(hi + margin, 1.0f) : hi;
         this->NormalisedMax[static_cast<std::size_t>(b) * nc + c] = hi;
         bool occupied;
         if (transferFunction)
@@ -196,13 +227,108 @@ private:
   std::vector<std::uint8_t> Occupancy;
 };
 
+/**
+ * What the Hanning filter's fast path must compute for one rendering (FilteredVolume): per
+ * block, Values = a sample may read filtered values there, Shells = it may need the filtered
+ * normals' shell components there; Channels = the channels that can contribute anywhere (the
+ * others are read unfiltered: a channel that cannot contribute in any block it is sampled in
+ * contributes nothing whatever its value, as the skip grid's ranges bound both the filtered and
+ * the unfiltered samples). A block is sampled unless the traversal may skip it (no occupancy
+ * bit; for MIP, no channel maximum above 0; without skipping every block is sampled). Reads
+ * reach one block further: trilinear cells take the next point on each axis, central
+ * differences the neighbours on both sides.
+ */
+struct FilterDemand
+{
+  std::vector<std::uint8_t> Values;
+  std::vector<std::uint8_t> Shells;
+  std::uint8_t Channels = 0;
+};
+
+inline FilterDemand ComputeFilterDemand(
+  const SkipGrid* skip, const BlockLayout& layout, const RenderSettings& settings)
+{
+  const int* d = layout.Dims;
+  const int blocks = d[0] * d[1] * d[2];
+  const int nc = settings.Channels;
+  const bool mip = settings.Mode == ProjectionMode::MaximumIntensity;
+  const bool shade = settings.Shade;
+  const bool trilinear = settings.Traversal == TraversalMethod::Trilinear;
+  FilterDemand demand;
+  std::vector<std::uint8_t> sampled(static_cast<std::size_t>(blocks), 1);
+  demand.Channels = static_cast<std::uint8_t>((1u << nc) - 1u);
+  if (skip)
+  {
+    demand.Channels = 0;
+    for (int b = 0; b < blocks; ++b)
+    {
+      std::uint8_t bits = skip->GetOccupancy(b);
+      if (mip)
+      {
+        bits = 0;
+        for (int c = 0; c < nc; ++c)
+        {
+          bits = static_cast<std::uint8_t>(bits | (skip->GetMaximum(b, c) > 0.0f ? 1u << c : 0u));
+        }
+      }
+      sampled[static_cast<std::size_t>(b)] = bits != 0;
+      demand.Channels = static_cast<std::uint8_t>(demand.Channels | bits);
+    }
+  }
+  // Dilation by the reach of the reads: offsets [lo, hi] on every axis.
+  auto dilate = [&](int lo, int hi)
+  {
+    std::vector<std::uint8_t> out(static_cast<std::size_t>(blocks), 0);
+    for (int z = 0; z < d[2]; ++z)
+    {
+      for (int y = 0; y < d[1]; ++y)
+      {
+        for (int x = 0; x < d[0]; ++x)
+        {
+          const int b[3] = { x, y, z };
+          if (!sampled[static_cast<std::size_t>(layout.Index(b))])
+          {
+            continue;
+          }
+          for (int dz = lo; dz <= hi; ++dz)
+          {
+            for (int dy = lo; dy <= hi; ++dy)
+            {
+              for (int dx = lo; dx <= hi; ++dx)
+              {
+                const int o[3] = { x + dx, y + dy, z + dz };
+                if (o[0] >= 0 && o[0] < d[0] && o[1] >= 0 && o[1] < d[1] && o[2] >= 0 &&
+                  o[2] < d[2])
+                {
+                  out[static_cast<std::size_t>(layout.Index(o))] = 1;
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+    return out;
+  };
+  demand.Values = dilate(shade ? -1 : 0, shade || trilinear ? 1 : 0);
+  if (shade)
+  {
+    demand.Shells = trilinear ? dilate(0, 1) : sampled;
+  }
+  else
+  {
+    demand.Shells.assign(static_cast<std::size_t>(blocks), 0);
+  }
+  return demand;
+}
+
 /// What a ray gives a pixel.
 struct PixelValue
 {
   float Intensity[MaxChannels];
   float Rgb[3];
-  float Alpha;
-  float Depth;
+  float Alpha = 1.0f;
+  float Depth = NoDepth;
 };
 
 struct CompositeConstants;
@@ -217,7 +343,16 @@ struct RayContext
   double Length = 0.0;        ///< T1 - T0, world units
   double NominalLength = 1.0; ///< the length of one whole sample of the traversal
   const CompositeConstants* Composite = nullptr;
-  std::vector<float>* Record = nullptr; ///< back-to-front samples, the thread's buffer
+  std::vector<float>* Record = nullptr;    ///< back-to-front samples, the thread's buffer
+  const HanningContext* Hanning = nullptr; ///< the neighbourhood filter, when on
+  std::vector<double>* Window = nullptr;   ///< the thread's buffer for a ray's Hanning window
+};
+
+/// One thread's buffers, reused from ray to ray.
+struct RayScratch
+{
+  std::vector<float> Record;  ///< back-to-front samples
+  std::vector<double> Window; ///< a ray's Hanning window (central projection)
 };
 
 /**
@@ -270,6 +405,105 @@ public:
 
 private:
   const VolumeView<T>& View;
+};
+
+/**
+ * The exact path of the Hanning filter at voxel samples: eq. 14-16 summed over the (2n+1)^3
+ * neighbours, with the window of the ray's direction (shared in parallel projection, built per
+ * ray in central projection). The reference: clear rather than fast.
+ */
+template <typename T>
+class HanningExactVoxelEvaluator
+{
+public:
+  using Sample = VoxelSample;
+  HanningExactVoxelEvaluator(const VolumeView<T>& view, const RayContext& ray)
+    : View(view)
+    , N(ray.Hanning->N)
+    , Window(ray.Hanning->Window(ray.Direction, *ray.Window))
+  {
+  }
+  void Values(const VoxelSample& s, float* values)
+  {
+    HanningVoxelValues(this->View, this->N, this->Window, s.Index, values);
+  }
+  Vec3 Gradient(const VoxelSample& s, int c) const
+  {
+    return HanningVoxelGradient(this->View, this->N, this->Window, s.Index, c);
+  }
+  static Vec3 IndexPoint(const VoxelSample& s) { return Vec3(s.Index[0], s.Index[1], s.Index[2]); }
+
+private:
+  const VolumeView<T>& View;
+  int N;
+  const double* Window;
+};
+
+/// The exact path at trilinear samples: the blend of the cell's eight filtered corners.
+template <typename T>
+class HanningExactTrilinearEvaluator
+{
+public:
+  using Sample = PointSample;
+  HanningExactTrilinearEvaluator(const VolumeView<T>& view, const RayContext& ray)
+    : View(view)
+    , N(ray.Hanning->N)
+    , Window(ray.Hanning->Window(ray.Direction, *ray.Window))
+  {
+  }
+  void Values(const PointSample& s, float* values)
+  {
+    HanningTrilinearValues(this->View, this->N, this->Window, s.Cell, values);
+  }
+  Vec3 Gradient(const PointSample& s, int c) const
+  {
+    return HanningTrilinearGradient(this->View, this->N, this->Window, s.Cell, c);
+  }
+  static Vec3 IndexPoint(const PointSample& s) { return Vec3(s.Position); }
+
+private:
+  const VolumeView<T>& View;
+  int N;
+  const double* Window;
+};
+
+/// The fast path at voxel samples: the pre-filtered volume (FilteredVolume).
+template <typename T>
+class HanningFastVoxelEvaluator
+{
+public:
+  using Sample = VoxelSample;
+  HanningFastVoxelEvaluator(const VolumeView<T>& view, const RayContext& ray)
+    : Reader(view, *ray.Hanning, ray.Direction, ray.Window)
+  {
+  }
+  void Values(const VoxelSample& s, float* values) { this->Reader.Values(s.Index, values); }
+  Vec3 Gradient(const VoxelSample& s, int c) const { return this->Reader.Gradient(s.Index, c); }
+  static Vec3 IndexPoint(const VoxelSample& s) { return Vec3(s.Index[0], s.Index[1], s.Index[2]); }
+
+private:
+  mutable FastHanningReader<T> Reader; // builds the ray's window on first need
+};
+
+/// The fast path at trilinear samples: trilinear interpolation of the pre-filtered volume.
+template <typename T>
+class HanningFastTrilinearEvaluator
+{
+public:
+  using Sample = PointSample;
+  HanningFastTrilinearEvaluator(const VolumeView<T>& view, const RayContext& ray)
+    : Reader(view, *ray.Hanning, ray.Direction, ray.Window)
+  {
+  }
+  void Values(const PointSample& s, float* values) { this->Reader.TrilinearValues(s.Cell, values); }
+  Vec3 Gradient(const PointSample& s, int c) const
+  {
+    return this->Reader.TrilinearGradient(s.Cell, c);
+  }
+  static Vec3 IndexPoint(const PointSample& s) { return Vec3(s.Position); }
+
+private:
+  mutable FastHanningReader<T> Reader;
 };
 
 /// Per-execution constants of compositing, shared by all rays.
@@ -758,35 +992,53 @@ template <typename T>
 class RayCaster
 {
 public:
-  /// `skip` may be null (no empty-space skipping). The objects must outlive the caster.
+  /// `skip` may be null (no empty-space skipping). With the Hanning filter on
+  /// (settings.Hanning), `hanning` is required (and its FilteredVolume for the fast path); the
+  /// skip grid must then come from a block grid with an apron of N points. The objects must
+  /// outlive the caster.
   RayCaster(const VolumeView<T>& view, const VolumeGeometry& geometry, const RayCamera& camera,
-    const RenderSettings& settings, const SkipGrid* skip)
+    const RenderSettings& settings, const SkipGrid* skip, const HanningContext* hanning = nullptr)
     : View(view)
     , Geometry(geometry)
     , Camera(camera)
     , Settings(settings)
     , Skip(settings.SkipEmptySpace ? skip : nullptr)
+    , Hanning(settings.Hanning.Active() ? hanning : nullptr)
   {
     this->Composite.Prepare(settings);
   }
 
-  /// Renders the pixels [x0, x1) x [y0, y1). `scratch` is the calling thread's buffer for
-  /// back-to-front compositing (grown as needed, reused).
+  /// Renders the pixels [x0, x1) x [y0, y1). `scratch` holds the calling thread's buffers
+  /// (grown as needed, reused).
   void RenderTile(
-    int x0, int x1, int y0, int y1, const RenderTarget& target, std::vector<float>& scratch) const
+    int x0, int x1, int y0, int y1, const RenderTarget& target, RayScratch& scratch) const
   {
+    const bool filtered = this->Hanning != nullptr;
+    const bool fast = filtered && this->Hanning->Fast != nullptr;
     switch (this->Settings.Traversal)
     {
       case TraversalMethod::Bresenham:
-        this->RenderTileWith<BresenhamTraversal, VoxelEvaluator<T>>(
-          x0, x1, y0, y1, target, scratch);
+        this->RenderVoxelTile<BresenhamTraversal>(filtered, fast, x0, x1, y0, y1, target, scratch);
         break;
       case TraversalMethod::Exact:
-        this->RenderTileWith<ExactTraversal, VoxelEvaluator<T>>(x0, x1, y0, y1, target, scratch);
+        this->RenderVoxelTile<ExactTraversal>(filtered, fast, x0, x1, y0, y1, target, scratch);
         break;
       case TraversalMethod::Trilinear:
-        this->RenderTileWith<UniformTraversal, TrilinearEvaluator<T>>(
-          x0, x1, y0, y1, target, scratch);
+        if (fast)
+        {
+          this->RenderTileWith<UniformTraversal, HanningFastTrilinearEvaluator<T>>(
+            x0, x1, y0, y1, target, scratch);
+        }
+        else if (filtered)
+        {
+          this->RenderTileWith<UniformTraversal, HanningExactTrilinearEvaluator<T>>(
+            x0, x1, y0, y1, target, scratch);
+        }
+        else
+        {
+          this->RenderTileWith<UniformTraversal, TrilinearEvaluator<T>>(
+            x0, x1, y0, y1, target, scratch);
+        }
         break;
     }
   }
@@ -824,9 +1076,29 @@ public:
   }
 
 private:
+  template <class Traversal>
+  void RenderVoxelTile(bool filtered, bool fast, int x0, int x1, int y0, int y1,
+    const RenderTarget& target, RayScratch& scratch) const
+  {
+    if (fast)
+    {
+      this->RenderTileWith<Traversal, HanningFastVoxelEvaluator<T>>(
+        x0, x1, y0, y1, target, scratch);
+    }
+    else if (filtered)
+    {
+      this->RenderTileWith<Traversal, HanningExactVoxelEvaluator<T>>(
+        x0, x1, y0, y1, target, scratch);
+    }
+    else
+    {
+      this->RenderTileWith<Traversal, VoxelEvaluator<T>>(x0, x1, y0, y1, target, scratch);
+    }
+  }
+
   template <class Traversal, class Evaluator>
   void RenderTileWith(
-    int x0, int x1, int y0, int y1, const RenderTarget& target, std::vector<float>& scratch) const
+    int x0, int x1, int y0, int y1, const RenderTarget& target, RayScratch& scratch) const
   {
     switch (this->Settings.Mode)
     {
@@ -849,8 +1121,7 @@ private:
   }
 
   template <class Traversal, class Integrator>
-  void Loop(
-    int x0, int x1, int y0, int y1, const RenderTarget& target, std::vector<float>& scratch) const
+  void Loop(int x0, int x1, int y0, int y1, const RenderTarget& target, RayScratch& scratch) const
   {
     const BlockLayout* layout = this->Skip ? &this->Skip->GetLayout() : nullptr;
     const int nc = this->Settings.Channels;
@@ -859,7 +1130,9 @@ private:
     context.Skip = this->Skip;
     context.Geometry = &this->Geometry;
     context.Composite = &this->Composite;
-    context.Record = &scratch;
+    context.Record = &scratch.Record;
+    context.Hanning = this->Hanning;
+    context.Window = &scratch.Window;
     const bool composite = this->Settings.Mode == ProjectionMode::BackToFront ||
       this->Settings.Mode == ProjectionMode::FrontToBack;
     for (int j = y0; j < y1; ++j)
@@ -941,6 +1214,7 @@ private:
   const RayCamera& Camera;
   const RenderSettings& Settings;
   const SkipGrid* Skip;
+  const HanningContext* Hanning;
   CompositeConstants Composite;
 };
 

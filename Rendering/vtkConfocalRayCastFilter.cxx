@@ -1,6 +1,7 @@
 #include "vtkConfocalRayCastFilter.h"
 
 #include "confocalBlockGrid.h"
+#include "confocalFilteredVolume.h"
 #include "confocalRayCaster.h"
 #include "vtkConfocalStackMetadata.h"
 
@@ -11,6 +12,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -37,17 +39,68 @@ static_assert(MaxChannels == vtkConfocalRayCastFilter::MaximumNumberOfChannels, 
 /// Rows of image tiles: one vtkSMPTools::For per band, progress and abort between bands.
 constexpr int TileSize = 16;
 
-/// The block grid of the last input, kept until the input changes.
+/// The block grid of the last input, kept until the input (or the filter's apron) changes.
 struct BlockGridCache
 {
   confocal::BlockGrid Grid;
   bool Valid = false;
+  int Apron = 0;
   const void* Data = nullptr;
   vtkMTimeType InputTime = 0;
   vtkMTimeType ArrayTime = 0;
   int Dims[3] = { 0, 0, 0 };
   int Channels = 0;
   int Type = -1;
+};
+
+/// What the fast path's bricks depend on: the input, the geometry, n, r, the value scales, the
+/// directions (the view direction in parallel projection; the eye, the tolerance and the
+/// traversal's reach in central projection).
+struct FilteredVolumeKey
+{
+  const void* Data = nullptr;
+  vtkMTimeType InputTime = 0;
+  vtkMTimeType ArrayTime = 0;
+  int Type = -1;
+  int Channels = 0;
+  confocal::VolumeGeometry Geometry;
+  confocal::FilterDirections Directions;
+  confocal::ValueScale Scales[MaxChannels];
+
+  bool operator==(const FilteredVolumeKey& o) const
+  {
+    auto same = [](const confocal::Vec3& a, const confocal::Vec3& b)
+    { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; };
+    const confocal::FilterDirections &d = this->Directions, &e = o.Directions;
+    bool equal = this->Data == o.Data && this->InputTime == o.InputTime &&
+      this->ArrayTime == o.ArrayTime && this->Type == o.Type && this->Channels == o.Channels &&
+      same(this->Geometry.Origin, o.Geometry.Origin) && d.N == e.N && d.Radius == e.Radius &&
+      d.Parallel == e.Parallel &&
+      (d.Parallel ? same(d.Direction, e.Direction)
+                  : same(d.Eye, e.Eye) && d.Tolerance == e.Tolerance && d.Reach == e.Reach);
+    for (int a = 0; a < 3 && equal; ++a)
+    {
+      equal = this->Geometry.Dims[a] == o.Geometry.Dims[a];
+      for (int b = 0; b < 3 && equal; ++b)
+      {
+        equal = this->Geometry.IndexToWorld[a][b] == o.Geometry.IndexToWorld[a][b];
+      }
+    }
+    for (int c = 0; c < this->Channels && equal; ++c)
+    {
+      equal = this->Scales[c].Low == o.Scales[c].Low && this->Scales[c].Scale == o.Scales[c].Scale;
+    }
+    return equal;
+  }
+};
+
+/// The fast path's filtered volume, kept until its key changes; bricks a later rendering needs
+/// are added, a channel it needs is a reason to start again.
+struct FilteredVolumeCache
+{
+  bool Valid = false;
+  FilteredVolumeKey Key;
+  confocal::FilteredVolume Store;
 };
 
 /// Everything a rendering needs besides the typed voxels.
@@ -61,6 +114,7 @@ struct Job
   std::ptrdiff_t Inc[3] = { 0, 0, 0 };
   vtkDataArray* Scalars = nullptr;
   vtkMTimeType InputTime = 0;
+  double FastTolerance = 0.0; ///< radians
 };
 
 /// The automatic value range of one channel: its finite data range; [0, c] for a constant
@@ -87,7 +141,7 @@ struct TileWorker
   int TilesX = 1;
   int Y0 = 0;
   int Y1 = 0;
-  vtkSMPThreadLocal<std::vector<float>> Scratch;
+  vtkSMPThreadLocal<confocal::RayScratch> Scratch;
 
   TileWorker(const confocal::RayCaster<T>& caster, const confocal::RenderTarget& target)
     : Caster(caster)
@@ -98,7 +152,7 @@ struct TileWorker
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    std::vector<float>& scratch = this->Scratch.Local();
+    confocal::RayScratch& scratch = this->Scratch.Local();
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
       const int x0 = static_cast<int>(tile) * TileSize;
@@ -120,9 +174,124 @@ struct GridBuilder
   }
 };
 
+/// Computes the bricks [begin, end) of a list into the filtered volume.
+template <typename T>
+struct BrickBuilder
+{
+  confocal::FilteredVolume& Store;
+  const confocal::VolumeView<T>& View;
+  const std::vector<int>& Blocks;
+  const confocal::FilterDemand& Demand;
+  vtkSMPThreadLocal<confocal::FilteredBrickWorkspace> Workspaces;
+
+  BrickBuilder(confocal::FilteredVolume& store, const confocal::VolumeView<T>& view,
+    const std::vector<int>& blocks, const confocal::FilterDemand& demand)
+    : Store(store)
+    , View(view)
+    , Blocks(blocks)
+    , Demand(demand)
+  {
+  }
+
+  void operator()(vtkIdType begin, vtkIdType end)
+  {
+    confocal::FilteredBrickWorkspace& ws = this->Workspaces.Local();
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const int block = this->Blocks[static_cast<std::size_t>(i)];
+      const std::size_t b = static_cast<std::size_t>(block);
+      this->Store.ComputeBrick(block, this->View, this->Demand.Values[b] != 0,
+        this->Demand.Shells[b] ? std::uint8_t(7) : std::uint8_t(0), ws);
+    }
+  }
+};
+
+/// Brings the fast path's filtered volume up to what this rendering needs (progress [0, 1/2]);
+/// returns false when aborted (the bricks finished so far stay valid).
+template <typename T>
+bool UpdateFilteredVolume(const T* data, const confocal::VolumeView<T>& view, const Job& job,
+  const confocal::SkipGrid* skip, FilteredVolumeCache& cache, vtkConfocalRayCastFilter* filter)
+{
+  const confocal::RenderSettings& s = job.Settings;
+  FilteredVolumeKey key;
+  key.Data = data;
+  key.InputTime = job.InputTime;
+  key.ArrayTime = job.Scalars->GetMTime();
+  key.Type = job.Scalars->GetDataType();
+  key.Channels = s.Channels;
+  key.Geometry = job.Geometry;
+  std::copy(job.Scales, job.Scales + MaxChannels, key.Scales);
+  confocal::FilterDirections& d = key.Directions;
+  d.N = s.Hanning.N;
+  d.Radius = s.Hanning.Radius;
+  d.Parallel = job.Camera->IsParallel();
+  if (d.Parallel)
+  {
+    d.Direction = job.Camera->GetForward();
+  }
+  else
+  {
+    d.Eye = job.Camera->GetEye();
+    d.Tolerance = job.FastTolerance;
+    // A voxel sample is within half a diagonal of its ray, a trilinear corner within one (and a
+    // Bresenham voxel clamped at a face within one): one diagonal for all.
+    d.Reach = confocal::VoxelDiagonal(job.Geometry);
+  }
+
+  confocal::FilteredVolume& store = cache.Store;
+  const confocal::BlockLayout& layout =
+    skip ? skip->GetLayout() : confocal::FilteredVolume::LayoutOf(job.Geometry);
+  const confocal::FilterDemand demand = confocal::ComputeFilterDemand(skip, layout, s);
+  const bool same = cache.Valid && cache.Key == key;
+  if (!same || (demand.Channels & ~store.GetStoredMask()) != 0)
+  {
+    const std::uint8_t stored =
+      static_cast<std::uint8_t>(demand.Channels | (same ? store.GetStoredMask() : 0));
+    cache.Valid = true;
+    cache.Key = key;
+    store.Reset(cache.Key.Geometry, s.Channels, stored, cache.Key.Directions);
+  }
+
+  std::vector<int> blocks;
+  for (int b = 0; b < store.GetNumberOfBlocks(); ++b)
+  {
+    const std::size_t i = static_cast<std::size_t>(b);
+    bool missing = demand.Values[i] && !store.HasValues(b);
+    const std::uint8_t axes = demand.Shells[i] ? store.ShellAxes(b) : std::uint8_t(0);
+    for (int a = 0; a < 3 && !missing; ++a)
+    {
+      missing = (axes >> a & 1u) && !store.HasShell(b, a);
+    }
+    if (missing)
+    {
+      blocks.push_back(b);
+    }
+  }
+  if (blocks.empty())
+  {
+    return true;
+  }
+  BrickBuilder<T> builder(store, view, blocks, demand);
+  const vtkIdType count = static_cast<vtkIdType>(blocks.size());
+  constexpr vtkIdType chunks = 16; // progress and abort between chunks
+  bool completed = true;
+  for (vtkIdType chunk = 0; chunk < chunks && completed; ++chunk)
+  {
+    vtkSMPTools::For(count * chunk / chunks, count * (chunk + 1) / chunks, 1, builder);
+    filter->UpdateProgress(0.5 * static_cast<double>(chunk + 1) / chunks);
+    completed = !filter->GetAbortExecute();
+  }
+  for (const confocal::FilteredBrickWorkspace& ws : builder.Workspaces)
+  {
+    store.MergeErrorBound(ws.ErrorBound);
+  }
+  return completed;
+}
+
 /// Renders with voxels of type T; returns false when aborted.
 template <typename T>
-bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, vtkConfocalRayCastFilter* filter)
+bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolumeCache& filtered,
+  vtkConfocalRayCastFilter* filter)
 {
   confocal::VolumeView<T> view;
   view.Data = data;
@@ -134,16 +303,19 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, vtkConfocalRay
   view.Channels = job.Settings.Channels;
   std::copy(job.Scales, job.Scales + MaxChannels, view.Scales);
 
+  const confocal::HanningSettings& hanning = job.Settings.Hanning;
+  const int apron = hanning.Active() ? hanning.N : 0;
   confocal::SkipGrid skip;
   if (job.Settings.SkipEmptySpace)
   {
     const int type = job.Scalars->GetDataType();
     const bool same = cache.Valid && cache.Data == data && cache.InputTime == job.InputTime &&
       cache.ArrayTime == job.Scalars->GetMTime() && cache.Channels == view.Channels &&
-      cache.Type == type && std::equal(view.Dims, view.Dims + 3, cache.Dims);
+      cache.Type == type && std::equal(view.Dims, view.Dims + 3, cache.Dims) &&
+      cache.Apron == apron;
     if (!same)
     {
-      cache.Grid.Allocate(view.Dims, view.Channels);
+      cache.Grid.Allocate(view.Dims, view.Channels, apron);
       GridBuilder<T> builder{ cache.Grid, data, view.Inc };
       vtkSMPTools::For(0, cache.Grid.GetLayout().Dims[2], builder);
       cache.Valid = true;
@@ -152,13 +324,45 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, vtkConfocalRay
       cache.ArrayTime = job.Scalars->GetMTime();
       cache.Channels = view.Channels;
       cache.Type = type;
+      cache.Apron = apron;
       std::copy(view.Dims, view.Dims + 3, cache.Dims);
     }
     skip.Build(cache.Grid, view.Scales, job.Settings);
   }
+  const confocal::SkipGrid* skipGrid = job.Settings.SkipEmptySpace ? &skip : nullptr;
+
+  // The neighbourhood filter: the window of the view direction in parallel projection (every
+  // ray's), and for the fast path the filtered volume.
+  confocal::HanningContext context;
+  std::vector<double> window;
+  double progress = 0.0;
+  if (hanning.Active())
+  {
+    context.N = hanning.N;
+    context.Radius = hanning.Radius;
+    std::copy(&job.Geometry.IndexToWorld[0][0], &job.Geometry.IndexToWorld[0][0] + 9,
+      &context.IndexToWorld[0][0]);
+    if (job.Camera->IsParallel())
+    {
+      const int side = 2 * hanning.N + 1;
+      window.resize(static_cast<std::size_t>(side * side * side));
+      confocal::HanningWindow(hanning.N, hanning.Radius, job.Camera->GetForward().V,
+        job.Geometry.IndexToWorld, window.data());
+      context.SharedWindow = window.data();
+    }
+    if (hanning.Fast)
+    {
+      if (!UpdateFilteredVolume(data, view, job, skipGrid, filtered, filter))
+      {
+        return false;
+      }
+      context.Fast = &filtered.Store;
+      progress = 0.5;
+    }
+  }
 
   const confocal::RayCaster<T> caster(
-    view, job.Geometry, *job.Camera, job.Settings, job.Settings.SkipEmptySpace ? &skip : nullptr);
+    view, job.Geometry, *job.Camera, job.Settings, skipGrid, &context);
   TileWorker<T> worker(caster, job.Target);
   const int bands = (job.Target.Height + TileSize - 1) / TileSize;
   for (int band = 0; band < bands; ++band)
@@ -166,7 +370,7 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, vtkConfocalRay
     worker.Y0 = band * TileSize;
     worker.Y1 = std::min(worker.Y0 + TileSize, job.Target.Height);
     vtkSMPTools::For(0, worker.TilesX, 1, worker);
-    filter->UpdateProgress(static_cast<double>(band + 1) / bands);
+    filter->UpdateProgress(progress + (1.0 - progress) * static_cast<double>(band + 1) / bands);
     if (filter->GetAbortExecute())
     {
       return false;
@@ -187,6 +391,7 @@ public:
   vtkSmartPointer<vtkColorTransferFunction> Color[MaxChannels];
   confocal::TransferTable Tables[MaxChannels];
   BlockGridCache Cache;
+  FilteredVolumeCache Filtered;
 };
 
 //------------------------------------------------------------------------------
@@ -403,6 +608,35 @@ void vtkConfocalRayCastFilter::ResetCamera(const double bounds[6])
 }
 
 //------------------------------------------------------------------------------
+const char* vtkConfocalRayCastFilter::GetFilterMethodAsString() const
+{
+  return this->FilterMethod == EXACT_FILTER ? "Exact" : "Fast";
+}
+
+vtkIdType vtkConfocalRayCastFilter::GetFilteredVolumeBytes()
+{
+  const FilteredVolumeCache& cache = this->Internals->Filtered;
+  return cache.Valid ? static_cast<vtkIdType>(cache.Store.GetBytes()) : 0;
+}
+
+int vtkConfocalRayCastFilter::GetNumberOfFilteredBricks()
+{
+  const FilteredVolumeCache& cache = this->Internals->Filtered;
+  return cache.Valid ? cache.Store.GetNumberOfBricks() : 0;
+}
+
+double vtkConfocalRayCastFilter::GetFastErrorBound()
+{
+  const FilteredVolumeCache& cache = this->Internals->Filtered;
+  return cache.Valid ? cache.Store.GetErrorBound() : 0.0;
+}
+
+void vtkConfocalRayCastFilter::ReleaseFilteredVolume()
+{
+  this->Internals->Filtered = FilteredVolumeCache();
+}
+
+//------------------------------------------------------------------------------
 vtkMTimeType vtkConfocalRayCastFilter::GetMTime()
 {
   vtkMTimeType time = this->Superclass::GetMTime();
@@ -589,6 +823,10 @@ int vtkConfocalRayCastFilter::RequestData(
   s.EarlyTermination = this->EarlyRayTermination != 0;
   s.TerminationTolerance = this->TerminationTolerance;
   s.SkipEmptySpace = this->EmptySpaceSkipping != 0;
+  s.Hanning.N = this->NeighbourhoodSize;
+  s.Hanning.Radius = this->ActivityRadius * job.Geometry.VoxelUnit;
+  s.Hanning.Fast = this->FilterMethod == FAST_FILTER;
+  job.FastTolerance = vtkMath::RadiansFromDegrees(this->FastAngularTolerance);
   s.Channels = channels;
   const std::vector<confocal::Rgb> defaults = confocal::DefaultChannelColors(channels);
   for (int c = 0; c < channels; ++c)
@@ -667,8 +905,8 @@ int vtkConfocalRayCastFilter::RequestData(
   const void* voxels = scalars->GetVoidPointer(0);
   switch (scalars->GetDataType())
   {
-    vtkTemplateMacro(
-      completed = RenderVolume(static_cast<const VTK_TT*>(voxels), job, internals.Cache, this));
+    vtkTemplateMacro(completed = RenderVolume(static_cast<const VTK_TT*>(voxels), job,
+                       internals.Cache, internals.Filtered, this));
     default:
       return fail(
         std::string("the scalar type ") + scalars->GetDataTypeAsString() + " is not supported");
@@ -760,4 +998,9 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TerminationTolerance: " << this->TerminationTolerance << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "NeighbourhoodSize: " << this->NeighbourhoodSize
+     << (this->NeighbourhoodSize > 0 ? "\n" : " (filter off)\n");
+  os << indent << "ActivityRadius: " << this->ActivityRadius << " voxels\n";
+  os << indent << "FilterMethod: " << this->GetFilterMethodAsString() << "\n";
+  os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";
 }

@@ -53,6 +53,16 @@
  * (s), SpecularPower (h) and AmbientLightIntensity (Ia), normals from eq. 12-13 central
  * differences in world units; a sample's emission is multiplied by I_P.
  *
+ * The paper's neighbourhood filter (§3.2, eq. 14-16; NeighbourhoodSize n > 0): every sample P
+ * becomes the weighted mean of the (2n+1)^3 voxels around it, each weighted by the Hanning
+ * window 1/2 (1 + cos(pi d / r)) of its distance d (world units) from the line through P along
+ * the ray (0 for d >= r = ActivityRadius); normals are the weighted mean of the neighbours'
+ * gradients. It applies to every traversal and mode. FilterMethod EXACT_FILTER sums the
+ * neighbourhood at every sample (the reference); FAST_FILTER (default) filters the volume once
+ * along the view direction and samples the result (exact to rounding in parallel projection; in
+ * central projection per brick, within FastAngularTolerance of every ray's direction), cached
+ * until the direction, n, r, the value range or the input change. See docs/hanning.md.
+ *
  * Speed: empty-space skipping over a cached min-max grid of 8^3 blocks, early ray termination
  * (FIP hit, MIP at 1, FtB when what the rest of the ray can add is below TerminationTolerance),
  * vtkSMPTools over image tiles; the image does not depend on the number of threads. See
@@ -105,6 +115,11 @@ public:
   {
     VALUE_EMISSION = 0,
     UNIT_EMISSION = 1
+  };
+  enum FilterMethods
+  {
+    EXACT_FILTER = 0,
+    FAST_FILTER = 1
   };
 
   ///@{
@@ -318,6 +333,62 @@ public:
   vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
   ///@}
 
+  ///@{
+  /**
+   * The paper's neighbourhood filter (eq. 14-16). NeighbourhoodSize n: the (2n+1)^3 voxels
+   * around a sample, 0 to 8; 0 (the default) turns the filter off. ActivityRadius r_max of eq.
+   * 15 in voxels, i.e. in units of the smallest spacing (as SampleDistance); distances are
+   * physical, so with anisotropic spacing a neighbour one z-slice away is s_z / s_min units
+   * away. Default 3 (with n = 3, the paper's figures). 0 makes every weight vanish: the filter
+   * is then the identity (the unfiltered image).
+   */
+  vtkSetClampMacro(NeighbourhoodSize, int, 0, 8);
+  vtkGetMacro(NeighbourhoodSize, int);
+  vtkSetClampMacro(ActivityRadius, double, 0.0, 1e6);
+  vtkGetMacro(ActivityRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * EXACT_FILTER: eq. 14-16 summed at every sample with the ray's own direction (the reference:
+   * (2n+1)^3 reads per sample). FAST_FILTER (default): the volume is filtered once along the
+   * view direction (bricks of 8^3 voxels, only those the scene can sample, only the shown
+   * channels, normal components only when shading) and the rays sample it; in parallel
+   * projection this equals EXACT_FILTER up to float rounding.
+   */
+  vtkSetClampMacro(FilterMethod, int, EXACT_FILTER, FAST_FILTER);
+  vtkGetMacro(FilterMethod, int);
+  void SetFilterMethodToExact() { this->SetFilterMethod(EXACT_FILTER); }
+  void SetFilterMethodToFast() { this->SetFilterMethod(FAST_FILTER); }
+  /// "Exact" or "Fast".
+  const char* GetFilterMethodAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * Central projection, FAST_FILTER: the largest angle in degrees, (0, 45], between a ray and
+   * the direction its samples were filtered with. Each brick of 8^3 voxels (or sub-brick of 4^3,
+   * 2^3) is filtered with the direction from the eye to its centre; bricks too close to the eye
+   * for 2^3 are evaluated exactly. Default 1.
+   */
+  vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
+  vtkGetMacro(FastAngularTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * About the fast path's filtered volume after a rendering: its memory in bytes (kept until
+   * the input, the direction (parallel) or the eye (central), n, r, the tolerance or the value
+   * range change, or ReleaseFilteredVolume()); its number of bricks; the worst-case bound on
+   * the value error (normalised units, at voxels with unclipped neighbourhoods) of the
+   * central-projection approximation, 0 in parallel projection (see docs/hanning.md).
+   */
+  vtkIdType GetFilteredVolumeBytes();
+  int GetNumberOfFilteredBricks();
+  double GetFastErrorBound();
+  void ReleaseFilteredVolume();
+  ///@}
+
   /// Includes the camera's and the transfer functions' modification times.
   vtkMTimeType GetMTime() override;
 
@@ -358,6 +429,10 @@ protected:
   double TerminationTolerance = 1e-4;
   vtkTypeBool EarlyRayTermination = 1;
   vtkTypeBool EmptySpaceSkipping = 1;
+  int NeighbourhoodSize = 0;
+  double ActivityRadius = 3.0;
+  int FilterMethod = FAST_FILTER;
+  double FastAngularTolerance = 1.0;
 
 private:
   vtkConfocalRayCastFilter(const vtkConfocalRayCastFilter&) = delete;

@@ -11,3 +11,9 @@ confocal_add_gtest(TestIntensityProjectionImageJ
   SOURCES   TestIntensityProjectionImageJ.cxx
   LIBRARIES ConfocalDVR::Filters VTK::CommonCore VTK::CommonDataModel OpenImageIO::OpenImageIO
   LABELS    imagej)
+
+# The Hanning line filter (eq. 14-16) and its kernel against brute force.
+confocal_add_gtest(TestHanningLineFilter
+  SOURCES   TestHanningLineFilter.cxx
+  LIBRARIES ConfocalDVR::Filters ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel
+            VTK::CommonExecutionModel)

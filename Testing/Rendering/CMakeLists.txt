@@ -17,6 +17,10 @@ confocal_add_gtest(TestConfocalRayCastFilterRobustness
   SOURCES   TestConfocalRayCastFilterRobustness.cxx
   LIBRARIES ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
             VTK::RenderingCore)
+confocal_add_gtest(TestConfocalRayCastHanning
+  SOURCES   TestConfocalRayCastHanning.cxx
+  LIBRARIES ConfocalDVR::Rendering ConfocalDVR::Filters VTK::CommonCore VTK::CommonDataModel
+            VTK::CommonExecutionModel VTK::RenderingCore)
 
 # Not a test: wall-clock timings of the ray caster (see docs/rendering.md).
 add_executable(RayCastTiming RayCastTiming.cxx)

@@ -1,0 +1,368 @@
+#include "confocalHanningFilter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+// The tap loop is the filter's inner loop: with GCC on x86-64 it is also compiled for AVX2 and
+// chosen at load time. Both versions do the same IEEE multiplications and additions in the same
+// order (no FMA contraction), so they give the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define CONFOCAL_HANNING_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define CONFOCAL_HANNING_CLONES
+#endif
+
+namespace confocal
+{
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+void IndexToWorld(const double m[3][3], int i, int j, int k, double v[3])
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    v[r] = m[r][0] * i + m[r][1] * j + m[r][2] * k;
+  }
+}
+} // namespace
+
+double HanningWeight(double d, double r)
+{
+  return d < r ? 0.5 * (1.0 + std::cos(Pi * d / r)) : 0.0;
+}
+
+double HanningDistance(const double p[3], const double m[3][3], int i, int j, int k)
+{
+  double v[3];
+  IndexToWorld(m, i, j, k, v);
+  const double c[3] = { p[1] * v[2] - p[2] * v[1], p[2] * v[0] - p[0] * v[2],
+    p[0] * v[1] - p[1] * v[0] };
+  const double pn = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  return std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]) / pn;
+}
+
+void HanningWindow(int n, double radius, const double p[3], const double m[3][3], double* w)
+{
+  for (int k = -n; k <= n; ++k)
+  {
+    for (int j = -n; j <= n; ++j)
+    {
+      for (int i = -n; i <= n; ++i)
+      {
+        w[HanningWindowIndex(n, i, j, k)] = HanningWeight(HanningDistance(p, m, i, j, k), radius);
+      }
+    }
+  }
+}
+
+double HanningDirectionErrorBound(
+  int n, double radius, const double u[3], const double m[3][3], double angle)
+{
+  if (!(radius > 0.0) || !(angle > 0.0))
+  {
+    return 0.0;
+  }
+  const double halfPi = 0.5 * Pi;
+  double changes = 0.0, weights = 0.0;
+  for (int k = -n; k <= n; ++k)
+  {
+    for (int j = -n; j <= n; ++j)
+    {
+      for (int i = -n; i <= n; ++i)
+      {
+        double v[3];
+        IndexToWorld(m, i, j, k, v);
+        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        const double d = HanningDistance(u, m, i, j, k);
+        const double c = HanningWeight(d, radius);
+        weights += c;
+        if (length == 0.0)
+        {
+          continue;
+        }
+        // d = |v| sin(a) with a the angle between v and the line; turning the line by at most
+        // `angle` keeps a within [a - angle, a + angle], and the window is monotone in d.
+        const double a = std::asin(std::min(d / length, 1.0));
+        const double nearest = length * std::sin(std::max(a - angle, 0.0));
+        const double farthest = length * std::sin(std::min(a + angle, halfPi));
+        changes +=
+          std::max(HanningWeight(nearest, radius) - c, c - HanningWeight(farthest, radius));
+      }
+    }
+  }
+  return weights > 0.0 ? changes / weights : 0.0;
+}
+
+//------------------------------------------------------------------------------
+void HanningKernel::Build(int n, const double* window)
+{
+  this->N = n;
+  this->SeparableAxis = -1;
+  for (int axis = 0; axis < 3 && this->SeparableAxis < 0; ++axis)
+  {
+    bool invariant = true;
+    for (int k = -n; k <= n && invariant; ++k)
+    {
+      for (int j = -n; j <= n && invariant; ++j)
+      {
+        for (int i = -n; i <= n && invariant; ++i)
+        {
+          int o[3] = { i, j, k };
+          const double w = window[HanningWindowIndex(n, o[0], o[1], o[2])];
+          o[axis] = 0;
+          invariant = w == window[HanningWindowIndex(n, o[0], o[1], o[2])];
+        }
+      }
+    }
+    if (invariant)
+    {
+      this->SeparableAxis = axis;
+    }
+  }
+  this->Rows.clear();
+  this->Dx.clear();
+  this->W.clear();
+  const int a = this->SeparableAxis;
+  for (int k = -n; k <= n; ++k)
+  {
+    for (int j = -n; j <= n; ++j)
+    {
+      if ((a == 2 && k != 0) || (a == 1 && j != 0))
+      {
+        continue;
+      }
+      const int begin = static_cast<int>(this->W.size());
+      for (int i = -n; i <= n; ++i)
+      {
+        if (a == 0 && i != 0)
+        {
+          continue;
+        }
+        const float w = static_cast<float>(window[HanningWindowIndex(n, i, j, k)]);
+        if (w > 0.0f)
+        {
+          this->Dx.push_back(i);
+          this->W.push_back(w);
+        }
+      }
+      const int end = static_cast<int>(this->W.size());
+      if (end > begin)
+      {
+        this->Rows.push_back(Row{ j, k, begin, end });
+      }
+    }
+  }
+  // The sums of HanningAccumulate on a field of ones (box sums of 2n + 1 ones when separable).
+  const float box = a >= 0 ? static_cast<float>(2 * n + 1) : 1.0f;
+  float sum = 0.0f;
+  for (const float w : this->W)
+  {
+    sum += w * box;
+  }
+  this->InteriorWeightSum = sum;
+}
+
+//------------------------------------------------------------------------------
+CONFOCAL_HANNING_CLONES
+void HanningAccumulate(
+  const HanningKernel& kernel, const float* s, const int b0[3], const int b1[3], float* out)
+{
+  const int n = kernel.N;
+  const std::ptrdiff_t side = HanningBrick + 2 * n;
+  const HanningKernel::Row* rows = kernel.Rows.data();
+  const std::size_t rowCount = kernel.Rows.size();
+  const int* dx = kernel.Dx.data();
+  const float* w = kernel.W.data();
+  for (int z = b0[2]; z < b1[2]; ++z)
+  {
+    for (int y = b0[1]; y < b1[1]; ++y)
+    {
+      float a[HanningBrick] = {};
+      for (std::size_t r = 0; r < rowCount; ++r)
+      {
+        const float* row = s + ((z + n + rows[r].Dz) * side + (y + n + rows[r].Dy)) * side + n;
+        for (int t = rows[r].Begin; t < rows[r].End; ++t)
+        {
+          const float wt = w[t];
+          const float* q = row + dx[t];
+          for (int x = 0; x < HanningBrick; ++x)
+          {
+            a[x] += wt * q[x];
+          }
+        }
+      }
+      float* o = out + (z * HanningBrick + y) * HanningBrick;
+      for (int x = b0[0]; x < b1[0]; ++x)
+      {
+        o[x] = a[x];
+      }
+    }
+  }
+}
+
+void HanningSumAlongAxis(int n, int axis, const float* s, float* sums)
+{
+  const std::ptrdiff_t side = HanningBrick + 2 * n;
+  const std::ptrdiff_t stride[3] = { 1, side, side * side };
+  int lo[3] = { 0, 0, 0 },
+      hi[3] = { static_cast<int>(side), static_cast<int>(side), static_cast<int>(side) };
+  lo[axis] = n;
+  hi[axis] = n + HanningBrick;
+  const std::ptrdiff_t step = stride[axis];
+  for (int z = lo[2]; z < hi[2]; ++z)
+  {
+    for (int y = lo[1]; y < hi[1]; ++y)
+    {
+      const std::ptrdiff_t base = z * stride[2] + y * stride[1];
+      for (int x = lo[0]; x < hi[0]; ++x)
+      {
+        const float* p = s + base + x;
+        float sum = 0.0f;
+        for (int k = -n; k <= n; ++k)
+        {
+          sum += p[k * step];
+        }
+        sums[base + x] = sum;
+      }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void HanningBrickFilter::Configure(const int dims[3], int n)
+{
+  this->N = n;
+  std::copy(dims, dims + 3, this->Dims);
+  const std::size_t side = static_cast<std::size_t>(HanningBrick + 2 * n);
+  this->Field.resize(side * side * side);
+  this->Sums.resize(side * side * side);
+  this->Wide.resize((side + 2) * (side + 2) * (side + 2));
+  this->Accumulator.resize(HanningBrickVoxels);
+}
+
+void HanningBrickFilter::WeightSums(
+  const HanningKernel& kernel, const int origin[3], const int b0[3], const int b1[3], float* sums)
+{
+  const int n = this->N, side = HanningBrick + 2 * n;
+  bool inside = true;
+  for (int a = 0; a < 3; ++a)
+  {
+    inside = inside && origin[a] + b0[a] - n >= 0 && origin[a] + b1[a] + n <= this->Dims[a];
+  }
+  if (inside)
+  {
+    for (int z = b0[2]; z < b1[2]; ++z)
+    {
+      for (int y = b0[1]; y < b1[1]; ++y)
+      {
+        float* o = sums + (z * HanningBrick + y) * HanningBrick;
+        std::fill(o + b0[0], o + b1[0], kernel.InteriorWeightSum);
+      }
+    }
+    return;
+  }
+  // Near a face: the same sums over the indicator of the volume.
+  float* field = this->Field.data();
+  for (int z = 0; z < side; ++z)
+  {
+    const int Z = origin[2] - n + z;
+    for (int y = 0; y < side; ++y)
+    {
+      const int Y = origin[1] - n + y;
+      const bool row = Z >= 0 && Z < this->Dims[2] && Y >= 0 && Y < this->Dims[1];
+      for (int x = 0; x < side; ++x)
+      {
+        const int X = origin[0] - n + x;
+        *field++ = row && X >= 0 && X < this->Dims[0] ? 1.0f : 0.0f;
+      }
+    }
+  }
+  const float* s = this->Field.data();
+  if (kernel.SeparableAxis >= 0)
+  {
+    HanningSumAlongAxis(n, kernel.SeparableAxis, s, this->Sums.data());
+    s = this->Sums.data();
+  }
+  HanningAccumulate(kernel, s, b0, b1, this->Accumulator.data());
+  for (int z = b0[2]; z < b1[2]; ++z)
+  {
+    for (int y = b0[1]; y < b1[1]; ++y)
+    {
+      const int row = (z * HanningBrick + y) * HanningBrick;
+      std::copy(this->Accumulator.data() + row + b0[0], this->Accumulator.data() + row + b1[0],
+        sums + row + b0[0]);
+    }
+  }
+}
+
+void HanningBrickFilter::GradientField(int axis, const int origin[3])
+{
+  const int n = this->N, side = HanningBrick + 2 * n, wide = side + 2;
+  const int count = this->Dims[axis];
+  const std::ptrdiff_t wideStride[3] = { 1, wide, static_cast<std::ptrdiff_t>(wide) * wide };
+  const float* f = this->Wide.data();
+  float* g = this->Field.data();
+  for (int z = 0; z < side; ++z)
+  {
+    for (int y = 0; y < side; ++y)
+    {
+      for (int x = 0; x < side; ++x, ++g)
+      {
+        const int q[3] = { x, y, z };
+        int Q[3];
+        bool inside = true;
+        for (int a = 0; a < 3; ++a)
+        {
+          Q[a] = origin[a] - n + q[a];
+          inside = inside && Q[a] >= 0 && Q[a] < this->Dims[a];
+        }
+        if (!inside || count < 2)
+        {
+          *g = 0.0f;
+          continue;
+        }
+        // Eq. 13 as confocal::VoxelGradient: central differences, one-sided on the faces.
+        const int lo = std::max(Q[axis] - 1, 0), hi = std::min(Q[axis] + 1, count - 1);
+        const std::ptrdiff_t centre =
+          (z + 1) * wideStride[2] + (y + 1) * wideStride[1] + (x + 1) * wideStride[0];
+        const float difference = f[centre + (hi - Q[axis]) * wideStride[axis]] -
+          f[centre + (lo - Q[axis]) * wideStride[axis]];
+        *g = hi - lo == 2 ? difference * 0.5f : difference;
+      }
+    }
+  }
+}
+
+void HanningBrickFilter::Finish(const HanningKernel& kernel, const float* field, const int b0[3],
+  const int b1[3], const float* sums, float lo, float hi, float* out)
+{
+  const int n = this->N;
+  const std::ptrdiff_t side = HanningBrick + 2 * n;
+  const float* s = field;
+  if (kernel.SeparableAxis >= 0)
+  {
+    HanningSumAlongAxis(n, kernel.SeparableAxis, field, this->Sums.data());
+    s = this->Sums.data();
+  }
+  HanningAccumulate(kernel, s, b0, b1, this->Accumulator.data());
+  const float* acc = this->Accumulator.data();
+  for (int z = b0[2]; z < b1[2]; ++z)
+  {
+    for (int y = b0[1]; y < b1[1]; ++y)
+    {
+      const int row = (z * HanningBrick + y) * HanningBrick;
+      const float* centre = field + ((z + n) * side + (y + n)) * side + n;
+      for (int x = b0[0]; x < b1[0]; ++x)
+      {
+        const float w = sums[row + x];
+        const float v = w > 0.0f ? acc[row + x] / w : centre[x];
+        out[row + x] = std::min(std::max(v, lo), hi);
+      }
+    }
+  }
+}
+
+} // namespace confocal

@@ -1,0 +1,243 @@
+/**
+ * @file confocalHanningFilter.h
+ * @brief The paper's neighbourhood filter (§3.2, eq. 14-16) for one line direction: Hanning
+ * weights of the (2n+1)^3 neighbours of a voxel by their distance from the line through it, and
+ * the weighted mean of a field over them, brick by brick.
+ *
+ * Definitions (docs/hanning.md):
+ * - P a voxel, V = P + o a neighbour, o in [-n, n]^3 (index offsets), v = M o the world vector
+ *   from P to V (M = D diag(spacing), the index-to-world matrix: distances are physical, so
+ *   anisotropic spacing needs no special case), p the line direction (world):
+ *   d_V = |p x v| / |p| (eq. 14), c_V = 1/2 (1 + cos(pi d_V / r)) if d_V < r, else 0 (eq. 15),
+ *   r the activity radius in world units.
+ * - The filtered field at P is sum_V c_V f(V) / sum_V c_V (eq. 16) over the neighbours inside
+ *   the volume: the neighbourhood is clipped at the volume's faces and the weights renormalised.
+ * - The centre has d = 0, so the weight sum is >= 1 whenever r > 0; with r = 0 every weight
+ *   vanishes and the result is defined as the voxel's own value (the limit r -> 0).
+ *
+ * The weights depend on the direction only, so for a fixed direction the filter is a
+ * convolution (with renormalisation at the faces). HanningBrickFilter computes it on bricks of
+ * 8^3 voxels: the field is gathered on the brick's neighbourhood (side 8 + 2n, zero outside the
+ * volume), and every voxel sums the kernel's non-zero taps in one fixed order, vectorised along
+ * x. When the weights do not change along an axis (a line parallel to it) the sum is separable:
+ * box sums of 2n + 1 voxels along that axis, then the taps of the perpendicular plane. A voxel's
+ * result depends on nothing but the volume, the kernel and its position, so any brick order,
+ * any split into threads and any caller (vtkHanningLineFilter, the ray caster's fast path) give
+ * the same bits. VTK-free.
+ */
+#ifndef confocalHanningFilter_h
+#define confocalHanningFilter_h
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace confocal
+{
+
+/// The largest neighbourhood size n: (2n + 1)^3 = 4913 neighbours.
+constexpr int HanningMaximumSize = 8;
+/// The filter computes bricks of HanningBrick^3 voxels (the ray caster's block size).
+constexpr int HanningBrick = 8;
+constexpr int HanningBrickVoxels = HanningBrick * HanningBrick * HanningBrick;
+
+/// Eq. 15: the Hanning window at distance d for the activity radius r (0 for d >= r).
+double HanningWeight(double d, double r);
+
+/// Eq. 14: the distance of the neighbour at index offset (i, j, k) from the line through the
+/// centre with direction p (world, non-zero), for the index-to-world matrix m (v = m o).
+double HanningDistance(const double p[3], const double m[3][3], int i, int j, int k);
+
+/// Index of the offset (i, j, k) in a window of size n.
+inline int HanningWindowIndex(int n, int i, int j, int k)
+{
+  const int s = 2 * n + 1;
+  return ((k + n) * s + j + n) * s + i + n;
+}
+
+/// Eq. 14-15 for every neighbour: w[HanningWindowIndex(n, i, j, k)], (2n + 1)^3 values, radius
+/// in world units. The exact path's weights (double).
+void HanningWindow(int n, double radius, const double p[3], const double m[3][3], double* w);
+
+/**
+ * A worst-case bound on |F_u - F_p| / (value range) when a window is built for the direction u
+ * instead of the true direction p, with angle(u, p) <= angle (radians), at a voxel whose
+ * neighbourhood is not clipped. F_u - F_p = sum_o (c_o(u) - c_o(p)) (f_o - F_u) / sum_o c_o(u)
+ * and |f_o - F_u| <= the value range; a neighbour at distance |v_o| from the centre is at
+ * d = |v_o| sin(a_o) from the line, and turning the line by at most `angle` keeps a_o within
+ * [a_o - angle, a_o + angle], so |c_o(u) - c_o(p)| <= the largest change of the (monotone)
+ * window over that range of distances. The bound is the sum of these changes over sum_o c_o(u).
+ */
+double HanningDirectionErrorBound(
+  int n, double radius, const double u[3], const double m[3][3], double angle);
+
+/**
+ * The fast path's form of a window: its non-zero weights as float taps in rows of constant
+ * (j, k) offset, in the order of the sums (k, then j, then i ascending). When the weights do not
+ * change along an axis (a line parallel to it), SeparableAxis is that axis and the taps are
+ * those of the plane through the centre perpendicular to it, to be applied to sums of 2n + 1
+ * voxels along it (mathematically the same sum, fewer operations).
+ */
+class HanningKernel
+{
+public:
+  struct Row
+  {
+    int Dy, Dz;     ///< the row's offset
+    int Begin, End; ///< its taps [Begin, End)
+  };
+
+  void Build(int n, const double* window);
+
+  int N = 0;
+  int SeparableAxis = -1;
+  std::vector<Row> Rows;
+  std::vector<int> Dx;
+  std::vector<float> W;
+  /// The weight sum of a neighbourhood inside the volume, in the arithmetic of the sums.
+  float InteriorWeightSum = 0.0f;
+};
+
+/// out[(z * 8 + y) * 8 + x] = sum over the taps of w_t s(P + o_t) for the voxels (x, y, z) of
+/// the box [b0, b1) of a brick; s is the field on the brick's neighbourhood cube (side 8 + 2n,
+/// origin at the brick's origin - n), or for a separable kernel its sums along the axis.
+void HanningAccumulate(
+  const HanningKernel& kernel, const float* s, const int b0[3], const int b1[3], float* out);
+
+/// The sums of 2n + 1 voxels along `axis` of a field on a cube of side 8 + 2n, for the points of
+/// the cube whose coordinate along the axis is in [n, n + 8) (the others are left as they are).
+void HanningSumAlongAxis(int n, int axis, const float* s, float* sums);
+
+/// How a raw voxel value becomes the filtered field. The normalised map is the ray caster's
+/// (confocal::ValueScale): v = clamp((raw - Low) Scale, 0, 1), NaN read as 0; the raw map keeps
+/// the value (NaN read as 0).
+struct HanningValueMap
+{
+  float Low = 0.0f;
+  float Scale = 1.0f;
+  bool Normalise = false;
+
+  /// [low, high] -> [0, 1], exactly as confocal::ValueScale::FromRange.
+  static HanningValueMap FromRange(double low, double high)
+  {
+    HanningValueMap m;
+    m.Normalise = true;
+    m.Low = static_cast<float>(low);
+    const double width = high - low;
+    m.Scale =
+      width > 0.0 && std::isfinite(width) ? static_cast<float>(1.0 / width) : 3.40282347e38f;
+    return m;
+  }
+  float operator()(float raw) const
+  {
+    if (!this->Normalise)
+    {
+      return raw == raw ? raw : 0.0f;
+    }
+    float v = (raw - this->Low) * this->Scale;
+    v = v > 0.0f ? v : 0.0f; // also maps NaN to 0
+    return v < 1.0f ? v : 1.0f;
+  }
+};
+
+/// A typed volume in place: element strides Inc (Inc[0] = number of channels).
+template <typename T>
+struct HanningSource
+{
+  const T* Data = nullptr;
+  int Dims[3] = { 1, 1, 1 };
+  std::ptrdiff_t Inc[3] = { 1, 1, 1 };
+};
+
+/**
+ * Eq. 16 on bricks, with the workspace of one thread. For a brick whose first voxel is `origin`
+ * and a box [b0, b1) in it (brick coordinates, within [0, 8]):
+ * - WeightSums: the denominators sum_V c_V (the neighbourhood clipped to the volume);
+ * - Values: the weighted mean of a channel's mapped values (Map: float(float raw), e.g.
+ *   HanningValueMap or the ray caster's ValueScale), clamped to [lo, hi] (rounding could step
+ *   just outside the values' range); a zero weight sum gives the voxel's own value;
+ * - Gradient: the weighted mean of the neighbours' eq. 13 gradients along `axis` (value per
+ *   index step: central differences, one-sided on the faces, 0 along an axis of one voxel), the
+ *   normal of eq. 16 component by component.
+ * Outputs are brick-local, out[(z * 8 + y) * 8 + x]; voxels outside the box are not written.
+ */
+class HanningBrickFilter
+{
+public:
+  void Configure(const int dims[3], int n);
+
+  void WeightSums(const HanningKernel& kernel, const int origin[3], const int b0[3],
+    const int b1[3], float* sums);
+
+  template <typename T, class Map>
+  void Values(const HanningSource<T>& volume, int c, const Map& map, const HanningKernel& kernel,
+    const int origin[3], const int b0[3], const int b1[3], const float* sums, float lo, float hi,
+    float* out)
+  {
+    const int n = this->N, side = HanningBrick + 2 * n;
+    const int lower[3] = { origin[0] - n, origin[1] - n, origin[2] - n };
+    Gather(volume, c, map, lower, side, this->Field.data());
+    this->Finish(kernel, this->Field.data(), b0, b1, sums, lo, hi, out);
+  }
+
+  template <typename T, class Map>
+  void Gradient(const HanningSource<T>& volume, int c, const Map& map, const HanningKernel& kernel,
+    int axis, const int origin[3], const int b0[3], const int b1[3], const float* sums, float* out)
+  {
+    const int n = this->N, side = HanningBrick + 2 * n, wide = side + 2;
+    const int lower[3] = { origin[0] - n - 1, origin[1] - n - 1, origin[2] - n - 1 };
+    Gather(volume, c, map, lower, wide, this->Wide.data());
+    this->GradientField(axis, origin);
+    const float infinity = std::numeric_limits<float>::infinity();
+    this->Finish(kernel, this->Field.data(), b0, b1, sums, -infinity, infinity, out);
+  }
+
+  /// Channel c of the box [lower, lower + side)^3 through `map`, zero outside the volume.
+  template <typename T, class Map>
+  static void Gather(
+    const HanningSource<T>& volume, int c, const Map& map, const int lower[3], int side, float* out)
+  {
+    const int* dims = volume.Dims;
+    const int x0 = std::min(std::max(-lower[0], 0), side);
+    const int x1 = std::max(std::min(dims[0] - lower[0], side), x0);
+    for (int z = 0; z < side; ++z)
+    {
+      const int Z = lower[2] + z;
+      for (int y = 0; y < side; ++y)
+      {
+        const int Y = lower[1] + y;
+        float* o = out + (static_cast<std::ptrdiff_t>(z) * side + y) * side;
+        if (Z < 0 || Z >= dims[2] || Y < 0 || Y >= dims[1])
+        {
+          std::fill(o, o + side, 0.0f);
+          continue;
+        }
+        const T* row = volume.Data + Y * volume.Inc[1] + Z * volume.Inc[2] + c;
+        std::fill(o, o + x0, 0.0f);
+        for (int x = x0; x < x1; ++x)
+        {
+          o[x] = map(static_cast<float>(row[(lower[0] + x) * volume.Inc[0]]));
+        }
+        std::fill(o + x1, o + side, 0.0f);
+      }
+    }
+  }
+
+private:
+  void GradientField(int axis, const int origin[3]);
+  void Finish(const HanningKernel& kernel, const float* field, const int b0[3], const int b1[3],
+    const float* sums, float lo, float hi, float* out);
+
+  int N = 0;
+  int Dims[3] = { 1, 1, 1 };
+  std::vector<float> Field; ///< side^3: the field on the neighbourhood cube
+  std::vector<float> Wide;  ///< (side + 2)^3: values for the gradient field
+  std::vector<float> Sums;  ///< side^3: sums along the separable axis
+  std::vector<float> Accumulator;
+};
+
+} // namespace confocal
+
+#endif

@@ -1,0 +1,502 @@
+/**
+ * @file confocalFilteredVolume.h
+ * @brief The fast path of the Hanning filter (eq. 14-16): the volume filtered along the view
+ * direction once, brick by brick, then sampled by the rays.
+ *
+ * In parallel projection every ray has the same direction p, so the filter at a sample is the
+ * same convolution everywhere: FilteredVolume holds its result F (float, normalised values, per
+ * stored channel) for the 8^3 bricks (the block grid's blocks) that a rendering can sample, and
+ * the rays read F instead of summing (2n+1)^3 neighbours. The construction is exact: F is what
+ * the exact path computes, up to float rounding (confocalHanningFilter.h computes it, the same
+ * code as vtkHanningLineFilter).
+ *
+ * Normals (eq. 16, the weighted mean of the neighbours' eq. 13 gradients): along an axis a, at
+ * a voxel at least n + 1 voxels from both a-faces, the weighted mean of the central differences
+ * is exactly the central difference of F (the neighbourhoods of P - e_a, P, P + e_a are clipped
+ * alike and no neighbour is on an a-face), so no more than F is stored there. Within n voxels of
+ * an a-face (the "a-shell") the a-component is filtered on its own and stored with the brick
+ * ("shell" arrays), only when shading and only for the bricks that touch the shell.
+ *
+ * In central projection the direction of the ray through a point x is (x - eye) / |x - eye|, up
+ * to how far from the voxel's centre the ray passes (Reach). Each brick is filtered with the
+ * direction from the eye to its centre, or split into 4^3 or 2^3 sub-bricks with their own
+ * directions, whichever first keeps the angle between any ray sampling the brick and its
+ * direction below Tolerance: asin((rho + Reach) / D) <= Tolerance with rho the sub-brick's
+ * half-diagonal and D its distance from the eye. Bricks for which even 2^3 fails (next to the
+ * eye) are marked Exact: their samples are evaluated by the exact path. HanningDirectionError-
+ * Bound() bounds the resulting value error; the largest bound of the bricks computed is kept.
+ *
+ * Memory: 4 bytes per voxel and stored channel for every brick computed (512 voxels), plus,
+ * when shading, as much again per axis for the bricks that touch a shell; a pointer per block.
+ * VTK-free; the caller computes bricks in parallel (distinct bricks, no shared writes).
+ */
+#ifndef confocalFilteredVolume_h
+#define confocalFilteredVolume_h
+
+#include "confocalHanningFilter.h"
+#include "confocalVec3.h"
+#include "confocalVolumeGeometry.h"
+#include "confocalVolumeSampler.h"
+#include "confocalVoxelTraversal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace confocal
+{
+
+/// The directions the bricks are filtered with (see the file comment).
+struct FilterDirections
+{
+  int N = 0;
+  double Radius = 0.0; ///< r_max, world units
+  bool Parallel = true;
+  Vec3 Direction;         ///< parallel: the view direction (unit, world)
+  Vec3 Eye;               ///< central: the eye
+  double Tolerance = 0.0; ///< central: the largest angle allowed, radians
+  double Reach = 0.0;     ///< central: how far from a voxel's centre a ray sampling it passes
+};
+
+/// The largest world length of a voxel's diagonal, max |M (+-1, +-1, +-1)|.
+inline double VoxelDiagonal(const VolumeGeometry& geometry)
+{
+  double largest = 0.0;
+  for (int signs = 0; signs < 4; ++signs)
+  {
+    const Vec3 v(1.0, signs & 1 ? -1.0 : 1.0, signs & 2 ? -1.0 : 1.0);
+    largest = std::max(largest, Norm(VolumeGeometry::Apply(geometry.IndexToWorld, v)));
+  }
+  return largest;
+}
+
+/// One thread's workspace for computing bricks.
+struct FilteredBrickWorkspace
+{
+  HanningBrickFilter Filter;
+  bool Configured = false;
+  std::vector<double> Window;
+  HanningKernel Kernel;
+  float Sums[HanningBrickVoxels];
+  float Scratch[HanningBrickVoxels];
+  double ErrorBound = 0.0; ///< the largest bound of the sub-bricks this thread computed
+};
+
+class FilteredVolume
+{
+public:
+  /// Forgets every brick. `stored` has a bit per channel to filter (the others are read
+  /// unfiltered: see the ray caster); `geometry` and `directions` must outlive the bricks'
+  /// computation.
+  void Reset(const VolumeGeometry& geometry, int channels, std::uint8_t stored,
+    const FilterDirections& directions)
+  {
+    this->Geometry = geometry;
+    this->Directions = directions;
+    this->Channels = channels;
+    this->StoredMask = stored;
+    this->Stored = 0;
+    for (int c = 0; c < MaxChannels; ++c)
+    {
+      this->Slot[c] = c < channels && (stored >> c & 1u) ? this->Stored++ : -1;
+    }
+    this->AllStored = this->Stored == channels;
+    this->Layout = LayoutOf(geometry);
+    const std::size_t blocks =
+      static_cast<std::size_t>(this->Layout.Dims[0]) * this->Layout.Dims[1] * this->Layout.Dims[2];
+    this->Values.clear();
+    this->Values.resize(blocks);
+    for (auto& shell : this->Shells)
+    {
+      shell.clear();
+      shell.resize(blocks);
+    }
+    this->Exact.assign(blocks, 0);
+    this->ErrorBound = 0.0;
+    this->Shared = HanningKernel();
+    if (directions.Parallel)
+    {
+      const int n = directions.N, side = 2 * n + 1;
+      std::vector<double> window(static_cast<std::size_t>(side * side * side));
+      HanningWindow(
+        n, directions.Radius, directions.Direction.V, geometry.IndexToWorld, window.data());
+      this->Shared.Build(n, window.data());
+    }
+  }
+
+  /// The bricks of a volume: the block grid's blocks.
+  static BlockLayout LayoutOf(const VolumeGeometry& geometry)
+  {
+    BlockLayout layout;
+    layout.Shift = 3;
+    for (int a = 0; a < 3; ++a)
+    {
+      layout.Dims[a] = (geometry.Dims[a] + HanningBrick - 1) / HanningBrick;
+    }
+    return layout;
+  }
+  const BlockLayout& GetLayout() const { return this->Layout; }
+  int GetNumberOfBlocks() const { return static_cast<int>(this->Values.size()); }
+  int GetStoredChannels() const { return this->Stored; }
+  std::uint8_t GetStoredMask() const { return this->StoredMask; }
+  bool AreAllChannelsStored() const { return this->AllStored; }
+  /// The stored channel of channel c, -1 if it is read unfiltered.
+  int GetSlot(int c) const { return this->Slot[c]; }
+  int GetN() const { return this->Directions.N; }
+  const FilterDirections& GetDirections() const { return this->Directions; }
+
+  int BlockOf(int i, int j, int k) const
+  {
+    return (i >> 3) + this->Layout.Dims[0] * ((j >> 3) + this->Layout.Dims[1] * (k >> 3));
+  }
+  static int Local(int i, int j, int k) { return (((k & 7) << 3 | (j & 7)) << 3) | (i & 7); }
+
+  /// The stored channels of voxel (i, j, k), or null when its brick has no values.
+  const float* Tuple(int i, int j, int k) const
+  {
+    const float* brick = this->Values[static_cast<std::size_t>(this->BlockOf(i, j, k))].get();
+    return brick ? brick + Local(i, j, k) * this->Stored : nullptr;
+  }
+  /// The filtered eq. 13 gradient component `axis` of voxel (i, j, k) in the axis' shell, or
+  /// null when its brick has no shell array for the axis.
+  const float* ShellTuple(int axis, int i, int j, int k) const
+  {
+    const float* brick = this->Shells[axis][static_cast<std::size_t>(this->BlockOf(i, j, k))].get();
+    return brick ? brick + Local(i, j, k) * this->Stored : nullptr;
+  }
+  /// Whether voxel (i, j, k) along `axis` is in the axis' shell (fewer than n + 1 voxels from
+  /// a face): there the normal's component is stored, elsewhere it is F's central difference.
+  bool InShell(int axis, int index) const
+  {
+    const int n = this->Directions.N, count = this->Geometry.Dims[axis];
+    return index < n + 1 || index > count - 2 - n;
+  }
+
+  bool HasValues(int block) const
+  {
+    return this->Values[static_cast<std::size_t>(block)] != nullptr ||
+      this->Exact[static_cast<std::size_t>(block)];
+  }
+  bool HasShell(int block, int axis) const
+  {
+    return this->Shells[axis][static_cast<std::size_t>(block)] != nullptr ||
+      this->Exact[static_cast<std::size_t>(block)];
+  }
+  /// The axes whose shell the block touches (bit a), for axes of at least 2 voxels.
+  std::uint8_t ShellAxes(int block) const
+  {
+    std::uint8_t axes = 0;
+    int b[3];
+    this->BlockCoordinates(block, b);
+    for (int a = 0; a < 3; ++a)
+    {
+      int lo, hi;
+      if (this->ShellRange(a, b[a] * HanningBrick, lo, hi))
+      {
+        axes = static_cast<std::uint8_t>(axes | 1u << a);
+      }
+    }
+    return axes;
+  }
+
+  /// The bytes held by the bricks.
+  std::size_t GetBytes() const
+  {
+    std::size_t arrays = 0;
+    for (std::size_t b = 0; b < this->Values.size(); ++b)
+    {
+      arrays += this->Values[b] != nullptr;
+      for (const auto& shell : this->Shells)
+      {
+        arrays += shell[b] != nullptr;
+      }
+    }
+    return arrays * HanningBrickVoxels * static_cast<std::size_t>(this->Stored) * sizeof(float) +
+      this->Values.size() * (4 * sizeof(void*) + 1);
+  }
+  int GetNumberOfBricks() const
+  {
+    int count = 0;
+    for (const auto& v : this->Values)
+    {
+      count += v != nullptr;
+    }
+    return count;
+  }
+  int GetNumberOfExactBricks() const
+  {
+    return static_cast<int>(std::count(this->Exact.begin(), this->Exact.end(), std::uint8_t(1)));
+  }
+  /// The largest direction error bound (HanningDirectionErrorBound) of the bricks computed: 0
+  /// in parallel projection.
+  double GetErrorBound() const { return this->ErrorBound; }
+  void MergeErrorBound(double bound) { this->ErrorBound = std::max(this->ErrorBound, bound); }
+
+  /**
+   * Computes what block `block` lacks of: its values (if `values`) and its shell components for
+   * the axes in `shellAxes`. Distinct blocks may be computed concurrently.
+   */
+  template <typename T>
+  void ComputeBrick(int block, const VolumeView<T>& view, bool values, std::uint8_t shellAxes,
+    FilteredBrickWorkspace& ws)
+  {
+    const std::size_t b = static_cast<std::size_t>(block);
+    values = values && !this->Values[b] && !this->Exact[b];
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Shells[a][b] || this->Exact[b])
+      {
+        shellAxes = static_cast<std::uint8_t>(shellAxes & ~(1u << a));
+      }
+    }
+    shellAxes = static_cast<std::uint8_t>(shellAxes & this->ShellAxes(block));
+    if (!values && !shellAxes)
+    {
+      return;
+    }
+    if (!ws.Configured)
+    {
+      ws.Filter.Configure(this->Geometry.Dims, this->Directions.N);
+      ws.Configured = true;
+    }
+    int bc[3], origin[3], extent[3];
+    this->BlockCoordinates(block, bc);
+    for (int a = 0; a < 3; ++a)
+    {
+      origin[a] = bc[a] * HanningBrick;
+      extent[a] = std::min(HanningBrick, this->Geometry.Dims[a] - origin[a]);
+    }
+    const int level = this->Directions.Parallel ? HanningBrick : this->Level(origin, extent);
+    if (level == 0)
+    {
+      this->Exact[b] = 1;
+      return;
+    }
+    const std::size_t size = static_cast<std::size_t>(HanningBrickVoxels) * this->Stored;
+    if (values)
+    {
+      this->Values[b].reset(new float[size]);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      if (shellAxes >> a & 1u)
+      {
+        this->Shells[a][b].reset(new float[size]);
+      }
+    }
+    HanningSource<T> source;
+    source.Data = view.Data;
+    for (int a = 0; a < 3; ++a)
+    {
+      source.Dims[a] = view.Dims[a];
+      source.Inc[a] = view.Inc[a];
+    }
+    for (int sz = 0; sz < extent[2]; sz += level)
+    {
+      for (int sy = 0; sy < extent[1]; sy += level)
+      {
+        for (int sx = 0; sx < extent[0]; sx += level)
+        {
+          const int b0[3] = { sx, sy, sz };
+          const int b1[3] = { std::min(sx + level, extent[0]), std::min(sy + level, extent[1]),
+            std::min(sz + level, extent[2]) };
+          const HanningKernel& kernel =
+            this->Directions.Parallel ? this->Shared : this->SubBrickKernel(origin, b0, b1, ws);
+          this->ComputeBox(source, view, kernel, origin, b0, b1, values, shellAxes, block, ws);
+        }
+      }
+    }
+  }
+
+private:
+  void BlockCoordinates(int block, int b[3]) const
+  {
+    b[0] = block % this->Layout.Dims[0];
+    b[1] = (block / this->Layout.Dims[0]) % this->Layout.Dims[1];
+    b[2] = block / (this->Layout.Dims[0] * this->Layout.Dims[1]);
+  }
+
+  /// The shell voxels of axis a among [first, first + 8): their bounding range [lo, hi) in
+  /// brick coordinates; false when there are none (or the axis has fewer than 2 voxels).
+  bool ShellRange(int a, int first, int& lo, int& hi) const
+  {
+    const int n = this->Directions.N, count = this->Geometry.Dims[a];
+    const int last = std::min(first + HanningBrick, count);
+    if (count < 2)
+    {
+      return false;
+    }
+    lo = HanningBrick;
+    hi = 0;
+    const int lowEnd = std::min(last, n + 1); // [first, lowEnd)
+    if (lowEnd > first)
+    {
+      lo = 0;
+      hi = lowEnd - first;
+    }
+    const int highBegin = std::max(first, count - 1 - n); // [highBegin, last)
+    if (last > highBegin)
+    {
+      lo = std::min(lo, highBegin - first);
+      hi = last - first;
+    }
+    return hi > lo;
+  }
+
+  /// Half the world diagonal of a box of e voxels.
+  double HalfDiagonal(const double e[3]) const
+  {
+    double largest = 0.0;
+    for (int signs = 0; signs < 4; ++signs)
+    {
+      const Vec3 v(e[0], signs & 1 ? -e[1] : e[1], signs & 2 ? -e[2] : e[2]);
+      largest = std::max(largest, Norm(VolumeGeometry::Apply(this->Geometry.IndexToWorld, v)));
+    }
+    return 0.5 * largest;
+  }
+
+  /// The centre (world) and the largest ray angle of the sub-brick [b0, b1) of the brick at
+  /// `origin`; false when the eye is too close for any bound.
+  bool SubBrickAngle(
+    const int origin[3], const int b0[3], const int b1[3], Vec3& centre, double& angle) const
+  {
+    Vec3 index;
+    double extent[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      index[a] = origin[a] + 0.5 * (b0[a] + b1[a] - 1);
+      extent[a] = b1[a] - b0[a];
+    }
+    centre = this->Geometry.IndexToPoint(index);
+    const double distance = Norm(centre - this->Directions.Eye);
+    const double spread = this->HalfDiagonal(extent) + this->Directions.Reach;
+    if (!(spread < distance))
+    {
+      return false;
+    }
+    angle = std::asin(spread / distance);
+    return angle <= this->Directions.Tolerance;
+  }
+
+  /// Central projection: the sub-brick size (8, 4 or 2) of the brick, 0 if it must be exact.
+  int Level(const int origin[3], const int extent[3]) const
+  {
+    for (int level = HanningBrick; level >= 2; level /= 2)
+    {
+      bool ok = true;
+      for (int sz = 0; sz < extent[2] && ok; sz += level)
+      {
+        for (int sy = 0; sy < extent[1] && ok; sy += level)
+        {
+          for (int sx = 0; sx < extent[0] && ok; sx += level)
+          {
+            const int b0[3] = { sx, sy, sz };
+            const int b1[3] = { std::min(sx + level, extent[0]), std::min(sy + level, extent[1]),
+              std::min(sz + level, extent[2]) };
+            Vec3 centre;
+            double angle;
+            ok = this->SubBrickAngle(origin, b0, b1, centre, angle);
+          }
+        }
+      }
+      if (ok)
+      {
+        return level;
+      }
+    }
+    return 0;
+  }
+
+  const HanningKernel& SubBrickKernel(
+    const int origin[3], const int b0[3], const int b1[3], FilteredBrickWorkspace& ws) const
+  {
+    Vec3 centre;
+    double angle = 0.0;
+    this->SubBrickAngle(origin, b0, b1, centre, angle);
+    const Vec3 u = Normalized(centre - this->Directions.Eye);
+    const int n = this->Directions.N, side = 2 * n + 1;
+    ws.Window.resize(static_cast<std::size_t>(side * side * side));
+    HanningWindow(n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, ws.Window.data());
+    ws.Kernel.Build(n, ws.Window.data());
+    ws.ErrorBound = std::max(ws.ErrorBound,
+      HanningDirectionErrorBound(
+        n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, angle));
+    return ws.Kernel;
+  }
+
+  template <typename T>
+  void ComputeBox(const HanningSource<T>& source, const VolumeView<T>& view,
+    const HanningKernel& kernel, const int origin[3], const int b0[3], const int b1[3], bool values,
+    std::uint8_t shellAxes, int block, FilteredBrickWorkspace& ws)
+  {
+    const std::size_t b = static_cast<std::size_t>(block);
+    ws.Filter.WeightSums(kernel, origin, b0, b1, ws.Sums);
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      const int slot = this->Slot[c];
+      if (slot < 0)
+      {
+        continue;
+      }
+      if (values)
+      {
+        ws.Filter.Values(
+          source, c, view.Scales[c], kernel, origin, b0, b1, ws.Sums, 0.0f, 1.0f, ws.Scratch);
+        this->Scatter(ws.Scratch, b0, b1, slot, this->Values[b].get());
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        int lo, hi;
+        if (!(shellAxes >> a & 1u) || !this->ShellRange(a, origin[a], lo, hi))
+        {
+          continue;
+        }
+        int s0[3] = { b0[0], b0[1], b0[2] }, s1[3] = { b1[0], b1[1], b1[2] };
+        s0[a] = std::max(s0[a], lo);
+        s1[a] = std::min(s1[a], hi);
+        if (s1[a] <= s0[a])
+        {
+          continue;
+        }
+        ws.Filter.Gradient(
+          source, c, view.Scales[c], kernel, a, origin, s0, s1, ws.Sums, ws.Scratch);
+        this->Scatter(ws.Scratch, s0, s1, slot, this->Shells[a][b].get());
+      }
+    }
+  }
+
+  void Scatter(const float* in, const int b0[3], const int b1[3], int slot, float* brick) const
+  {
+    for (int z = b0[2]; z < b1[2]; ++z)
+    {
+      for (int y = b0[1]; y < b1[1]; ++y)
+      {
+        for (int x = b0[0]; x < b1[0]; ++x)
+        {
+          const int local = (z * HanningBrick + y) * HanningBrick + x;
+          brick[local * this->Stored + slot] = in[local];
+        }
+      }
+    }
+  }
+
+  VolumeGeometry Geometry;
+  FilterDirections Directions;
+  BlockLayout Layout;
+  int Channels = 0;
+  int Stored = 0;
+  std::uint8_t StoredMask = 0;
+  bool AllStored = true;
+  int Slot[MaxChannels] = {};
+  HanningKernel Shared;
+  std::vector<std::unique_ptr<float[]>> Values;
+  std::vector<std::unique_ptr<float[]>> Shells[3];
+  std::vector<std::uint8_t> Exact;
+  double ErrorBound = 0.0;
+};
+
+} // namespace confocal
+
+#endif

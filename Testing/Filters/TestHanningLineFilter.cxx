@@ -1,0 +1,486 @@
+// vtkHanningLineFilter and its kernel (confocalHanningFilter.h) against eq. 14-16 evaluated by
+// brute force in this file: the distance of a neighbour from the line by projection
+// (d^2 = |v|^2 - (v . p)^2, not the cross product of the kernel), the Hanning window written
+// out, the weighted mean over the neighbours inside the volume in double.
+#include "confocalHanningFilter.h"
+#include "vtkHanningLineFilter.h"
+
+#include "vtkAOSDataArrayTemplate.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkSmartPointer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/// A volume of dims points, spacing, direction matrix (row-major, may be null), nc channels
+/// of type T with value f(i, j, k, c).
+template <typename T>
+vtkSmartPointer<vtkImageData> MakeVolume(const int dims[3], const double spacing[3],
+  const double* direction, int nc, const std::function<double(int, int, int, int)>& f)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims[0], dims[1], dims[2]);
+  image->SetSpacing(spacing[0], spacing[1], spacing[2]);
+  image->SetOrigin(1.0, -2.0, 3.0);
+  if (direction)
+  {
+    image->SetDirectionMatrix(direction);
+  }
+  auto scalars = vtkSmartPointer<vtkAOSDataArrayTemplate<T>>::New();
+  scalars->SetName("Intensity");
+  scalars->SetNumberOfComponents(nc);
+  scalars->SetNumberOfTuples(static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2]);
+  T* p = scalars->GetPointer(0);
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        for (int c = 0; c < nc; ++c)
+        {
+          *p++ = static_cast<T>(f(i, j, k, c));
+        }
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(scalars);
+  return image;
+}
+
+/// The brute force of eq. 14-16 on a volume given by its (mapped) values.
+struct BruteForce
+{
+  int Dims[3];
+  double M[3][3]; // index to world
+  double P[3];    // unit line direction, world
+  double R;       // radius, world
+  int N;
+  std::function<double(int, int, int)> F;
+
+  double Weight(int i, int j, int k) const
+  {
+    double v[3], vv = 0.0, vp = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      v[r] = this->M[r][0] * i + this->M[r][1] * j + this->M[r][2] * k;
+      vv += v[r] * v[r];
+      vp += v[r] * this->P[r];
+    }
+    const double d = std::sqrt(std::max(vv - vp * vp, 0.0));
+    return d < this->R ? 0.5 * (1.0 + std::cos(Pi * d / this->R)) : 0.0;
+  }
+  double Value(int x, int y, int z) const
+  {
+    double sum = 0.0, weights = 0.0;
+    for (int k = -this->N; k <= this->N; ++k)
+    {
+      for (int j = -this->N; j <= this->N; ++j)
+      {
+        for (int i = -this->N; i <= this->N; ++i)
+        {
+          const int q[3] = { x + i, y + j, z + k };
+          bool inside = true;
+          for (int a = 0; a < 3; ++a)
+          {
+            inside = inside && q[a] >= 0 && q[a] < this->Dims[a];
+          }
+          if (!inside)
+          {
+            continue;
+          }
+          const double w = this->Weight(i, j, k);
+          sum += w * this->F(q[0], q[1], q[2]);
+          weights += w;
+        }
+      }
+    }
+    return weights > 0.0 ? sum / weights : this->F(x, y, z);
+  }
+};
+
+void Matrix(const double spacing[3], const double* direction, double m[3][3])
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      m[r][c] = (direction ? direction[3 * r + c] : (r == c ? 1.0 : 0.0)) * spacing[c];
+    }
+  }
+}
+
+std::vector<float> Output(vtkHanningLineFilter* filter, vtkImageData* input)
+{
+  filter->SetInputData(input);
+  filter->Modified();
+  filter->Update();
+  auto* out = vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetScalars());
+  if (!out)
+  {
+    return {};
+  }
+  return std::vector<float>(out->GetPointer(0), out->GetPointer(0) + out->GetNumberOfValues());
+}
+
+// A rotation about a tilted axis (row-major), for direction matrices.
+const double Rotation[9] = { 0.8, -0.6, 0.0, 0.36, 0.48, -0.8, 0.48, 0.64, 0.6 };
+} // namespace
+
+TEST(HanningKernel, WindowIsEquations14And15)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double spacing[3] = { 0.4, 0.4, 2.5 };
+  for (const double* direction : { static_cast<const double*>(nullptr), Rotation })
+  {
+    double m[3][3];
+    Matrix(spacing, direction, m);
+    for (int trial = 0; trial < 20; ++trial)
+    {
+      double p[3] = { u(random), u(random), u(random) };
+      const int n = 1 + trial % 3;
+      const double r = 0.3 + 2.0 * (u(random) + 1.0);
+      std::vector<double> window(static_cast<std::size_t>((2 * n + 1) * (2 * n + 1) * (2 * n + 1)));
+      // Any length of p: the kernel divides by |p| (eq. 14).
+      confocal::HanningWindow(n, r, p, m, window.data());
+      const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+      BruteForce brute{ { 1, 1, 1 }, {}, { p[0] / length, p[1] / length, p[2] / length }, r, n,
+        nullptr };
+      std::copy(&m[0][0], &m[0][0] + 9, &brute.M[0][0]);
+      for (int k = -n; k <= n; ++k)
+      {
+        for (int j = -n; j <= n; ++j)
+        {
+          for (int i = -n; i <= n; ++i)
+          {
+            EXPECT_NEAR(window[static_cast<std::size_t>(confocal::HanningWindowIndex(n, i, j, k))],
+              brute.Weight(i, j, k), 1e-12);
+          }
+        }
+      }
+      // The centre is on the line.
+      EXPECT_EQ(window[static_cast<std::size_t>(confocal::HanningWindowIndex(n, 0, 0, 0))], 1.0);
+    }
+  }
+  EXPECT_EQ(confocal::HanningWeight(0.0, 0.0), 0.0);
+  EXPECT_EQ(confocal::HanningWeight(3.0, 3.0), 0.0);
+  EXPECT_NEAR(confocal::HanningWeight(1.5, 3.0), 0.5, 1e-15);
+}
+
+TEST(HanningKernel, SeparableOnlyAlongTheLine)
+{
+  const double spacing[3] = { 1.0, 1.0, 3.0 };
+  double m[3][3];
+  Matrix(spacing, nullptr, m);
+  const int n = 2;
+  std::vector<double> window(125);
+  const double axes[3][3] = { { 1, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1 } };
+  for (int a = 0; a < 3; ++a)
+  {
+    confocal::HanningWindow(n, 2.5, axes[a], m, window.data());
+    confocal::HanningKernel kernel;
+    kernel.Build(n, window.data());
+    EXPECT_EQ(kernel.SeparableAxis, a);
+    // The plane's taps: the disc of radius 2.5 (world) perpendicular to the axis.
+    float sum = 0.0f;
+    for (float w : kernel.W)
+    {
+      sum += w * 5.0f;
+    }
+    EXPECT_EQ(kernel.InteriorWeightSum, sum);
+  }
+  const double oblique[3] = { 1.0, 0.5, 0.25 };
+  confocal::HanningWindow(n, 2.5, oblique, m, window.data());
+  confocal::HanningKernel kernel;
+  kernel.Build(n, window.data());
+  EXPECT_EQ(kernel.SeparableAxis, -1);
+  std::size_t nonZero = 0;
+  double total = 0.0;
+  for (double w : window)
+  {
+    nonZero += w > 0.0;
+    total += w;
+  }
+  EXPECT_EQ(kernel.W.size(), nonZero);
+  EXPECT_NEAR(kernel.InteriorWeightSum, total, 1e-5 * total);
+}
+
+// Every voxel of small volumes (so every border case) against the brute force: raw and
+// normalised values, anisotropic spacing, a rotated direction matrix, separable and oblique
+// directions, n = 1, 2, 3, two channels.
+TEST(HanningLineFilter, EveryVoxelMatchesBruteForce)
+{
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> bytes(0, 255);
+  const int dims[3] = { 13, 11, 9 };
+  const double spacing[3] = { 0.5, 0.5, 1.5 };
+  std::vector<int> voxels(static_cast<std::size_t>(dims[0] * dims[1] * dims[2] * 2));
+  for (int& v : voxels)
+  {
+    v = bytes(random);
+  }
+  auto f = [&](int i, int j, int k, int c)
+  { return voxels[static_cast<std::size_t>(((k * dims[1] + j) * dims[0] + i) * 2 + c)]; };
+  const double directions[4][3] = { { 0, 0, 1 }, { 0.3, -0.2, 1.0 }, { 1.0, 1.0, 0.2 },
+    { -1, 0, 0 } };
+  int count = 0;
+  for (const double* rotation : { static_cast<const double*>(nullptr), Rotation })
+  {
+    auto volume = MakeVolume<unsigned char>(dims, spacing, rotation, 2, f);
+    double m[3][3];
+    Matrix(spacing, rotation, m);
+    for (const auto& p : directions)
+    {
+      for (int n = 1; n <= 3; ++n)
+      {
+        const bool normalise = (count++ % 2) == 1;
+        const double radius = 0.5 + 0.7 * n; // voxels
+        vtkNew<vtkHanningLineFilter> filter;
+        filter->SetDirection(p[0], p[1], p[2]);
+        filter->SetNeighbourhoodSize(n);
+        filter->SetActivityRadius(radius);
+        if (normalise)
+        {
+          filter->SetValueRange(20.0, 220.0);
+        }
+        const std::vector<float> out = Output(filter, volume);
+        ASSERT_EQ(out.size(), voxels.size());
+        const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        for (int c = 0; c < 2; ++c)
+        {
+          BruteForce brute{ { dims[0], dims[1], dims[2] }, {},
+            { p[0] / length, p[1] / length, p[2] / length }, radius * 0.5, n,
+            [&, c](int i, int j, int k)
+            {
+              const double raw = f(i, j, k, c);
+              return normalise ? std::min(std::max((raw - 20.0) / 200.0, 0.0), 1.0) : raw;
+            } };
+          std::copy(&m[0][0], &m[0][0] + 9, &brute.M[0][0]);
+          double worst = 0.0;
+          for (int k = 0; k < dims[2]; ++k)
+          {
+            for (int j = 0; j < dims[1]; ++j)
+            {
+              for (int i = 0; i < dims[0]; ++i)
+              {
+                const double expected = brute.Value(i, j, k);
+                const double got =
+                  out[static_cast<std::size_t>(((k * dims[1] + j) * dims[0] + i) * 2 + c)];
+                worst = std::max(worst, std::abs(got - expected) / (normalise ? 1.0 : 255.0));
+              }
+            }
+          }
+          EXPECT_LT(worst, 2e-6) << "n " << n << " direction " << p[0] << " " << p[1] << " " << p[2]
+                                 << " normalised " << normalise;
+        }
+      }
+    }
+  }
+}
+
+TEST(HanningLineFilter, ConstantVolumeStaysConstant)
+{
+  const int dims[3] = { 17, 9, 6 };
+  const double spacing[3] = { 1.0, 1.0, 4.0 };
+  auto volume =
+    MakeVolume<float>(dims, spacing, nullptr, 1, [](int, int, int, int) { return 0.7; });
+  const double directions[2][3] = { { 0, 0, 1 }, { 0.6, 0.3, 0.2 } };
+  for (const auto& p : directions)
+  {
+    vtkNew<vtkHanningLineFilter> filter;
+    filter->SetDirection(p[0], p[1], p[2]);
+    filter->SetNeighbourhoodSize(3);
+    filter->SetActivityRadius(3.0);
+    for (float v : Output(filter, volume))
+    {
+      EXPECT_NEAR(v, 0.7f, 1e-6f);
+    }
+  }
+}
+
+// A single bright voxel: the output around it is the kernel, c(-o) / sum c (interior), and at
+// a corner of the volume the clipped, renormalised kernel.
+TEST(HanningLineFilter, ImpulseResponseIsTheKernel)
+{
+  const int dims[3] = { 15, 15, 15 };
+  const double spacing[3] = { 1.0, 1.0, 2.0 };
+  const double p[3] = { 0.2, -0.4, 1.0 };
+  const int n = 3;
+  const double radius = 2.5;
+  double m[3][3];
+  Matrix(spacing, nullptr, m);
+  const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+  BruteForce brute{ { dims[0], dims[1], dims[2] }, {},
+    { p[0] / length, p[1] / length, p[2] / length }, radius, n, nullptr };
+  std::copy(&m[0][0], &m[0][0] + 9, &brute.M[0][0]);
+  for (const int q : { 7, 0 })
+  {
+    auto volume = MakeVolume<float>(dims, spacing, nullptr, 1,
+      [q](int i, int j, int k, int) { return i == q && j == q && k == q; });
+    vtkNew<vtkHanningLineFilter> filter;
+    filter->SetDirection(p[0], p[1], p[2]);
+    filter->SetNeighbourhoodSize(n);
+    filter->SetActivityRadius(radius);
+    const std::vector<float> out = Output(filter, volume);
+    double interior = 0.0;
+    for (int k = -n; k <= n; ++k)
+    {
+      for (int j = -n; j <= n; ++j)
+      {
+        for (int i = -n; i <= n; ++i)
+        {
+          interior += brute.Weight(i, j, k);
+        }
+      }
+    }
+    for (int k = 0; k < dims[2]; ++k)
+    {
+      for (int j = 0; j < dims[1]; ++j)
+      {
+        for (int i = 0; i < dims[0]; ++i)
+        {
+          const int o[3] = { q - i, q - j, q - k }; // the impulse seen from voxel (i, j, k)
+          double expected = 0.0;
+          if (std::abs(o[0]) <= n && std::abs(o[1]) <= n && std::abs(o[2]) <= n)
+          {
+            // The clipped sum of the weights of voxel (i, j, k).
+            double weights = 0.0;
+            for (int c = -n; c <= n; ++c)
+            {
+              for (int b = -n; b <= n; ++b)
+              {
+                for (int a = -n; a <= n; ++a)
+                {
+                  if (i + a >= 0 && i + a < dims[0] && j + b >= 0 && j + b < dims[1] &&
+                    k + c >= 0 && k + c < dims[2])
+                  {
+                    weights += brute.Weight(a, b, c);
+                  }
+                }
+              }
+            }
+            if (q == 7)
+            {
+              EXPECT_NEAR(weights, interior, 1e-9); // no clipping around the centre
+            }
+            expected = brute.Weight(o[0], o[1], o[2]) / weights;
+          }
+          EXPECT_NEAR(
+            out[static_cast<std::size_t>((k * dims[1] + j) * dims[0] + i)], expected, 1e-6);
+        }
+      }
+    }
+  }
+}
+
+TEST(HanningLineFilter, ZeroRadiusIsTheIdentity)
+{
+  const int dims[3] = { 10, 7, 5 };
+  const double spacing[3] = { 1.0, 1.0, 1.0 };
+  auto volume = MakeVolume<unsigned short>(
+    dims, spacing, nullptr, 3, [](int i, int j, int k, int c) { return 37 * i + 11 * j + k + c; });
+  vtkNew<vtkHanningLineFilter> filter;
+  filter->SetActivityRadius(0.0);
+  filter->SetNeighbourhoodSize(3);
+  const std::vector<float> out = Output(filter, volume);
+  vtkDataArray* in = volume->GetPointData()->GetScalars();
+  ASSERT_EQ(out.size(), static_cast<std::size_t>(in->GetNumberOfValues()));
+  for (vtkIdType i = 0; i < in->GetNumberOfValues(); ++i)
+  {
+    EXPECT_EQ(
+      out[static_cast<std::size_t>(i)], static_cast<float>(in->GetVariantValue(i).ToDouble()));
+  }
+}
+
+TEST(HanningLineFilter, ThreadsDoNotChangeTheOutput)
+{
+  const int dims[3] = { 37, 29, 21 };
+  const double spacing[3] = { 0.3, 0.3, 1.0 };
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<double> values(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+  for (double& v : values)
+  {
+    v = u(random);
+  }
+  auto volume = MakeVolume<double>(dims, spacing, nullptr, 1,
+    [&](int i, int j, int k, int)
+    { return values[static_cast<std::size_t>((k * dims[1] + j) * dims[0] + i)]; });
+  vtkNew<vtkHanningLineFilter> filter;
+  filter->SetDirection(0.3, 0.7, 0.5);
+  std::vector<float> outputs[3];
+  const int threads[3] = { 1, 2, 8 };
+  for (int t = 0; t < 3; ++t)
+  {
+    vtkSMPTools::LocalScope(
+      vtkSMPTools::Config{ threads[t] }, [&]() { outputs[t] = Output(filter, volume); });
+  }
+  EXPECT_TRUE(outputs[0] == outputs[1]);
+  EXPECT_TRUE(outputs[0] == outputs[2]);
+}
+
+TEST(HanningLineFilter, OutputLayoutAndErrors)
+{
+  const int dims[3] = { 6, 5, 4 };
+  const double spacing[3] = { 0.5, 0.5, 2.0 };
+  auto volume = MakeVolume<unsigned char>(
+    dims, spacing, Rotation, 2, [](int i, int, int, int c) { return i * 10 + c; });
+  volume->GetPointData()->GetScalars()->SetComponentName(0, "nucleus");
+  vtkNew<vtkHanningLineFilter> filter;
+  filter->SetInputData(volume);
+  filter->Update();
+  vtkImageData* out = filter->GetOutput();
+  int outDims[3];
+  out->GetDimensions(outDims);
+  EXPECT_TRUE(std::equal(dims, dims + 3, outDims));
+  EXPECT_EQ(out->GetSpacing()[2], 2.0);
+  EXPECT_EQ(out->GetOrigin()[1], -2.0);
+  EXPECT_EQ(out->GetDirectionMatrix()->GetElement(0, 1), -0.6);
+  vtkDataArray* scalars = out->GetPointData()->GetScalars();
+  ASSERT_NE(scalars, nullptr);
+  EXPECT_EQ(scalars->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(scalars->GetNumberOfComponents(), 2);
+  EXPECT_STREQ(scalars->GetName(), "Intensity");
+  EXPECT_STREQ(scalars->GetComponentName(0), "nucleus");
+
+  std::string messages;
+  vtkNew<vtkCallbackCommand> command;
+  command->SetClientData(&messages);
+  command->SetCallback([](vtkObject*, unsigned long, void* client, void* call)
+    { *static_cast<std::string*>(client) += static_cast<const char*>(call); });
+  filter->AddObserver(vtkCommand::ErrorEvent, command);
+  filter->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, command);
+  filter->SetDirection(0.0, 0.0, 0.0);
+  filter->Update();
+  EXPECT_NE(messages.find("direction is zero"), std::string::npos) << messages;
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+
+  filter->SetNeighbourhoodSize(99);
+  EXPECT_EQ(filter->GetNeighbourhoodSize(), 8);
+  std::ostringstream os;
+  filter->Print(os);
+  for (const char* name : { "Direction", "NeighbourhoodSize", "ActivityRadius", "ValueRange" })
+  {
+    EXPECT_NE(os.str().find(name), std::string::npos) << name;
+  }
+}
