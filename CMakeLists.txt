@@ -88,7 +88,10 @@ if (ParaView_FOUND)
     INSTALL_EXPORT       ConfocalDVRPlugins
     CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/ConfocalDVR"
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
-    PLUGINS_FILE_NAME    "ConfocalDVR.plugins.xml"
+    # For PV_PLUGIN_CONFIG_FILE. Not "*.xml": ParaView 5.11 loads every .xml file of a
+    # PV_PLUGIN_PATH directory as a plugin named after it, and one named ConfocalDVR would
+    # stop the real plugin from loading (Testing/ParaView/test_plugin_install.py).
+    PLUGINS_FILE_NAME    "ConfocalDVR.plugins"
     ADD_INSTALL_RPATHS   ON)
 endif ()
 

@@ -1,4 +1,6 @@
 # Example programs. The command-line helpers they share live in Common/.
+# Installed programs find the installed ConfocalDVR libraries next to them.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 add_library(confocal_program_support STATIC
   Common/confocalCommandLine.cxx
   Common/confocalProgramSupport.cxx)
@@ -31,3 +33,20 @@ add_executable(phong-spheres PhongSpheres/phong-spheres.cxx)
 target_link_libraries(phong-spheres PRIVATE
   confocal_phong_spheres confocal_program_support OpenImageIO::OpenImageIO confocal_warnings)
 install(TARGETS phong-spheres RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# confocal-compare: surface fitting (Marching Cubes, VTK's OpenGL) against our DVR, side by side
+# (the paper's Fig. 9 vs Fig. 15). Its Otsu kernel is VTK-free (the test checks it).
+add_executable(confocal-compare
+  ConfocalCompare/confocal-compare.cxx
+  ConfocalCompare/confocalCompareOptions.cxx
+  ConfocalCompare/confocalComparePicture.cxx
+  ConfocalCompare/confocalOtsu.cxx)
+target_compile_definitions(confocal-compare PRIVATE "CONFOCALDVR_VERSION=\"${PROJECT_VERSION}\"")
+target_link_libraries(confocal-compare PRIVATE
+  confocal_program_support confocal_warnings
+  ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
+  VTK::FiltersCore VTK::ImagingCore VTK::IOXML VTK::RenderingCore
+  VTK::RenderingFreeType VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS confocal-compare
+  MODULES VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
+install(TARGETS confocal-compare RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

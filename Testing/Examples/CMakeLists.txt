@@ -10,3 +10,18 @@ confocal_add_gtest(TestPhongSpheres
 target_compile_definitions(TestPhongSpheres PRIVATE
   "PHONG_SPHERES_EXECUTABLE=\"$<TARGET_FILE:phong-spheres>\"")
 add_dependencies(TestPhongSpheres phong-spheres)
+
+# confocal-compare (surface fitting vs DVR): VTK's OpenGL renders the surface, so an X display.
+# Three tests of test_confocal_compare.py's classes, so that CTest runs them in parallel.
+if (CONFOCAL_XVFB_RUN)
+  foreach (part IN ITEMS "otsu:Otsu" "geometry:SphereClosedForm;SameCamera"
+                         "outputs:Outputs;ExitCodes")
+    string(REPLACE ":" ";" part "${part}")
+    list(POP_FRONT part name)
+    add_test(NAME confocal-compare.${name}
+      COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${CONFOCAL_PYTHON3}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/test_confocal_compare.py" "$<TARGET_FILE:confocal-compare>"
+        "$<TARGET_FILE:confocal-render>" "${CONFOCAL_TEST_TEMP_DIR}/compare-${name}" ${part})
+    set_tests_properties(confocal-compare.${name} PROPERTIES LABELS xvfb)
+  endforeach ()
+endif ()

@@ -1,0 +1,69 @@
+/**
+ * @file confocalCompareOptions.h
+ * @brief The options of `confocal-compare`, and the command line that fills them.
+ */
+#ifndef confocalCompareOptions_h
+#define confocalCompareOptions_h
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace confocal
+{
+
+struct CompareOptions
+{
+  // Input: files (one multi-page TIFF, a printf pattern with FileRange, or a list), or a phantom.
+  std::vector<std::string> Inputs;
+  std::optional<std::array<int, 2>> FileRange;
+  std::string Phantom = "paramecium-18";
+  int Seed = 1;
+  std::optional<std::array<double, 3>> Spacing;
+  int Frame = 0;
+  int Channel = 0; // the channel both reconstructions show
+
+  // Surface fitting (SF).
+  std::optional<double> Iso; // data units; unset: Otsu's threshold of the channel
+  int Smooth = 0;            // vtkWindowedSincPolyDataFilter iterations, 0 = none
+  double PassBand = 0.1;
+
+  // Direct volume rendering (DVR).
+  std::string Mode = "btf";
+  std::string Traversal = "bresenham";
+  std::optional<double> Threshold; // data units; unset: the iso-value
+  double Transparency = 0.85;
+  double Background = 0.2; // I0, normalised units
+  bool Shade = true;
+  int Neighbourhood = 0;     // Hanning filter n (0: off), when the renderer has it
+  double ActivityRadius = 3; // Hanning r_max, voxels
+
+  // The scene both share: one light, Phong's coefficients, the camera, the panel size.
+  std::optional<std::array<double, 4>> Light; // direction towards the light, intensity
+  std::array<double, 5> Phong{ { 0.2, 0.2, 0.4, 0.4, 10.0 } }; // Ia, a, d, s, h
+  bool Parallel = false;
+  double ViewAngle = 25.0;
+  double Azimuth = 0.0, Elevation = -35.0, Zoom = 1.0;
+  std::optional<std::array<double, 3>> CameraPosition, FocalPoint, ViewUp;
+  std::array<int, 2> Size{ { 320, 320 } };
+
+  // Outputs.
+  std::string Output;
+  std::string Json;     // file or "-" (standard output)
+  std::string Markdown; // file or "-"
+  std::string Panels;   // prefix of the four single panels (PREFIX-surface.png, ...)
+  std::string Surface;  // the surface as a .vtp file
+  bool Progress = true;
+  int Threads = 0;
+  bool Help = false;
+  bool Version = false;
+};
+
+/// Fills `options` from the command line; throws UsageError.
+void ParseCompareOptions(
+  int argc, const char* const* argv, CompareOptions& options, std::string& help);
+
+} // namespace confocal
+
+#endif
