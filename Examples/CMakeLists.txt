@@ -50,3 +50,6 @@ target_link_libraries(confocal-compare PRIVATE
 vtk_module_autoinit(TARGETS confocal-compare
   MODULES VTK::RenderingCore VTK::RenderingFreeType VTK::RenderingOpenGL2)
 install(TARGETS confocal-compare RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# The same comparison as a pvbatch script (ParaView's pipeline and the plugin).
+install(FILES ConfocalCompare/confocal_compare.py
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/ConfocalDVR/examples")

@@ -15,3 +15,7 @@ paraview_add_plugin(ConfocalDVR
   INITIALIZERS       ConfocalDVRPluginStartup
   EXTRA_INCLUDES     ConfocalDVRPluginStartup.h)
 target_include_directories(ConfocalDVR PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The macro that copies a view's camera to the renderer (Macros > Import new macro...).
+install(FILES macros/ConfocalCameraFromView.py
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/ConfocalDVR/macros")

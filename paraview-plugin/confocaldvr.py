@@ -70,49 +70,62 @@ def set_view_from_renderer(view, renderer):
     return view
 
 
-def show_image(source, view=None, array=None):
-    """Shows a rendered image in a render view, one view pixel per image pixel.
+def show_image(source, view=None, array=None, fit=None):
+    """Shows a rendered image (or any 2D image) in a render view, one view pixel per image pixel.
 
     ``source`` is the renderer (shown by its "RGBA" array, the channels mixed in their colours,
     values clamped to [0, 1], alpha as opacity over the black background) or a
     ``ConfocalPseudocolor`` filter on it (its windowed "RGB" array, as confocal-render writes
     its pictures): ``show_image(ConfocalPseudocolor(Input=dvr))``. ``array`` overrides the
     array; a one-component array such as "Intensity" goes through a grey colour map over its
-    range. The view (a new render view by default) gets the image's size, a parallel camera on
-    the image, a black background and no orientation axes, so that SaveScreenshot(file, view)
-    writes the picture. Returns the view.
+    range. The view (a new render view by default) gets the image's size in pixels, a parallel
+    camera on the image, a black background, no orientation axes and no anti-aliasing, so that
+    SaveScreenshot(file, view) writes the picture. With ``fit`` = (width, height), the view's
+    size is left alone (e.g. a view in a layout of that size) and the image is fitted into it.
+    ParaView draws image data out to its outermost pixel centres: the top row and the right
+    column of the view show the background. Returns the view.
     """
     simple = _simple()
     if view is None:
         view = simple.CreateView("RenderView")
     source.UpdatePipeline()
-    extent = source.GetDataInformation().GetExtent()
+    information = source.GetDataInformation()
+    extent, bounds = information.GetExtent(), information.GetBounds()
     width, height = extent[1] - extent[0] + 1, extent[3] - extent[2] + 1
+    # The pixels' box: the points' bounds and half a pixel around them.
+    half = [(bounds[1] - bounds[0]) / max(width - 1, 1) / 2,
+            (bounds[3] - bounds[2]) / max(height - 1, 1) / 2]
+    if width == 1 or height == 1:
+        half = [0.5, 0.5]
+    box = [bounds[0] - half[0], bounds[1] + half[0], bounds[2] - half[1], bounds[3] + half[1]]
     if array is None:
         array = "RGB" if source.GetXMLName() == "ConfocalPseudocolor" else "RGBA"
     display = simple.Show(source, view)
     display.SetRepresentationType("Slice")
+    simple.ColorBy(display, ("POINTS", array))
     if array in ("RGB", "RGBA"):
-        simple.ColorBy(display, ("POINTS", array))
         display.MapScalars = 0
     else:
-        simple.ColorBy(display, ("POINTS", array))
         simple.GetColorTransferFunction(array).ApplyPreset("Grayscale", True)
         display.RescaleTransferFunctionToDataRange(False, True)
         display.MapScalars = 1
-    view.ViewSize = [width, height]
+    if fit is None:
+        view.ViewSize = [width, height]
     view.OrientationAxesVisibility = 0
     view.UseFXAA = 0  # ParaView's default anti-aliasing would blur the pixels
     view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
     view.CameraParallelProjection = 1
     simple.Render(view)  # the first Render of a session resets the camera: set it afterwards
-    # Points sit at pixel centres 0..W-1: the view spans [-1/2, W - 1/2] x [-1/2, H - 1/2].
-    centre = [extent[0] + (width - 1) / 2.0, extent[2] + (height - 1) / 2.0]
-    view.CameraFocalPoint = [centre[0], centre[1], 0.0]
-    view.CameraPosition = [centre[0], centre[1], 1000.0]
+    centre = [(box[0] + box[1]) / 2, (box[2] + box[3]) / 2, (bounds[4] + bounds[5]) / 2]
+    view.CameraFocalPoint = centre
+    view.CameraPosition = [centre[0], centre[1], centre[2] + 1000.0 * (box[3] - box[2])]
     view.CameraViewUp = [0.0, 1.0, 0.0]
-    view.CameraParallelScale = height / 2.0
+    box_width, box_height = box[1] - box[0], box[3] - box[2]
+    if fit is None:
+        view.CameraParallelScale = box_height / 2
+    else:
+        view.CameraParallelScale = max(box_height, box_width * fit[1] / fit[0]) / 2
     simple.Render(view)
     return view
 

@@ -19,7 +19,7 @@ if (CONFOCAL_XVFB_RUN)
     string(REPLACE ":" ";" part "${part}")
     list(POP_FRONT part name)
     add_test(NAME confocal-compare.${name}
-      COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${CONFOCAL_PYTHON3}"
+      COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset" "${CONFOCAL_PYTHON3}"
         "${CMAKE_CURRENT_SOURCE_DIR}/test_confocal_compare.py" "$<TARGET_FILE:confocal-compare>"
         "$<TARGET_FILE:confocal-render>" "${CONFOCAL_TEST_TEMP_DIR}/compare-${name}" ${part})
     set_tests_properties(confocal-compare.${name} PROPERTIES LABELS xvfb)

@@ -15,7 +15,7 @@ set_tests_properties(paraview.plugin.rendering PROPERTIES LABELS paraview)
 # Screenshots of ParaView's render views need an X display.
 if (CONFOCAL_XVFB_RUN)
   add_test(NAME paraview.plugin.screenshot
-    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset"
       "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginScreenshot.py"
       "$<TARGET_FILE:ConfocalDVR>" "$<TARGET_FILE:confocal-render>"
       "${CONFOCAL_TEST_TEMP_DIR}/paraview-screenshot")
@@ -31,3 +31,15 @@ add_test(NAME paraview.plugin.install
     "${CMAKE_COMMAND}" "${CONFOCAL_PVBATCH}" "${CMAKE_BINARY_DIR}"
     "${CONFOCAL_TEST_TEMP_DIR}/paraview-install")
 set_tests_properties(paraview.plugin.install PROPERTIES LABELS paraview)
+
+# The pvbatch version of confocal-compare against the C++ program.
+if (CONFOCAL_XVFB_RUN)
+  add_test(NAME paraview.compare.script
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset" "${CONFOCAL_PYTHON3}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/test_compare_script.py" "${CONFOCAL_PVBATCH}"
+      "$<TARGET_FILE:ConfocalDVR>" "${PROJECT_SOURCE_DIR}/Examples/ConfocalCompare/confocal_compare.py"
+      "$<TARGET_FILE:confocal-compare>" "${CONFOCAL_TEST_TEMP_DIR}/paraview-compare")
+  set_tests_properties(paraview.compare.script PROPERTIES LABELS "paraview;xvfb")
+else ()
+  confocal_skip_paraview_test(paraview.compare.script)
+endif ()

@@ -124,6 +124,18 @@ theirs = tifffile.imread(reference)
 check("the copied camera gives confocal-render's image for the same camera",
       np.abs(image[::-1] - theirs).max() <= 1e-6, np.abs(image[::-1] - theirs).max())
 
+# The macro shipped with the plugin does the same for the selected renderer and active view.
+macro = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "paraview-plugin",
+                     "macros", "ConfocalCameraFromView.py")
+selected = ConfocalVolumeRendering(Input=reader, Mode=1)
+SetActiveSource(selected)
+SetActiveView(view3d)
+with open(macro, encoding="utf-8") as f:
+    exec(compile(f.read(), macro, "exec"), {})
+check("the ConfocalCameraFromView macro", selected.AutomaticCamera == 0 and
+      np.allclose(selected.Position, position) and np.allclose(selected.ViewUp, up) and
+      list(selected.OutputSize) == [96, 80], list(selected.Position))
+
 # The reverse: the view follows the renderer (AutomaticCamera off).
 view3d.CameraPosition = [0, 0, 100]
 view3d.CameraViewAngle = 30
