@@ -14,7 +14,7 @@
 //   LP_NUM_THREADS=2 xvfb-run -a -s "-screen 0 1024x768x24" build/bench/bin/BenchmarkRayCast
 //     [--volumes=cell-256,paramecium-18,euplotes-2x27] [--image=512] [--repetitions=7]
 //     [--reference-step=0.0625] [--check-step=0.03125] [--central] [--smoke]
-//     [--write-images=<directory>]
+//     [--write-images=<directory>] [--timings-only] [--vtk-step=1]
 //     [google-benchmark flags]
 //
 // A volume is cell-<n> (the synthetic cell of RayCastTiming, n^3) or a phantom preset, with
@@ -62,9 +62,12 @@ struct Options
   bool Central = false;
   bool Smoke = false;
   std::string ImageDirectory; ///< where to write the images as PNG files (empty: nowhere)
+  bool Errors = true;         ///< false: timings only (for profiling)
+  double VtkStep = 1.0;       ///< VTK's sample distance, voxels
 };
 
-/// Our traversals in the second table.
+/// Our traversals in the second table (Trilinear 2 beyond the list: a cheaper point of
+/// the speed/error curve).
 struct Traversal
 {
   const char* Name;
@@ -76,6 +79,7 @@ const std::vector<Traversal>& Traversals()
   static const std::vector<Traversal> traversals = {
     { "Bresenham", vtkConfocalRayCastFilter::BRESENHAM, 1.0 },
     { "Exact", vtkConfocalRayCastFilter::EXACT, 1.0 },
+    { "Trilinear 2", vtkConfocalRayCastFilter::TRILINEAR, 2.0 },
     { "Trilinear 1", vtkConfocalRayCastFilter::TRILINEAR, 1.0 },
     { "Trilinear 0.5", vtkConfocalRayCastFilter::TRILINEAR, 0.5 },
     { "Trilinear 0.25", vtkConfocalRayCastFilter::TRILINEAR, 0.25 },
@@ -118,8 +122,16 @@ std::string TimeName(const std::string& what, const VolumeRun& run, Look look)
   return name;
 }
 
-/// Collects the median (or the only) real time of every run.
-class MedianReporter : public benchmark::ConsoleReporter
+/// Per timed run, over its repetitions: the median and the best wall time, and the median
+/// process CPU time (every thread of the process: ours, the fixed-point mapper's, llvmpipe's).
+struct Timing
+{
+  double Median = -1.0;
+  double Best = -1.0;
+  double Cpu = -1.0;
+};
+
+class TimingReporter : public benchmark::ConsoleReporter
 {
 public:
   void ReportRuns(const std::vector<Run>& runs) override
@@ -127,21 +139,32 @@ public:
     benchmark::ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
     {
-      if (run.run_type == Run::RT_Iteration || run.aggregate_name == "median")
+      const double unit = benchmark::GetTimeUnitMultiplier(run.time_unit);
+      Timing& t = this->Times[run.run_name.function_name];
+      if (run.run_type == Run::RT_Iteration)
       {
-        this->Seconds[run.run_name.function_name] =
-          run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
+        t.Median = t.Best = run.GetAdjustedRealTime() / unit;
+        t.Cpu = run.GetAdjustedCPUTime() / unit;
+      }
+      else if (run.aggregate_name == "median")
+      {
+        t.Median = run.GetAdjustedRealTime() / unit;
+        t.Cpu = run.GetAdjustedCPUTime() / unit;
+      }
+      else if (run.aggregate_name == "min")
+      {
+        t.Best = run.GetAdjustedRealTime() / unit;
       }
     }
   }
-  double Get(const std::string& name) const
+  Timing Get(const std::string& name) const
   {
-    const auto it = this->Seconds.find(name);
-    return it == this->Seconds.end() ? -1.0 : it->second;
+    const auto it = this->Times.find(name);
+    return it == this->Times.end() ? Timing() : it->second;
   }
 
 private:
-  std::map<std::string, double> Seconds;
+  std::map<std::string, Timing> Times;
 };
 
 std::vector<std::string> Split(const std::string& text)
@@ -173,21 +196,15 @@ bench::Volume MakeVolume(const std::string& spec)
   return bench::MakePhantom(preset, channel);
 }
 
-std::string Seconds(double s)
+std::string Milliseconds(const Timing& t)
 {
-  char text[32];
-  if (s < 0.0)
+  char text[48];
+  if (t.Median < 0.0)
   {
     return "—";
   }
-  if (s < 1.0)
-  {
-    std::snprintf(text, sizeof(text), "%.1f ms", s * 1e3);
-  }
-  else
-  {
-    std::snprintf(text, sizeof(text), "%.2f s", s);
-  }
+  const int digits = t.Median < 0.1 ? 1 : 0;
+  std::snprintf(text, sizeof(text), "%.*f (%.*f)", digits, t.Median * 1e3, digits, t.Best * 1e3);
   return text;
 }
 
@@ -260,6 +277,14 @@ bool ParseOptions(int argc, char** argv, Options& options, std::vector<char*>& r
     {
       options.ImageDirectory = v5;
     }
+    else if (const char* v6 = value("--vtk-step="))
+    {
+      options.VtkStep = std::atof(v6);
+    }
+    else if (arg == "--timings-only")
+    {
+      options.Errors = false;
+    }
     else if (arg == "--central")
     {
       options.Central = true;
@@ -279,7 +304,8 @@ bool ParseOptions(int argc, char** argv, Options& options, std::vector<char*>& r
     }
   }
   if (options.Image < 8 || options.Image > 4096 || options.Repetitions < 1 ||
-    !(options.ReferenceStep >= 1e-3) || options.CheckStep < 0.0 || options.Volumes.empty())
+    !(options.ReferenceStep >= 1e-3) || options.CheckStep < 0.0 || !(options.VtkStep > 0.0) ||
+    options.Volumes.empty())
   {
     std::cerr << "BenchmarkRayCast: bad options (image in [8, 4096], repetitions >= 1, "
                  "reference step >= 0.001, check step >= 0, at least one volume)\n";
@@ -324,6 +350,26 @@ bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& opti
   {
     Row row;
     row.Appearance = look;
+    const bool traversalRow =
+      std::find(TraversalLooks().begin(), TraversalLooks().end(), look) != TraversalLooks().end();
+    if (!options.Errors)
+    {
+      row.Ours = row.Ours8 = row.FixedPoint = row.Gpu = -1.0;
+      for (int m = 0; m < 2; ++m)
+      {
+        row.Scene[m] = vtk.Add(
+          run.Data, run.Camera, look, static_cast<bench::VtkRenderers::Mapper>(m), options.VtkStep);
+      }
+      for (const Traversal& t : Traversals())
+      {
+        if (traversalRow)
+        {
+          row.TraversalError[t.Name] = -1.0;
+        }
+      }
+      run.Rows.push_back(row);
+      continue;
+    }
     run.Ours.Setup(run.Data, run.Camera, options.Image, look, vtkConfocalRayCastFilter::TRILINEAR,
       options.ReferenceStep, 1e-6);
     const std::vector<float> reference = run.Ours.Image();
@@ -343,7 +389,7 @@ bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& opti
     for (int m = 0; m < 2; ++m)
     {
       const auto mapper = static_cast<bench::VtkRenderers::Mapper>(m);
-      row.Scene[m] = vtk.Add(run.Data, run.Camera, look, mapper);
+      row.Scene[m] = vtk.Add(run.Data, run.Camera, look, mapper, options.VtkStep);
       vtk.Show(row.Scene[m]);
       const std::vector<float> image = vtk.Image();
       WriteImage(options, run, look, m == 0 ? "fixed_point" : "gpu", image);
@@ -384,7 +430,10 @@ void RegisterTimings(VolumeRun& run, bench::VtkRenderers& vtk, const Options& op
   {
     b->Iterations(1)
       ->Repetitions(options.Repetitions)
+      ->ComputeStatistics(
+        "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
       ->ReportAggregatesOnly(true)
+      ->MeasureProcessCPUTime()
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);
   };
@@ -394,18 +443,18 @@ void RegisterTimings(VolumeRun& run, bench::VtkRenderers& vtk, const Options& op
   for (const Row& row : run.Rows)
   {
     const Look look = row.Appearance;
-    auto ours = [r, size, look](int method, double step, bool rebuildGrid)
+    auto ours = [r, size, look](int method, double step, bool dataChanged)
     {
-      return [r, size, look, method, step, rebuildGrid](benchmark::State& state)
+      return [r, size, look, method, step, dataChanged](benchmark::State& state)
       {
         r->Ours.Setup(r->Data, r->Camera, size, look, method, step);
         r->Ours.Render(); // warm-up: block grid and tables
         for (auto _ : state)
         {
-          if (rebuildGrid)
+          if (dataChanged)
           {
             state.PauseTiming();
-            r->Ours.InvalidateBlockGrid();
+            bench::MarkDataModified(r->Data);
             state.ResumeTiming();
           }
           r->Ours.Render();
@@ -414,22 +463,32 @@ void RegisterTimings(VolumeRun& run, bench::VtkRenderers& vtk, const Options& op
     };
     configure(benchmark::RegisterBenchmark(
       TimeName("ours", run, look).c_str(), ours(vtkConfocalRayCastFilter::TRILINEAR, 1.0, false)));
-    configure(benchmark::RegisterBenchmark(TimeName("ours_grid_rebuilt", run, look).c_str(),
+    configure(benchmark::RegisterBenchmark(TimeName("ours_data_changed", run, look).c_str(),
       ours(vtkConfocalRayCastFilter::TRILINEAR, 1.0, true)));
     for (int m = 0; m < 2; ++m)
     {
       const int id = row.Scene[m];
-      configure(
-        benchmark::RegisterBenchmark(TimeName(m == 0 ? "fixed_point" : "gpu", run, look).c_str(),
-          [v, id](benchmark::State& state)
+      const std::string name = m == 0 ? "fixed_point" : "gpu";
+      for (const bool dataChanged : { false, true })
+      {
+        configure(benchmark::RegisterBenchmark(
+          TimeName(name + (dataChanged ? "_data_changed" : ""), run, look).c_str(),
+          [r, v, id, dataChanged](benchmark::State& state)
           {
             v->Show(id);
-            v->Render(); // warm-up: textures, gradients, shaders
+            v->Render(); // warm-up: shaders, texture, gradients
             for (auto _ : state)
             {
+              if (dataChanged)
+              {
+                state.PauseTiming();
+                bench::MarkDataModified(r->Data);
+                state.ResumeTiming();
+              }
               v->Render();
             }
           }));
+      }
     }
     if (!row.TraversalError.empty())
     {
@@ -443,13 +502,13 @@ void RegisterTimings(VolumeRun& run, bench::VtkRenderers& vtk, const Options& op
   }
 }
 
-void PrintTables(const std::vector<std::unique_ptr<VolumeRun>>& runs, const MedianReporter& times,
+void PrintTables(const std::vector<std::unique_ptr<VolumeRun>>& runs, const TimingReporter& times,
   const Options& options)
 {
   auto stepName = [](double step)
   {
     std::ostringstream s;
-    if (step < 1.0 && std::abs(1.0 / step - std::round(1.0 / step)) < 1e-9)
+    if (step > 0.0 && step < 1.0 && std::abs(1.0 / step - std::round(1.0 / step)) < 1e-9)
     {
       s << "1/" << std::lround(1.0 / step);
     }
@@ -462,31 +521,59 @@ void PrintTables(const std::vector<std::unique_ptr<VolumeRun>>& runs, const Medi
   for (const auto& run : runs)
   {
     std::cout << "\n#### " << run->Data.Name << "\n\n"
-              << run->Data.Description << "; image " << options.Image << " x " << options.Image
-              << ", " << (options.Central ? "central" : "parallel") << " projection.\n"
-              << "Reference: ours, Trilinear, step " << stepName(options.ReferenceStep)
-              << " voxel; RMS over all pixels, values in [0, 1].\n\n"
-              << "| row | ours | ours, grid rebuilt | fixed point | GPU (llvmpipe) | fixed / ours "
-                 "| GPU / ours | RMS ours | RMS ours 8-bit | RMS fixed | RMS GPU | reference "
+              << run->Data.Description << " (face voxels above the opacity threshold: "
+              << 100.0 * run->Data.OpaqueFaceFraction << " %); image " << options.Image << " x "
+              << options.Image << ", " << (options.Central ? "central" : "parallel")
+              << " projection; VTK's sample distance " << options.VtkStep
+              << " voxel. Times in ms: median (best) of " << options.Repetitions
+              << "; ratios of medians, of wall time and of process CPU time. RMS against ours, "
+                 "Trilinear, step "
+              << stepName(options.ReferenceStep) << " voxel (values in [0, 1], all pixels).\n\n"
+              << "| row | ours | fixed point | GPU (llvmpipe) | fixed / ours | GPU / ours | CPU "
+                 "fixed / ours | CPU GPU / ours | RMS ours | RMS ours 8-bit | RMS fixed | RMS GPU "
+                 "| reference "
               << stepName(options.ReferenceStep) << " vs " << stepName(options.CheckStep)
-              << " |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+              << " |\n|";
+    for (int i = 0; i < 13; ++i)
+    {
+      std::cout << " --- |";
+    }
+    std::cout << "\n";
+    auto timing = [&times, &run](const char* what, Look look)
+    { return times.Get(TimeName(what, *run, look)); };
     for (const Row& row : run->Rows)
     {
-      const double ours = times.Get(TimeName("ours", *run, row.Appearance));
-      const double cold = times.Get(TimeName("ours_grid_rebuilt", *run, row.Appearance));
-      const double fixed = times.Get(TimeName("fixed_point", *run, row.Appearance));
-      const double gpu = times.Get(TimeName("gpu", *run, row.Appearance));
-      std::cout << "| " << bench::LookName(row.Appearance) << " | " << Seconds(ours) << " | "
-                << Seconds(cold) << " | " << Seconds(fixed) << " | " << Seconds(gpu) << " | "
-                << Ratio(fixed, ours) << " | " << Ratio(gpu, ours) << " | " << Error(row.Ours)
-                << " | " << Error(row.Ours8) << " | " << Error(row.FixedPoint) << " | "
-                << Error(row.Gpu) << " | " << Error(row.Convergence) << " |\n";
+      const Look look = row.Appearance;
+      const Timing ours = timing("ours", look), fixed = timing("fixed_point", look),
+                   gpu = timing("gpu", look);
+      std::cout << "| " << bench::LookName(look) << " | " << Milliseconds(ours) << " | "
+                << Milliseconds(fixed) << " | " << Milliseconds(gpu) << " | "
+                << Ratio(fixed.Median, ours.Median) << " | " << Ratio(gpu.Median, ours.Median)
+                << " | " << Ratio(fixed.Cpu, ours.Cpu) << " | " << Ratio(gpu.Cpu, ours.Cpu) << " | "
+                << Error(row.Ours) << " | " << Error(row.Ours8) << " | " << Error(row.FixedPoint)
+                << " | " << Error(row.Gpu) << " | " << Error(row.Convergence) << " |\n";
     }
-    std::cout << "\nOur traversals (time, RMS error against the same reference):\n\n"
-              << "| traversal |";
+    std::cout << "\nThe first rendering after the voxels changed (each repetition marks them "
+                 "modified first: our block grid, the fixed-point mapper's gradients and min-max "
+                 "volume, the GPU mapper's texture are made again):\n\n"
+              << "| row | ours | fixed point | GPU (llvmpipe) | fixed / ours | GPU / ours |\n"
+              << "| --- | --- | --- | --- | --- | --- |\n";
+    for (const Row& row : run->Rows)
+    {
+      const Look look = row.Appearance;
+      const Timing ours = timing("ours_data_changed", look),
+                   fixed = timing("fixed_point_data_changed", look),
+                   gpu = timing("gpu_data_changed", look);
+      std::cout << "| " << bench::LookName(look) << " | " << Milliseconds(ours) << " | "
+                << Milliseconds(fixed) << " | " << Milliseconds(gpu) << " | "
+                << Ratio(fixed.Median, ours.Median) << " | " << Ratio(gpu.Median, ours.Median)
+                << " |\n";
+    }
+    std::cout << "\nOur traversals: time in ms, median (best), and RMS error against the same "
+                 "reference.\n\n| traversal |";
     for (Look look : TraversalLooks())
     {
-      std::cout << " " << bench::LookName(look) << " time | RMS |";
+      std::cout << " " << bench::LookName(look) << " | RMS |";
     }
     std::cout << "\n| --- |";
     for (std::size_t i = 0; i < TraversalLooks().size(); ++i)
@@ -505,7 +592,7 @@ void PrintTables(const std::vector<std::unique_ptr<VolumeRun>>& runs, const Medi
           continue;
         }
         std::cout << " "
-                  << Seconds(times.Get(
+                  << Milliseconds(times.Get(
                        TimeName(std::string("traversal_") + t.Name, *run, row.Appearance)))
                   << " | " << Error(it->second) << " |";
       }
@@ -570,7 +657,7 @@ int main(int argc, char** argv)
   {
     RegisterTimings(*run, vtk, options);
   }
-  MedianReporter reporter;
+  TimingReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   std::cout << "\nours: vtkSMPTools backend " << backend << ", " << threads

@@ -33,7 +33,6 @@ void OursRenderer::Setup(const Volume& volume, vtkCamera* camera, int size, Look
   int traversal, double step, double tolerance)
 {
   vtkConfocalRayCastFilter* f = this->Filter;
-  this->Input = volume.Image;
   f->SetInputData(volume.Image);
   f->SetCamera(camera);
   f->SetOutputSize(size, size);
@@ -90,9 +89,10 @@ std::vector<float> OursRenderer::Image()
   return image;
 }
 
-void OursRenderer::InvalidateBlockGrid()
+void MarkDataModified(const Volume& volume)
 {
-  this->Input->GetPointData()->GetScalars()->Modified();
+  volume.Image->GetPointData()->GetScalars()->Modified();
+  volume.Image->Modified();
 }
 
 //------------------------------------------------------------------------------
@@ -140,7 +140,8 @@ VtkRenderers::~VtkRenderers()
   this->Window->Finalize();
 }
 
-int VtkRenderers::Add(const Volume& volume, vtkCamera* camera, Look look, Mapper mapper)
+int VtkRenderers::Add(
+  const Volume& volume, vtkCamera* camera, Look look, Mapper mapper, double step)
 {
   const Optics optics = OpticsOf(look);
   const double lo = volume.Range[0], span = volume.Range[1] - volume.Range[0];
@@ -184,14 +185,14 @@ int VtkRenderers::Add(const Volume& volume, vtkCamera* camera, Look look, Mapper
 
   vtkSmartPointer<vtkVolumeMapper> volumeMapper;
   auto scene = std::make_unique<Scene>();
-  const float step = static_cast<float>(volume.VoxelSize); // 1 voxel, world units
+  const float distance = static_cast<float>(step * volume.VoxelSize); // world units
   if (mapper == FixedPoint)
   {
     auto fixed = vtkSmartPointer<vtkFixedPointVolumeRayCastMapper>::New();
     fixed->SetAutoAdjustSampleDistances(0);
     fixed->SetLockSampleDistanceToInputSpacing(0);
-    fixed->SetSampleDistance(step);
-    fixed->SetInteractiveSampleDistance(step);
+    fixed->SetSampleDistance(distance);
+    fixed->SetInteractiveSampleDistance(distance);
     fixed->SetImageSampleDistance(1.0f);
     fixed->SetMinimumImageSampleDistance(1.0f);
     fixed->SetMaximumImageSampleDistance(1.0f);
@@ -204,7 +205,7 @@ int VtkRenderers::Add(const Volume& volume, vtkCamera* camera, Look look, Mapper
     auto gpu = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
     gpu->SetAutoAdjustSampleDistances(0);
     gpu->SetLockSampleDistanceToInputSpacing(0);
-    gpu->SetSampleDistance(step);
+    gpu->SetSampleDistance(distance);
     gpu->SetImageSampleDistance(1.0f);
     gpu->SetMinimumImageSampleDistance(1.0f);
     gpu->SetMaximumImageSampleDistance(1.0f);

@@ -26,6 +26,11 @@ class vtkWindowToImageFilter;
 namespace bench
 {
 
+/// Marks the volume's voxels modified, as a new time step would: the next rendering of every
+/// renderer redoes what it derives from them (our block grid; the fixed-point mapper's
+/// gradients and min-max volume; the GPU mapper's 3D texture).
+void MarkDataModified(const Volume& volume);
+
 /// vtkConfocalRayCastFilter, configured for one scene.
 class OursRenderer
 {
@@ -40,13 +45,10 @@ public:
   void Render();
   /// Renders, then the Intensity clamped to [0, 1].
   std::vector<float> Image();
-  /// The next rendering rebuilds the block grid (the input's scalars are marked modified).
-  void InvalidateBlockGrid();
 
 private:
   vtkNew<vtkConfocalRayCastFilter> Filter;
   vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkImageData* Input = nullptr;
 };
 
 /// VTK's two mappers in one offscreen render window (black background, one headlight).
@@ -63,8 +65,9 @@ public:
   /// A size x size window; the fixed-point mapper gets `threads` threads.
   VtkRenderers(int size, int threads);
   ~VtkRenderers();
-  /// A volume prop (its own mapper and property) for one scene; returns its id.
-  int Add(const Volume& volume, vtkCamera* camera, Look look, Mapper mapper);
+  /// A volume prop (its own mapper and property) for one scene, sampled every `step` voxels
+  /// (SampleDistance = step * Volume::VoxelSize); returns its id.
+  int Add(const Volume& volume, vtkCamera* camera, Look look, Mapper mapper, double step = 1.0);
   /// Puts scene `id` (and its camera) in the renderer.
   void Show(int id);
   /// Render() + WaitForCompletion() (glFinish): one frame, without reading it back.

@@ -19,7 +19,8 @@ namespace bench
 {
 namespace
 {
-void FillBounds(Volume& volume)
+/// Bounds, voxel size and the opaque fraction of the faces.
+void Measure(Volume& volume)
 {
   double spacing[3], first[3];
   int extent[6];
@@ -33,6 +34,34 @@ void FillBounds(Volume& volume)
     volume.Bounds[2 * a + 1] = last + 0.5 * spacing[a];
   }
   volume.VoxelSize = std::min({ spacing[0], spacing[1], spacing[2] });
+
+  int dims[3];
+  volume.Image->GetDimensions(dims);
+  vtkDataArray* scalars = volume.Image->GetPointData()->GetScalars();
+  const double threshold =
+    volume.Range[0] + Optics::OpacityThreshold * (volume.Range[1] - volume.Range[0]);
+  vtkIdType faceVoxels = 0, opaque = 0;
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        if (i == 0 || j == 0 || k == 0 || i == dims[0] - 1 || j == dims[1] - 1 || k == dims[2] - 1)
+        {
+          ++faceVoxels;
+          const vtkIdType id =
+            i + static_cast<vtkIdType>(dims[0]) * (j + static_cast<vtkIdType>(dims[1]) * k);
+          opaque += scalars->GetComponent(id, 0) > threshold ? 1 : 0;
+        }
+        else if (i == 1 && dims[0] > 2)
+        {
+          i = dims[0] - 2; // jump to the last face of the row
+        }
+      }
+    }
+  }
+  volume.OpaqueFaceFraction = faceVoxels ? static_cast<double>(opaque) / faceVoxels : 0.0;
 }
 } // namespace
 
@@ -82,7 +111,7 @@ Volume MakeSyntheticCell(int n)
   volume.Image = image;
   volume.Range[0] = 0.0;
   volume.Range[1] = 255.0;
-  FillBounds(volume);
+  Measure(volume);
   return volume;
 }
 
@@ -137,7 +166,7 @@ Volume MakePhantom(const std::string& preset, int channel)
   volume.Image = image;
   volume.Range[0] = 0.0;
   volume.Range[1] = top;
-  FillBounds(volume);
+  Measure(volume);
   return volume;
 }
 

@@ -25,6 +25,9 @@ struct Volume
   double Range[2] = { 0.0, 255.0 };
   double VoxelSize = 1.0;                  ///< the smallest spacing: world length of "1 voxel"
   double Bounds[6] = { 0, 0, 0, 0, 0, 0 }; ///< points +/- half a voxel (our box)
+  /// Fraction of the voxels on the volume's faces above the opacity threshold: ours extends
+  /// them by half a voxel, VTK's mappers stop at the face (see docs/benchmarks.md).
+  double OpaqueFaceFraction = 0.0;
 };
 
 /// The synthetic cell of Testing/Rendering/RayCastTiming.cxx (membrane shell, nucleus,
