@@ -296,6 +296,18 @@ void PlaceCamera(
   {
     o.Parallel ? camera->Zoom(o.Zoom) : camera->Dolly(o.Zoom);
   }
+  if (o.CameraInside)
+  {
+    // The paper's Fig. 18: the eye inside the cell, a quarter of the stack's width left of its
+    // centre, looking at the centre (+x) with +z up.
+    double bounds[6];
+    volume->GetBounds(bounds);
+    const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+      0.5 * (bounds[4] + bounds[5]) };
+    camera->SetFocalPoint(centre);
+    camera->SetPosition(centre[0] - 0.25 * (bounds[1] - bounds[0]), centre[1], centre[2]);
+    camera->SetViewUp(0, 0, 1);
+  }
   if (o.FocalPoint)
   {
     camera->SetFocalPoint(o.FocalPoint->data());
@@ -328,7 +340,7 @@ void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, Volum
   const auto normalised = [&range](double value)
   { return std::clamp((value - range[0]) / (range[1] - range[0]), 0.0, 1.0); };
   caster->SetValueRange(range[0], range[1]);
-  caster->SetThreshold(normalised(o.Threshold));
+  caster->SetThreshold(o.ThresholdFraction ? *o.ThresholdFraction : normalised(o.Threshold));
   caster->SetBackgroundIntensity(o.Ambient);
   if (o.Transparency)
   {
@@ -360,6 +372,10 @@ void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, Volum
   {
     caster->AddDirectionalLight(light[0], light[1], light[2], light[3]);
   }
+  caster->SetNeighbourhoodSize(o.Hanning);
+  caster->SetActivityRadius(o.ActivityRadius.value_or(static_cast<double>(o.Hanning)));
+  caster->SetFilterMethod(o.FilterMethod == "exact" ? vtkConfocalRayCastFilter::EXACT_FILTER
+                                                    : vtkConfocalRayCastFilter::FAST_FILTER);
 
   r.Caster->SetCamera(r.Camera);
   PlaceCamera(o, volume, o.Azimuth, r);
@@ -372,6 +388,18 @@ void DescribeRenderer(
     return Json::Array({ Json::Number(v[0]), Json::Number(v[1]), Json::Number(v[2]) });
   };
   report.emplace_back("traversal", Json::String(o.Traversal));
+  if (!o.Preset.empty())
+  {
+    report.emplace_back("preset", Json::String(o.Preset));
+  }
+  if (o.Hanning > 0)
+  {
+    report.emplace_back("hanning",
+      Json::Object({ { "n", Json::Number(o.Hanning) },
+                     { "r_max", Json::Number(r.Caster->GetActivityRadius()) },
+                     { "filter", Json::String(o.FilterMethod) } },
+        2));
+  }
   report.emplace_back("range", Json::Array({ Json::Number(r.Range[0]), Json::Number(r.Range[1]) }));
   report.emplace_back("camera",
     Json::Object({ { "position", vector(r.Camera->GetPosition()) },

@@ -18,6 +18,97 @@ std::array<int, 2> ParseIntegerPair(const std::string& text, const std::string& 
 }
 } // namespace
 
+std::vector<std::pair<std::string, std::string>> PaperPresets()
+{
+  return {
+    { "fig10-threshold10",
+      "Fig. 10 left: tobacco-100, FtB, intersection algorithm (exact), threshold 10, "
+      "central projection 35 degrees" },
+    { "fig10-threshold20", "Fig. 10 right: the same with threshold 20" },
+    { "fig15",
+      "Fig. 15: tobacco-100, BtF, I0 = 0.2, t = 0.85, n = r_max = 3, central 15 degrees, Phong "
+      "with one light, Ia = 0.2, s = d = 0.4, a = 0.2" },
+    { "fig16",
+      "Fig. 16: paramecium-56, BtF, I0 = 0.1, t = 0.9, n = r_max = 3, central 15 degrees, Phong as "
+      "fig15" },
+    { "fig17",
+      "Fig. 17: euplotes-2x27, BtF, I0 = 0.2, t = 0.85, n = r_max = 3, central 15 degrees, Phong "
+      "as fig15" },
+    { "fig18",
+      "Fig. 18: euplotes-2x27 with the camera inside the cell, BtF, I0 = 0.2, t = 0.85, "
+      "n = r_max = 3, central 40 degrees, Phong as fig15" },
+  };
+}
+
+namespace
+{
+// Sets the parameters of a paper figure. Thresholds are the paper's 8-bit values as fractions
+// of the value range (10/255, 20/255). What the captions leave open is our choice, the same for
+// all: a threshold of 20/255 (the background of the phantoms lies below it) for figures 15-18, the
+// view from 30 degrees of azimuth and elevation, the Bresenham traversal of §3.1 for the paper's
+// own method (figures 15-18) and the intersection algorithm the text names for figures 10-12.
+void ApplyPaperPreset(const std::string& name, RenderOptions& o)
+{
+  bool known = false;
+  for (const auto& preset : PaperPresets())
+  {
+    known = known || preset.first == name;
+  }
+  if (!known)
+  {
+    std::string list;
+    for (const auto& preset : PaperPresets())
+    {
+      list += (list.empty() ? "" : ", ") + preset.first;
+    }
+    throw UsageError("--preset: unknown preset '" + name + "' (" + list + ")");
+  }
+  o.Preset = name;
+  o.Azimuth = 30;
+  o.Elevation = 30;
+  o.Parallel = false;
+  if (name.rfind("fig10", 0) == 0)
+  {
+    o.Phantom = "tobacco-100";
+    o.Mode = "ftb";
+    o.Traversal = "exact";
+    o.ThresholdFraction = (name == "fig10-threshold10" ? 10.0 : 20.0) / 255.0;
+    o.ViewAngle = 35;
+    return;
+  }
+  o.Mode = "btf";
+  o.Traversal = "bresenham";
+  o.ThresholdFraction = 20.0 / 255.0;
+  o.Hanning = 3;
+  o.ActivityRadius = 3;
+  o.ViewAngle = 15;
+  o.Shade = true;
+  o.Phong = std::array<double, 5>{ 0.2, 0.2, 0.4, 0.4, 10 };
+  o.Lights = { { 1, 1, 1, 1 } };
+  o.Ambient = 0.2;
+  o.Transparency = 0.85;
+  if (name == "fig15")
+  {
+    o.Phantom = "tobacco-100";
+  }
+  else if (name == "fig16")
+  {
+    o.Phantom = "paramecium-56";
+    o.Ambient = 0.1;
+    o.Transparency = 0.9;
+  }
+  else
+  {
+    o.Phantom = "euplotes-2x27";
+    if (name == "fig18")
+    {
+      o.ViewAngle = 40;
+      o.CameraInside = true;
+    }
+  }
+}
+} // namespace
+
 void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std::string& help)
 {
   CommandLine cli("confocal-render", "[INPUT ...] [options]",
@@ -81,7 +172,11 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
   cli.AddOption("--threshold", "", "T",
     "fip, and btf/ftb's transparency model: values strictly above T count\n"
     "(data units, default 0)",
-    [&](const std::string& v) { o.Threshold = ParseNumber(v, "--threshold"); });
+    [&](const std::string& v)
+    {
+      o.Threshold = ParseNumber(v, "--threshold");
+      o.ThresholdFraction.reset();
+    });
   cli.AddFlag("--from-end", "", "--axis fip: walk the columns from the last slice",
     [&] { o.FromHighEnd = true; });
 
@@ -204,6 +299,51 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
         throw UsageError("--phong: need Ia >= 0, a, d, s in [0, 1], h in [0, 1024]");
       }
       o.Phong = std::array<double, 5>{ p[0], p[1], p[2], p[3], p[4] };
+    });
+
+  cli.AddOption("--hanning", "", "n[,RMAX]",
+    "the paper's neighbourhood filter (eq. 14-16): (2n+1)^3 voxels around each\n"
+    "sample, Hanning-weighted by their distance from the ray, RMAX in voxels\n"
+    "(default n); 0 turns it off",
+    [&](const std::string& v)
+    {
+      const std::vector<std::string> items = SplitList(v);
+      if (items.empty() || items.size() > 2)
+      {
+        throw UsageError("--hanning: expected n or n,RMAX, got '" + v + "'");
+      }
+      o.Hanning = ParseInteger(items[0], "--hanning");
+      if (o.Hanning < 0 || o.Hanning > 8)
+      {
+        throw UsageError("--hanning: n must be 0..8, got '" + v + "'");
+      }
+      o.ActivityRadius.reset();
+      if (items.size() == 2)
+      {
+        o.ActivityRadius = ParseNumber(items[1], "--hanning");
+        if (!(*o.ActivityRadius >= 0 && *o.ActivityRadius <= 1000))
+        {
+          throw UsageError("--hanning: RMAX must be 0..1000, got '" + v + "'");
+        }
+      }
+    });
+  cli.AddOption("--filter", "", "exact|fast",
+    "--hanning: sum the neighbourhood at every sample (exact) or filter the\n"
+    "volume once per view direction (fast, the default)",
+    [&](const std::string& v)
+    {
+      ParseChoice(v, { "exact", "fast" }, "--filter");
+      o.FilterMethod = v;
+    });
+  cli.AddOption("--preset", "", "NAME",
+    "the parameters of one of the paper's figures (then changed by the other\n"
+    "options): fig10-threshold10, fig10-threshold20, fig15, fig16, fig17, fig18",
+    [&](const std::string& v)
+    {
+      if (v != o.Preset)
+      {
+        throw UsageError("--preset: give it once");
+      }
     });
 
   cli.AddSection("Camera (volume rendering; world coordinates in micrometres)");
@@ -344,6 +484,19 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
     "  confocal-render cells.tif --mode aip --colors red,green -o cells.png\n"
     "  confocal-render 'slice_%03d.tif' --range 1,56 --info");
   help = cli.Help();
+  // A preset first, so that the options given with it change its parameters.
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string argument = argv[i];
+    if (argument == "--preset" && i + 1 < argc)
+    {
+      ApplyPaperPreset(argv[i + 1], o);
+    }
+    else if (argument.rfind("--preset=", 0) == 0)
+    {
+      ApplyPaperPreset(argument.substr(9), o);
+    }
+  }
   o.Inputs = cli.Parse(argc, argv);
   if (o.Help || o.Version)
   {

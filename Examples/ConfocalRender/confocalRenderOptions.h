@@ -31,6 +31,9 @@ struct RenderOptions
   std::optional<int> Axis;
   std::optional<std::array<int, 2>> Slab;
   double Threshold = 0.0; // data units
+  // A preset's threshold as a fraction of the value range (the paper's 8-bit thresholds
+  // carried over to data of any depth); an explicit --threshold replaces it.
+  std::optional<double> ThresholdFraction;
   bool FromHighEnd = false;
 
   // Volume rendering: traversal, values, compositing, shading.
@@ -44,6 +47,11 @@ struct RenderOptions
   bool Shade = false;
   std::vector<std::array<double, 4>> Lights;  // direction towards the light, intensity
   std::optional<std::array<double, 5>> Phong; // Ia, a, d, s, h
+  int Hanning = 0;                            // the paper's neighbourhood n (0 = off)
+  std::optional<double> ActivityRadius;       // r_max in voxels (default n)
+  std::string FilterMethod = "fast";          // exact|fast
+  std::string Preset;                         // a paper figure's parameters, or ""
+  bool CameraInside = false;                  // the preset puts the eye inside the cell
 
   // Volume rendering: the camera, relative to the default view that frames the volume.
   bool Parallel = false;
@@ -71,7 +79,11 @@ struct RenderOptions
   bool Version = false;
 };
 
-/// Fills `options` from the command line; throws UsageError.
+/// The presets reproducing the parameter sets of the paper's figures, and what each sets.
+std::vector<std::pair<std::string, std::string>> PaperPresets();
+
+/// Fills `options` from the command line; throws UsageError. A --preset sets its parameters
+/// first, so that the other options given change them.
 void ParseRenderOptions(
   int argc, const char* const* argv, RenderOptions& options, std::string& help);
 
