@@ -62,6 +62,10 @@ reader.UpdatePipeline()
 image = servermanager.Fetch(reader)
 check("reader spacing from the tifffile ImageJ metadata",
       np.allclose(image.GetSpacing(), (DX, DX, DZ), rtol=1e-12), image.GetSpacing())
+reader.UpdatePropertyInformation()
+kind, where = reader.GetProperty("StackKind")[0], reader.GetProperty("SpacingSource")[0]
+check("reader StackKind and SpacingSource", kind == "ImageJ hyperstack" and where == "ImageJ",
+      (kind, where))
 
 # Normalised columns as (z, y, x, channel), y as VTK's (the reader flips rows), z from the back
 # (k = 0) to the front (the eye is on the +z side).

@@ -102,6 +102,18 @@
         <SimpleStringInformationHelper/>
         <Documentation>"um" for a calibrated stack (or OverrideSpacing), "pixel" otherwise.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="StackKind" command="GetStackKind" information_only="1"
+                            number_of_elements="1" default_values="">
+        <SimpleStringInformationHelper/>
+        <Documentation>What the file is: "OME-TIFF", "ImageJ hyperstack", "TIFF", ...</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="SpacingSource" command="GetSpacingSource"
+                            information_only="1" number_of_elements="1" default_values="">
+        <SimpleStringInformationHelper/>
+        <Documentation>
+          Where the voxel size came from: "OME-XML", "ImageJ", "TIFF resolution tags", ...
+        </Documentation>
+      </StringVectorProperty>
       <Hints>
         <ReaderFactory extensions="tif tiff ome.tif ome.tiff"
                        file_description="Confocal stack (TIFF, ImageJ, OME-TIFF)"/>
