@@ -303,34 +303,42 @@ void HanningBrickFilter::GradientField(int axis, const int origin[3])
   const int n = this->N, side = HanningBrick + 2 * n, wide = side + 2;
   const int count = this->Dims[axis];
   const std::ptrdiff_t wideStride[3] = { 1, wide, static_cast<std::ptrdiff_t>(wide) * wide };
+  const std::ptrdiff_t s = wideStride[axis];
   const float* f = this->Wide.data();
   float* g = this->Field.data();
+  // The x range of voxels inside the volume (the same for every row).
+  const int x0 = std::min(std::max(n - origin[0], 0), side);
+  const int x1 = std::max(std::min(this->Dims[0] - origin[0] + n, side), x0);
   for (int z = 0; z < side; ++z)
   {
-    for (int y = 0; y < side; ++y)
+    const int Z = origin[2] - n + z;
+    for (int y = 0; y < side; ++y, g += side)
     {
-      for (int x = 0; x < side; ++x, ++g)
+      const int Y = origin[1] - n + y;
+      if (count < 2 || Z < 0 || Z >= this->Dims[2] || Y < 0 || Y >= this->Dims[1])
       {
-        const int q[3] = { x, y, z };
-        int Q[3];
-        bool inside = true;
-        for (int a = 0; a < 3; ++a)
+        std::fill(g, g + side, 0.0f);
+        continue;
+      }
+      std::fill(g, g + x0, 0.0f);
+      std::fill(g + x1, g + side, 0.0f);
+      const float* row = f + (z + 1) * wideStride[2] + (y + 1) * wideStride[1] + 1;
+      const int Q = axis == 1 ? Y : Z; // the row's coordinate along y or z
+      if (axis != 0 && Q > 0 && Q < count - 1)
+      {
+        for (int x = x0; x < x1; ++x) // central differences along y or z
         {
-          Q[a] = origin[a] - n + q[a];
-          inside = inside && Q[a] >= 0 && Q[a] < this->Dims[a];
+          g[x] = (row[x + s] - row[x - s]) * 0.5f;
         }
-        if (!inside || count < 2)
-        {
-          *g = 0.0f;
-          continue;
-        }
-        // Eq. 13 as confocal::VoxelGradient: central differences, one-sided on the faces.
-        const int lo = std::max(Q[axis] - 1, 0), hi = std::min(Q[axis] + 1, count - 1);
-        const std::ptrdiff_t centre =
-          (z + 1) * wideStride[2] + (y + 1) * wideStride[1] + (x + 1) * wideStride[0];
-        const float difference = f[centre + (hi - Q[axis]) * wideStride[axis]] -
-          f[centre + (lo - Q[axis]) * wideStride[axis]];
-        *g = hi - lo == 2 ? difference * 0.5f : difference;
+        continue;
+      }
+      // Eq. 13 as confocal::VoxelGradient: central differences, one-sided on the faces.
+      for (int x = x0; x < x1; ++x)
+      {
+        const int at = axis == 0 ? origin[0] - n + x : Q;
+        const int lo = std::max(at - 1, 0), hi = std::min(at + 1, count - 1);
+        const float difference = row[x + (hi - at) * s] - row[x + (lo - at) * s];
+        g[x] = hi - lo == 2 ? difference * 0.5f : difference;
       }
     }
   }

@@ -26,9 +26,15 @@
  * eye) are marked Exact: their samples are evaluated by the exact path. HanningDirectionError-
  * Bound() bounds the resulting value error; the largest bound of the bricks computed is kept.
  *
+ * Bricks are computed on demand, when a ray first reads them (Tuple, ShellTuple), so only what
+ * the rays reach is filtered: with early ray termination, far less than the volume. Threads
+ * share the bricks: the first to need one computes it under the block's lock, the others wait
+ * for it; a brick's values depend on nothing but the volume and the key, so the image is the
+ * same for any number of threads. They stay until Reset() (the caller's cache decides).
+ *
  * Memory: 4 bytes per voxel and stored channel for every brick computed (512 voxels), plus,
- * when shading, as much again per axis for the bricks that touch a shell; a pointer per block.
- * VTK-free; the caller computes bricks in parallel (distinct bricks, no shared writes).
+ * when shading, as much again per axis for the bricks that touch a shell; per block a pointer
+ * per array and two bytes of state. VTK-free.
  */
 #ifndef confocalFilteredVolume_h
 #define confocalFilteredVolume_h
@@ -40,9 +46,11 @@
 #include "confocalVoxelTraversal.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <thread>
 #include <vector>
 
 namespace confocal
@@ -113,7 +121,13 @@ public:
       shell.clear();
       shell.resize(blocks);
     }
-    this->Exact.assign(blocks, 0);
+    this->State.reset(new std::atomic<std::uint8_t>[blocks]);
+    this->Lock.reset(new std::atomic<std::uint8_t>[blocks]);
+    for (std::size_t b = 0; b < blocks; ++b)
+    {
+      this->State[b].store(0, std::memory_order_relaxed);
+      this->Lock[b].store(0, std::memory_order_relaxed);
+    }
     this->ErrorBound = 0.0;
     this->Shared = HanningKernel();
     if (directions.Parallel)
@@ -153,17 +167,26 @@ public:
   }
   static int Local(int i, int j, int k) { return (((k & 7) << 3 | (j & 7)) << 3) | (i & 7); }
 
-  /// The stored channels of voxel (i, j, k), or null when its brick has no values.
-  const float* Tuple(int i, int j, int k) const
+  /// The stored channels of voxel (i, j, k), computing its brick on first use; null when the
+  /// brick is evaluated exactly (central projection next to the eye).
+  template <typename T>
+  const float* Tuple(
+    int i, int j, int k, const VolumeView<T>& view, FilteredBrickWorkspace& workspace)
   {
-    const float* brick = this->Values[static_cast<std::size_t>(this->BlockOf(i, j, k))].get();
+    const int block = this->BlockOf(i, j, k);
+    this->Ensure(block, ValuesReady, view, workspace);
+    const float* brick = this->Values[static_cast<std::size_t>(block)].get();
     return brick ? brick + Local(i, j, k) * this->Stored : nullptr;
   }
-  /// The filtered eq. 13 gradient component `axis` of voxel (i, j, k) in the axis' shell, or
-  /// null when its brick has no shell array for the axis.
-  const float* ShellTuple(int axis, int i, int j, int k) const
+  /// The filtered eq. 13 gradient component `axis` of voxel (i, j, k) in the axis' shell,
+  /// computed on first use; null when the brick is evaluated exactly.
+  template <typename T>
+  const float* ShellTuple(
+    int axis, int i, int j, int k, const VolumeView<T>& view, FilteredBrickWorkspace& workspace)
   {
-    const float* brick = this->Shells[axis][static_cast<std::size_t>(this->BlockOf(i, j, k))].get();
+    const int block = this->BlockOf(i, j, k);
+    this->Ensure(block, static_cast<std::uint8_t>(ShellReady << axis), view, workspace);
+    const float* brick = this->Shells[axis][static_cast<std::size_t>(block)].get();
     return brick ? brick + Local(i, j, k) * this->Stored : nullptr;
   }
   /// Whether voxel (i, j, k) along `axis` is in the axis' shell (fewer than n + 1 voxels from
@@ -174,16 +197,6 @@ public:
     return index < n + 1 || index > count - 2 - n;
   }
 
-  bool HasValues(int block) const
-  {
-    return this->Values[static_cast<std::size_t>(block)] != nullptr ||
-      this->Exact[static_cast<std::size_t>(block)];
-  }
-  bool HasShell(int block, int axis) const
-  {
-    return this->Shells[axis][static_cast<std::size_t>(block)] != nullptr ||
-      this->Exact[static_cast<std::size_t>(block)];
-  }
   /// The axes whose shell the block touches (bit a), for axes of at least 2 voxels.
   std::uint8_t ShellAxes(int block) const
   {
@@ -214,7 +227,7 @@ public:
       }
     }
     return arrays * HanningBrickVoxels * static_cast<std::size_t>(this->Stored) * sizeof(float) +
-      this->Values.size() * (4 * sizeof(void*) + 1);
+      this->Values.size() * (4 * sizeof(void*) + 2);
   }
   int GetNumberOfBricks() const
   {
@@ -227,7 +240,12 @@ public:
   }
   int GetNumberOfExactBricks() const
   {
-    return static_cast<int>(std::count(this->Exact.begin(), this->Exact.end(), std::uint8_t(1)));
+    int count = 0;
+    for (std::size_t b = 0; b < this->Values.size(); ++b)
+    {
+      count += (this->State[b].load(std::memory_order_relaxed) & ExactBrick) != 0;
+    }
+    return count;
   }
   /// The largest direction error bound (HanningDirectionErrorBound) of the bricks computed: 0
   /// in parallel projection.
@@ -235,26 +253,49 @@ public:
   void MergeErrorBound(double bound) { this->ErrorBound = std::max(this->ErrorBound, bound); }
 
   /**
-   * Computes what block `block` lacks of: its values (if `values`) and its shell components for
-   * the axes in `shellAxes`. Distinct blocks may be computed concurrently.
+   * Makes sure block `block` has `bits` (ValuesReady, ShellReady << axis): the first thread to
+   * need them computes them under the block's lock, the others wait.
    */
   template <typename T>
-  void ComputeBrick(int block, const VolumeView<T>& view, bool values, std::uint8_t shellAxes,
-    FilteredBrickWorkspace& ws)
+  void Ensure(int block, std::uint8_t bits, const VolumeView<T>& view, FilteredBrickWorkspace& ws)
   {
     const std::size_t b = static_cast<std::size_t>(block);
-    values = values && !this->Values[b] && !this->Exact[b];
-    for (int a = 0; a < 3; ++a)
-    {
-      if (this->Shells[a][b] || this->Exact[b])
-      {
-        shellAxes = static_cast<std::uint8_t>(shellAxes & ~(1u << a));
-      }
-    }
-    shellAxes = static_cast<std::uint8_t>(shellAxes & this->ShellAxes(block));
-    if (!values && !shellAxes)
+    if ((this->State[b].load(std::memory_order_acquire) & bits) == bits)
     {
       return;
+    }
+    while (this->Lock[b].exchange(1, std::memory_order_acquire))
+    {
+      std::this_thread::yield();
+    }
+    const std::uint8_t have = this->State[b].load(std::memory_order_relaxed);
+    const std::uint8_t missing = static_cast<std::uint8_t>(bits & ~have);
+    if (missing)
+    {
+      const std::uint8_t done =
+        this->ComputeBrick(block, view, (missing & ValuesReady) != 0, missing >> 1, ws);
+      this->State[b].store(
+        static_cast<std::uint8_t>(have | missing | done), std::memory_order_release);
+    }
+    this->Lock[b].store(0, std::memory_order_release);
+  }
+
+  static constexpr std::uint8_t ValuesReady = 1;
+  static constexpr std::uint8_t ShellReady = 2; ///< << axis
+  static constexpr std::uint8_t ExactBrick = 16;
+
+private:
+  /// Computes the values (if `values`) and the shell components of the axes in `shellAxes`;
+  /// returns ExactBrick when the brick is to be evaluated exactly instead.
+  template <typename T>
+  std::uint8_t ComputeBrick(int block, const VolumeView<T>& view, bool values,
+    std::uint8_t shellAxes, FilteredBrickWorkspace& ws)
+  {
+    const std::size_t b = static_cast<std::size_t>(block);
+    shellAxes = static_cast<std::uint8_t>(shellAxes & this->ShellAxes(block));
+    if ((!values && !shellAxes) || (this->State[b].load(std::memory_order_relaxed) & ExactBrick))
+    {
+      return 0;
     }
     if (!ws.Configured)
     {
@@ -271,8 +312,7 @@ public:
     const int level = this->Directions.Parallel ? HanningBrick : this->Level(origin, extent);
     if (level == 0)
     {
-      this->Exact[b] = 1;
-      return;
+      return ExactBrick;
     }
     const std::size_t size = static_cast<std::size_t>(HanningBrickVoxels) * this->Stored;
     if (values)
@@ -308,9 +348,9 @@ public:
         }
       }
     }
+    return 0;
   }
 
-private:
   void BlockCoordinates(int block, int b[3]) const
   {
     b[0] = block % this->Layout.Dims[0];
@@ -491,9 +531,10 @@ private:
   bool AllStored = true;
   int Slot[MaxChannels] = {};
   HanningKernel Shared;
-  std::vector<std::unique_ptr<float[]>> Values;
-  std::vector<std::unique_ptr<float[]>> Shells[3];
-  std::vector<std::uint8_t> Exact;
+  std::vector<std::unique_ptr<float[]>> Values;       ///< per block; written under its lock
+  std::vector<std::unique_ptr<float[]>> Shells[3];    ///< per axis and block
+  std::unique_ptr<std::atomic<std::uint8_t>[]> State; ///< ValuesReady | ShellReady << a | Exact
+  std::unique_ptr<std::atomic<std::uint8_t>[]> Lock;
   double ErrorBound = 0.0;
 };
 

@@ -37,8 +37,9 @@ struct HanningContext
   double IndexToWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
   /// Parallel projection: the window of the view direction, shared by every ray (else null).
   const double* SharedWindow = nullptr;
-  /// The fast path's pre-filtered volume (null for the exact path).
-  const FilteredVolume* Fast = nullptr;
+  /// The fast path's pre-filtered volume (null for the exact path), its bricks computed as the
+  /// rays need them.
+  FilteredVolume* Fast = nullptr;
 
   /// The window of a ray of world direction `direction`: the shared one, or built in `scratch`.
   const double* Window(const Vec3& direction, std::vector<double>& scratch) const
@@ -214,30 +215,31 @@ Vec3 HanningTrilinearGradient(
 }
 
 /**
- * The fast path's reads of the pre-filtered volume. Bricks without values (central projection
- * next to the eye, or any brick the rendering did not ask for) fall back to the exact path with
- * the ray's window, built on first need; channels that are not stored are read unfiltered (the
- * ray caster stores every channel that can contribute: the others contribute nothing either
- * way).
+ * The fast path's reads of the pre-filtered volume, whose bricks are computed on first use
+ * (with the thread's workspace). Bricks evaluated exactly (central projection next to the eye)
+ * fall back to the exact path with the ray's window, built on first need; channels that are not
+ * stored are read unfiltered (the ray caster stores every channel that can contribute: the
+ * others contribute nothing either way).
  */
 template <typename T>
 class FastHanningReader
 {
 public:
   FastHanningReader(const VolumeView<T>& view, const HanningContext& context, const Vec3& direction,
-    std::vector<double>* scratch)
+    std::vector<double>* scratch, FilteredBrickWorkspace* workspace)
     : View(view)
     , Context(context)
     , Store(*context.Fast)
     , Direction(direction)
     , Scratch(scratch)
+    , Workspace(workspace)
   {
   }
 
   /// All channels of voxel P.
   void Values(const int P[3], float* values)
   {
-    const float* tuple = this->Store.Tuple(P[0], P[1], P[2]);
+    const float* tuple = this->Store.Tuple(P[0], P[1], P[2], this->View, *this->Workspace);
     if (!tuple)
     {
       HanningVoxelValues(this->View, this->Context.N, this->Window(), P, values);
@@ -262,7 +264,7 @@ public:
   /// Stored channel `slot` of voxel (i, j, k).
   float Value(int i, int j, int k, int slot, int c)
   {
-    if (const float* tuple = this->Store.Tuple(i, j, k))
+    if (const float* tuple = this->Store.Tuple(i, j, k, this->View, *this->Workspace))
     {
       return tuple[slot];
     }
@@ -281,6 +283,8 @@ public:
     {
       return VoxelGradient(this->View, P[0], P[1], P[2], c);
     }
+    const float* centre = this->Store.Tuple(P[0], P[1], P[2], this->View, *this->Workspace);
+    const int stored = this->Store.GetStoredChannels();
     Vec3 g;
     for (int a = 0; a < 3; ++a)
     {
@@ -290,7 +294,8 @@ public:
       }
       if (this->Store.InShell(a, P[a]))
       {
-        if (const float* shell = this->Store.ShellTuple(a, P[0], P[1], P[2]))
+        if (const float* shell =
+              this->Store.ShellTuple(a, P[0], P[1], P[2], this->View, *this->Workspace))
         {
           g[a] = static_cast<double>(shell[slot]);
         }
@@ -300,12 +305,21 @@ public:
         }
         continue;
       }
+      // Neighbours in the same brick are read directly, the others through their brick.
+      const int within = P[a] & (HanningBrick - 1);
+      const std::ptrdiff_t step = static_cast<std::ptrdiff_t>(a == 0 ? 1
+                                      : a == 1                       ? HanningBrick
+                                               : HanningBrick * HanningBrick) *
+        stored;
       int lo[3] = { P[0], P[1], P[2] }, hi[3] = { P[0], P[1], P[2] };
       --lo[a];
       ++hi[a];
-      const float difference =
-        this->Value(hi[0], hi[1], hi[2], slot, c) - this->Value(lo[0], lo[1], lo[2], slot, c);
-      g[a] = static_cast<double>(difference * 0.5f);
+      const float high = centre && within < HanningBrick - 1
+        ? centre[step + slot]
+        : this->Value(hi[0], hi[1], hi[2], slot, c);
+      const float low =
+        centre && within > 0 ? centre[slot - step] : this->Value(lo[0], lo[1], lo[2], slot, c);
+      g[a] = static_cast<double>((high - low) * 0.5f);
     }
     return g;
   }
@@ -318,7 +332,7 @@ public:
     {
       int ijk[3];
       CellCorner(cell, corner, ijk);
-      const float* tuple = this->Store.Tuple(ijk[0], ijk[1], ijk[2]);
+      const float* tuple = this->Store.Tuple(ijk[0], ijk[1], ijk[2], this->View, *this->Workspace);
       if (tuple && this->Store.AreAllChannelsStored())
       {
         std::copy(tuple, tuple + this->View.Channels, corners[corner]);
@@ -380,9 +394,10 @@ private:
 
   const VolumeView<T>& View;
   const HanningContext& Context;
-  const FilteredVolume& Store;
+  FilteredVolume& Store;
   Vec3 Direction;
   std::vector<double>* Scratch;
+  FilteredBrickWorkspace* Workspace;
   const double* RayWindow = nullptr;
 };
 

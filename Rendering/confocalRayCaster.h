@@ -228,98 +228,37 @@ private:
 };
 
 /**
- * What the Hanning filter's fast path must compute for one rendering (FilteredVolume): per
- * block, Values = a sample may read filtered values there, Shells = it may need the filtered
- * normals' shell components there; Channels = the channels that can contribute anywhere (the
- * others are read unfiltered: a channel that cannot contribute in any block it is sampled in
- * contributes nothing whatever its value, as the skip grid's ranges bound both the filtered and
- * the unfiltered samples). A block is sampled unless the traversal may skip it (no occupancy
- * bit; for MIP, no channel maximum above 0; without skipping every block is sampled). Reads
- * reach one block further: trilinear cells take the next point on each axis, central
- * differences the neighbours on both sides.
+ * The channels that can contribute to a rendering somewhere (bit c): a block's occupancy bit
+ * (for MIP, a channel maximum above 0) in some block; every channel without a skip grid. The
+ * Hanning fast path filters only these: a channel that cannot contribute in any block contributes
+ * nothing whatever its samples' values, as the skip grid's ranges bound both the filtered and the
+ * unfiltered samples, so it is read unfiltered.
  */
-struct FilterDemand
+inline std::uint8_t ContributingChannels(
+  const SkipGrid* skip, int blocks, const RenderSettings& settings)
 {
-  std::vector<std::uint8_t> Values;
-  std::vector<std::uint8_t> Shells;
-  std::uint8_t Channels = 0;
-};
-
-inline FilterDemand ComputeFilterDemand(
-  const SkipGrid* skip, const BlockLayout& layout, const RenderSettings& settings)
-{
-  const int* d = layout.Dims;
-  const int blocks = d[0] * d[1] * d[2];
   const int nc = settings.Channels;
-  const bool mip = settings.Mode == ProjectionMode::MaximumIntensity;
-  const bool shade = settings.Shade;
-  const bool trilinear = settings.Traversal == TraversalMethod::Trilinear;
-  FilterDemand demand;
-  std::vector<std::uint8_t> sampled(static_cast<std::size_t>(blocks), 1);
-  demand.Channels = static_cast<std::uint8_t>((1u << nc) - 1u);
-  if (skip)
+  if (!skip)
   {
-    demand.Channels = 0;
-    for (int b = 0; b < blocks; ++b)
-    {
-      std::uint8_t bits = skip->GetOccupancy(b);
-      if (mip)
-      {
-        bits = 0;
-        for (int c = 0; c < nc; ++c)
-        {
-          bits = static_cast<std::uint8_t>(bits | (skip->GetMaximum(b, c) > 0.0f ? 1u << c : 0u));
-        }
-      }
-      sampled[static_cast<std::size_t>(b)] = bits != 0;
-      demand.Channels = static_cast<std::uint8_t>(demand.Channels | bits);
-    }
+    return static_cast<std::uint8_t>((1u << nc) - 1u);
   }
-  // Dilation by the reach of the reads: offsets [lo, hi] on every axis.
-  auto dilate = [&](int lo, int hi)
+  std::uint8_t channels = 0;
+  for (int b = 0; b < blocks; ++b)
   {
-    std::vector<std::uint8_t> out(static_cast<std::size_t>(blocks), 0);
-    for (int z = 0; z < d[2]; ++z)
+    if (settings.Mode == ProjectionMode::MaximumIntensity)
     {
-      for (int y = 0; y < d[1]; ++y)
+      for (int c = 0; c < nc; ++c)
       {
-        for (int x = 0; x < d[0]; ++x)
-        {
-          const int b[3] = { x, y, z };
-          if (!sampled[static_cast<std::size_t>(layout.Index(b))])
-          {
-            continue;
-          }
-          for (int dz = lo; dz <= hi; ++dz)
-          {
-            for (int dy = lo; dy <= hi; ++dy)
-            {
-              for (int dx = lo; dx <= hi; ++dx)
-              {
-                const int o[3] = { x + dx, y + dy, z + dz };
-                if (o[0] >= 0 && o[0] < d[0] && o[1] >= 0 && o[1] < d[1] && o[2] >= 0 &&
-                  o[2] < d[2])
-                {
-                  out[static_cast<std::size_t>(layout.Index(o))] = 1;
-                }
-              }
-            }
-          }
-        }
+        channels =
+          static_cast<std::uint8_t>(channels | (skip->GetMaximum(b, c) > 0.0f ? 1u << c : 0u));
       }
     }
-    return out;
-  };
-  demand.Values = dilate(shade ? -1 : 0, shade || trilinear ? 1 : 0);
-  if (shade)
-  {
-    demand.Shells = trilinear ? dilate(0, 1) : sampled;
+    else
+    {
+      channels = static_cast<std::uint8_t>(channels | skip->GetOccupancy(b));
+    }
   }
-  else
-  {
-    demand.Shells.assign(static_cast<std::size_t>(blocks), 0);
-  }
-  return demand;
+  return channels;
 }
 
 /// What a ray gives a pixel.
@@ -343,16 +282,18 @@ struct RayContext
   double Length = 0.0;        ///< T1 - T0, world units
   double NominalLength = 1.0; ///< the length of one whole sample of the traversal
   const CompositeConstants* Composite = nullptr;
-  std::vector<float>* Record = nullptr;    ///< back-to-front samples, the thread's buffer
-  const HanningContext* Hanning = nullptr; ///< the neighbourhood filter, when on
-  std::vector<double>* Window = nullptr;   ///< the thread's buffer for a ray's Hanning window
+  std::vector<float>* Record = nullptr;     ///< back-to-front samples, the thread's buffer
+  const HanningContext* Hanning = nullptr;  ///< the neighbourhood filter, when on
+  std::vector<double>* Window = nullptr;    ///< the thread's buffer for a ray's Hanning window
+  FilteredBrickWorkspace* Bricks = nullptr; ///< the thread's workspace for the fast path's bricks
 };
 
 /// One thread's buffers, reused from ray to ray.
 struct RayScratch
 {
-  std::vector<float> Record;  ///< back-to-front samples
-  std::vector<double> Window; ///< a ray's Hanning window (central projection)
+  std::vector<float> Record;     ///< back-to-front samples
+  std::vector<double> Window;    ///< a ray's Hanning window (central projection)
+  FilteredBrickWorkspace Bricks; ///< computing the fast path's bricks
 };
 
 /**
@@ -474,7 +415,7 @@ class HanningFastVoxelEvaluator
 public:
   using Sample = VoxelSample;
   HanningFastVoxelEvaluator(const VolumeView<T>& view, const RayContext& ray)
-    : Reader(view, *ray.Hanning, ray.Direction, ray.Window)
+    : Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Bricks)
   {
   }
   void Values(const VoxelSample& s, float* values) { this->Reader.Values(s.Index, values); }
@@ -492,7 +433,7 @@ class HanningFastTrilinearEvaluator
 public:
   using Sample = PointSample;
   HanningFastTrilinearEvaluator(const VolumeView<T>& view, const RayContext& ray)
-    : Reader(view, *ray.Hanning, ray.Direction, ray.Window)
+    : Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Bricks)
   {
   }
   void Values(const PointSample& s, float* values) { this->Reader.TrilinearValues(s.Cell, values); }
@@ -1133,6 +1074,7 @@ private:
     context.Record = &scratch.Record;
     context.Hanning = this->Hanning;
     context.Window = &scratch.Window;
+    context.Bricks = &scratch.Bricks;
     const bool composite = this->Settings.Mode == ProjectionMode::BackToFront ||
       this->Settings.Mode == ProjectionMode::FrontToBack;
     for (int j = y0; j < y1; ++j)

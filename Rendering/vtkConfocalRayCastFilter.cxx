@@ -174,43 +174,12 @@ struct GridBuilder
   }
 };
 
-/// Computes the bricks [begin, end) of a list into the filtered volume.
+/// Makes the cache's filtered volume the one of this rendering: kept when its key is the same
+/// and it stores every channel that can contribute, else started again (bricks are then
+/// computed as the rays need them).
 template <typename T>
-struct BrickBuilder
-{
-  confocal::FilteredVolume& Store;
-  const confocal::VolumeView<T>& View;
-  const std::vector<int>& Blocks;
-  const confocal::FilterDemand& Demand;
-  vtkSMPThreadLocal<confocal::FilteredBrickWorkspace> Workspaces;
-
-  BrickBuilder(confocal::FilteredVolume& store, const confocal::VolumeView<T>& view,
-    const std::vector<int>& blocks, const confocal::FilterDemand& demand)
-    : Store(store)
-    , View(view)
-    , Blocks(blocks)
-    , Demand(demand)
-  {
-  }
-
-  void operator()(vtkIdType begin, vtkIdType end)
-  {
-    confocal::FilteredBrickWorkspace& ws = this->Workspaces.Local();
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      const int block = this->Blocks[static_cast<std::size_t>(i)];
-      const std::size_t b = static_cast<std::size_t>(block);
-      this->Store.ComputeBrick(block, this->View, this->Demand.Values[b] != 0,
-        this->Demand.Shells[b] ? std::uint8_t(7) : std::uint8_t(0), ws);
-    }
-  }
-};
-
-/// Brings the fast path's filtered volume up to what this rendering needs (progress [0, 1/2]);
-/// returns false when aborted (the bricks finished so far stay valid).
-template <typename T>
-bool UpdateFilteredVolume(const T* data, const confocal::VolumeView<T>& view, const Job& job,
-  const confocal::SkipGrid* skip, FilteredVolumeCache& cache, vtkConfocalRayCastFilter* filter)
+void UpdateFilteredVolume(
+  const T* data, const Job& job, const confocal::SkipGrid* skip, FilteredVolumeCache& cache)
 {
   const confocal::RenderSettings& s = job.Settings;
   FilteredVolumeKey key;
@@ -237,55 +206,19 @@ bool UpdateFilteredVolume(const T* data, const confocal::VolumeView<T>& view, co
     // Bresenham voxel clamped at a face within one): one diagonal for all.
     d.Reach = confocal::VoxelDiagonal(job.Geometry);
   }
-
+  const confocal::BlockLayout layout = confocal::FilteredVolume::LayoutOf(job.Geometry);
+  const std::uint8_t channels =
+    confocal::ContributingChannels(skip, layout.Dims[0] * layout.Dims[1] * layout.Dims[2], s);
   confocal::FilteredVolume& store = cache.Store;
-  const confocal::BlockLayout& layout =
-    skip ? skip->GetLayout() : confocal::FilteredVolume::LayoutOf(job.Geometry);
-  const confocal::FilterDemand demand = confocal::ComputeFilterDemand(skip, layout, s);
   const bool same = cache.Valid && cache.Key == key;
-  if (!same || (demand.Channels & ~store.GetStoredMask()) != 0)
+  if (!same || (channels & ~store.GetStoredMask()) != 0)
   {
     const std::uint8_t stored =
-      static_cast<std::uint8_t>(demand.Channels | (same ? store.GetStoredMask() : 0));
+      static_cast<std::uint8_t>(channels | (same ? store.GetStoredMask() : 0));
     cache.Valid = true;
     cache.Key = key;
     store.Reset(cache.Key.Geometry, s.Channels, stored, cache.Key.Directions);
   }
-
-  std::vector<int> blocks;
-  for (int b = 0; b < store.GetNumberOfBlocks(); ++b)
-  {
-    const std::size_t i = static_cast<std::size_t>(b);
-    bool missing = demand.Values[i] && !store.HasValues(b);
-    const std::uint8_t axes = demand.Shells[i] ? store.ShellAxes(b) : std::uint8_t(0);
-    for (int a = 0; a < 3 && !missing; ++a)
-    {
-      missing = (axes >> a & 1u) && !store.HasShell(b, a);
-    }
-    if (missing)
-    {
-      blocks.push_back(b);
-    }
-  }
-  if (blocks.empty())
-  {
-    return true;
-  }
-  BrickBuilder<T> builder(store, view, blocks, demand);
-  const vtkIdType count = static_cast<vtkIdType>(blocks.size());
-  constexpr vtkIdType chunks = 16; // progress and abort between chunks
-  bool completed = true;
-  for (vtkIdType chunk = 0; chunk < chunks && completed; ++chunk)
-  {
-    vtkSMPTools::For(count * chunk / chunks, count * (chunk + 1) / chunks, 1, builder);
-    filter->UpdateProgress(0.5 * static_cast<double>(chunk + 1) / chunks);
-    completed = !filter->GetAbortExecute();
-  }
-  for (const confocal::FilteredBrickWorkspace& ws : builder.Workspaces)
-  {
-    store.MergeErrorBound(ws.ErrorBound);
-  }
-  return completed;
 }
 
 /// Renders with voxels of type T; returns false when aborted.
@@ -335,7 +268,6 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
   // ray's), and for the fast path the filtered volume.
   confocal::HanningContext context;
   std::vector<double> window;
-  double progress = 0.0;
   if (hanning.Active())
   {
     context.N = hanning.N;
@@ -352,12 +284,8 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
     }
     if (hanning.Fast)
     {
-      if (!UpdateFilteredVolume(data, view, job, skipGrid, filtered, filter))
-      {
-        return false;
-      }
+      UpdateFilteredVolume(data, job, skipGrid, filtered);
       context.Fast = &filtered.Store;
-      progress = 0.5;
     }
   }
 
@@ -370,13 +298,20 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
     worker.Y0 = band * TileSize;
     worker.Y1 = std::min(worker.Y0 + TileSize, job.Target.Height);
     vtkSMPTools::For(0, worker.TilesX, 1, worker);
-    filter->UpdateProgress(progress + (1.0 - progress) * static_cast<double>(band + 1) / bands);
+    filter->UpdateProgress(static_cast<double>(band + 1) / bands);
     if (filter->GetAbortExecute())
     {
-      return false;
+      break;
     }
   }
-  return true;
+  if (context.Fast)
+  {
+    for (const confocal::RayScratch& scratch : worker.Scratch)
+    {
+      context.Fast->MergeErrorBound(scratch.Bricks.ErrorBound);
+    }
+  }
+  return !filter->GetAbortExecute();
 }
 } // namespace
 

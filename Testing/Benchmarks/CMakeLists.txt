@@ -32,3 +32,17 @@ else ()
 endif ()
 set_tests_properties(benchmark.raycast.smoke PROPERTIES LABELS benchmark SKIP_RETURN_CODE 77
   ENVIRONMENT LP_NUM_THREADS=2)
+
+# The Hanning neighbourhood filter (eq. 14-16): exact and fast paths against the unfiltered
+# rendering, and the fast path's error (docs/hanning.md).
+add_executable(BenchmarkHanning BenchmarkHanning.cxx)
+target_link_libraries(BenchmarkHanning PRIVATE benchmark::benchmark confocal_warnings
+  ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore
+  VTK::CommonDataModel VTK::RenderingCore)
+add_test(NAME benchmark.hanning.smoke COMMAND BenchmarkHanning --smoke)
+set_tests_properties(benchmark.hanning.smoke PROPERTIES LABELS benchmark)
+# Not a test: the Hanning filter's quality study (scripts/hanning-quality-study.sh).
+add_executable(HanningQualityStudy HanningQualityStudy.cxx)
+target_link_libraries(HanningQualityStudy PRIVATE confocal_warnings ConfocalDVR::IO
+  ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel
+  VTK::ImagingGeneral VTK::IOImage VTK::RenderingCore)

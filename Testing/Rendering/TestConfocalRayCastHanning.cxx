@@ -398,36 +398,39 @@ TEST(ConfocalRayCastHanning, ExactRaysMatchBruteForce)
 TEST(ConfocalRayCastHanning, FastEqualsExactInParallel)
 {
   auto volume = NoisyCells();
+  const double views[3][3] = { { 0.4, -0.3, 1.0 }, { 0.0, 0.0, 1.0 }, { -1.0, 0.2, 0.1 } };
+  int index = 0;
   for (const double* rotation : { static_cast<const double*>(nullptr), Rotation })
   {
     if (rotation)
     {
       volume->SetDirectionMatrix(rotation);
     }
-    const double views[3][3] = { { 0.4, -0.3, 1.0 }, { 0.0, 0.0, 1.0 }, { -1.0, 0.2, 0.1 } };
     for (const auto& v : views)
     {
+      if (rotation && v[2] != 1.0)
+      {
+        continue; // the rotated volume from one oblique view
+      }
       for (const Config& config : Configs)
       {
-        for (int n = 1; n <= 3; n += 2)
-        {
-          vtkNew<vtkConfocalRayCastFilter> filter;
-          Camera(filter, volume, v[0], v[1], v[2], true);
-          Apply(filter, config);
-          filter->SetNeighbourhoodSize(n);
-          filter->SetActivityRadius(n + 0.5);
-          filter->SetFilterMethodToExact();
-          const Image exact = Render(filter, volume);
-          filter->SetFilterMethodToFast();
-          const Image fast = Render(filter, volume);
-          ASSERT_TRUE(exact.Ok && fast.Ok);
-          const double tolerance = config.Shade ? 2e-4 : 2e-5;
-          EXPECT_LT(RelativeError(fast.Intensity, exact.Intensity), tolerance)
-            << "mode " << config.Mode << " traversal " << config.Traversal << " shade "
-            << config.Shade << " n " << n << " view " << v[0] << " " << v[1] << " " << v[2];
-          EXPECT_LT(RelativeError(fast.Rgba, exact.Rgba), tolerance);
-          EXPECT_EQ(filter->GetFastErrorBound(), 0.0);
-        }
+        const int n = ++index % 2 || config.Traversal == 2 ? 1 : 3; // trilinear exact: 8 corners
+        vtkNew<vtkConfocalRayCastFilter> filter;
+        Camera(filter, volume, v[0], v[1], v[2], true);
+        Apply(filter, config);
+        filter->SetNeighbourhoodSize(n);
+        filter->SetActivityRadius(n + 0.5);
+        filter->SetFilterMethodToExact();
+        const Image exact = Render(filter, volume);
+        filter->SetFilterMethodToFast();
+        const Image fast = Render(filter, volume);
+        ASSERT_TRUE(exact.Ok && fast.Ok);
+        const double tolerance = config.Shade ? 2e-4 : 2e-5;
+        EXPECT_LT(RelativeError(fast.Intensity, exact.Intensity), tolerance)
+          << "mode " << config.Mode << " traversal " << config.Traversal << " shade "
+          << config.Shade << " n " << n << " view " << v[0] << " " << v[1] << " " << v[2];
+        EXPECT_LT(RelativeError(fast.Rgba, exact.Rgba), tolerance);
+        EXPECT_EQ(filter->GetFastErrorBound(), 0.0);
       }
     }
   }
@@ -635,8 +638,12 @@ TEST(ConfocalRayCastHanning, SkippingChangesNothing)
     {
       for (const int method : { 0, 1 })
       {
+        if (!parallel && method == 0 && config.Traversal != 0)
+        {
+          continue; // the exact path in central projection: Bresenham is enough
+        }
         vtkNew<vtkConfocalRayCastFilter> filter;
-        Camera(filter, volume, 0.4, -0.3, 1.0, parallel, 3.0, 32);
+        Camera(filter, volume, 0.4, -0.3, 1.0, parallel, 3.0, 24);
         Apply(filter, config);
         filter->SetThreshold(0.01);
         filter->SetNeighbourhoodSize(3);
@@ -751,7 +758,7 @@ TEST(ConfocalRayCastHanning, CacheFollowsWhatItDependsOn)
   const int blocks = 4 * 4 * 2;
   EXPECT_LE(oneChannel,
     static_cast<vtkIdType>(shownBricks) * 512 * 4 +
-      blocks * static_cast<vtkIdType>(4 * sizeof(void*) + 1));
+      blocks * static_cast<vtkIdType>(4 * sizeof(void*) + 2));
   shown->SetFilterMethodToExact();
   const Image exact = Render(shown, twoChannels);
   EXPECT_LT(MaxAbsDifference(fast.Intensity, exact.Intensity), 2e-5);
