@@ -74,6 +74,17 @@ vtk_module_build(
   VERSION             "${PROJECT_VERSION}"
   TEST_DIRECTORY_NAME NONE)
 
+# The CMake package of the modules, for applications (find_package(ConfocalDVR)).
+include(CMakePackageConfigHelpers)
+set(confocal_package_dir "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/cmake/ConfocalDVR")
+configure_file(cmake/ConfocalDVRConfig.cmake.in "${confocal_package_dir}/ConfocalDVRConfig.cmake"
+  @ONLY)
+write_basic_package_version_file("${confocal_package_dir}/ConfocalDVRConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMinorVersion)
+install(FILES "${confocal_package_dir}/ConfocalDVRConfig.cmake"
+  "${confocal_package_dir}/ConfocalDVRConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ConfocalDVR")
+
 add_subdirectory(Examples)
 
 if (ParaView_FOUND)

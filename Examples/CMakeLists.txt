@@ -53,3 +53,6 @@ install(TARGETS confocal-compare RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 # The same comparison as a pvbatch script (ParaView's pipeline and the plugin).
 install(FILES ConfocalCompare/confocal_compare.py
   DESTINATION "${CMAKE_INSTALL_DATADIR}/ConfocalDVR/examples")
+
+# The minimal VTK application of the user guide, built with the rest.
+add_subdirectory(MinimalVTK)

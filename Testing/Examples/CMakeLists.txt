@@ -25,3 +25,9 @@ if (CONFOCAL_XVFB_RUN)
     set_tests_properties(confocal-compare.${name} PROPERTIES LABELS xvfb)
   endforeach ()
 endif ()
+
+# The user guide's minimal VTK application against confocal-render.
+add_test(NAME minimal-confocal-dvr
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_minimal_vtk.py"
+    "$<TARGET_FILE:minimal-confocal-dvr>" "$<TARGET_FILE:confocal-render>"
+    "${CONFOCAL_TEST_TEMP_DIR}/minimal")

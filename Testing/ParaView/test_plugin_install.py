@@ -7,6 +7,9 @@ there in the three documented ways, with the build tree out of the picture:
 3. PV_PLUGIN_CONFIG_FILE=<prefix>/lib/paraview-5.11/plugins/ConfocalDVR.plugins (not loaded
    at start-up): LoadDistributedPlugin("ConfocalDVR") by name.
 
+Then Examples/MinimalVTK is configured, built and run on its own with find_package(ConfocalDVR)
+against the prefix, as an application would.
+
 Each run renders the sphere phantom (MIP along z: 1 inside the disc of radius 24 voxels, 0
 outside), imports the embedded confocaldvr module, and checks in /proc/self/maps that every
 ConfocalDVR library it mapped comes from the prefix (the plugin's RUNPATH), none from the build.
@@ -91,6 +94,21 @@ for how, extra in (("auto", {"PV_PLUGIN_PATH": PLUGINS}), ("path", {}),
     for line in run.stdout.splitlines():
         if line.startswith("LIBRARIES"):
             print("     " + line)
+
+# An application built on its own against the installed package (Examples/MinimalVTK).
+example = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Examples",
+                       "MinimalVTK")
+application = os.path.join(TEMP, "minimal-build")
+shutil.rmtree(application, ignore_errors=True)
+steps = [[CMAKE, "-S", example, "-B", application, f"-DCMAKE_PREFIX_PATH={PREFIX}"],
+         [CMAKE, "--build", application],
+         [os.path.join(application, "minimal-confocal-dvr"), os.path.join(TEMP, "minimal.png")]]
+for step in steps:
+    run = subprocess.run(step, capture_output=True, text=True, timeout=300)
+    check(f"find_package(ConfocalDVR) application: {os.path.basename(step[0])} {step[1]}",
+          run.returncode == 0, (run.stdout + run.stderr)[-3000:])
+    if run.returncode != 0:
+        break
 
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
