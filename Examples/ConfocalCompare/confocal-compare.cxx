@@ -221,6 +221,8 @@ void Configure(vtkConfocalRayCastFilter* caster, const confocal::CompareOptions&
   caster->RemoveAllLights();
   caster->AddDirectionalLight(light[0], light[1], light[2], light[3]);
   caster->SetCamera(camera);
+  caster->SetNeighbourhoodSize(o.Neighbourhood);
+  caster->SetActivityRadius(o.ActivityRadius);
 }
 
 // One pseudocolour picture of an image's channels (automatic windows, default colours).
@@ -575,8 +577,10 @@ int Run(const confocal::CompareOptions& o)
       vtkNew<vtkImageExtractComponents> cleanChannel;
       cleanChannel->SetInputConnection(clean->GetOutputPort());
       cleanChannel->SetComponents(o.Channel);
+      // The truth: the clean volume rendered without the Hanning filter.
       vtkNew<vtkConfocalRayCastFilter> reference;
       Configure(reference, o, range, threshold, camera, light);
+      reference->SetNeighbourhoodSize(0);
       reference->SetInputConnection(cleanChannel->GetOutputPort());
       errors->Watch(clean);
       errors->Watch(reference);
@@ -586,6 +590,22 @@ int Run(const confocal::CompareOptions& o)
       times.emplace_back("dvr_clean_reference", Json::Number(clock.Lap()));
       truth.emplace_back("dvr_psnr_db", Json::Number(psnr));
       psnrText = "PSNR " + Fixed(psnr, 2) + " dB vs the clean volume's rendering";
+      if (o.Neighbourhood > 0)
+      {
+        // What the filter gained: the same noisy volume rendered without it.
+        vtkNew<vtkConfocalRayCastFilter> unfiltered;
+        Configure(unfiltered, o, range, threshold, camera, light);
+        unfiltered->SetNeighbourhoodSize(0);
+        unfiltered->SetInputData(channel);
+        errors->Watch(unfiltered);
+        unfiltered->Update();
+        errors->Check();
+        const double before = Psnr(unfiltered->GetOutput(), reference->GetOutput());
+        times.emplace_back("dvr_unfiltered", Json::Number(clock.Lap()));
+        truth.emplace_back("dvr_psnr_unfiltered_db", Json::Number(before));
+        psnrText = "PSNR " + Fixed(psnr, 2) + " dB with the Hanning filter, " + Fixed(before, 2) +
+          " dB without, vs the clean volume's rendering";
+      }
     }
     else
     {
@@ -617,8 +637,12 @@ int Run(const confocal::CompareOptions& o)
   canvas.DrawLabel("Volume: " + mode + ", t " + Fixed(o.Transparency, 2) + ", I0 " +
       Fixed(o.Background, 2) + (o.Shade ? ", Phong" : ""),
     w + 4, 2 * h - 2, font);
-  canvas.DrawLabel("threshold " + Fixed(threshold, 1) + ", " + Fixed(dvrTime, 2) + " s", w + 4,
-    2 * h - 4 - 2 * font, font);
+  canvas.DrawLabel("threshold " + Fixed(threshold, 1) +
+      (o.Neighbourhood > 0
+          ? ", Hanning n " + std::to_string(o.Neighbourhood) + ", r " + Fixed(o.ActivityRadius, 1)
+          : std::string()) +
+      ", " + Fixed(dvrTime, 2) + " s",
+    w + 4, 2 * h - 4 - 2 * font, font);
   canvas.DrawLabel("AIP along z", 4, h - 2, font);
   canvas.DrawLabel("MIP along z", w + 4, h - 2, font);
   confocal::WritePicture(canvas.ToImage(), o.Output);
@@ -673,7 +697,12 @@ int Run(const confocal::CompareOptions& o)
     { "value_range", Json::Array({ Json::Number(range[0]), Json::Number(range[1]) }) },
     { "transparency", Json::Number(o.Transparency) },
     { "background_intensity", Json::Number(o.Background) }, { "shade", o.Shade ? "true" : "false" },
-    { "hanning", "null" }, { "memory_bytes", Json::Number(static_cast<double>(imageBytes)) },
+    { "hanning",
+      o.Neighbourhood > 0 ? Json::Object({ { "neighbourhood", Json::Number(o.Neighbourhood) },
+                                           { "activity_radius", Json::Number(o.ActivityRadius) } },
+                              4)
+                          : "null" },
+    { "memory_bytes", Json::Number(static_cast<double>(imageBytes)) },
     { "time_s", Json::Object({ { "render", Json::Number(dvrTime) } }, 4) } };
   const std::vector<Member> report = { { "input", Json::String(input) },
     { "channel", Json::Number(o.Channel) },
@@ -718,7 +747,11 @@ int Run(const confocal::CompareOptions& o)
        << (o.Iso ? "" : " (Otsu's threshold " + Fixed(otsu, 2) + ")") << ", "
        << (o.Smooth ? std::to_string(o.Smooth) + " smoothing iterations" : "no smoothing")
        << " | threshold " << Fixed(threshold, 2) << ", t " << Fixed(o.Transparency, 2) << ", I0 "
-       << Fixed(o.Background, 2) << ", " << o.Traversal << (o.Shade ? ", Phong" : "") << " |\n"
+       << Fixed(o.Background, 2) << ", " << o.Traversal << (o.Shade ? ", Phong" : "")
+       << (o.Neighbourhood > 0 ? ", Hanning n = " + std::to_string(o.Neighbourhood) +
+                ", r = " + Fixed(o.ActivityRadius, 1)
+                               : std::string())
+       << " |\n"
        << "| time | " << Fixed(cubesTime, 3) << " s Marching Cubes"
        << (o.Smooth ? " + " + Fixed(smoothTime, 3) + " s smoothing" : "") << "; " << Fixed(frame, 4)
        << " s per frame (first " << Fixed(firstFrame, 3) << " s) | " << Fixed(dvrTime, 3)

@@ -123,19 +123,19 @@ void ParseCompareOptions(int argc, const char* const* argv, CompareOptions& o, s
     [&](const std::string& v) { o.Background = ParseInRange(v, "--ambient", 0, 1e6); });
   cli.AddFlag("--no-shade", "", "no Phong illumination in the DVR", [&] { o.Shade = false; });
   cli.AddOption("--neighbourhood", "", "N",
-    "the paper's Hanning filter of the DVR samples: cubic neighbourhood of\n"
-    "(2N+1)^3 voxels (default 0: off; needs a renderer with the filter)",
+    "the paper's Hanning filter of the DVR samples (eq. 14-16): cubic\n"
+    "neighbourhood of (2N+1)^3 voxels, 0..8 (default 0: off; the paper's 3)",
     [&](const std::string& v)
     {
       o.Neighbourhood = ParseInteger(v, "--neighbourhood");
-      if (o.Neighbourhood < 0 || o.Neighbourhood > 16)
+      if (o.Neighbourhood < 0 || o.Neighbourhood > 8)
       {
-        throw UsageError("--neighbourhood: need 0..16, got '" + v + "'");
+        throw UsageError("--neighbourhood: need 0..8, got '" + v + "'");
       }
     });
   cli.AddOption("--radius", "", "R",
     "--neighbourhood: radius of activity r_max of eq. 15, voxels (default 3)",
-    [&](const std::string& v) { o.ActivityRadius = ParseInRange(v, "--radius", 0, 1e3, true); });
+    [&](const std::string& v) { o.ActivityRadius = ParseInRange(v, "--radius", 0, 100); });
 
   cli.AddSection("Shared scene: light, Phong, camera (world coordinates in micrometres)");
   cli.AddOption("--light", "", "X,Y,Z[,I]",

@@ -36,7 +36,7 @@ struct CompareOptions
   double Transparency = 0.85;
   double Background = 0.2; // I0, normalised units
   bool Shade = true;
-  int Neighbourhood = 0;     // Hanning filter n (0: off), when the renderer has it
+  int Neighbourhood = 0;     // the Hanning filter n of eq. 14-16 (0: off)
   double ActivityRadius = 3; // Hanning r_max, voxels
 
   // The scene both share: one light, Phong's coefficients, the camera, the panel size.

@@ -80,6 +80,9 @@ def main():
     parser.add_argument("--elevation", type=float, default=-35.0)
     parser.add_argument("--zoom", type=float, default=1.0)
     parser.add_argument("--light", default=None, help="X,Y,Z[,I] (default: a headlight)")
+    parser.add_argument("--neighbourhood", type=int, default=0,
+                        help="the DVR's Hanning filter n (eq. 14-16; default 0: off)")
+    parser.add_argument("--radius", type=float, default=3.0, help="its r_max, voxels")
     args = parser.parse_args()
     width, height = (int(n) for n in args.size.split("x"))
     if args.plugin:
@@ -177,7 +180,9 @@ def main():
 
     dvr = ConfocalVolumeRendering(Input=source, Mode=4, ValueRange=[low, high],
                                   Threshold=(iso - low) / (high - low), Transparency=0.85,
-                                  BackgroundIntensity=0.2, Shade=1, Lights=light_values + [0])
+                                  BackgroundIntensity=0.2, Shade=1, Lights=light_values + [0],
+                                  NeighbourhoodSize=args.neighbourhood,
+                                  ActivityRadius=args.radius)
     confocaldvr.set_camera_from_view(dvr, surface_view)
     clock = time.perf_counter()
     dvr.UpdatePipeline()
@@ -195,7 +200,8 @@ def main():
         confocaldvr.show_image(ConfocalPseudocolor(Input=projection), view, fit=(width, height))
     label(surface_view, f"Surface: Contour, iso {iso:.1f}\n{information.GetNumberOfCells()} "
                         f"triangles")
-    label(views[1], "Volume: BtF, t 0.85\nI0 0.2, Phong")
+    label(views[1], "Volume: BtF, t 0.85\nI0 0.2, Phong" +
+          (f", Hanning n {args.neighbourhood}" if args.neighbourhood else ""))
     label(views[2], "AIP along z")
     label(views[3], "MIP along z")
     SaveScreenshot(args.output, layout, ImageResolution=[2 * width, 2 * height])
@@ -204,7 +210,7 @@ def main():
     truth = {}
     if not args.input:
         clean = ConfocalPhantom(Preset=args.phantom, Noise=0)
-        reference = ConfocalVolumeRendering(Input=clean)
+        reference = ConfocalVolumeRendering(Input=clean, NeighbourhoodSize=0)  # the truth
         for name in ("Mode", "ValueRange", "Threshold", "Transparency", "BackgroundIntensity",
                      "Shade", "Lights", "AutomaticCamera", "Position", "FocalPoint", "ViewUp",
                      "ViewAngle", "OutputSize"):
@@ -232,6 +238,8 @@ def main():
                     "memory_bytes": information.GetMemorySize() * 1024,
                     "smoothing_iterations": args.smooth},
         "dvr": {"output_size": [int(n) for n in dvr.OutputSize],
+                "hanning": {"neighbourhood": args.neighbourhood, "activity_radius": args.radius}
+                if args.neighbourhood else None,
                 "memory_bytes": dvr.GetDataInformation().GetMemorySize() * 1024},
         "camera": {"position": list(camera.GetPosition()),
                    "focal_point": list(camera.GetFocalPoint()),

@@ -14,7 +14,7 @@ add_dependencies(TestPhongSpheres phong-spheres)
 # confocal-compare (surface fitting vs DVR): VTK's OpenGL renders the surface, so an X display.
 # Three tests of test_confocal_compare.py's classes, so that CTest runs them in parallel.
 if (CONFOCAL_XVFB_RUN)
-  foreach (part IN ITEMS "otsu:Otsu" "geometry:SphereClosedForm;SameCamera"
+  foreach (part IN ITEMS "otsu:Otsu" "geometry:SphereClosedForm;SameCamera;Hanning"
                          "outputs:Outputs;ExitCodes")
     string(REPLACE ":" ";" part "${part}")
     list(POP_FRONT part name)

@@ -138,6 +138,17 @@ class SphereClosedForm(unittest.TestCase):
                         plain["ground_truth"]["surface_distance_um"]["rms"])
 
 
+class Hanning(unittest.TestCase):
+    def test_filter_reported_and_closer_to_the_clean_volume(self):
+        r = report("--phantom", "paramecium-18", "--size", "96x96", "--zoom", "1.8",
+                   "--neighbourhood", "2", "--radius", "2.5", "-o", temp("hanning.png"))
+        self.assertEqual(r["dvr"]["hanning"], {"neighbourhood": 2, "activity_radius": 2.5})
+        truth = r["ground_truth"]
+        # The paper's claim (§4): the filter removes noise, so the noisy stack's rendering comes
+        # closer to the clean volume's.
+        self.assertGreater(truth["dvr_psnr_db"], truth["dvr_psnr_unfiltered_db"] + 1.0, truth)
+
+
 class SameCamera(unittest.TestCase):
     def test_known_point_lands_on_the_same_pixel_in_both(self):
         nx, ny, nz, spacing = 24, 20, 12, (0.5, 0.5, 1.0)

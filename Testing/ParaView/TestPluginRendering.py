@@ -18,6 +18,7 @@ import numpy as np
 import tifffile
 from paraview import servermanager
 from paraview.simple import *  # noqa: F401,F403 (pvbatch's usual namespace)
+from vtkmodules.util.numpy_support import vtk_to_numpy
 
 plugin, confocal_render, temp = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(temp, exist_ok=True)
@@ -183,13 +184,52 @@ shaded.TwoSidedLighting = 0
 check("TwoSidedLighting changes the shaded image",
       np.abs(confocaldvr.fetch_image(shaded)[::-1, :, 0] - theirs).max() > 1e-3)
 
+# The Hanning filter (eq. 14-16) by brute force: every voxel the weighted mean of the
+# (2n+1)^3 voxels around it, weight 1/2 (1 + cos(pi d / r)) of the distance d from the line
+# through it along p (r in units of the smallest spacing), neighbours outside left out.
+def hanning(volume, spacing, direction, n, radius):
+    p = np.asarray(direction, dtype=np.float64) / np.linalg.norm(direction)
+    r = radius * min(spacing)
+    nz, ny, nx = volume.shape[:3]
+    padded = np.pad(volume, [(n, n), (n, n), (n, n)] + [(0, 0)] * (volume.ndim - 3),
+                    constant_values=np.nan)
+    total = np.zeros(volume.shape)
+    weights = np.zeros(volume.shape)
+    for dz in range(-n, n + 1):
+        for dy in range(-n, n + 1):
+            for dx in range(-n, n + 1):
+                offset = np.array([dx * spacing[0], dy * spacing[1], dz * spacing[2]])
+                d = np.linalg.norm(np.cross(p, offset))
+                if d >= r:
+                    continue
+                c = 0.5 * (1 + np.cos(np.pi * d / r))
+                shifted = padded[n + dz:n + dz + nz, n + dy:n + dy + ny, n + dx:n + dx + nx]
+                inside = ~np.isnan(shifted)
+                total += np.where(inside, c * np.nan_to_num(shifted), 0.0)
+                weights += np.where(inside, c, 0.0)
+    return total / weights
+
+
+line = ConfocalHanningLineFilter(Input=reader, Direction=[1, 2, -3], NeighbourhoodSize=2,
+                                 ActivityRadius=2.6, ValueRange=[0, 4095])
+line.UpdatePipeline()
+filtered = vtk_to_numpy(servermanager.Fetch(line).GetPointData().GetScalars())
+close("Hanning line filter (Direction, NeighbourhoodSize, ActivityRadius, ValueRange)",
+      filtered.reshape(NZ, NY, NX, NC), hanning(v, (DX, DX, DZ), [1, 2, -3], 2, 2.6), 2e-6)
+# The renderer's filter along its rays (here -z, parallel): the column means of the volume
+# filtered along z, for the exact and the fast method.
+along_z = hanning(v, (DX, DX, DZ), [0, 0, 1], 2, 6.5)
+for method, name in ((0, "exact"), (1, "fast")):
+    close(f"renderer's Hanning filter ({name}): AIP of the filtered volume",
+          render(Mode=3, NeighbourhoodSize=2, ActivityRadius=6.5, FilterMethod=method),
+          along_z.mean(axis=0), 2e-6)
+dvr.NeighbourhoodSize = 0
+
 # The pseudocolour filter on the volume: fixed windows, colours, a hidden channel.
 colour = ConfocalPseudocolor(Input=reader, AutoWindow=0, ChannelWindows=[100, 3000, 500, 4000],
                              ChannelColors=[1.0, 0.0, 1.0, 0.0, 1.0, 0.5])
 colour.UpdatePipeline()
 rgb = servermanager.Fetch(colour)
-from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-
 values = vtk_to_numpy(rgb.GetPointData().GetArray("RGB")).reshape(NZ, NY, NX, 3)
 raw = np.moveaxis(stack[:, :, ::-1, :].astype(np.float64), 1, -1)
 w0 = np.clip((raw[..., 0] - 100) / 2900, 0, 1)

@@ -308,6 +308,57 @@
         </Documentation>
       </DoubleVectorProperty>
 
+      <!-- The paper's neighbourhood filter (eq. 14-16, docs/hanning.md) -->
+      <IntVectorProperty name="NeighbourhoodSize" command="SetNeighbourhoodSize"
+                         number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>
+          The paper's Hanning filter (eq. 14-16): every sample becomes the mean of the
+          (2n+1)^3 voxels around it, weighted by a Hanning window of their distance from the
+          ray. n from 0 to 8; 0 (the default) turns the filter off; the paper's figures use 3.
+          It removes noise and hides low resolution, at a cost that grows with n.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ActivityRadius" command="SetActivityRadius"
+                            number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="NeighbourhoodSize" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>
+          r_max of eq. 15: neighbours at this distance from the ray or farther have weight 0.
+          In voxels, i.e. units of the smallest spacing (distances are physical, so a voxel one
+          z-slice away counts as s_z / s_min). Default 3 (the paper's).
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FilterMethod" command="SetFilterMethod" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact (every sample)"/>
+          <Entry value="1" text="Fast (the volume filtered along the view)"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="NeighbourhoodSize" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>
+          Exact: eq. 14-16 summed at every sample along its own ray (the reference, slow).
+          Fast (default): the volume is filtered once along the view direction, brick by brick
+          where rays need it, and cached; the same image in parallel projection, within
+          FastAngularTolerance of every ray's direction in central projection.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FastAngularTolerance" command="SetFastAngularTolerance"
+                            number_of_elements="1" default_values="1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.001" max="45"/>
+        <Documentation>
+          Fast filter, central projection: the largest angle (degrees) between a ray and the
+          direction its samples were filtered with. Default 1.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- Output and speed -->
       <IntVectorProperty name="ComputeDepth" command="SetComputeDepth" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
@@ -380,6 +431,12 @@
         <Property name="SpecularPower"/>
         <Property name="TwoSidedLighting"/>
         <Property name="Lights"/>
+      </PropertyGroup>
+      <PropertyGroup label="Hanning filter (eq. 14-16)">
+        <Property name="NeighbourhoodSize"/>
+        <Property name="ActivityRadius"/>
+        <Property name="FilterMethod"/>
+        <Property name="FastAngularTolerance"/>
       </PropertyGroup>
       <PropertyGroup label="Output and speed" panel_visibility="advanced">
         <Property name="ComputeDepth"/>
