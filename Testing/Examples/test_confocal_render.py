@@ -130,6 +130,35 @@ class VolumeRendering(unittest.TestCase):
                      ["--turntable", "6", "-o", temp("turn_%s.png")]):
             run(*args, expect=2)
 
+    def test_paper_presets_and_the_neighbourhood_filter(self):
+        report = json.loads(run("--preset", "fig17", "--size", "48x40", "--json", "--float",
+                                "-o", temp("fig17.tif")).stdout)
+        self.assertEqual(report["preset"], "fig17")
+        self.assertEqual(report["mode"], "btf")
+        self.assertEqual(report["hanning"], {"n": 3, "r_max": 3, "filter": "fast"})
+        self.assertEqual(report["camera"]["view_angle"], 15)
+        image = tifffile.imread(temp("fig17.tif"))
+        self.assertEqual(image.shape, (40, 48, 2))
+        self.assertTrue(np.isfinite(image).all())
+        # Options after a preset change it.
+        report = json.loads(run("--preset", "fig10-threshold20", "--threshold", "5", "--size",
+                                "16x16", "--phantom", "sphere", "--json", "-o",
+                                temp("fig10.png")).stdout)
+        self.assertEqual((report["mode"], report["traversal"], report["threshold"]),
+                         ("ftb", "exact", 5))
+        # Fast and exact filtering agree in parallel projection (the fast path's construction
+        # is exact there).
+        common = ["--phantom", "euplotes-2x27", "--mode", "aip", "--projection", "parallel",
+                  "--hanning", "2,1.5", "--size", "64x64", "--float"]
+        run(*common, "--filter", "exact", "-o", temp("hanning_exact.tif"))
+        run(*common, "--filter", "fast", "-o", temp("hanning_fast.tif"))
+        exact = tifffile.imread(temp("hanning_exact.tif"))
+        fast = tifffile.imread(temp("hanning_fast.tif"))
+        np.testing.assert_allclose(fast, exact, rtol=1e-4, atol=1e-6)
+        for args in (["--preset", "fig99"], ["--hanning", "9"], ["--hanning", "2,-1"],
+                     ["--filter", "slow"]):
+            run(*args, "-o", temp("x.png"), expect=2)
+
     def test_view_up_along_the_view_direction_is_an_error(self):
         result = run("--view-up", "0,0,1", "-o", temp("x.png"), expect=1)
         self.assertIn("view", result.stderr.lower())
