@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 // The tap loop is the filter's inner loop: with GCC on x86-64 it is also compiled for AVX2 and
@@ -65,7 +66,7 @@ double HanningDirectionErrorBound(
   {
     return 0.0;
   }
-  const double halfPi = 0.5 * Pi;
+  const double sine = std::sin(std::min(angle, 0.5 * Pi)), cosine = std::cos(angle);
   double changes = 0.0, weights = 0.0;
   for (int k = -n; k <= n; ++k)
   {
@@ -76,18 +77,19 @@ double HanningDirectionErrorBound(
         double v[3];
         IndexToWorld(m, i, j, k, v);
         const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        const double d = HanningDistance(u, m, i, j, k);
+        const double d = std::min(HanningDistance(u, m, i, j, k), length);
         const double c = HanningWeight(d, radius);
         weights += c;
-        if (length == 0.0)
+        // d = |v| sin(a), a the angle between v and the line in [0, pi/2]; turning the line by
+        // at most `angle` keeps a within [a - angle, a + angle], and the window is monotone in
+        // d: the extreme distances are |v| sin(a -+ angle), clamped to [0, |v|].
+        const double along = std::sqrt(std::max(length * length - d * d, 0.0)); // |v| cos(a)
+        const double nearest = d <= length * sine ? 0.0 : d * cosine - along * sine;
+        const double farthest = along * cosine <= d * sine ? length : d * cosine + along * sine;
+        if (nearest >= radius)
         {
-          continue;
+          continue; // no weight for any direction
         }
-        // d = |v| sin(a) with a the angle between v and the line; turning the line by at most
-        // `angle` keeps a within [a - angle, a + angle], and the window is monotone in d.
-        const double a = std::asin(std::min(d / length, 1.0));
-        const double nearest = length * std::sin(std::max(a - angle, 0.0));
-        const double farthest = length * std::sin(std::min(a + angle, halfPi));
         changes +=
           std::max(HanningWeight(nearest, radius) - c, c - HanningWeight(farthest, radius));
       }
@@ -166,6 +168,14 @@ void HanningKernel::Build(int n, const double* window)
 }
 
 //------------------------------------------------------------------------------
+// The sums of a whole 8 x 8 plane of a brick at once: eight rows of eight voxels, one lane of
+// eight floats per row, every tap's weight loaded once for the eight rows. Each voxel still
+// adds the taps in the kernel's order, one IEEE multiplication and addition each, so the bits
+// do not depend on the vector width (GCC's vector extensions; plain loops elsewhere).
+#if defined(__GNUC__)
+typedef float HanningLane __attribute__((vector_size(4 * HanningBrick)));
+#endif
+
 CONFOCAL_HANNING_CLONES
 void HanningAccumulate(
   const HanningKernel& kernel, const float* s, const int b0[3], const int b1[3], float* out)
@@ -178,26 +188,39 @@ void HanningAccumulate(
   const float* w = kernel.W.data();
   for (int z = b0[2]; z < b1[2]; ++z)
   {
-    for (int y = b0[1]; y < b1[1]; ++y)
+#if defined(__GNUC__)
+    HanningLane a[HanningBrick] = {};
+#else
+    float a[HanningBrick][HanningBrick] = {};
+#endif
+    for (std::size_t r = 0; r < rowCount; ++r)
     {
-      float a[HanningBrick] = {};
-      for (std::size_t r = 0; r < rowCount; ++r)
+      const float* row = s + ((z + n + rows[r].Dz) * side + (n + rows[r].Dy)) * side + n;
+      for (int t = rows[r].Begin; t < rows[r].End; ++t)
       {
-        const float* row = s + ((z + n + rows[r].Dz) * side + (y + n + rows[r].Dy)) * side + n;
-        for (int t = rows[r].Begin; t < rows[r].End; ++t)
+        const float wt = w[t];
+        const float* q = row + dx[t];
+        for (int y = 0; y < HanningBrick; ++y, q += side)
         {
-          const float wt = w[t];
-          const float* q = row + dx[t];
+#if defined(__GNUC__)
+          HanningLane v;
+          std::memcpy(&v, q, sizeof(v));
+          a[y] += wt * v;
+#else
           for (int x = 0; x < HanningBrick; ++x)
           {
-            a[x] += wt * q[x];
+            a[y][x] += wt * q[x];
           }
+#endif
         }
       }
+    }
+    for (int y = b0[1]; y < b1[1]; ++y)
+    {
       float* o = out + (z * HanningBrick + y) * HanningBrick;
       for (int x = b0[0]; x < b1[0]; ++x)
       {
-        o[x] = a[x];
+        o[x] = a[y][x];
       }
     }
   }

@@ -32,6 +32,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace confocal
@@ -202,6 +203,16 @@ public:
     const int* dims = volume.Dims;
     const int x0 = std::min(std::max(-lower[0], 0), side);
     const int x1 = std::max(std::min(dims[0] - lower[0], side), x0);
+    // 8-bit voxels: the map of all 256 values once (the same floats, fewer operations).
+    constexpr bool bytes = sizeof(T) == 1 && std::is_integral<T>::value;
+    float table[bytes ? 256 : 1];
+    if constexpr (bytes)
+    {
+      for (int v = 0; v < 256; ++v)
+      {
+        table[v] = map(static_cast<float>(static_cast<T>(v)));
+      }
+    }
     for (int z = 0; z < side; ++z)
     {
       const int Z = lower[2] + z;
@@ -218,7 +229,14 @@ public:
         std::fill(o, o + x0, 0.0f);
         for (int x = x0; x < x1; ++x)
         {
-          o[x] = map(static_cast<float>(row[(lower[0] + x) * volume.Inc[0]]));
+          if constexpr (bytes)
+          {
+            o[x] = table[static_cast<unsigned char>(row[(lower[0] + x) * volume.Inc[0]])];
+          }
+          else
+          {
+            o[x] = map(static_cast<float>(row[(lower[0] + x) * volume.Inc[0]]));
+          }
         }
         std::fill(o + x1, o + side, 0.0f);
       }

@@ -18,13 +18,14 @@
  * ("shell" arrays), only when shading and only for the bricks that touch the shell.
  *
  * In central projection the direction of the ray through a point x is (x - eye) / |x - eye|, up
- * to how far from the voxel's centre the ray passes (Reach). Each brick is filtered with the
- * direction from the eye to its centre, or split into 4^3 or 2^3 sub-bricks with their own
- * directions, whichever first keeps the angle between any ray sampling the brick and its
- * direction below Tolerance: asin((rho + Reach) / D) <= Tolerance with rho the sub-brick's
- * half-diagonal and D its distance from the eye. Bricks for which even 2^3 fails (next to the
- * eye) are marked Exact: their samples are evaluated by the exact path. HanningDirectionError-
- * Bound() bounds the resulting value error; the largest bound of the bricks computed is kept.
+ * to how far from the voxel's centre the ray passes (Reach). A box of voxels can be filtered
+ * with the direction from the eye to its centre when the angle between any ray sampling it and
+ * that direction stays below Tolerance: asin((rho + Reach) / D) <= Tolerance with rho the box's
+ * half-diagonal and D its distance from the eye. Each brick takes the kernel of the largest
+ * aligned group of 8^3, 4^3, 2^3 bricks (or of itself) that passes, else is split into 4^3 or
+ * 2^3 sub-bricks with their own kernels; bricks for which even 2^3 fails (next to the eye) are
+ * marked Exact: their samples are evaluated by the exact path. HanningDirectionErrorBound()
+ * bounds the resulting value error; the largest bound of the kernels built is kept.
  *
  * Bricks are computed on demand, when a ray first reads them (Tuple, ShellTuple), so only what
  * the rays reach is filtered: with early ray termination, far less than the volume. Threads
@@ -89,7 +90,8 @@ struct FilteredBrickWorkspace
   HanningKernel Kernel;
   float Sums[HanningBrickVoxels];
   float Scratch[HanningBrickVoxels];
-  double ErrorBound = 0.0; ///< the largest bound of the sub-bricks this thread computed
+  double ErrorBound = 0.0;       ///< the largest bound of the kernels this thread built
+  int Group[4] = { 0, 0, 0, 0 }; ///< central projection: Kernel's group (size, first voxel)
 };
 
 class FilteredVolume
@@ -309,7 +311,11 @@ private:
       origin[a] = bc[a] * HanningBrick;
       extent[a] = std::min(HanningBrick, this->Geometry.Dims[a] - origin[a]);
     }
-    const int level = this->Directions.Parallel ? HanningBrick : this->Level(origin, extent);
+    // One kernel for the brick (the view direction, or the one of its group of bricks), or
+    // sub-bricks with their own, or the exact path.
+    const HanningKernel* whole =
+      this->Directions.Parallel ? &this->Shared : this->GroupKernel(bc, ws);
+    const int level = whole ? HanningBrick : this->Level(origin, extent);
     if (level == 0)
     {
       return ExactBrick;
@@ -342,8 +348,7 @@ private:
           const int b0[3] = { sx, sy, sz };
           const int b1[3] = { std::min(sx + level, extent[0]), std::min(sy + level, extent[1]),
             std::min(sz + level, extent[2]) };
-          const HanningKernel& kernel =
-            this->Directions.Parallel ? this->Shared : this->SubBrickKernel(origin, b0, b1, ws);
+          const HanningKernel& kernel = whole ? *whole : this->SubBrickKernel(origin, b0, b1, ws);
           this->ComputeBox(source, view, kernel, origin, b0, b1, values, shellAxes, block, ws);
         }
       }
@@ -420,6 +425,53 @@ private:
     return angle <= this->Directions.Tolerance;
   }
 
+  /**
+   * Central projection: the kernel of the largest group of 8^3, 4^3, 2^3 bricks or of the brick
+   * alone, aligned on multiples of its size, within the tolerance of every ray through it (the
+   * direction from the eye to the group's centre); null when even the brick is too close to the
+   * eye. The thread keeps the last group's kernel: neighbouring bricks share it.
+   */
+  const HanningKernel* GroupKernel(const int brick[3], FilteredBrickWorkspace& ws) const
+  {
+    for (int g = HanningBrick; g >= 1; g /= 2)
+    {
+      int first[3], extent[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        first[a] = brick[a] / g * g * HanningBrick;
+        extent[a] = std::min(g * HanningBrick, this->Geometry.Dims[a] - first[a]);
+      }
+      const int zero[3] = { 0, 0, 0 };
+      Vec3 centre;
+      double angle;
+      if (!this->SubBrickAngle(first, zero, extent, centre, angle))
+      {
+        continue;
+      }
+      const int key[4] = { g, first[0], first[1], first[2] };
+      if (!std::equal(key, key + 4, ws.Group))
+      {
+        this->BuildKernel(centre, angle, ws);
+        std::copy(key, key + 4, ws.Group);
+      }
+      return &ws.Kernel;
+    }
+    return nullptr;
+  }
+
+  /// The kernel of the direction from the eye to `centre`, and its error bound.
+  void BuildKernel(const Vec3& centre, double angle, FilteredBrickWorkspace& ws) const
+  {
+    const Vec3 u = Normalized(centre - this->Directions.Eye);
+    const int n = this->Directions.N, side = 2 * n + 1;
+    ws.Window.resize(static_cast<std::size_t>(side * side * side));
+    HanningWindow(n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, ws.Window.data());
+    ws.Kernel.Build(n, ws.Window.data());
+    ws.ErrorBound = std::max(ws.ErrorBound,
+      HanningDirectionErrorBound(
+        n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, angle));
+  }
+
   /// Central projection: the sub-brick size (8, 4 or 2) of the brick, 0 if it must be exact.
   int Level(const int origin[3], const int extent[3]) const
   {
@@ -455,14 +507,8 @@ private:
     Vec3 centre;
     double angle = 0.0;
     this->SubBrickAngle(origin, b0, b1, centre, angle);
-    const Vec3 u = Normalized(centre - this->Directions.Eye);
-    const int n = this->Directions.N, side = 2 * n + 1;
-    ws.Window.resize(static_cast<std::size_t>(side * side * side));
-    HanningWindow(n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, ws.Window.data());
-    ws.Kernel.Build(n, ws.Window.data());
-    ws.ErrorBound = std::max(ws.ErrorBound,
-      HanningDirectionErrorBound(
-        n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, angle));
+    this->BuildKernel(centre, angle, ws);
+    ws.Group[0] = 0; // the thread's kernel is no longer a group's
     return ws.Kernel;
   }
 

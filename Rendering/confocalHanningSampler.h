@@ -247,7 +247,10 @@ public:
     }
     if (this->Store.AreAllChannelsStored())
     {
-      std::copy(tuple, tuple + this->View.Channels, values);
+      for (int c = 0; c < this->View.Channels; ++c)
+      {
+        values[c] = tuple[c];
+      }
       return;
     }
     VoxelValues(this->View, P, values);
@@ -335,7 +338,10 @@ public:
       const float* tuple = this->Store.Tuple(ijk[0], ijk[1], ijk[2], this->View, *this->Workspace);
       if (tuple && this->Store.AreAllChannelsStored())
       {
-        std::copy(tuple, tuple + this->View.Channels, corners[corner]);
+        for (int c = 0; c < this->View.Channels; ++c)
+        {
+          corners[corner][c] = tuple[c];
+        }
       }
       else
       {

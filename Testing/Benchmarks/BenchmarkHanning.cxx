@@ -14,7 +14,8 @@
 // Bresenham traversal, view angle 15 degrees, an oblique view (azimuth 30, elevation 35).
 // Run:
 //   build/hanning/bin/BenchmarkHanning [--presets=paramecium-18,euplotes-2x27] [--sizes=1,2,3]
-//     [--image=512] [--repetitions=3] [--projections=parallel,central] [--smoke]
+//     [--image=512] [--repetitions=3] [--exact-repetitions=1] [--projections=parallel,central]
+//     [--smoke]
 //     [--write-images=<directory>] [google-benchmark flags]
 // --write-images writes every image's Intensity as raw float32 (W x H x channels, bottom row
 // first), named after the benchmark with '/' replaced by '_'.
@@ -53,6 +54,7 @@ struct Options
   std::vector<std::string> Projections = { "parallel", "central" };
   int Image = 512;
   int Repetitions = 3;
+  int ExactRepetitions = 1;   ///< the exact path is slow: fewer repetitions
   std::string ImageDirectory; ///< where to write the images as raw float32 (empty: nowhere)
 };
 
@@ -249,6 +251,10 @@ int main(int argc, char** argv)
     {
       options.Repetitions = std::max(1, std::stoi(v4));
     }
+    else if (const char* v6 = value("--exact-repetitions="))
+    {
+      options.ExactRepetitions = std::max(1, std::stoi(v6));
+    }
     else if (const char* v5 = value("--write-images="))
     {
       options.ImageDirectory = v5;
@@ -290,12 +296,13 @@ int main(int argc, char** argv)
   {
     auto add = [&](int n, Variant v)
     {
+      const int repetitions = v == Variant::Exact ? options.ExactRepetitions : options.Repetitions;
       benchmark::RegisterBenchmark(Key(scene, n, v).c_str(), Render, &scene, n, v)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->Iterations(1)
-        ->Repetitions(options.Repetitions)
-        ->ReportAggregatesOnly(options.Repetitions > 1);
+        ->Repetitions(repetitions)
+        ->ReportAggregatesOnly(repetitions > 1);
     };
     add(0, Variant::Plain);
     for (int n : options.Sizes)
@@ -323,7 +330,8 @@ int main(int argc, char** argv)
   auto& seconds = reporter.Seconds;
   std::cout << "\nvtkSMPTools backend " << backend << ", "
             << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads; " << options.Image << " x "
-            << options.Image << " pixels; medians of " << options.Repetitions << "\n"
+            << options.Image << " pixels; medians of " << options.Repetitions
+            << " (Exact: " << options.ExactRepetitions << ")\n"
             << "times in seconds, (ratio to the unfiltered rendering); error of Fast against "
                "Exact: RMS relative to the RMS of Exact, max relative to the max of Exact\n\n"
             << "| preset | projection | n | unfiltered | Exact | Fast (filtering + rendering) "

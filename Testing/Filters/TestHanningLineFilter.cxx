@@ -225,6 +225,65 @@ TEST(HanningKernel, SeparableOnlyAlongTheLine)
   EXPECT_NEAR(kernel.InteriorWeightSum, total, 1e-5 * total);
 }
 
+// The direction error bound holds: for lines p turned from u by up to the angle, and values
+// chosen to make F_u - F_p as large as possible (1 where u weighs more, 0 elsewhere, and the
+// reverse), |F_u - F_p| stays below the bound; and the bound is not vacuous for small angles.
+TEST(HanningKernel, DirectionErrorBoundHolds)
+{
+  std::mt19937 random(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double spacing[3] = { 0.4, 0.4, 1.2 };
+  double m[3][3];
+  Matrix(spacing, Rotation, m);
+  for (int trial = 0; trial < 60; ++trial)
+  {
+    const int n = 1 + trial % 3;
+    const double radius = (1.0 + n) * 0.4;
+    const double angle = (trial % 4 + 1) * 0.01; // radians
+    double a[3] = { u(random), u(random), u(random) };
+    const double bound = confocal::HanningDirectionErrorBound(n, radius, a, m, angle);
+    EXPECT_LT(bound, 1.0);
+    const int side = 2 * n + 1;
+    std::vector<double> wu(static_cast<std::size_t>(side * side * side)), wp(wu.size());
+    confocal::HanningWindow(n, radius, a, m, wu.data());
+    // p: a turned by `angle` (or less) about an axis perpendicular to it.
+    double axis[3] = { u(random), u(random), u(random) };
+    const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    double dot = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      a[r] /= la;
+      dot += axis[r] * a[r];
+    }
+    double ln = 0.0;
+    for (double& x : axis)
+    {
+      x -= dot * a[&x - axis];
+      ln += x * x;
+    }
+    const double turn = angle * (trial % 2 ? 1.0 : 0.5);
+    double p[3];
+    for (int r = 0; r < 3; ++r)
+    {
+      p[r] = std::cos(turn) * a[r] + std::sin(turn) * axis[r] / std::sqrt(ln);
+    }
+    confocal::HanningWindow(n, radius, p, m, wp.data());
+    for (const double sign : { 1.0, -1.0 })
+    {
+      double su = 0.0, sp = 0.0, fu = 0.0, fp = 0.0;
+      for (std::size_t o = 0; o < wu.size(); ++o)
+      {
+        const double f = sign * (wu[o] - wp[o]) > 0.0 ? 1.0 : 0.0;
+        su += wu[o];
+        sp += wp[o];
+        fu += wu[o] * f;
+        fp += wp[o] * f;
+      }
+      EXPECT_LE(std::abs(fu / su - fp / sp), bound + 1e-12) << "trial " << trial;
+    }
+  }
+}
+
 // Every voxel of small volumes (so every border case) against the brute force: raw and
 // normalised values, anisotropic spacing, a rotated direction matrix, separable and oblique
 // directions, n = 1, 2, 3, two channels.
