@@ -131,7 +131,7 @@ def main():
         AssignViewToLayout(view=view, layout=layout, hint=cell)
         views.append(view)
     for view in views:
-        view.ViewSize = [width, height]
+        view.ViewSize = [width, height]  # the layout's size is its views': 2 width x 2 height
         view.OrientationAxesVisibility = 0
         view.UseColorPaletteForBackground = 0
         view.Background = [0.0, 0.0, 0.0]
@@ -204,7 +204,7 @@ def main():
           (f", Hanning n {args.neighbourhood}" if args.neighbourhood else ""))
     label(views[2], "AIP along z")
     label(views[3], "MIP along z")
-    SaveScreenshot(args.output, layout, ImageResolution=[2 * width, 2 * height])
+    SaveScreenshot(args.output, layout)
 
     # Ground truth on the phantom.
     truth = {}
