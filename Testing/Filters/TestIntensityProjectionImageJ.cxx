@@ -2,6 +2,8 @@
 // TIFF, run headless under xvfb-run.
 #include "vtkIntensityProjectionFilter.h"
 
+#include "ProjectionTestVolumes.h"
+
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -21,31 +23,7 @@
 
 namespace
 {
-// A deterministic pseudo-random volume with sparse bright voxels and many zeros, so that FIP
-// and thresholds have something to find.
-vtkSmartPointer<vtkImageData> MakeVolume(int type, int nx, int ny, int nz, int components)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetExtent(2, 2 + nx - 1, -1, -1 + ny - 1, 5, 5 + nz - 1); // a non-zero extent origin
-  image->SetSpacing(0.5, 0.25, 2.0);
-  image->SetOrigin(10, 20, 30);
-  image->AllocateScalars(type, components);
-  vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  std::uint64_t state = 12345;
-  const double maxValue = type == VTK_UNSIGNED_CHAR ? 255 : 4095;
-  for (vtkIdType i = 0; i < scalars->GetNumberOfValues(); ++i)
-  {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    const double u = static_cast<double>(state >> 11) / 9007199254740992.0;
-    double value = u < 0.6 ? 0.0 : std::floor((u - 0.6) / 0.4 * maxValue);
-    if (type == VTK_FLOAT)
-    {
-      value = u < 0.6 ? 0.0 : (u - 0.6) * 3.7;
-    }
-    scalars->SetVariantValue(i, value);
-  }
-  return image;
-}
+using confocal_test::MakeVolume;
 
 // ImageJ 1.53t's Image > Stacks > Z Project on the same TIFF: max, average and sum.
 TEST(IntensityProjection, AgreesWithImageJZProject)
