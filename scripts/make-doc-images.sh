@@ -4,7 +4,7 @@
 #   scripts/make-doc-images.sh            # with build/release (scripts/build.sh if missing)
 #   BUILD=build/plugin scripts/make-doc-images.sh
 # Needs the ParaView SDK build (the plugin, for the ParaView pictures), xvfb-run (OpenGL and
-# pvbatch) and Debian's python3 with PIL (labels and side-by-side panels). About two minutes on
+# pvbatch) and Debian's python3 with PIL (labels and side-by-side panels). Two to four minutes on
 # two cores, most of it the tobacco-100 phantom of the preset pictures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
