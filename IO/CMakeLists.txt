@@ -6,12 +6,14 @@ set(classes
   vtkConfocalStackWriter)
 
 # The stack layout every producer writes, and the VTK-free kernels the reader and writer use:
-# the TIFF directory walker, ImageJ and OME-XML metadata, units, file series, page placement.
+# the TIFF directory walker, ImageJ and OME-XML metadata, units, file series, page placement,
+# memory checks before large allocations.
 set(nowrap_classes
   vtkConfocalStackMetadata
   vtkConfocalThreads
   confocalFileSeries
   confocalImageJ
+  confocalMemory
   confocalOmeXml
   confocalStackLayout
   confocalTiffStructure

@@ -403,6 +403,15 @@ std::string MapOmePlanes(
   {
     return "OME-XML: invalid sizes (" + sizes.str() + ")";
   }
+  // Every plane is a page of its own: more planes than pages is an error, found before the
+  // tables of planes are allocated (SizeZ=SizeT=10000 would take 800 MB).
+  if (planes > pageCount)
+  {
+    std::ostringstream msg;
+    msg << "OME-XML describes " << planes << " planes (" << sizes.str() << ") but the file has "
+        << pageCount << (pageCount == 1 ? " page" : " pages");
+    return msg.str();
+  }
 
   // Strides of c, z, t in the plane order of DimensionOrder (its letters 3..5, fastest first).
   int stride[3] = { 0, 0, 0 }; // c, z, t

@@ -426,8 +426,10 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
     }
     const int C = ij.Channels > 0 ? ij.Channels : 1;
     const int T = ij.Frames > 0 ? ij.Frames : 1;
-    const int Z = ij.Slices > 0 ? ij.Slices : images / (C * T);
-    if (static_cast<long long>(C) * Z * T == images)
+    // C and T are at most 10^8 each: their product needs 64 bits.
+    const long long CT = static_cast<long long>(C) * T;
+    const int Z = ij.Slices > 0 ? ij.Slices : static_cast<int>(images / CT);
+    if (CT * Z == images)
     {
       layout.PageChannels = C;
       layout.Slices = Z;
@@ -522,7 +524,20 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
   }
 
   // Voxel size and significant bits.
-  const Calibration cal = Calibrate(page0, ij, ome, true);
+  Calibration cal = Calibrate(page0, ij, ome, true);
+  // A resolution of 1e-300 pixels per unit, or spacing=1e308 in metres, is no voxel size: say
+  // so and read the stack uncalibrated rather than pass infinities on.
+  const bool usable = std::all_of(cal.Spacing, cal.Spacing + 3,
+    [](double d) { return std::isfinite(d) && d >= 1e-6 && d <= 1e9; });
+  if (!usable)
+  {
+    std::ostringstream msg;
+    msg << "the voxel size from " << cal.Source << " (" << cal.Spacing[0] << ", " << cal.Spacing[1]
+        << ", " << cal.Spacing[2]
+        << " um) is not a length in [1e-6, 1e9] um; the stack is read uncalibrated";
+    layout.Warnings.push_back(msg.str());
+    cal = Calibration();
+  }
   for (int i = 0; i < 3; ++i)
   {
     layout.Spacing[i] = cal.Spacing[i];

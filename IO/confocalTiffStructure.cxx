@@ -1,12 +1,16 @@
 #include "confocalTiffStructure.h"
 
+#include "confocalMemory.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <sys/stat.h>
 
 namespace confocal
 {
@@ -24,12 +28,15 @@ enum Tag : std::uint16_t
   ImageDescriptionTag = 270,
   StripOffsets = 273,
   SamplesPerPixelTag = 277,
+  RowsPerStripTag = 278,
   StripByteCounts = 279,
   XResolutionTag = 282,
   YResolutionTag = 283,
   PlanarConfigurationTag = 284,
   ResolutionUnitTag = 296,
   SoftwareTag = 305,
+  TileWidthTag = 322,
+  TileLengthTag = 323,
   TileOffsets = 324,
   TileByteCounts = 325,
   ExtraSamplesTag = 338,
@@ -40,6 +47,10 @@ enum Tag : std::uint16_t
 
 constexpr std::size_t MaximumPages = 1000000;
 constexpr std::uint64_t MaximumEntries = 100000;
+// VTK extents are ints: a page may be at most this many pixels across or down.
+constexpr std::uint32_t MaximumSide = 2147483647u;
+// A decoded tile larger than this is refused (OpenImageIO and libtiff allocate one whole).
+constexpr std::uint64_t MaximumTileBytes = 1ULL << 28;
 
 std::size_t TypeSize(std::uint16_t type)
 {
@@ -85,6 +96,11 @@ public:
   std::ifstream Stream;
   std::uint64_t Size = 0;
   bool BigEndian = false;
+  /// Bytes the walker may still read. Directories and their value arrays of a real file lie in
+  /// the file once each; a hostile one makes many directories share (or overlap) large arrays,
+  /// which would take time quadratic in its size. Set from the file size; see ReadTiffStructure.
+  std::uint64_t Budget = 0;
+  bool OverBudget = false;
 
   bool Read(std::uint64_t offset, void* buffer, std::uint64_t count)
   {
@@ -92,6 +108,12 @@ public:
     {
       return false;
     }
+    if (count > this->Budget)
+    {
+      this->OverBudget = true;
+      return false;
+    }
+    this->Budget -= count;
     this->Stream.clear();
     this->Stream.seekg(static_cast<std::streamoff>(offset));
     this->Stream.read(static_cast<char*>(buffer), static_cast<std::streamsize>(count));
@@ -235,6 +257,11 @@ std::string Ordinal(std::size_t page)
 
 bool HasTiffSignature(const std::string& path)
 {
+  struct stat s;
+  if (::stat(path.c_str(), &s) != 0 || !S_ISREG(s.st_mode))
+  {
+    return false; // a FIFO would block the open
+  }
   std::ifstream in(path, std::ios::binary);
   unsigned char b[4] = { 0, 0, 0, 0 };
   if (!in.read(reinterpret_cast<char*>(b), 4))
@@ -249,15 +276,42 @@ bool HasTiffSignature(const std::string& path)
 std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
 {
   structure = TiffStructure();
-  FileReader f;
-  f.Stream.open(path, std::ios::binary);
-  if (!f.Stream)
+  // Only regular files: a directory "opens" and reads as garbage, a FIFO blocks the open, a
+  // device has no size.
+  struct stat status;
+  if (::stat(path.c_str(), &status) != 0)
   {
     return "cannot open the file (" + std::string(std::strerror(errno)) + ")";
   }
+  if (S_ISDIR(status.st_mode))
+  {
+    return "it is a directory, not a TIFF file";
+  }
+  if (!S_ISREG(status.st_mode))
+  {
+    return std::string("it is not a regular file (") +
+      (S_ISFIFO(status.st_mode)      ? "a FIFO"
+          : S_ISSOCK(status.st_mode) ? "a socket"
+                                     : "a device") +
+      "), not a TIFF file";
+  }
+  FileReader f;
+  errno = 0;
+  f.Stream.open(path, std::ios::binary);
+  if (!f.Stream)
+  {
+    return "cannot open the file (" + std::string(errno ? std::strerror(errno) : "unknown reason") +
+      ")";
+  }
   f.Stream.seekg(0, std::ios::end);
-  f.Size = static_cast<std::uint64_t>(f.Stream.tellg());
+  const std::streamoff fileSize = f.Stream.tellg();
+  if (fileSize < 0)
+  {
+    return "cannot read the file (its size is unknown)";
+  }
+  f.Size = static_cast<std::uint64_t>(fileSize);
   structure.FileSize = f.Size;
+  f.Budget = 4 * f.Size + (16u << 20);
 
   std::uint8_t header[16] = {};
   if (f.Size < 8 || !f.Read(0, header, std::min<std::uint64_t>(16, f.Size)))
@@ -347,6 +401,7 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
     page.DirectoryOffset = next;
     const bool first = index == 0;
     std::vector<std::uint64_t> offsets, counts;
+    std::uint64_t tileWidth = 0, tileLength = 0;
     Entry ijCounts, ijData;
     bool haveIJCounts = false, haveIJData = false;
     bool bad = false;
@@ -438,6 +493,12 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
         case TileByteCounts:
           bad = !f.Values(e, counts);
           break;
+        case TileWidthTag:
+          bad = !f.First(e, tileWidth);
+          break;
+        case TileLengthTag:
+          bad = !f.First(e, tileLength);
+          break;
         case ImageDescriptionTag:
           if (first)
           {
@@ -466,6 +527,12 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
         badTag = std::to_string(e.Tag);
       }
     }
+    if (f.OverBudget)
+    {
+      return Ordinal(index) +
+        ": the directories reference more data than the file holds (they share or overlap " +
+        "their entries): the file is corrupt";
+    }
     if (bad)
     {
       return Ordinal(index) + ": tag " + badTag +
@@ -489,6 +556,33 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
     {
       return Ordinal(index) + " has no image size (ImageWidth/ImageLength missing or 0)";
     }
+    if (page.Width > MaximumSide || page.Height > MaximumSide)
+    {
+      return Ordinal(index) + " is " + std::to_string(page.Width) + "x" +
+        std::to_string(page.Height) + " pixels: more than " + std::to_string(MaximumSide) +
+        " across or down is not supported";
+    }
+    if (page.SamplesPerPixel == 0)
+    {
+      return Ordinal(index) + " has 0 samples per pixel";
+    }
+    if (page.Tiled)
+    {
+      std::uint64_t tileBytes = 0;
+      if (tileWidth == 0 || tileLength == 0)
+      {
+        return Ordinal(index) + " has tiles but no tile size (TileWidth/TileLength missing or 0)";
+      }
+      if (!CheckedProduct({ tileWidth, tileLength, page.SamplesPerPixel,
+                            std::max<std::uint64_t>(page.BitsPerSample, 1) },
+            tileBytes) ||
+        tileBytes / 8 > MaximumTileBytes)
+      {
+        return Ordinal(index) + "'s tiles are " + std::to_string(tileWidth) + "x" +
+          std::to_string(tileLength) + " pixels: larger than " + FormatBytes(MaximumTileBytes) +
+          " decoded is not supported";
+      }
+    }
     if (offsets.empty())
     {
       return Ordinal(index) + " has no strip or tile offsets";
@@ -499,18 +593,58 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
         (page.Tiled ? " tiles" : " strips");
     }
     page.DataBlocks = offsets.size();
+    std::uint64_t dataBytes = 0;
+    bool wraps = false;
     for (std::size_t b = 0; b < offsets.size(); ++b)
     {
+      std::uint64_t end = 0;
       if (counts[b] > 0)
       {
-        page.DataEnd = std::max(page.DataEnd, offsets[b] + counts[b]);
+        // offset + count may wrap around 2^64 in a BigTIFF.
+        wraps = wraps || __builtin_add_overflow(offsets[b], counts[b], &end);
+        page.DataEnd = std::max(page.DataEnd, end);
+        if (__builtin_add_overflow(dataBytes, counts[b], &dataBytes))
+        {
+          dataBytes = std::numeric_limits<std::uint64_t>::max(); // (overlapping strips)
+        }
       }
     }
-    if (page.DataEnd > f.Size)
+    if (wraps || page.DataEnd > f.Size)
     {
       std::ostringstream msg;
-      msg << Ordinal(index) << "'s pixel data ends at byte " << page.DataEnd
-          << ", past the end of the file (" << f.Size << " bytes): the file is truncated";
+      msg << Ordinal(index) << "'s pixel data ends ";
+      if (wraps)
+      {
+        msg << "beyond byte 2^64";
+      }
+      else
+      {
+        msg << "at byte " << page.DataEnd;
+      }
+      msg << ", past the end of the file (" << f.Size << " bytes): the file is truncated";
+      return msg.str();
+    }
+    // Uncompressed samples must all be there: a page declaring 65535 x 65535 pixels over a few
+    // bytes of strips is refused here, before anything is allocated for it.
+    std::uint64_t bits = 0;
+    const bool sized = CheckedProduct({ page.Width, page.Height, page.SamplesPerPixel,
+                                        std::max<std::uint64_t>(page.BitsPerSample, 1) },
+      bits);
+    if (page.Compression == 1 && (!sized || dataBytes < (bits + 7) / 8))
+    {
+      std::ostringstream msg;
+      msg << Ordinal(index) << "'s " << (page.Tiled ? "tiles" : "strips") << " hold " << dataBytes
+          << " bytes, but its " << page.Width << "x" << page.Height << "x" << page.SamplesPerPixel
+          << " uncompressed samples of " << page.BitsPerSample << " bits need ";
+      if (sized)
+      {
+        msg << (bits + 7) / 8 << " bytes";
+      }
+      else
+      {
+        msg << "more than 2^64 bits";
+      }
+      msg << ": the file is truncated or corrupt";
       return msg.str();
     }
     structure.Pages.push_back(std::move(page));

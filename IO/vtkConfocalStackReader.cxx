@@ -1,6 +1,7 @@
 #include "vtkConfocalStackReader.h"
 
 #include "confocalFileSeries.h"
+#include "confocalMemory.h"
 #include "confocalStackLayout.h"
 #include "confocalTiffStructure.h"
 #include "vtkConfocalStackMetadata.h"
@@ -20,8 +21,10 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <sys/stat.h>
 #include <vector>
@@ -82,10 +85,12 @@ OIIO::TypeDesc OIIOType(int vtkType)
   }
 }
 
+// Whether something of that name exists (the directory walker says what is wrong with it if it
+// is not a regular file).
 bool FileExists(const std::string& name)
 {
   struct stat s;
-  return ::stat(name.c_str(), &s) == 0 && S_ISREG(s.st_mode);
+  return ::stat(name.c_str(), &s) == 0;
 }
 
 std::string OneLine(std::string text)
@@ -98,26 +103,50 @@ std::string OneLine(std::string text)
   return text;
 }
 
+// Reads rows [y0, y1) of a strip page, channels [chBegin, chEnd), into `data` (file row 0) with
+// the given strides. Through `scratch`, a contiguous buffer of the file's own sample type:
+// OpenImageIO 2.4's read_scanlines into another type or strided memory (interleaved channels,
+// rows flipped) allocates 64 MB per call, however few rows it is asked for.
+bool ReadRows(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, int y0, int y1,
+  int chBegin, int chEnd, OIIO::TypeDesc format, char* data, OIIO::stride_t xstride,
+  OIIO::stride_t ystride, std::vector<char>& scratch)
+{
+  if (!spec.channelformats.empty()) // channels of different types: OpenImageIO converts them
+  {
+    return input.read_scanlines(page, 0, spec.y + y0, spec.y + y1, spec.z, chBegin, chEnd, format,
+      data + y0 * ystride, xstride, ystride);
+  }
+  const auto pixel = static_cast<OIIO::stride_t>(spec.format.size()) * (chEnd - chBegin);
+  const OIIO::stride_t row = pixel * spec.width;
+  scratch.resize(static_cast<std::size_t>(row) * static_cast<std::size_t>(y1 - y0));
+  return input.read_scanlines(page, 0, spec.y + y0, spec.y + y1, spec.z, chBegin, chEnd,
+           OIIO::TypeDesc::UNKNOWN, scratch.data(), pixel, row) &&
+    OIIO::convert_image(chEnd - chBegin, spec.width, y1 - y0, 1, scratch.data(), spec.format, pixel,
+      row, OIIO::AutoStride, data + y0 * ystride, format, xstride, ystride, OIIO::AutoStride);
+}
+
 // Reads channels [chBegin, chBegin + chCount) of one page to `data` (file row 0) with the
-// given strides (ystride may be negative). Compressed pages one scanline or one tile per call
-// on purpose:
-// OpenImageIO 2.4 reads several strips at once through a path that ignores decoding errors
-// (a corrupt Deflate or LZW strip comes back as zeros with success), and decodes several
-// Deflate tiles in parallel without waiting for their status; single scanlines and single tiles
-// report every libtiff/zlib error.
+// given strides (ystride may be negative); stops early (returning true) when `aborted()`
+// becomes true. Uncompressed strips a block of rows per call (a few MB, so that an abort is
+// seen within milliseconds), uncompressed tiles whole. Compressed pages one scanline or one
+// tile per call on purpose: OpenImageIO 2.4 reads several strips at once through a path that
+// ignores decoding errors (a corrupt Deflate or LZW strip comes back as zeros with success),
+// and decodes several Deflate tiles in parallel without waiting for their status; single
+// scanlines and single tiles report every libtiff/zlib error.
 bool ReadPage(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, bool uncompressed,
   int chBegin, int chCount, OIIO::TypeDesc format, char* data, OIIO::stride_t xstride,
-  OIIO::stride_t ystride)
+  OIIO::stride_t ystride, std::vector<char>& scratch, const std::function<bool()>& aborted)
 {
   const int chEnd = chBegin + chCount;
-  if (uncompressed)
+  const bool tiled = spec.tile_width > 0 && spec.tile_height > 0;
+  if (uncompressed && tiled)
   {
-    // Nothing to decode, and the directory walker checked that every strip lies in the file.
+    // Nothing to decode, and the directory walker checked that every tile lies in the file.
     return input.read_image(page, 0, chBegin, chEnd, format, data, xstride, ystride);
   }
-  if (spec.tile_width > 0 && spec.tile_height > 0)
+  if (tiled)
   {
-    for (int ty = 0; ty < spec.height; ty += spec.tile_height)
+    for (int ty = 0; ty < spec.height && !aborted(); ty += spec.tile_height)
     {
       for (int tx = 0; tx < spec.width; tx += spec.tile_width)
       {
@@ -133,10 +162,14 @@ bool ReadPage(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, bo
     }
     return true;
   }
-  for (int y = 0; y < spec.height; ++y)
+  const auto rowBytes = static_cast<std::size_t>(spec.width) * spec.nchannels * format.size();
+  const int rows =
+    uncompressed ? static_cast<int>(std::max<std::size_t>(1, (8u << 20) / rowBytes)) : 1;
+  for (int y = 0; y < spec.height && !aborted(); y += rows)
   {
-    if (!input.read_scanlines(page, 0, spec.y + y, spec.y + y + 1, spec.z, chBegin, chEnd, format,
-          data + y * ystride, xstride, OIIO::AutoStride))
+    const int y1 = std::min(spec.height, y + rows);
+    if (!ReadRows(
+          input, page, spec, y, y1, chBegin, chEnd, format, data, xstride, ystride, scratch))
     {
       return false;
     }
@@ -159,6 +192,7 @@ struct PageReader
     int File = -1;
     std::shared_ptr<OIIO::ImageInput> Input;
     std::vector<char> Page; // one page, for a sub-rectangle request
+    std::vector<char> Rows; // rows as the file stores them (ReadRows)
   };
 
   const confocal::StackLayout* Layout = nullptr;
@@ -174,18 +208,31 @@ struct PageReader
   std::vector<Job> Jobs;
   std::vector<std::string> Errors;
   vtkSMPThreadLocal<ThreadState> States;
+  vtkAlgorithm* Algorithm = nullptr;
+  std::atomic<bool> Aborted{ false };
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
     ThreadState& state = this->States.Local();
-    for (vtkIdType j = begin; j < end; ++j)
+    for (vtkIdType j = begin; j < end && !this->Aborted; ++j)
     {
       this->Errors[static_cast<std::size_t>(j)] =
         this->Read(this->Jobs[static_cast<std::size_t>(j)], state);
     }
   }
 
-  std::string Read(const Job& job, ThreadState& state) const
+  // AbortExecute is set by another thread (a GUI, a signal watcher) while the pages are read;
+  // it is looked at between blocks of rows, so that a read stops within milliseconds.
+  bool CheckAbort()
+  {
+    if (!this->Aborted && this->Algorithm->GetAbortExecute())
+    {
+      this->Aborted = true;
+    }
+    return this->Aborted;
+  }
+
+  std::string Read(const Job& job, ThreadState& state)
   {
     const confocal::StackLayout& layout = *this->Layout;
     int file = 0, local = 0;
@@ -225,14 +272,16 @@ struct PageReader
       // Straight into the interleaved output, rows flipped by a negative row stride.
       char* first = this->FileLowerLeft ? slice : slice + (ny - 1) * this->RowStride;
       ok = ReadPage(input, local, spec, uncompressed, this->ChBegin, this->ChCount, this->Format,
-        first, this->PixelStride, this->FileLowerLeft ? this->RowStride : -this->RowStride);
+        first, this->PixelStride, this->FileLowerLeft ? this->RowStride : -this->RowStride,
+        state.Rows, [this] { return this->CheckAbort(); });
     }
     else
     {
       const OIIO::stride_t pagePixel = es * this->ChCount;
       state.Page.resize(static_cast<std::size_t>(pagePixel) * layout.Width * layout.Height);
       ok = ReadPage(input, local, spec, uncompressed, this->ChBegin, this->ChCount, this->Format,
-        state.Page.data(), pagePixel, pagePixel * layout.Width);
+        state.Page.data(), pagePixel, pagePixel * layout.Width, state.Rows,
+        [this] { return this->CheckAbort(); });
       for (int j = 0; ok && j < ny; ++j)
       {
         const int y = ext[2] + j;
@@ -252,6 +301,7 @@ struct PageReader
       return name + ": page " + std::to_string(local) + ": cannot decode the pixels (" +
         input.geterror() + ")";
     }
+    this->CheckAbort();
     return std::string();
   }
 };
@@ -492,9 +542,25 @@ int vtkConfocalStackReader::RequestInformation(
       (layout.TimePoints == 1 ? " time point)" : " time points)"));
   }
 
+  // The whole stack's size must be a number: 2^31 x 2^31 pages of a million slices overflow
+  // 64 bits (its voxels are counted in vtkIdType downstream).
+  const int scalarType = VTKType(layout.Type);
+  std::uint64_t stackBytes = 0;
+  if (!confocal::CheckedProduct(
+        { static_cast<std::uint64_t>(layout.Width), static_cast<std::uint64_t>(layout.Height),
+          static_cast<std::uint64_t>(layout.Slices), static_cast<std::uint64_t>(channels),
+          static_cast<std::uint64_t>(vtkDataArray::GetDataTypeSize(scalarType)) },
+        stackBytes) ||
+    stackBytes > (1ULL << 62))
+  {
+    return fail(files[0] + ": the stack declares " + std::to_string(layout.Width) + " x " +
+      std::to_string(layout.Height) + " x " + std::to_string(layout.Slices) + " voxels of " +
+      std::to_string(channels) + " channel(s): more than 2^62 bytes, which no computer holds");
+  }
+
   in.Files = files;
   in.Layout = layout;
-  in.ScalarType = VTKType(layout.Type);
+  in.ScalarType = scalarType;
   std::copy(layout.Spacing, layout.Spacing + 3, in.FileSpacing);
   in.SpacingUnit = this->OverrideSpacing ? "um" : layout.SpacingUnit;
   in.Valid = true;
@@ -553,25 +619,53 @@ int vtkConfocalStackReader::RequestData(
   const int chBegin = this->Channel >= 0 ? this->Channel % S : 0;
   const int chCount = this->Channel >= 0 ? 1 : S;
 
-  vtkSmartPointer<vtkDataArray> scalars;
-  scalars.TakeReference(vtkDataArray::CreateDataArray(in.ScalarType));
-  scalars->SetName(vtkConfocalStackMetadata::IntensityArrayName);
-  scalars->SetNumberOfComponents(components);
-  scalars->SetNumberOfTuples(static_cast<vtkIdType>(nx) * ny * nz);
-  char* base = static_cast<char*>(scalars->GetVoidPointer(0));
-  const OIIO::TypeDesc format = OIIOType(in.ScalarType);
-  const auto es = static_cast<OIIO::stride_t>(format.size());
-  const OIIO::stride_t pixelStride = es * components;
-  const OIIO::stride_t rowStride = pixelStride * nx;
-  const OIIO::stride_t sliceStride = rowStride * ny;
   auto fail = [&](const std::string& message)
   {
     vtkErrorMacro(<< OneLine(message));
     output->Initialize();
     return 0;
   };
+  const OIIO::TypeDesc format = OIIOType(in.ScalarType);
+  const auto es = static_cast<OIIO::stride_t>(format.size());
+
+  // The memory it takes, asked before allocating: the voxels, and for a sub-rectangle one
+  // decoded page per thread. (RequestInformation made sure these products fit in 64 bits.)
+  const std::uint64_t voxels = static_cast<std::uint64_t>(nx) * ny * nz;
+  std::uint64_t bytes = voxels * components * static_cast<std::uint64_t>(es);
+  if (nx != layout.Width || ny != layout.Height)
+  {
+    std::uint64_t pages = 0;
+    if (!confocal::CheckedProduct(
+          { static_cast<std::uint64_t>(layout.Width), static_cast<std::uint64_t>(layout.Height),
+            static_cast<std::uint64_t>(chCount), static_cast<std::uint64_t>(es),
+            static_cast<std::uint64_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())) },
+          pages) ||
+      __builtin_add_overflow(bytes, pages, &bytes))
+    {
+      bytes = std::numeric_limits<std::uint64_t>::max();
+    }
+  }
+  if (const std::string problem = confocal::CheckMemory(bytes, "reading the stack");
+      !problem.empty())
+  {
+    return fail(in.Files[0] + ": " + problem);
+  }
+  vtkSmartPointer<vtkDataArray> scalars;
+  scalars.TakeReference(vtkDataArray::CreateDataArray(in.ScalarType));
+  scalars->SetName(vtkConfocalStackMetadata::IntensityArrayName);
+  scalars->SetNumberOfComponents(components);
+  if (!scalars->SetNumberOfValues(static_cast<vtkIdType>(voxels * components)))
+  {
+    return fail(
+      in.Files[0] + ": cannot allocate " + confocal::FormatBytes(bytes) + " for the voxels");
+  }
+  char* base = static_cast<char*>(scalars->GetVoidPointer(0));
+  const OIIO::stride_t pixelStride = es * components;
+  const OIIO::stride_t rowStride = pixelStride * nx;
+  const OIIO::stride_t sliceStride = rowStride * ny;
 
   PageReader reader;
+  reader.Algorithm = this;
   reader.Layout = &layout;
   reader.Files = &in.Files;
   reader.Format = format;
@@ -607,6 +701,11 @@ int vtkConfocalStackReader::RequestData(
       {
         return fail(error);
       }
+    }
+    if (reader.CheckAbort())
+    {
+      output->Initialize();
+      return 0;
     }
     this->UpdateProgress(static_cast<double>(z1 - ext[4] + 1) / nz);
     if (this->GetAbortExecute())
