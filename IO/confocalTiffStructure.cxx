@@ -401,7 +401,7 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
     page.DirectoryOffset = next;
     const bool first = index == 0;
     std::vector<std::uint64_t> offsets, counts;
-    std::uint64_t tileWidth = 0, tileLength = 0;
+    std::uint64_t tileWidth = 0, tileLength = 0, rowsPerStrip = 0;
     Entry ijCounts, ijData;
     bool haveIJCounts = false, haveIJData = false;
     bool bad = false;
@@ -493,6 +493,9 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
         case TileByteCounts:
           bad = !f.Values(e, counts);
           break;
+        case RowsPerStripTag:
+          bad = !f.First(e, rowsPerStrip);
+          break;
         case TileWidthTag:
           bad = !f.First(e, tileWidth);
           break;
@@ -582,6 +585,17 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
           std::to_string(tileLength) + " pixels: larger than " + FormatBytes(MaximumTileBytes) +
           " decoded is not supported";
       }
+    }
+    std::uint64_t stripBytes = 0;
+    if (!page.Tiled && page.PlanarConfiguration == 2 &&
+      (!CheckedProduct({ rowsPerStrip, page.Width, std::max<std::uint64_t>(page.BitsPerSample, 1) },
+         stripBytes) ||
+        stripBytes / 8 > MaximumTileBytes))
+    {
+      // OpenImageIO 2.4 allocates RowsPerStrip rows per channel plane, even beyond the height.
+      return Ordinal(index) + " declares " + std::to_string(rowsPerStrip) +
+        " rows per strip of separate channel planes: strips larger than " +
+        FormatBytes(MaximumTileBytes) + " decoded are not supported";
     }
     if (offsets.empty())
     {

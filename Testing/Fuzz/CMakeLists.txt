@@ -27,13 +27,20 @@ foreach (target IN ITEMS FuzzStackReader FuzzStackDescription)
   endif ()
 endforeach ()
 
-# Every input the fuzzers ever found a problem with, replayed: no crash, no sanitizer report, a
-# clean error or a valid image. The seeds (Testing/Data and the fixtures) too.
+# Every input the fuzzers ever found a problem with (regressions/), and the seeds (Testing/Data,
+# the fixtures and make_seeds.py's descriptions, written here as scripts/fuzz.sh does), replayed:
+# no crash, no sanitizer report, a clean error or a valid image.
+set(confocal_fuzz_seeds "${CONFOCAL_TEST_TEMP_DIR}/fuzz-seeds")
+add_test(NAME fuzz.seeds.write
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py"
+    --fixtures "${CONFOCAL_FIXTURES_DIR}" --out "${confocal_fuzz_seeds}")
+set_tests_properties(fuzz.seeds.write PROPERTIES FIXTURES_SETUP fuzz_seeds
+  FIXTURES_REQUIRED tiff_fixtures LABELS fuzz)
 add_test(NAME fuzz.regressions.tiff
   COMMAND FuzzStackReaderReplay "${CMAKE_CURRENT_SOURCE_DIR}/regressions/tiff"
-    "${CONFOCAL_TEST_DATA_DIR}" "${CONFOCAL_FIXTURES_DIR}")
-set_tests_properties(fuzz.regressions.tiff PROPERTIES FIXTURES_REQUIRED tiff_fixtures
-  LABELS fuzz)
+    "${confocal_fuzz_seeds}/tiff")
 add_test(NAME fuzz.regressions.description
-  COMMAND FuzzStackDescriptionReplay "${CMAKE_CURRENT_SOURCE_DIR}/regressions/description")
-set_tests_properties(fuzz.regressions.description PROPERTIES LABELS fuzz)
+  COMMAND FuzzStackDescriptionReplay "${CMAKE_CURRENT_SOURCE_DIR}/regressions/description"
+    "${confocal_fuzz_seeds}/description")
+set_tests_properties(fuzz.regressions.tiff fuzz.regressions.description PROPERTIES
+  FIXTURES_REQUIRED fuzz_seeds LABELS fuzz ENVIRONMENT "CONFOCAL_MEMORY_LIMIT=256M")
