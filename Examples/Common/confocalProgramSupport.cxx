@@ -9,35 +9,156 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <sstream>
+#include <thread>
 #include <unistd.h>
 
 namespace confocal
 {
+
+namespace
+{
+// The state of Interruption: the signal (0 until one comes), a pipe the handler writes to (it
+// wakes the watcher thread), the algorithms to abort.
+std::atomic<int> SignalNumber{ 0 };
+int WakeUp[2] = { -1, -1 };
+struct WatchList
+{
+  std::mutex Mutex;
+  std::vector<vtkSmartPointer<vtkAlgorithm>> Algorithms;
+};
+// Never destroyed: the watcher thread may still look at it while the program exits.
+WatchList& Watched()
+{
+  static WatchList* list = new WatchList;
+  return *list;
+}
+
+extern "C" void OnSignal(int signal)
+{
+  if (SignalNumber.load() != 0)
+  {
+    std::signal(signal, SIG_DFL); // a second Ctrl-C: stop now
+    std::raise(signal);
+    return;
+  }
+  SignalNumber.store(signal);
+  const char byte = 1;
+  if (WakeUp[1] >= 0 && ::write(WakeUp[1], &byte, 1) < 0)
+  {
+    // nothing to be done in a signal handler; the next Check() still sees the signal
+  }
+}
+
+void AbortWatched()
+{
+  char byte;
+  while (::read(WakeUp[0], &byte, 1) < 0 && errno == EINTR)
+  {
+  }
+  while (true)
+  {
+    {
+      std::lock_guard<std::mutex> lock(Watched().Mutex);
+      for (vtkAlgorithm* algorithm : Watched().Algorithms)
+      {
+        if (!algorithm->GetAbortExecute())
+        {
+          algorithm->SetAbortExecute(1);
+        }
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+}
+} // namespace
+
+Interrupted::Interrupted(int signal)
+  : std::runtime_error(std::string("interrupted by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM"))
+  , Signal(signal)
+{
+}
+
+void Interruption::Install()
+{
+  if (WakeUp[0] >= 0 || ::pipe(WakeUp) != 0)
+  {
+    return;
+  }
+  std::thread(AbortWatched).detach();
+  struct sigaction action;
+  std::memset(&action, 0, sizeof action);
+  action.sa_handler = OnSignal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESTART;
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
+
+bool Interruption::Requested()
+{
+  return SignalNumber.load() != 0;
+}
+
+void Interruption::Check()
+{
+  if (const int signal = SignalNumber.load())
+  {
+    throw Interrupted(signal);
+  }
+}
+
+void Interruption::Watch(vtkAlgorithm* algorithm)
+{
+  std::lock_guard<std::mutex> lock(Watched().Mutex);
+  Watched().Algorithms.emplace_back(algorithm);
+}
+
+void Interruption::Forget(vtkAlgorithm* algorithm)
+{
+  std::lock_guard<std::mutex> lock(Watched().Mutex);
+  auto& list = Watched().Algorithms;
+  list.erase(std::remove(list.begin(), list.end(), algorithm), list.end());
+}
+
+void Interruption::ForgetAll()
+{
+  std::lock_guard<std::mutex> lock(Watched().Mutex);
+  Watched().Algorithms.clear();
+}
 
 void ErrorCollector::Watch(vtkAlgorithm* algorithm)
 {
   // The executive adds its own "Algorithm ... returned failure for request" after the
   // algorithm's message: collect it too, so that it is not printed.
   algorithm->AddObserver(vtkCommand::ErrorEvent, this);
+  algorithm->AddObserver(vtkCommand::WarningEvent, this);
   algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, this);
 }
 
 void ErrorCollector::Execute(vtkObject*, unsigned long event, void* callData)
 {
-  if (event != vtkCommand::ErrorEvent || !callData)
+  if ((event != vtkCommand::ErrorEvent && event != vtkCommand::WarningEvent) || !callData)
   {
     return;
   }
   std::string text = static_cast<const char*>(callData);
-  // vtkErrorMacro: "ERROR: In <file>, line <n>\n<class> (<address>): <message>\n\n".
+  // vtkErrorMacro: "ERROR: In <file>, line <n>\n<class> (<address>): <message>\n\n", and
+  // vtkWarningMacro alike with "Warning: In".
   const std::size_t start = text.find("): ");
-  if (text.rfind("ERROR: In ", 0) == 0 && start != std::string::npos)
+  if ((text.rfind("ERROR: In ", 0) == 0 || text.rfind("Warning: In ", 0) == 0) &&
+    start != std::string::npos)
   {
     text = text.substr(start + 3);
   }
@@ -45,11 +166,18 @@ void ErrorCollector::Execute(vtkObject*, unsigned long event, void* callData)
   {
     text.pop_back();
   }
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  if (event == vtkCommand::WarningEvent)
+  {
+    std::cerr << this->WarningPrefix << text << "\n";
+    return;
+  }
   this->Messages.push_back(text);
 }
 
 void ErrorCollector::Check(const std::string& context) const
 {
+  Interruption::Check();
   if (!this->Messages.empty())
   {
     throw RunError(
@@ -207,6 +335,11 @@ void WriteAtomically(const std::string& fileName, int width, int height, int cha
     std::remove(temporary.c_str());
     throw RunError(fileName + ": cannot write: " + reason);
   }
+  if (Interruption::Requested()) // stopped while writing: the file must not appear
+  {
+    std::remove(temporary.c_str());
+    Interruption::Check();
+  }
   if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
   {
     std::remove(temporary.c_str());
@@ -306,6 +439,11 @@ void WriteAnimatedGif(const std::vector<vtkSmartPointer<vtkImageData>>& frames,
       out->write_image(OIIO::TypeDesc::UINT8, pixels[f].data());
   }
   ok = out->close() && ok;
+  if (ok && Interruption::Requested())
+  {
+    std::remove(temporary.c_str());
+    Interruption::Check();
+  }
   if (!ok || std::rename(temporary.c_str(), fileName.c_str()) != 0)
   {
     const std::string reason = out->geterror();

@@ -1,8 +1,8 @@
 /**
  * @file confocalProgramSupport.h
  * @brief What the example programs share around a VTK pipeline: one-line error messages from
- * vtkErrorMacro, a terminal progress bar, JSON output, and picture files written atomically
- * with OpenImageIO.
+ * vtkErrorMacro, Ctrl-C that stops the work cleanly, a terminal progress bar, JSON output, and
+ * picture files written atomically with OpenImageIO.
  */
 #ifndef confocalProgramSupport_h
 #define confocalProgramSupport_h
@@ -12,6 +12,7 @@
 #include "vtkCommand.h"
 #include "vtkSmartPointer.h"
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -27,10 +28,59 @@ struct RunError : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
+/// The work was stopped by SIGINT (Ctrl-C) or SIGTERM; programs exit with 128 + Signal.
+struct Interrupted : std::runtime_error
+{
+  explicit Interrupted(int signal);
+  int Signal;
+};
+
+/**
+ * SIGINT and SIGTERM stop the work instead of killing the process, so that no output is left
+ * half-written. Install() sets the handlers; the first signal makes Requested() true and, from
+ * a watcher thread, sets AbortExecute on every algorithm being watched, again every 2 ms (the
+ * pipeline clears it when an algorithm starts), so that the running one returns within its
+ * abort check; the program then throws Interrupted at its next Check() and removes what it had
+ * not finished. A second signal of the same kind kills the process at once (the default action).
+ */
+class Interruption
+{
+public:
+  static void Install();
+  static bool Requested();
+  /// Throws Interrupted if a signal came.
+  static void Check();
+  /// Aborts `algorithm` when a signal comes, until Forget() (which the program must call before
+  /// the algorithm is deleted; Watch keeps a reference meanwhile).
+  static void Watch(vtkAlgorithm* algorithm);
+  static void Forget(vtkAlgorithm* algorithm);
+  /// Forgets every algorithm (before the program returns from main).
+  static void ForgetAll();
+};
+
+/// Interruption::Watch for the lifetime of a scope (declare it after the algorithm).
+class AbortOnInterrupt
+{
+public:
+  explicit AbortOnInterrupt(vtkAlgorithm* algorithm)
+    : Algorithm(algorithm)
+  {
+    Interruption::Watch(algorithm);
+  }
+  ~AbortOnInterrupt() { Interruption::Forget(this->Algorithm); }
+  AbortOnInterrupt(const AbortOnInterrupt&) = delete;
+  AbortOnInterrupt& operator=(const AbortOnInterrupt&) = delete;
+
+private:
+  vtkAlgorithm* Algorithm;
+};
+
 /**
  * Collects the errors of the algorithms it watches instead of letting VTK print them. The
  * message of vtkErrorMacro ("ERROR: In file, line n\nvtkClass (0x...): text") is reduced to its
- * text. Check() throws RunError with the first one.
+ * text. Check() throws Interrupted if a signal came (the errors of an aborted pipeline are only
+ * its consequence), else RunError with the first error. Warnings are printed at once, one line
+ * each, after `WarningPrefix` ("confocal-render: warning: ").
  */
 class ErrorCollector : public vtkCommand
 {
@@ -38,12 +88,14 @@ public:
   static ErrorCollector* New() { return new ErrorCollector; }
   void Watch(vtkAlgorithm* algorithm);
   void Execute(vtkObject* caller, unsigned long event, void* callData) override;
-  /// Throws RunError if an error was reported; `context` prefixes the message if given.
+  /// Throws Interrupted or RunError (see above); `context` prefixes the message if given.
   void Check(const std::string& context = std::string()) const;
   const std::vector<std::string>& GetMessages() const { return this->Messages; }
+  void SetWarningPrefix(const std::string& prefix) { this->WarningPrefix = prefix; }
 
 private:
   std::vector<std::string> Messages;
+  std::string WarningPrefix = "warning: ";
 };
 
 /// Draws "label [=====>    ]  45%" on standard error while algorithms progress, when standard

@@ -1,6 +1,7 @@
 // confocal-render: renders a confocal z-stack or the built-in phantom to a picture.
 // See `confocal-render --help` and README.md.
 #include "confocalFileSeries.h"
+#include "confocalMemory.h"
 #include "confocalProgramSupport.h"
 #include "confocalPseudocolor.h"
 #include "confocalRenderOptions.h"
@@ -17,17 +18,23 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <csignal>
 #include <iostream>
+#include <limits>
+#include <unistd.h>
 
 namespace
 {
@@ -249,6 +256,7 @@ vtkSmartPointer<vtkImageData> Project(const confocal::RenderOptions& o, vtkImage
   confocal::ErrorCollector* errors, confocal::ProgressBar* progress, std::vector<Member>& report)
 {
   vtkNew<vtkIntensityProjectionFilter> projection;
+  const confocal::AbortOnInterrupt abortable(projection);
   errors->Watch(projection);
   progress->Watch(projection, "projecting");
   projection->SetInputData(volume);
@@ -416,6 +424,7 @@ vtkSmartPointer<vtkImageData> Render(const confocal::RenderOptions& o, vtkImageD
   confocal::ErrorCollector* errors, confocal::ProgressBar* progress, std::vector<Member>& report)
 {
   VolumeRenderer r;
+  const confocal::AbortOnInterrupt abortable(r.Caster);
   errors->Watch(r.Caster);
   progress->Watch(r.Caster, "rendering");
   SetUpRenderer(o, volume, r);
@@ -432,6 +441,7 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderTurntable(const confocal::Rende
   std::vector<Member>& report)
 {
   VolumeRenderer r;
+  const confocal::AbortOnInterrupt abortable(r.Caster);
   errors->Watch(r.Caster);
   SetUpRenderer(o, volume, r);
   DescribeRenderer(o, r, report);
@@ -460,6 +470,7 @@ vtkSmartPointer<vtkImageData> Colour(const confocal::RenderOptions& o, vtkImageD
   confocal::ErrorCollector* errors, std::vector<std::string>* usedWindows)
 {
   vtkNew<vtkConfocalPseudocolorFilter> colour;
+  const confocal::AbortOnInterrupt abortable(colour);
   errors->Watch(colour);
   colour->SetInputData(image);
   const int components = image->GetPointData()->GetScalars()->GetNumberOfComponents();
@@ -535,10 +546,130 @@ std::vector<std::array<double, 2>> FilmWindows(const confocal::RenderOptions& o,
   return windows;
 }
 
+// What a rendering will hold at once, from the input's information (before any voxel is read):
+// the volume, the ray caster's output (float "Intensity" per channel, "RGBA") with the picture
+// made of it (float RGB, then 8 or 16-bit), and the Hanning fast path's filtered copy (a float
+// per voxel and channel, at most). Throws RunError naming what does not fit, before anything
+// large is allocated.
+void CheckMemory(const confocal::RenderOptions& o, vtkAlgorithm* source, const std::string& input)
+{
+  vtkInformation* info = source->GetOutputInformation(0);
+  int extent[6];
+  info->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent);
+  vtkInformation* scalars = vtkDataObject::GetActiveFieldInformation(
+    info, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  if (!scalars)
+  {
+    return; // the source says nothing: it checks for itself
+  }
+  const auto channels =
+    static_cast<std::uint64_t>(scalars->Get(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()));
+  const auto size = static_cast<std::uint64_t>(
+    vtkDataArray::GetDataTypeSize(scalars->Get(vtkDataObject::FIELD_ARRAY_TYPE())));
+  std::uint64_t dims[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    dims[a] = static_cast<std::uint64_t>(std::max(0, extent[2 * a + 1] - extent[2 * a] + 1));
+  }
+  constexpr std::uint64_t huge = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t volume = 0, picture = 0, filtered = 0;
+  const auto pixels = static_cast<std::uint64_t>(o.Size[0]) * static_cast<std::uint64_t>(o.Size[1]);
+  if (!confocal::CheckedProduct({ dims[0], dims[1], dims[2], channels, size }, volume))
+  {
+    volume = huge;
+  }
+  std::vector<std::pair<std::string, std::uint64_t>> parts = { { "the volume", volume } };
+  if (!o.Axis)
+  {
+    // The caster's arrays, the RGB picture in float, the quantised pixels.
+    picture = pixels * (4 * (channels + 4) + 3 * 4 + 3 * 2) * std::max(1, o.Turntable);
+    parts.emplace_back("the output image", picture);
+    if (o.Hanning > 0 && o.FilterMethod == "fast")
+    {
+      std::uint64_t bricks = 1;
+      for (const std::uint64_t d : dims)
+      {
+        bricks *= (d + 7) / 8;
+      }
+      if (!confocal::CheckedProduct({ bricks, 512, channels, 4 }, filtered))
+      {
+        filtered = huge;
+      }
+      parts.emplace_back("the Hanning filter's filtered volume", filtered);
+    }
+  }
+  std::uint64_t total = 0;
+  for (const auto& part : parts)
+  {
+    total = part.second > huge - total ? huge : total + part.second;
+  }
+  std::string limitedBy;
+  const std::uint64_t available = confocal::AvailableMemoryBytes(&limitedBy);
+  if (total <= available)
+  {
+    return;
+  }
+  // Name the largest part; the others in brackets.
+  std::sort(
+    parts.begin(), parts.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+  std::string detail;
+  for (std::size_t k = 1; k < parts.size(); ++k)
+  {
+    if (parts[k].second > 0)
+    {
+      detail += (detail.empty() ? "" : ", ") + parts[k].first + " " +
+        confocal::FormatBytes(parts[k].second);
+    }
+  }
+  const std::string what = parts[0].first == "the Hanning filter's filtered volume"
+    ? parts[0].first + " needs up to "
+    : parts[0].first + " needs ";
+  throw RunError(input + ": " + what + confocal::FormatBytes(parts[0].second) +
+    (detail.empty() ? "" : " (with " + detail + ")") + " but only " +
+    confocal::FormatBytes(available) + " of memory is available (" + limitedBy + ")" +
+    (parts[0].first == "the output image" ? ": ask for a smaller --size" : ""));
+}
+
+// Non-finite voxels are legal float data, shown as the ray caster maps them: a warning says
+// how many there are, so that the picture is not taken for the whole truth.
+void WarnAboutNonFiniteVoxels(vtkImageData* volume, const std::string& input)
+{
+  vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+  if (scalars->GetDataType() != VTK_FLOAT && scalars->GetDataType() != VTK_DOUBLE)
+  {
+    return;
+  }
+  vtkIdType nan = 0, infinite = 0;
+  const auto count = [&](const auto* v)
+  {
+    for (vtkIdType i = 0, n = scalars->GetNumberOfValues(); i < n; ++i)
+    {
+      nan += std::isnan(v[i]) ? 1 : 0;
+      infinite += std::isinf(v[i]) ? 1 : 0;
+    }
+  };
+  if (scalars->GetDataType() == VTK_FLOAT)
+  {
+    count(static_cast<const float*>(scalars->GetVoidPointer(0)));
+  }
+  else
+  {
+    count(static_cast<const double*>(scalars->GetVoidPointer(0)));
+  }
+  if (nan + infinite > 0)
+  {
+    std::cerr << "confocal-render: warning: " << input << ": " << nan + infinite
+              << " non-finite voxel value(s) (" << nan << " NaN, " << infinite
+              << " infinite); volume rendering counts NaN as 0 and clamps infinities to the "
+                 "value range, --range and the automatic window ignore them\n";
+  }
+}
+
 int Run(const confocal::RenderOptions& o)
 {
   vtkConfocalThreads::UseParallelBackend(o.Threads);
   vtkNew<confocal::ErrorCollector> errors;
+  errors->SetWarningPrefix("confocal-render: warning: ");
   vtkNew<confocal::ProgressBar> progress;
   progress->SetEnabled(o.Progress);
   Stopwatch stopwatch;
@@ -546,9 +677,16 @@ int Run(const confocal::RenderOptions& o)
   std::vector<Member> report;
 
   vtkSmartPointer<vtkAlgorithm> source = MakeSource(o);
+  const confocal::AbortOnInterrupt abortable(source);
   const std::string input = InputName(o);
   errors->Watch(source);
   progress->Watch(source, o.Inputs.empty() ? "phantom" : "reading");
+  source->UpdateInformation();
+  errors->Check();
+  if (!o.Info)
+  {
+    CheckMemory(o, source, input);
+  }
   source->Update();
   progress->Finish();
   errors->Check();
@@ -557,6 +695,7 @@ int Run(const confocal::RenderOptions& o)
   {
     throw RunError(input + ": no voxels were read");
   }
+  WarnAboutNonFiniteVoxels(volume, input);
   timings.emplace_back("read", Json::Number(stopwatch.Lap()));
 
   if (o.Info)
@@ -567,6 +706,7 @@ int Run(const confocal::RenderOptions& o)
   if (!o.WriteVolume.empty())
   {
     vtkNew<vtkConfocalStackWriter> writer;
+    const confocal::AbortOnInterrupt abortableWriter(writer);
     errors->Watch(writer);
     writer->SetInputData(volume);
     writer->SetFileName(o.WriteVolume.c_str());
@@ -650,6 +790,11 @@ int main(int argc, char* argv[])
 {
   confocal::RenderOptions options;
   std::string help;
+  confocal::Interruption::Install(); // Ctrl-C stops the work and leaves no partial output
+  struct Cleanup
+  {
+    ~Cleanup() { confocal::Interruption::ForgetAll(); }
+  } cleanup;
   try
   {
     confocal::ParseRenderOptions(argc, argv, options, help);
@@ -664,6 +809,12 @@ int main(int argc, char* argv[])
       return 0;
     }
     return Run(options);
+  }
+  catch (const confocal::Interrupted& e)
+  {
+    std::cerr << (isatty(STDERR_FILENO) ? "\n" : "") << "confocal-render: " << e.what()
+              << "; no output file was left unfinished\n";
+    return 128 + e.Signal;
   }
   catch (const confocal::UsageError& e)
   {

@@ -537,6 +537,17 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
   {
     throw UsageError("--files needs exactly one INPUT pattern");
   }
+  if (o.FileRange)
+  {
+    // The pattern's syntax and the range are the command line's; missing files are the input's.
+    std::vector<std::string> names;
+    const std::string problem =
+      ExpandFilePattern(o.Inputs.front(), (*o.FileRange)[0], (*o.FileRange)[1], names);
+    if (!problem.empty())
+    {
+      throw UsageError("--files: " + problem);
+    }
+  }
 }
 
 } // namespace confocal
