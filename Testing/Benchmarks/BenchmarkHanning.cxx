@@ -15,7 +15,7 @@
 // Run:
 //   build/hanning/bin/BenchmarkHanning [--presets=paramecium-18,euplotes-2x27] [--sizes=1,2,3]
 //     [--image=512] [--repetitions=3] [--exact-repetitions=1] [--projections=parallel,central]
-//     [--smoke]
+//     [--tolerance=DEGREES] [--smoke]
 //     [--write-images=<directory>] [google-benchmark flags]
 // --write-images writes every image's Intensity as raw float32 (W x H x channels, bottom row
 // first), named after the benchmark with '/' replaced by '_'.
@@ -55,6 +55,7 @@ struct Options
   int Image = 512;
   int Repetitions = 3;
   int ExactRepetitions = 1;   ///< the exact path is slow: fewer repetitions
+  double Tolerance = 0.0;     ///< FastAngularTolerance, degrees (0: the filter's default)
   std::string ImageDirectory; ///< where to write the images as raw float32 (empty: nowhere)
 };
 
@@ -86,6 +87,7 @@ struct Scene
   vtkSmartPointer<vtkImageData> Volume;
   bool Central = false;
   int Image = 512;
+  double Tolerance = 0.0;
 };
 
 /// What a benchmark left behind for the tables.
@@ -134,6 +136,10 @@ void Configure(
   filter->SetActivityRadius(n);
   filter->SetFilterMethod(variant == Variant::Exact ? vtkConfocalRayCastFilter::EXACT_FILTER
                                                     : vtkConfocalRayCastFilter::FAST_FILTER);
+  if (scene.Tolerance > 0.0)
+  {
+    filter->SetFastAngularTolerance(scene.Tolerance);
+  }
 }
 
 void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
@@ -251,6 +257,10 @@ int main(int argc, char** argv)
     {
       options.Repetitions = std::max(1, std::stoi(v4));
     }
+    else if (const char* v7 = value("--tolerance="))
+    {
+      options.Tolerance = std::stod(v7);
+    }
     else if (const char* v6 = value("--exact-repetitions="))
     {
       options.ExactRepetitions = std::max(1, std::stoi(v6));
@@ -289,6 +299,7 @@ int main(int argc, char** argv)
       scene.Volume = volumes[preset];
       scene.Central = projection == "central";
       scene.Image = options.Image;
+      scene.Tolerance = options.Tolerance;
       scenes.push_back(scene);
     }
   }

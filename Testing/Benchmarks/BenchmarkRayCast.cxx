@@ -5,16 +5,18 @@
 // vtkOpenGLGPUVolumeRayCastMapper (on Mesa's llvmpipe here: no GPU), for composite,
 // composite with shading (ambient + diffuse; and with specular) and MIP. Each image is compared
 // with a converged reference: ours, Trilinear, at a very fine step (1/16 voxel; its distance to
-// the 1/32 image shows convergence). Times are medians of repetitions of one rendering each
-// after a warm-up rendering (ours: Modified() + Update(); VTK: Render() + glFinish, without the
-// read-back); ratios VTK / ours are taken in the same process. A second table gives time and
-// error of each of our traversals (Bresenham, Exact, Trilinear at 1, 0.5, 0.25 voxel).
+// the 1/32 image shows convergence). Each timed run is one rendering after a warm-up rendering
+// (ours: Modified() + Update(); VTK: Render() + glFinish, without the read-back), repeated, the
+// repetitions of all runs interleaved at random; the tables give the median and best wall time
+// and the ratios VTK / ours of the medians of wall and of process CPU time, then the first
+// rendering after the voxels changed. A second table gives time and error of each of our
+// traversals (Bresenham, Exact, Trilinear at 2, 1, 0.5, 0.25 voxel).
 // Every mapping of parameters is in docs/benchmarks.md. Run (VTK's OpenGL needs an X display):
 //
 //   LP_NUM_THREADS=2 xvfb-run -a -s "-screen 0 1024x768x24" build/bench/bin/BenchmarkRayCast
 //     [--volumes=cell-256,paramecium-18,euplotes-2x27] [--image=512] [--repetitions=7]
 //     [--reference-step=0.0625] [--check-step=0.03125] [--central] [--smoke]
-//     [--write-images=<directory>] [--timings-only] [--vtk-step=1]
+//     [--write-images=<directory>] [--timings-only] [--vtk-step=1] [--tolerance=1e-4]
 //     [google-benchmark flags]
 //
 // A volume is cell-<n> (the synthetic cell of RayCastTiming, n^3) or a phantom preset, with
@@ -64,6 +66,7 @@ struct Options
   std::string ImageDirectory; ///< where to write the images as PNG files (empty: nowhere)
   bool Errors = true;         ///< false: timings only (for profiling)
   double VtkStep = 1.0;       ///< VTK's sample distance, voxels
+  double Tolerance = 1e-4;    ///< our TerminationTolerance (the filter's default)
 };
 
 /// Our traversals in the second table (Trilinear 2 beyond the list: a cheaper point of
@@ -281,6 +284,10 @@ bool ParseOptions(int argc, char** argv, Options& options, std::vector<char*>& r
     {
       options.VtkStep = std::atof(v6);
     }
+    else if (const char* v7 = value("--tolerance="))
+    {
+      options.Tolerance = std::atof(v7);
+    }
     else if (arg == "--timings-only")
     {
       options.Errors = false;
@@ -305,7 +312,7 @@ bool ParseOptions(int argc, char** argv, Options& options, std::vector<char*>& r
   }
   if (options.Image < 8 || options.Image > 4096 || options.Repetitions < 1 ||
     !(options.ReferenceStep >= 1e-3) || options.CheckStep < 0.0 || !(options.VtkStep > 0.0) ||
-    options.Volumes.empty())
+    !(options.Tolerance >= 0.0 && options.Tolerance <= 1.0) || options.Volumes.empty())
   {
     std::cerr << "BenchmarkRayCast: bad options (image in [8, 4096], repetitions >= 1, "
                  "reference step >= 0.001, check step >= 0, at least one volume)\n";
@@ -342,7 +349,8 @@ void WriteImage(const Options& options, const VolumeRun& run, Look look, const s
   writer->Write();
 }
 
-/// Renders every image once and measures its error; returns false if a VTK image is black.
+/// Renders every image once and measures its error; returns false if a VTK image is black or
+/// an error is not below 0.25.
 bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& options)
 {
   bool ok = true;
@@ -380,8 +388,8 @@ bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& opti
         options.CheckStep, 1e-6);
       row.Convergence = bench::RmsDifference(reference, run.Ours.Image());
     }
-    run.Ours.Setup(
-      run.Data, run.Camera, options.Image, look, vtkConfocalRayCastFilter::TRILINEAR, 1.0);
+    run.Ours.Setup(run.Data, run.Camera, options.Image, look, vtkConfocalRayCastFilter::TRILINEAR,
+      1.0, options.Tolerance);
     const std::vector<float> ours = run.Ours.Image();
     WriteImage(options, run, look, "ours", ours);
     row.Ours = bench::RmsDifference(reference, ours);
@@ -406,11 +414,22 @@ bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& opti
         ok = false;
       }
     }
+    // Same scene, same units: an error of a quarter of the range means a broken mapping.
+    for (const double error : { row.Ours, row.FixedPoint, row.Gpu })
+    {
+      if (!(error < 0.25))
+      {
+        std::cerr << "BenchmarkRayCast: RMS error " << error << " (" << run.Data.Name << ", "
+                  << bench::LookName(look) << "): the images do not show the same scene\n";
+        ok = false;
+      }
+    }
     if (std::find(TraversalLooks().begin(), TraversalLooks().end(), look) != TraversalLooks().end())
     {
       for (const Traversal& t : Traversals())
       {
-        run.Ours.Setup(run.Data, run.Camera, options.Image, look, t.Method, t.Step);
+        run.Ours.Setup(
+          run.Data, run.Camera, options.Image, look, t.Method, t.Step, options.Tolerance);
         row.TraversalError[t.Name] = bench::RmsDifference(reference, run.Ours.Image());
       }
     }
@@ -443,11 +462,12 @@ void RegisterTimings(VolumeRun& run, bench::VtkRenderers& vtk, const Options& op
   for (const Row& row : run.Rows)
   {
     const Look look = row.Appearance;
-    auto ours = [r, size, look](int method, double step, bool dataChanged)
+    const double tolerance = options.Tolerance;
+    auto ours = [r, size, look, tolerance](int method, double step, bool dataChanged)
     {
-      return [r, size, look, method, step, dataChanged](benchmark::State& state)
+      return [r, size, look, tolerance, method, step, dataChanged](benchmark::State& state)
       {
-        r->Ours.Setup(r->Data, r->Camera, size, look, method, step);
+        r->Ours.Setup(r->Data, r->Camera, size, look, method, step, tolerance);
         r->Ours.Render(); // warm-up: block grid and tables
         for (auto _ : state)
         {
@@ -525,7 +545,8 @@ void PrintTables(const std::vector<std::unique_ptr<VolumeRun>>& runs, const Timi
               << 100.0 * run->Data.OpaqueFaceFraction << " %); image " << options.Image << " x "
               << options.Image << ", " << (options.Central ? "central" : "parallel")
               << " projection; VTK's sample distance " << options.VtkStep
-              << " voxel. Times in ms: median (best) of " << options.Repetitions
+              << " voxel; our termination tolerance " << options.Tolerance
+              << ". Times in ms: median (best) of " << options.Repetitions
               << "; ratios of medians, of wall time and of process CPU time. RMS against ours, "
                  "Trilinear, step "
               << stepName(options.ReferenceStep) << " voxel (values in [0, 1], all pixels).\n\n"

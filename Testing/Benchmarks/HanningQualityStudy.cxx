@@ -18,7 +18,7 @@
 // then the mean of the channels. Times: medians of the renderings (Hanning: filtering included,
 // the filtered volume released before each; Gaussian: smoothing + rendering).
 //
-// Writes <output>/hanning-<variant>.png (thumbnails, one window for all: [0, L]) and
+// Writes <output>/hanning-<variant>.png (thumbnails, one window for all: [0, L], gamma 1/2.2) and
 // <output>/hanning-<variant>.f32 (the float RGB image, W x H x 3, for an independent SSIM), and
 // prints the table. Run (scripts/hanning-quality-study.sh does all of it):
 //   build/hanning/bin/HanningQualityStudy [--preset=tobacco-100] [--image=512]
@@ -98,6 +98,7 @@ void Configure(vtkConfocalRayCastFilter* filter, vtkCamera* camera, vtkImageData
   camera->Azimuth(30.0);
   camera->Elevation(35.0);
   camera->OrthogonalizeViewUp();
+  camera->Zoom(1.6); // the cells, not the whole bounding sphere
   filter->SetModeToFrontToBack();
   filter->SetTraversalToBresenham();
   filter->SetValueRange(0.0, 255.0);
@@ -221,7 +222,8 @@ double Psnr(const Picture& a, const Picture& reference, double L)
   return mse > 0.0 ? 10.0 * std::log10(L * L / mse) : HUGE_VAL;
 }
 
-/// A thumbnail (box average) windowed to [0, L], as an 8-bit RGB PNG, top row first.
+/// A thumbnail (box average) windowed to [0, L] and encoded with gamma 1/2.2 (the renderer's
+/// values are linear), as an 8-bit RGB PNG, top row first.
 void WritePng(const Picture& p, int thumbnail, double L, const std::string& path)
 {
   const int f = std::max(1, p.Width / thumbnail);
@@ -246,7 +248,7 @@ void WritePng(const Picture& p, int thumbnail, double L, const std::string& path
                 static_cast<std::size_t>(k)]);
           }
         }
-        const double v = std::min(std::max(s / (f * f) / L, 0.0), 1.0);
+        const double v = std::pow(std::min(std::max(s / (f * f) / L, 0.0), 1.0), 1.0 / 2.2);
         out[(static_cast<std::size_t>(j) * tw + i) * 3 + static_cast<std::size_t>(k)] =
           static_cast<unsigned char>(std::lround(255.0 * v));
       }
