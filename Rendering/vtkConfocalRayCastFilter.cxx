@@ -138,14 +138,17 @@ struct TileWorker
 {
   const confocal::RayCaster<T>& Caster;
   const confocal::RenderTarget& Target;
+  vtkAlgorithm* Filter; ///< whose AbortExecute (set by any thread) stops the tiles
   int TilesX = 1;
   int Y0 = 0;
   int Y1 = 0;
   vtkSMPThreadLocal<confocal::RayScratch> Scratch;
 
-  TileWorker(const confocal::RayCaster<T>& caster, const confocal::RenderTarget& target)
+  TileWorker(const confocal::RayCaster<T>& caster, const confocal::RenderTarget& target,
+    vtkAlgorithm* filter)
     : Caster(caster)
     , Target(target)
+    , Filter(filter)
   {
     this->TilesX = (target.Width + TileSize - 1) / TileSize;
   }
@@ -157,7 +160,16 @@ struct TileWorker
     {
       const int x0 = static_cast<int>(tile) * TileSize;
       const int x1 = std::min(x0 + TileSize, this->Target.Width);
-      this->Caster.RenderTile(x0, x1, this->Y0, this->Y1, this->Target, scratch);
+      // Row by row, so that an abort is seen after at most 16 rays (slow scenes, such as the
+      // exact Hanning filter, take milliseconds per ray).
+      for (int y = this->Y0; y < this->Y1; ++y)
+      {
+        if (this->Filter->GetAbortExecute())
+        {
+          return;
+        }
+        this->Caster.RenderTile(x0, x1, y, y + 1, this->Target, scratch);
+      }
     }
   }
 };
@@ -291,7 +303,7 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
 
   const confocal::RayCaster<T> caster(
     view, job.Geometry, *job.Camera, job.Settings, skipGrid, &context);
-  TileWorker<T> worker(caster, job.Target);
+  TileWorker<T> worker(caster, job.Target, filter);
   const int bands = (job.Target.Height + TileSize - 1) / TileSize;
   for (int band = 0; band < bands; ++band)
   {
