@@ -436,8 +436,8 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
           page.Height = static_cast<std::uint32_t>(v);
           break;
         case BitsPerSampleTag:
-          bad = !f.Values(e, values) || values.empty();
-          if (!bad)
+          bad = !f.Values(e, values); // (no values: SamplesPerPixel 0, reported below)
+          if (!bad && !values.empty())
           {
             page.BitsPerSample = static_cast<std::uint16_t>(values[0]);
             page.MixedBitsPerSample = std::any_of(
@@ -469,8 +469,8 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
           page.ExtraSamples = static_cast<std::uint16_t>(e.Count);
           break;
         case SampleFormatTag:
-          bad = !f.Values(e, values) || values.empty();
-          if (!bad)
+          bad = !f.Values(e, values);
+          if (!bad && !values.empty())
           {
             page.SampleFormat = static_cast<std::uint16_t>(values[0]);
           }

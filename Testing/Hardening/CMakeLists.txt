@@ -1,2 +1,20 @@
 # Hardening tests (docs/hardening.md): the bad-input matrix of confocal-render, determinism and
-# concurrency of the ray caster, abort latency, memory bounds.
+# concurrency of the ray caster, abort latency, interruption of confocal-render.
+
+# Every malformed or hostile input and absurd parameter of the table in docs/hardening.md, run
+# through confocal-render: the documented exit status and message, no crash, hang, memory
+# blow-up or output file; and the table in the docs is the one of the script.
+add_test(NAME hardening.bad-inputs
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py"
+    --render "$<TARGET_FILE:confocal-render>" --work "${CONFOCAL_TEST_TEMP_DIR}/bad-inputs"
+    --check-table "${PROJECT_SOURCE_DIR}/docs/hardening.md")
+set_tests_properties(hardening.bad-inputs PROPERTIES LABELS hardening)
+
+# Every mode, traversal and filter with 1, 2, 8 threads and repeated; two filters at once;
+# AbortExecute from another thread.
+confocal_add_gtest(TestRenderingDeterminism
+  SOURCES   TestRenderingDeterminism.cxx
+  LIBRARIES ConfocalDVR::Rendering ConfocalDVR::Filters VTK::CommonCore VTK::CommonDataModel
+            VTK::CommonExecutionModel VTK::RenderingCore
+  LABELS    hardening)
+target_include_directories(TestRenderingDeterminism PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering")

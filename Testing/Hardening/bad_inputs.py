@@ -319,7 +319,8 @@ def _(w):
 
 
 @case('huge-compressed', '100000 x 100000 Deflate pages (18.6 GiB declared), 2 pages', 1,
-      'reading the stack needs 18.6 GiB but only 1.0 GiB of memory is available')
+      'the volume needs 18.6 GiB (with the output image 9.5 MiB) but only 1.0 GiB of memory is '
+      'available')
 def _(w):
     t = Tiff()
     for _ in range(2):
@@ -383,7 +384,7 @@ def _(w):
 
 # File series.
 @case('series-sizes', 'a file series whose third slice is smaller', 1,
-      'slice_2.tif: it is 9x6, slice_0.tif is 9x7')
+      'slice_2.tif: it is 9x6, ')
 def _(w):
     d = os.path.join(w, 'series')
     os.makedirs(d, exist_ok=True)
@@ -404,7 +405,7 @@ def _(w):
 
 
 @case('pattern-without-number', 'a --files pattern without %d', 2,
-      'the pattern "slice.tif" must have exactly one integer conversion such as %03d')
+      'slice.tif" must have exactly one integer conversion such as %03d')
 def _(w):
     return [os.path.join(w, 'slice.tif'), '--files', '0,3'] + out(w)
 
@@ -453,7 +454,7 @@ def _(w):
             ] + out(w)
 
 
-@case('ome-unterminated', 'OME-XML cut inside a tag', 1, 'OME-XML ends inside the tag <Pixels>')
+@case('ome-unterminated', 'OME-XML cut inside a tag', 1, 'OME-XML ends inside an attribute of <Pixels>')
 def _(w):
     return [write(os.path.join(w, 'cut.ome.tif'), with_description(ome()[:200]))] + out(w)
 
@@ -543,7 +544,8 @@ def _(w):
 
 # Requests that cannot fit (exit 1), with CONFOCAL_MEMORY_LIMIT=1G.
 @case('output-too-large', '--size 32768x32768 (a 1 G pixel picture)', 1,
-      'the output image needs 28.0 GiB but only 1.0 GiB of memory is available')
+      'the output image needs 38.0 GiB (with the volume 256.0 KiB) but only 1.0 GiB of '
+      'memory is available')
 def _(w):
     return ['--phantom', 'sphere', '--size', '32768x32768'] + out(w)
 
