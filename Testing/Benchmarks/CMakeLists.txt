@@ -46,3 +46,10 @@ add_executable(HanningQualityStudy HanningQualityStudy.cxx)
 target_link_libraries(HanningQualityStudy PRIVATE confocal_warnings ConfocalDVR::IO
   ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel
   VTK::ImagingGeneral VTK::IOImage VTK::RenderingCore)
+
+# Peak memory of confocal-render against the raw volume, per mode (docs/hardening.md, "Memory
+# bounds"); the full run is `memory_peak.py --render confocal-render` (paramecium-56).
+add_test(NAME benchmark.memory.smoke
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/memory_peak.py"
+    --render "$<TARGET_FILE:confocal-render>" --smoke)
+set_tests_properties(benchmark.memory.smoke PROPERTIES LABELS benchmark)
