@@ -55,8 +55,11 @@ confocal::PhantomParameters::SampleKind FromVTKType(int type)
   }
 }
 
+// Block by block of rows; AbortExecute (set by any thread: a GUI, a signal watcher) is seen
+// before each block, so that an abort waits for at most one block per thread.
 template <typename T>
-void Generate(const confocal::PhantomModel& model, const int extent[6], T* out)
+void Generate(
+  const confocal::PhantomModel& model, const int extent[6], T* out, vtkAlgorithm* algorithm)
 {
   const int rowsPerBlock = model.SuggestedRowsPerBlock();
   const int rows = extent[3] - extent[2] + 1;
@@ -68,6 +71,10 @@ void Generate(const confocal::PhantomModel& model, const int extent[6], T* out)
       confocal::PhantomModel::Workspace& ws = workspaces.Local();
       for (vtkIdType block = first; block < last; ++block)
       {
+        if (algorithm->GetAbortExecute())
+        {
+          return;
+        }
         const int firstRow = extent[2] + static_cast<int>(block) * rowsPerBlock;
         const int lastRow = std::min(extent[3], firstRow + rowsPerBlock - 1);
         model.GenerateRows(extent, firstRow, lastRow, out, ws);
@@ -364,14 +371,19 @@ int vtkConfocalPhantomSource::RequestData(
   switch (this->OutputScalarType)
   {
     case VTK_UNSIGNED_CHAR:
-      Generate(*model, extent, static_cast<unsigned char*>(pointer));
+      Generate(*model, extent, static_cast<unsigned char*>(pointer), this);
       break;
     case VTK_UNSIGNED_SHORT:
-      Generate(*model, extent, static_cast<unsigned short*>(pointer));
+      Generate(*model, extent, static_cast<unsigned short*>(pointer), this);
       break;
     default:
-      Generate(*model, extent, static_cast<float*>(pointer));
+      Generate(*model, extent, static_cast<float*>(pointer), this);
       break;
+  }
+  if (this->GetAbortExecute())
+  {
+    output->Initialize(); // no half-generated volume downstream
+    return 0;
   }
   return 1;
 }

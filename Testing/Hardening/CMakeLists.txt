@@ -18,3 +18,11 @@ confocal_add_gtest(TestRenderingDeterminism
             VTK::CommonExecutionModel VTK::RenderingCore
   LABELS    hardening)
 target_include_directories(TestRenderingDeterminism PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Rendering")
+
+# SIGINT and SIGTERM stop confocal-render in each phase (phantom, ray casting, turntable, writing
+# the GIF and the volume) with status 130 / 143, the message and no output or temporary file,
+# within 2 s (the latencies are printed); a second SIGINT kills it at once.
+add_test(NAME hardening.interrupt
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_interrupt.py"
+    --render "$<TARGET_FILE:confocal-render>" --work "${CONFOCAL_TEST_TEMP_DIR}/interrupt")
+set_tests_properties(hardening.interrupt PROPERTIES LABELS hardening)
