@@ -1146,8 +1146,8 @@ void PhantomModel::RasterizeFineRow(double y, long long fxFirst, int fxCount, in
 }
 
 template <typename T>
-void PhantomModel::GenerateRows(
-  const int extent[6], int firstRow, int lastRow, T* out, Workspace& ws) const
+bool PhantomModel::GenerateRows(const int extent[6], int firstRow, int lastRow, T* out,
+  Workspace& ws, const std::function<bool()>& stop) const
 {
   const PhantomParameters& p = this->Parameters;
   const size_t ch = static_cast<size_t>(p.NumberOfChannels);
@@ -1157,7 +1157,7 @@ void PhantomModel::GenerateRows(
   const int rows = lastRow - firstRow + 1;
   if (nx <= 0 || ny <= 0 || nz <= 0 || rows <= 0)
   {
-    return;
+    return true;
   }
   const AxisKernel& kx = this->Kernels[0];
   const AxisKernel& ky = this->Kernels[1];
@@ -1201,6 +1201,11 @@ void PhantomModel::GenerateRows(
   // Buffers are read only inside their non-zero spans [first, last) (empty: first == last).
   for (int fy = 0; fy < fyCount; ++fy)
   {
+    if (stop && stop())
+    {
+      std::fill(ws.Reduced.begin(), ws.Reduced.end(), 0.0f); // (all zeros between fine rows)
+      return false;
+    }
     const double y = yOf(fyFirst + fy);
     ws.RowCandidates.clear();
     for (int index : ws.Candidates)
@@ -1320,12 +1325,14 @@ void PhantomModel::GenerateRows(
       }
     }
   }
+  return true;
 }
 
-template void PhantomModel::GenerateRows<unsigned char>(
-  const int[6], int, int, unsigned char*, Workspace&) const;
-template void PhantomModel::GenerateRows<unsigned short>(
-  const int[6], int, int, unsigned short*, Workspace&) const;
-template void PhantomModel::GenerateRows<float>(const int[6], int, int, float*, Workspace&) const;
+template bool PhantomModel::GenerateRows<unsigned char>(
+  const int[6], int, int, unsigned char*, Workspace&, const std::function<bool()>&) const;
+template bool PhantomModel::GenerateRows<unsigned short>(
+  const int[6], int, int, unsigned short*, Workspace&, const std::function<bool()>&) const;
+template bool PhantomModel::GenerateRows<float>(
+  const int[6], int, int, float*, Workspace&, const std::function<bool()>&) const;
 
 } // namespace confocal

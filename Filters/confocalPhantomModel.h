@@ -40,6 +40,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -205,8 +206,11 @@ public:
   /// rows for every z of the extent into `out`, the buffer of the whole region
   /// (NumberOfChannels interleaved components, x fastest, then y, then z). T is unsigned char,
   /// unsigned short or float, matching SampleType. Thread-safe for disjoint row ranges.
+  /// `stop`, if given, is asked before every fine row (a few ms of work); when it returns true
+  /// the rows are left unfinished and GenerateRows returns false.
   template <typename T>
-  void GenerateRows(const int extent[6], int firstRow, int lastRow, T* out, Workspace& ws) const;
+  bool GenerateRows(const int extent[6], int firstRow, int lastRow, T* out, Workspace& ws,
+    const std::function<bool()>& stop = nullptr) const;
   /// Rows per call that keep the blur overhead small (threads split the rows in such blocks).
   int SuggestedRowsPerBlock() const;
 

@@ -56,7 +56,7 @@ confocal::PhantomParameters::SampleKind FromVTKType(int type)
 }
 
 // Block by block of rows; AbortExecute (set by any thread: a GUI, a signal watcher) is seen
-// before each block, so that an abort waits for at most one block per thread.
+// before each fine row of a block (a few ms), so that an abort is quick.
 template <typename T>
 void Generate(
   const confocal::PhantomModel& model, const int extent[6], T* out, vtkAlgorithm* algorithm)
@@ -69,15 +69,15 @@ void Generate(
     [&](vtkIdType first, vtkIdType last)
     {
       confocal::PhantomModel::Workspace& ws = workspaces.Local();
+      const auto aborted = [algorithm]() { return algorithm->GetAbortExecute() != 0; };
       for (vtkIdType block = first; block < last; ++block)
       {
-        if (algorithm->GetAbortExecute())
+        const int firstRow = extent[2] + static_cast<int>(block) * rowsPerBlock;
+        const int lastRow = std::min(extent[3], firstRow + rowsPerBlock - 1);
+        if (!model.GenerateRows(extent, firstRow, lastRow, out, ws, aborted))
         {
           return;
         }
-        const int firstRow = extent[2] + static_cast<int>(block) * rowsPerBlock;
-        const int lastRow = std::min(extent[3], firstRow + rowsPerBlock - 1);
-        model.GenerateRows(extent, firstRow, lastRow, out, ws);
       }
     });
 }

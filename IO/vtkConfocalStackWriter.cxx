@@ -196,6 +196,11 @@ int vtkConfocalStackWriter::RequestData(
     for (int c = 0; c < C; ++c) // XYCZT: the channels of a slice follow each other
     {
       const int index = c + C * z;
+      if (this->GetAbortExecute()) // (set by another thread: a GUI, a signal watcher)
+      {
+        out.reset();
+        return discard("aborted: nothing was written", vtkErrorCode::UserError);
+      }
       if (index > 0 &&
         !out->open(
           temporary, specs[static_cast<std::size_t>(index)], OIIO::ImageOutput::AppendSubimage))
@@ -233,6 +238,10 @@ int vtkConfocalStackWriter::RequestData(
       !problem.empty())
   {
     return discard("cannot store the resolution (" + problem + ")", vtkErrorCode::UnknownError);
+  }
+  if (this->GetAbortExecute())
+  {
+    return discard("aborted: nothing was written", vtkErrorCode::UserError);
   }
   if (std::rename(temporary.c_str(), name.c_str()) != 0)
   {

@@ -180,9 +180,13 @@ struct GridBuilder
   confocal::BlockGrid& Grid;
   const T* Data;
   const std::ptrdiff_t* Inc;
+  vtkAlgorithm* Filter; ///< a layer of blocks at a time while not aborted
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    this->Grid.Build(this->Data, this->Inc, static_cast<int>(begin), static_cast<int>(end));
+    for (vtkIdType layer = begin; layer < end && !this->Filter->GetAbortExecute(); ++layer)
+    {
+      this->Grid.Build(this->Data, this->Inc, static_cast<int>(layer), static_cast<int>(layer + 1));
+    }
   }
 };
 
@@ -261,8 +265,13 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
     if (!same)
     {
       cache.Grid.Allocate(view.Dims, view.Channels, apron);
-      GridBuilder<T> builder{ cache.Grid, data, view.Inc };
+      GridBuilder<T> builder{ cache.Grid, data, view.Inc, filter };
       vtkSMPTools::For(0, cache.Grid.GetLayout().Dims[2], builder);
+      if (filter->GetAbortExecute())
+      {
+        cache.Valid = false; // (a part of the grid is missing)
+        return false;
+      }
       cache.Valid = true;
       cache.Data = data;
       cache.InputTime = job.InputTime;

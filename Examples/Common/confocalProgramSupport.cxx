@@ -433,13 +433,13 @@ void WriteAnimatedGif(const std::vector<vtkSmartPointer<vtkImageData>>& frames,
   spec.attribute("oiio:LoopCount", 0); // loop forever
   const std::vector<OIIO::ImageSpec> specs(frames.size(), spec);
   bool ok = out->open(temporary, static_cast<int>(specs.size()), specs.data());
-  for (std::size_t f = 0; ok && f < pixels.size(); ++f)
+  for (std::size_t f = 0; ok && f < pixels.size() && !Interruption::Requested(); ++f)
   {
     ok = (f == 0 || out->open(temporary, spec, OIIO::ImageOutput::AppendSubimage)) &&
       out->write_image(OIIO::TypeDesc::UINT8, pixels[f].data());
   }
   ok = out->close() && ok;
-  if (ok && Interruption::Requested())
+  if (Interruption::Requested()) // (also between frames: OpenImageIO takes ~50 ms per frame)
   {
     std::remove(temporary.c_str());
     Interruption::Check();

@@ -344,6 +344,7 @@ void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, Volum
   // Data values map to [0, 1] through one range for all channels, so that --threshold and
   // --opacity, given in data units, mean the same for every channel.
   r.Range = o.Range ? *o.Range : DataRange(volume);
+  confocal::Interruption::Check(); // (a pass over the whole volume)
   const std::array<double, 2> range = r.Range;
   const auto normalised = [&range](double value)
   { return std::clamp((value - range[0]) / (range[1] - range[0]), 0.0, 1.0); };
@@ -586,12 +587,24 @@ void CheckMemory(const confocal::RenderOptions& o, vtkAlgorithm* source, const s
     parts.emplace_back("the output image", picture);
     if (o.Hanning > 0 && o.FilterMethod == "fast")
     {
-      std::uint64_t bricks = 1;
-      for (const std::uint64_t d : dims)
+      std::uint64_t blocks[3], bricks = 1;
+      for (int a = 0; a < 3; ++a)
       {
-        bricks *= (d + 7) / 8;
+        blocks[a] = (dims[a] + 7) / 8;
+        bricks *= blocks[a];
       }
-      if (!confocal::CheckedProduct({ bricks, 512, channels, 4 }, filtered))
+      // Shading stores, per axis, the normal component of the bricks within n + 1 voxels of
+      // the axis' faces (the shells) too.
+      std::uint64_t stored = bricks;
+      if (o.Shade)
+      {
+        const auto layers = static_cast<std::uint64_t>(2 * ((o.Hanning + 1 + 7) / 8));
+        for (int a = 0; a < 3; ++a)
+        {
+          stored += bricks / std::max<std::uint64_t>(blocks[a], 1) * std::min(blocks[a], layers);
+        }
+      }
+      if (!confocal::CheckedProduct({ stored, 512, channels, 4 }, filtered))
       {
         filtered = huge;
       }
