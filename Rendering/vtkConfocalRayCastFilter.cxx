@@ -38,6 +38,8 @@ static_assert(MaxChannels == vtkConfocalRayCastFilter::MaximumNumberOfChannels, 
 
 /// Rows of image tiles: one vtkSMPTools::For per band, progress and abort between bands.
 constexpr int TileSize = 16;
+/// Voxels around the volume within which an eye makes the fast Hanning path fall back to exact.
+constexpr double HanningBrickMargin = 16.0;
 
 /// The block grid of the last input, kept until the input (or the filter's apron) changes.
 struct BlockGridCache
@@ -782,6 +784,21 @@ int vtkConfocalRayCastFilter::RequestData(
   s.Hanning.N = this->NeighbourhoodSize;
   s.Hanning.Radius = this->ActivityRadius * job.Geometry.VoxelUnit;
   s.Hanning.Fast = this->FilterMethod == FAST_FILTER;
+  if (s.Hanning.Fast && !camera.IsParallel())
+  {
+    // The fast path filters boxes of voxels with the direction from the eye to their centre.
+    // With the eye in or next to the volume (Fig. 18) the boxes around it are too close for any
+    // grouping, and the fast path would do the exact path's work and more (measured: twice
+    // the time): the exact path then.
+    const confocal::Vec3 eye = job.Geometry.PointToIndex(camera.GetEye());
+    const double margin = HanningBrickMargin;
+    bool near = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      near = near && eye[a] > -margin && eye[a] < job.Geometry.Dims[a] - 1 + margin;
+    }
+    s.Hanning.Fast = !near;
+  }
   job.FastTolerance = vtkMath::RadiansFromDegrees(this->FastAngularTolerance);
   s.Channels = channels;
   const std::vector<confocal::Rgb> defaults = confocal::DefaultChannelColors(channels);

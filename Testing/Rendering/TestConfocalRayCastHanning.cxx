@@ -478,12 +478,12 @@ TEST(ConfocalRayCastHanning, FastPathIsTheLineFilterVolume)
 
 // Central projection: bricks filtered with the direction from the eye to their centre; the
 // error stays within the bound the filter reports (MIP and AIP are means and maxima of samples,
-// so a bound on the samples bounds them), also with the camera inside the volume (bricks next to
-// the eye are evaluated exactly).
+// so a bound on the samples bounds them). With the camera inside the volume (or within 16
+// voxels of it) the fast path is the exact path: the same bits.
 TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
 {
   auto volume = NoisyCells();
-  // Far: whole bricks; near: 4^3 sub-bricks; inside: sub-bricks and exact bricks.
+  // Far: whole bricks; near: sub-bricks and exact bricks; inside: the exact path.
   const double distances[3][2] = { { 10.0, 2.0 }, { 3.0, 5.0 }, { 0.0, 15.0 } };
   int approximated = 0;
   for (const auto& setting : distances)
@@ -518,6 +518,11 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
         approximated += bound > 0.0;
         EXPECT_LE(MaxAbsDifference(fast.Intensity, exact.Intensity), bound + 1e-5)
           << "distance " << distance << " mode " << mode << " traversal " << traversal;
+        if (distance == 0.0)
+        {
+          EXPECT_TRUE(fast == exact);
+          EXPECT_EQ(filter->GetNumberOfFilteredBricks(), 0);
+        }
       }
     }
   }
