@@ -97,8 +97,9 @@ struct FilteredBrickWorkspace
 class FilteredVolume
 {
 public:
-  /// Forgets every brick and sets what the bricks will be computed for. `stored` has a bit per
-  /// channel to filter (the others are read unfiltered: see confocal::ContributingChannels).
+  /// Forgets every brick. `stored` has a bit per channel to filter (the others are read
+  /// unfiltered: see the ray caster); `geometry` and `directions` must outlive the bricks'
+  /// computation.
   void Reset(const VolumeGeometry& geometry, int channels, std::uint8_t stored,
     const FilterDirections& directions)
   {
@@ -130,17 +131,6 @@ public:
       this->Lock[b].store(0, std::memory_order_relaxed);
     }
     this->ErrorBound = 0.0;
-    // Central projection: each brick's kernel group, fixed by the geometry alone.
-    this->GroupSize.assign(blocks, static_cast<std::uint8_t>(HanningBrick));
-    if (!directions.Parallel)
-    {
-      for (std::size_t b = 0; b < blocks; ++b)
-      {
-        int bc[3];
-        this->BlockCoordinates(static_cast<int>(b), bc);
-        this->GroupSize[b] = static_cast<std::uint8_t>(this->ChooseGroup(bc));
-      }
-    }
     this->Shared = HanningKernel();
     if (directions.Parallel)
     {
@@ -201,51 +191,24 @@ public:
     const float* brick = this->Shells[axis][static_cast<std::size_t>(block)].get();
     return brick ? brick + Local(i, j, k) * this->Stored : nullptr;
   }
-  /**
-   * Whether the normal's component along `axis` at voxel P is stored (ShellTuple) rather than
-   * taken from F's differences: in the axis' shell (fewer than n + 1 voxels from a face), and in
-   * central projection in bricks of sub-bricks (several kernels in one brick).
-   */
-  bool StoredComponent(int axis, const int P[3]) const
+  /// Whether voxel (i, j, k) along `axis` is in the axis' shell (fewer than n + 1 voxels from
+  /// a face): there the normal's component is stored, elsewhere it is F's central difference.
+  bool InShell(int axis, int index) const
   {
-    const int n = this->Directions.N, count = this->Geometry.Dims[axis], i = P[axis];
-    return i < n + 1 || i > count - 2 - n ||
-      (!this->Directions.Parallel &&
-        this->GroupSize[static_cast<std::size_t>(this->BlockOf(P[0], P[1], P[2]))] == 0);
-  }
-
-  /**
-   * Central projection: -1 (+1) when P's neighbour below (above) along `axis` was filtered with
-   * another kernel than P, 0 when both neighbours share P's kernel. F's difference then stays
-   * on P's side (one-sided), so that a normal never mixes two directions.
-   */
-  int KernelBoundary(int axis, const int P[3]) const
-  {
-    if (this->Directions.Parallel)
-    {
-      return 0;
-    }
-    const int local = P[axis] & (HanningBrick - 1);
-    if (local != 0 && local != HanningBrick - 1)
-    {
-      return 0;
-    }
-    int Q[3] = { P[0], P[1], P[2] };
-    const int side = local == 0 ? -1 : 1;
-    Q[axis] += side;
-    return this->SameKernel(this->BlockOf(P[0], P[1], P[2]), this->BlockOf(Q[0], Q[1], Q[2]))
-      ? 0
-      : side;
+    const int n = this->Directions.N, count = this->Geometry.Dims[axis];
+    return index < n + 1 || index > count - 2 - n;
   }
 
   /// The axes whose shell the block touches (bit a), for axes of at least 2 voxels.
   std::uint8_t ShellAxes(int block) const
   {
     std::uint8_t axes = 0;
+    int b[3];
+    this->BlockCoordinates(block, b);
     for (int a = 0; a < 3; ++a)
     {
       int lo, hi;
-      if (this->ShellRange(a, block, lo, hi))
+      if (this->ShellRange(a, b[a] * HanningBrick, lo, hi))
       {
         axes = static_cast<std::uint8_t>(axes | 1u << a);
       }
@@ -266,7 +229,7 @@ public:
       }
     }
     return arrays * HanningBrickVoxels * static_cast<std::size_t>(this->Stored) * sizeof(float) +
-      this->Values.size() * (4 * sizeof(void*) + 3);
+      this->Values.size() * (4 * sizeof(void*) + 2);
   }
   int GetNumberOfBricks() const
   {
@@ -400,15 +363,11 @@ private:
     b[2] = block / (this->Layout.Dims[0] * this->Layout.Dims[1]);
   }
 
-  /// The voxels of a block whose normal component along axis a is stored (StoredComponent):
-  /// their bounding range [lo, hi) in brick coordinates along a; false when there are none (or
-  /// the axis has fewer than 2 voxels).
-  bool ShellRange(int a, int block, int& lo, int& hi) const
+  /// The shell voxels of axis a among [first, first + 8): their bounding range [lo, hi) in
+  /// brick coordinates; false when there are none (or the axis has fewer than 2 voxels).
+  bool ShellRange(int a, int first, int& lo, int& hi) const
   {
     const int n = this->Directions.N, count = this->Geometry.Dims[a];
-    int bc[3];
-    this->BlockCoordinates(block, bc);
-    const int first = bc[a] * HanningBrick;
     const int last = std::min(first + HanningBrick, count);
     if (count < 2)
     {
@@ -416,17 +375,11 @@ private:
     }
     lo = HanningBrick;
     hi = 0;
-    if (!this->Directions.Parallel && this->GroupSize[static_cast<std::size_t>(block)] == 0)
-    {
-      lo = 0;
-      hi = last - first;
-      return hi > lo;
-    }
     const int lowEnd = std::min(last, n + 1); // [first, lowEnd)
     if (lowEnd > first)
     {
       lo = 0;
-      hi = std::max(hi, lowEnd - first);
+      hi = lowEnd - first;
     }
     const int highBegin = std::max(first, count - 1 - n); // [highBegin, last)
     if (last > highBegin)
@@ -480,71 +433,30 @@ private:
    */
   const HanningKernel* GroupKernel(const int brick[3], FilteredBrickWorkspace& ws) const
   {
-    const int g = this->GroupSize[static_cast<std::size_t>(this->Layout.Index(brick))];
-    if (g == 0)
-    {
-      return nullptr;
-    }
-    int first[3], extent[3];
-    this->GroupBox(brick, g, first, extent);
-    const int key[4] = { g, first[0], first[1], first[2] };
-    if (!std::equal(key, key + 4, ws.Group))
-    {
-      const int zero[3] = { 0, 0, 0 };
-      Vec3 centre;
-      double angle = 0.0;
-      this->SubBrickAngle(first, zero, extent, centre, angle);
-      this->BuildKernel(centre, angle, ws);
-      std::copy(key, key + 4, ws.Group);
-    }
-    return &ws.Kernel;
-  }
-
-  /// The first voxel and the extent of the group of g^3 bricks of a brick.
-  void GroupBox(const int brick[3], int g, int first[3], int extent[3]) const
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      first[a] = brick[a] / g * g * HanningBrick;
-      extent[a] = std::min(g * HanningBrick, this->Geometry.Dims[a] - first[a]);
-    }
-  }
-
-  /// The size (8, 4, 2, 1 bricks) of the largest group of the brick within the tolerance, 0
-  /// when the brick needs sub-bricks or the exact path.
-  int ChooseGroup(const int brick[3]) const
-  {
     for (int g = HanningBrick; g >= 1; g /= 2)
     {
       int first[3], extent[3];
-      this->GroupBox(brick, g, first, extent);
+      for (int a = 0; a < 3; ++a)
+      {
+        first[a] = brick[a] / g * g * HanningBrick;
+        extent[a] = std::min(g * HanningBrick, this->Geometry.Dims[a] - first[a]);
+      }
       const int zero[3] = { 0, 0, 0 };
       Vec3 centre;
       double angle;
-      if (this->SubBrickAngle(first, zero, extent, centre, angle))
+      if (!this->SubBrickAngle(first, zero, extent, centre, angle))
       {
-        return g;
+        continue;
       }
+      const int key[4] = { g, first[0], first[1], first[2] };
+      if (!std::equal(key, key + 4, ws.Group))
+      {
+        this->BuildKernel(centre, angle, ws);
+        std::copy(key, key + 4, ws.Group);
+      }
+      return &ws.Kernel;
     }
-    return 0;
-  }
-
-  /// Whether two blocks were filtered with the same kernel (always in parallel projection).
-  bool SameKernel(int a, int b) const
-  {
-    if (this->Directions.Parallel)
-    {
-      return true;
-    }
-    const int g = this->GroupSize[static_cast<std::size_t>(a)];
-    if (g == 0 || g != this->GroupSize[static_cast<std::size_t>(b)])
-    {
-      return false;
-    }
-    int ba[3], bb[3];
-    this->BlockCoordinates(a, ba);
-    this->BlockCoordinates(b, bb);
-    return ba[0] / g == bb[0] / g && ba[1] / g == bb[1] / g && ba[2] / g == bb[2] / g;
+    return nullptr;
   }
 
   /// The kernel of the direction from the eye to `centre`, and its error bound.
@@ -623,7 +535,7 @@ private:
       for (int a = 0; a < 3; ++a)
       {
         int lo, hi;
-        if (!(shellAxes >> a & 1u) || !this->ShellRange(a, block, lo, hi))
+        if (!(shellAxes >> a & 1u) || !this->ShellRange(a, origin[a], lo, hi))
         {
           continue;
         }
@@ -665,9 +577,8 @@ private:
   bool AllStored = true;
   int Slot[MaxChannels] = {};
   HanningKernel Shared;
-  std::vector<std::unique_ptr<float[]>> Values;    ///< per block; written under its lock
-  std::vector<std::unique_ptr<float[]>> Shells[3]; ///< per axis and block
-  std::vector<std::uint8_t> GroupSize; ///< central: the brick's kernel group, 0: sub-bricks
+  std::vector<std::unique_ptr<float[]>> Values;       ///< per block; written under its lock
+  std::vector<std::unique_ptr<float[]>> Shells[3];    ///< per axis and block
   std::unique_ptr<std::atomic<std::uint8_t>[]> State; ///< ValuesReady | ShellReady << a | Exact
   std::unique_ptr<std::atomic<std::uint8_t>[]> Lock;
   double ErrorBound = 0.0;

@@ -295,7 +295,7 @@ public:
       {
         continue;
       }
-      if (this->Store.StoredComponent(a, P))
+      if (this->Store.InShell(a, P[a]))
       {
         if (const float* shell =
               this->Store.ShellTuple(a, P[0], P[1], P[2], this->View, *this->Workspace))
@@ -308,28 +308,21 @@ public:
         }
         continue;
       }
-      // F at P - e_a and P + e_a, or at P itself on the side of a brick filtered with another
-      // kernel (central projection), where the difference is one-sided: a normal never mixes
-      // two directions. Neighbours in the same brick are read directly.
-      const int boundary = this->Store.KernelBoundary(a, P);
+      // Neighbours in the same brick are read directly, the others through their brick.
       const int within = P[a] & (HanningBrick - 1);
-      const std::ptrdiff_t step = stored *
-        static_cast<std::ptrdiff_t>(a == 0 ? 1
-            : a == 1                       ? HanningBrick
-                                           : HanningBrick * HanningBrick);
-      auto at = [&](int offset) -> float
-      {
-        const int inside = within + offset;
-        if (centre && inside >= 0 && inside < HanningBrick)
-        {
-          return centre[offset * step + slot];
-        }
-        int Q[3] = { P[0], P[1], P[2] };
-        Q[a] += offset;
-        return this->Value(Q[0], Q[1], Q[2], slot, c);
-      };
-      const float high = at(boundary > 0 ? 0 : 1), low = at(boundary < 0 ? 0 : -1);
-      g[a] = static_cast<double>(boundary != 0 ? high - low : (high - low) * 0.5f);
+      const std::ptrdiff_t step = static_cast<std::ptrdiff_t>(a == 0 ? 1
+                                      : a == 1                       ? HanningBrick
+                                               : HanningBrick * HanningBrick) *
+        stored;
+      int lo[3] = { P[0], P[1], P[2] }, hi[3] = { P[0], P[1], P[2] };
+      --lo[a];
+      ++hi[a];
+      const float high = centre && within < HanningBrick - 1
+        ? centre[step + slot]
+        : this->Value(hi[0], hi[1], hi[2], slot, c);
+      const float low =
+        centre && within > 0 ? centre[slot - step] : this->Value(lo[0], lo[1], lo[2], slot, c);
+      g[a] = static_cast<double>((high - low) * 0.5f);
     }
     return g;
   }

@@ -763,7 +763,7 @@ TEST(ConfocalRayCastHanning, CacheFollowsWhatItDependsOn)
   const int blocks = 4 * 4 * 2;
   EXPECT_LE(oneChannel,
     static_cast<vtkIdType>(shownBricks) * 512 * 4 +
-      blocks * static_cast<vtkIdType>(4 * sizeof(void*) + 3));
+      blocks * static_cast<vtkIdType>(4 * sizeof(void*) + 2));
   shown->SetFilterMethodToExact();
   const Image exact = Render(shown, twoChannels);
   EXPECT_LT(MaxAbsDifference(fast.Intensity, exact.Intensity), 2e-5);
