@@ -35,7 +35,8 @@ packages=(cmake ninja-build g++ make pkg-config git
   libgtest-dev libbenchmark-dev
   xvfb xauth
   python3 python3-numpy python3-tifffile python3-skimage
-  imagej)
+  imagej
+  clang-14 libclang-rt-14-dev) # libFuzzer and the sanitizers' runtime (scripts/fuzz.sh)
 if [ "$sdk" = paraview ]; then
   # find_package(ParaView) also needs Qt5's CMake files and xmlpatterns (see docs/building.md).
   packages+=(paraview-dev python3-paraview qtbase5-dev qttools5-dev libqt5svg5-dev

@@ -23,6 +23,13 @@ if (CONFOCAL_XVFB_RUN)
         "${CMAKE_CURRENT_SOURCE_DIR}/test_confocal_compare.py" "$<TARGET_FILE:confocal-compare>"
         "$<TARGET_FILE:confocal-render>" "${CONFOCAL_TEST_TEMP_DIR}/compare-${name}" ${part})
     set_tests_properties(confocal-compare.${name} PROPERTIES LABELS xvfb)
+    if (CONFOCAL_SANITIZE)
+      # Mesa's GLX/llvmpipe, loaded through dlopen, leaves two 56-byte blocks at exit that
+      # LeakSanitizer attributes to whatever library now lies at their address; leaks of our
+      # code are checked by every other test, which runs the same code without OpenGL.
+      set_tests_properties(confocal-compare.${name} PROPERTIES
+        ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+    endif ()
   endforeach ()
 endif ()
 

@@ -35,7 +35,9 @@ vtkSmartPointer<vtkImageData> NoisyCell(int side = 40)
       const double s = side / 40.0;
       const double x = i / s - 16.0 - 6.0 * c, y = j / s - 15.0, z = (k / s - 10.0) * 3.0;
       const double blob = std::max(0.0, 1.0 - (x * x + y * y + z * z) / 150.0);
-      const unsigned hash = static_cast<unsigned>(i * 73856093 ^ j * 19349663 ^ k * 83492791) +
+      const unsigned hash =
+        (static_cast<unsigned>(i) * 73856093u ^ static_cast<unsigned>(j) * 19349663u ^
+          static_cast<unsigned>(k) * 83492791u) +
         static_cast<unsigned>(c) * 2654435761u;
       return 3000.0 * blob + (hash >> 20) % 400;
     });
