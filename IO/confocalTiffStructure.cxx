@@ -661,6 +661,30 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
       msg << ": the file is truncated or corrupt";
       return msg.str();
     }
+    // Each uncompressed strip must hold its own rows: the sum above can hide one that is short
+    // (libtiff then reads it differently for a whole page and for a box of rows).
+    if (page.Compression == 1 && !page.Tiled && sized)
+    {
+      const std::uint64_t planes = page.PlanarConfiguration == 2 ? page.SamplesPerPixel : 1;
+      const std::uint64_t rowBytes = (page.Width * (page.SamplesPerPixel / planes) *
+                                         std::max<std::uint64_t>(page.BitsPerSample, 1) +
+                                       7) /
+        8;
+      const std::uint64_t rows =
+        rowsPerStrip > 0 ? std::min<std::uint64_t>(rowsPerStrip, page.Height) : page.Height;
+      const std::uint64_t perPlane = (page.Height + rows - 1) / rows;
+      for (std::size_t b = 0; b < offsets.size() && b < perPlane * planes; ++b)
+      {
+        const std::uint64_t firstRow = (b % perPlane) * rows;
+        const std::uint64_t need = std::min(rows, page.Height - firstRow) * rowBytes;
+        if (counts[b] < need)
+        {
+          return Ordinal(index) + "'s strip " + std::to_string(b) + " holds " +
+            std::to_string(counts[b]) + " bytes, but its rows of uncompressed samples need " +
+            std::to_string(need) + ": the file is truncated or corrupt";
+        }
+      }
+    }
     structure.Pages.push_back(std::move(page));
 
     next = f.Decode(block.data() + n * entrySize, big ? 8 : 4);
