@@ -58,12 +58,13 @@ if (CONFOCAL_SANITIZE)
   add_link_options(-fsanitize=${CONFOCAL_SANITIZE})
 endif ()
 
-# The three VTK modules.
-vtk_module_find_modules(confocal_module_files "${CMAKE_CURRENT_SOURCE_DIR}/IO"
+# The four VTK modules: Common (shared by the others), IO, Filters, Rendering.
+vtk_module_find_modules(confocal_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Common"
+  "${CMAKE_CURRENT_SOURCE_DIR}/IO"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
 vtk_module_scan(
   MODULE_FILES     ${confocal_module_files}
-  REQUEST_MODULES  ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
+  REQUEST_MODULES  ConfocalDVR::Common ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
   PROVIDES_MODULES confocal_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(

@@ -21,6 +21,6 @@ set(hanning_kernels
 
 vtk_module_add_module(ConfocalDVR::Filters
   CLASSES        ${phantom_classes} ${projection_classes} ${hanning_classes}
-  NOWRAP_CLASSES ${phantom_kernels} ${hanning_kernels}
-  NOWRAP_HEADERS ${projection_kernel_headers})
+  PRIVATE_CLASSES ${phantom_kernels} ${hanning_kernels}
+  PRIVATE_HEADERS ${projection_kernel_headers})
 vtk_module_compile_options(ConfocalDVR::Filters PRIVATE ${CONFOCAL_WARNING_FLAGS})

@@ -14,7 +14,7 @@
 #define CONFOCAL_HANNING_CLONES
 #endif
 
-namespace confocal
+namespace confocal::filters
 {
 
 namespace
@@ -355,7 +355,7 @@ void HanningBrickFilter::GradientField(int axis, const int origin[3])
         }
         continue;
       }
-      // Eq. 13 as confocal::VoxelGradient: central differences, one-sided on the faces.
+      // Eq. 13 as confocal::rendering::VoxelGradient: central differences, one-sided on the faces.
       for (int x = x0; x < x1; ++x)
       {
         const int at = axis == 0 ? origin[0] - n + x : Q;
@@ -396,4 +396,4 @@ void HanningBrickFilter::Finish(const HanningKernel& kernel, const float* field,
   }
 }
 
-} // namespace confocal
+} // namespace confocal::filters

@@ -35,7 +35,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace confocal
+namespace confocal::filters
 {
 
 /// The largest neighbourhood size n: (2n + 1)^3 = 4913 neighbours.
@@ -112,15 +112,15 @@ void HanningAccumulate(
 void HanningSumAlongAxis(int n, int axis, const float* s, float* sums);
 
 /// How a raw voxel value becomes the filtered field. The normalised map is the ray caster's
-/// (confocal::ValueScale): v = clamp((raw - Low) Scale, 0, 1), NaN read as 0; the raw map keeps
-/// the value (NaN read as 0).
+/// (confocal::rendering::ValueScale): v = clamp((raw - Low) Scale, 0, 1), NaN read as 0; the raw
+/// map keeps the value (NaN read as 0).
 struct HanningValueMap
 {
   float Low = 0.0f;
   float Scale = 1.0f;
   bool Normalise = false;
 
-  /// [low, high] -> [0, 1], exactly as confocal::ValueScale::FromRange.
+  /// [low, high] -> [0, 1], exactly as confocal::rendering::ValueScale::FromRange.
   static HanningValueMap FromRange(double low, double high)
   {
     HanningValueMap m;
@@ -256,6 +256,6 @@ private:
   std::vector<float> Accumulator;
 };
 
-} // namespace confocal
+} // namespace confocal::filters
 
 #endif

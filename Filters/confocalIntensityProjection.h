@@ -26,7 +26,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace confocal
+namespace confocal::filters
 {
 
 enum class ProjectionMode
@@ -271,6 +271,6 @@ void ProjectRows(const T* volume, const ProjectionLayout& layout, double thresho
   }
 }
 
-} // namespace confocal
+} // namespace confocal::filters
 
 #endif

@@ -4,16 +4,11 @@
 #include <cmath>
 #include <utility>
 
-namespace confocal
+namespace confocal::filters
 {
 
 namespace
 {
-
-double Dot(const Vec3& a, const Vec3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 // Bisection for the root s of sum_i (r_i z_i / (s + r_i))^2 = 1 (Eberly's GetRoot), r_last = 1.
 // Stops when the midpoint no longer moves: about 1100 halvings at most for doubles.
@@ -541,4 +536,4 @@ bool Shape::IntersectLine(int axis, const Vec3& point, double& t0, double& t1) c
   return false;
 }
 
-} // namespace confocal
+} // namespace confocal::filters

@@ -11,13 +11,14 @@
 #ifndef confocalPhantomGeometry_h
 #define confocalPhantomGeometry_h
 
+#include "confocalVec3.h" // Vec3 (Common/)
+
 #include <array>
 #include <cstddef>
 
-namespace confocal
+namespace confocal::filters
 {
 
-using Vec3 = std::array<double, 3>;
 /// Row-major 3x3 matrix. For a shape's Rotation, column j is the shape's j-th local axis in
 /// world coordinates: world = Center + Rotation * local.
 using Mat3 = std::array<double, 9>;
@@ -97,6 +98,6 @@ private:
   Vec3 Upper{};
 };
 
-} // namespace confocal
+} // namespace confocal::filters
 
 #endif

@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-namespace confocal
+namespace confocal::filters
 {
 
 namespace
@@ -44,7 +44,8 @@ Vec3 Column(const Mat3& r, int j)
     r[static_cast<size_t>(6 + j)] };
 }
 
-Vec3 Normalized(const Vec3& v)
+/// v / |v|, or +x for the zero vector (a direction is always needed).
+Vec3 UnitVector(const Vec3& v)
 {
   const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   return n > 0 ? Scale(v, 1.0 / n) : Vec3{ 1, 0, 0 };
@@ -679,7 +680,7 @@ void PhantomModel::PlaceCell(int index, PhantomCell& cell)
       const Mat3 rb = RotationFromAngles(
         yawA - side * angle, NextRange(state, -tilt, tilt), NextRange(state, -tilt, tilt));
       const Vec3 ua = Column(ra, 0);
-      const Vec3 na = Normalized({ -ua[1], ua[0], 0 });
+      const Vec3 na = UnitVector({ -ua[1], ua[0], 0 });
       const Vec3& ha = a.GetHalfSize();
       const Vec3 tip = Add(a.GetCenter(),
         Add(Scale(ua, 0.8 * ha[0]), Add(Scale(na, side * 0.6 * ha[1]), { 0, 0, 0.45 * ha[2] })));
@@ -802,7 +803,7 @@ void PhantomModel::BuildInterior(PhantomCell& cell)
     const double rm = radius * NextRange(state, 0.9, 1.1);
     const double phi = NextRange(state, 0, 2 * Pi);
     const Vec3 direction =
-      Normalized(Apply(r, { std::cos(phi), std::sin(phi), NextRange(state, -0.3, 0.3) }));
+      UnitVector(Apply(r, { std::cos(phi), std::sin(phi), NextRange(state, -0.3, 0.3) }));
     Vec3 center = nucleus.GetCenter();
     for (int step = 0; step < 400 && nucleus.SignedDistance(center) < 1.25 * rm; ++step)
     {
@@ -836,14 +837,14 @@ void PhantomModel::BuildInterior(PhantomCell& cell)
     {
       continue;
     }
-    Vec3 direction = Normalized(Apply(
+    Vec3 direction = UnitVector(Apply(
       r, { 2 * NextRange(state, -1, 1), NextRange(state, -1, 1), 0.15 * NextRange(state, -1, 1) }));
     const int segments = 12;
     const double step = NextRange(state, 0.35, 0.8) * inner[0] / segments;
     std::vector<Vec3> points = { start };
     for (int s = 0; s < segments; ++s)
     {
-      direction = Normalized(Add(direction,
+      direction = UnitVector(Add(direction,
         { 0.35 * NextRange(state, -1, 1), 0.35 * NextRange(state, -1, 1),
           0.1 * NextRange(state, -1, 1) }));
       const Vec3 next = Add(points.back(), Scale(direction, step));
@@ -1335,4 +1336,4 @@ template bool PhantomModel::GenerateRows<unsigned short>(
 template bool PhantomModel::GenerateRows<float>(
   const int[6], int, int, float*, Workspace&, const std::function<bool()>&) const;
 
-} // namespace confocal
+} // namespace confocal::filters

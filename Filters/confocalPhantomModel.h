@@ -44,7 +44,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
+namespace confocal::filters
 {
 
 /// All parameters of the phantom (units in the comments). Presets fill these.
@@ -233,6 +233,6 @@ private:
   std::uint64_t GeometryState = 0;
 };
 
-} // namespace confocal
+} // namespace confocal::filters
 
 #endif

@@ -3,7 +3,7 @@
 #include <array>
 #include <cmath>
 
-namespace confocal
+namespace confocal::filters
 {
 
 double LogFactorial(long long k)
@@ -53,4 +53,4 @@ const CounterRandom::ZigguratTables& CounterRandom::Ziggurat()
   return tables;
 }
 
-} // namespace confocal
+} // namespace confocal::filters

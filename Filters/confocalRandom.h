@@ -24,7 +24,7 @@
 #include <cmath>
 #include <cstdint>
 
-namespace confocal
+namespace confocal::filters
 {
 
 /// SplitMix64's finaliser: a bijective 64-bit mixer with full avalanche.
@@ -157,6 +157,6 @@ private:
   std::uint64_t Counter = 0;
 };
 
-} // namespace confocal
+} // namespace confocal::filters
 
 #endif

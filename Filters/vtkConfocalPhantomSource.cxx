@@ -23,52 +23,52 @@ vtkStandardNewMacro(vtkConfocalPhantomSource);
 
 struct vtkConfocalPhantomSource::vtkInternals
 {
-  std::unique_ptr<confocal::PhantomModel> Model;
+  std::unique_ptr<confocal::filters::PhantomModel> Model;
   vtkMTimeType ModelTime = 0;
 };
 
 namespace
 {
-int ToVTKType(confocal::PhantomParameters::SampleKind kind)
+int ToVTKType(confocal::filters::PhantomParameters::SampleKind kind)
 {
   switch (kind)
   {
-    case confocal::PhantomParameters::UInt16:
+    case confocal::filters::PhantomParameters::UInt16:
       return VTK_UNSIGNED_SHORT;
-    case confocal::PhantomParameters::Float32:
+    case confocal::filters::PhantomParameters::Float32:
       return VTK_FLOAT;
     default:
       return VTK_UNSIGNED_CHAR;
   }
 }
 
-confocal::PhantomParameters::SampleKind FromVTKType(int type)
+confocal::filters::PhantomParameters::SampleKind FromVTKType(int type)
 {
   switch (type)
   {
     case VTK_UNSIGNED_SHORT:
-      return confocal::PhantomParameters::UInt16;
+      return confocal::filters::PhantomParameters::UInt16;
     case VTK_FLOAT:
-      return confocal::PhantomParameters::Float32;
+      return confocal::filters::PhantomParameters::Float32;
     default:
-      return confocal::PhantomParameters::UInt8;
+      return confocal::filters::PhantomParameters::UInt8;
   }
 }
 
 // Block by block of rows; AbortExecute (set by any thread: a GUI, a signal watcher) is seen
 // before each fine row of a block (a few ms), so that an abort is quick.
 template <typename T>
-void Generate(
-  const confocal::PhantomModel& model, const int extent[6], T* out, vtkAlgorithm* algorithm)
+void Generate(const confocal::filters::PhantomModel& model, const int extent[6], T* out,
+  vtkAlgorithm* algorithm)
 {
   const int rowsPerBlock = model.SuggestedRowsPerBlock();
   const int rows = extent[3] - extent[2] + 1;
   const vtkIdType blocks = (rows + rowsPerBlock - 1) / rowsPerBlock;
-  vtkSMPThreadLocal<confocal::PhantomModel::Workspace> workspaces;
+  vtkSMPThreadLocal<confocal::filters::PhantomModel::Workspace> workspaces;
   vtkSMPTools::For(0, blocks, 1,
     [&](vtkIdType first, vtkIdType last)
     {
-      confocal::PhantomModel::Workspace& ws = workspaces.Local();
+      confocal::filters::PhantomModel::Workspace& ws = workspaces.Local();
       const auto aborted = [algorithm]() { return algorithm->GetAbortExecute() != 0; };
       for (vtkIdType block = first; block < last; ++block)
       {
@@ -101,12 +101,12 @@ vtkConfocalPhantomSource::~vtkConfocalPhantomSource()
 //------------------------------------------------------------------------------------------------
 int vtkConfocalPhantomSource::GetNumberOfPresets()
 {
-  return static_cast<int>(confocal::PhantomPresetNames().size());
+  return static_cast<int>(confocal::filters::PhantomPresetNames().size());
 }
 
 const char* vtkConfocalPhantomSource::GetPresetName(int index)
 {
-  const std::vector<std::string>& names = confocal::PhantomPresetNames();
+  const std::vector<std::string>& names = confocal::filters::PhantomPresetNames();
   return index >= 0 && index < static_cast<int>(names.size())
     ? names[static_cast<size_t>(index)].c_str()
     : nullptr;
@@ -114,11 +114,11 @@ const char* vtkConfocalPhantomSource::GetPresetName(int index)
 
 void vtkConfocalPhantomSource::SetPreset(const char* name)
 {
-  confocal::PhantomParameters parameters;
-  if (!name || !confocal::ApplyPhantomPreset(name, parameters))
+  confocal::filters::PhantomParameters parameters;
+  if (!name || !confocal::filters::ApplyPhantomPreset(name, parameters))
   {
     std::string known;
-    for (const std::string& preset : confocal::PhantomPresetNames())
+    for (const std::string& preset : confocal::filters::PhantomPresetNames())
     {
       known += (known.empty() ? "" : ", ") + preset;
     }
@@ -167,9 +167,9 @@ void vtkConfocalPhantomSource::SetOutputScalarTypeToFloat()
 }
 
 //------------------------------------------------------------------------------------------------
-confocal::PhantomParameters vtkConfocalPhantomSource::GetParameters() const
+confocal::filters::PhantomParameters vtkConfocalPhantomSource::GetParameters() const
 {
-  confocal::PhantomParameters p;
+  confocal::filters::PhantomParameters p;
   for (int a = 0; a < 3; ++a)
   {
     const size_t i = static_cast<size_t>(a);
@@ -182,9 +182,10 @@ confocal::PhantomParameters vtkConfocalPhantomSource::GetParameters() const
   }
   p.NumberOfChannels = this->NumberOfChannels;
   p.SampleType = FromVTKType(this->OutputScalarType);
-  p.Scene = static_cast<confocal::PhantomParameters::SceneKind>(this->Scene);
+  p.Scene = static_cast<confocal::filters::PhantomParameters::SceneKind>(this->Scene);
   p.NumberOfCells = this->NumberOfCells;
-  p.Arrangement = static_cast<confocal::PhantomParameters::ArrangementKind>(this->CellArrangement);
+  p.Arrangement =
+    static_cast<confocal::filters::PhantomParameters::ArrangementKind>(this->CellArrangement);
   p.MaximumTilt = this->MaximumTilt;
   p.MaximumOverlap = this->MaximumOverlap;
   p.MembraneThickness = this->MembraneThickness;
@@ -203,7 +204,7 @@ confocal::PhantomParameters vtkConfocalPhantomSource::GetParameters() const
   return p;
 }
 
-void vtkConfocalPhantomSource::SetParameters(const confocal::PhantomParameters& p)
+void vtkConfocalPhantomSource::SetParameters(const confocal::filters::PhantomParameters& p)
 {
   for (int a = 0; a < 3; ++a)
   {
@@ -240,13 +241,13 @@ void vtkConfocalPhantomSource::SetParameters(const confocal::PhantomParameters& 
 }
 
 //------------------------------------------------------------------------------------------------
-const confocal::PhantomModel* vtkConfocalPhantomSource::GetModel()
+const confocal::filters::PhantomModel* vtkConfocalPhantomSource::GetModel()
 {
   // The scene depends on the parameters only: rebuild it when this object was modified.
   if (!this->Internals->Model || this->Internals->ModelTime != this->GetMTime())
   {
-    const confocal::PhantomParameters parameters = this->GetParameters();
-    const std::string error = confocal::ValidatePhantomParameters(parameters);
+    const confocal::filters::PhantomParameters parameters = this->GetParameters();
+    const std::string error = confocal::filters::ValidatePhantomParameters(parameters);
     this->Internals->ModelTime = this->GetMTime();
     if (!error.empty())
     {
@@ -254,26 +255,26 @@ const confocal::PhantomModel* vtkConfocalPhantomSource::GetModel()
       this->Internals->Model.reset();
       return nullptr;
     }
-    this->Internals->Model = std::make_unique<confocal::PhantomModel>(parameters);
+    this->Internals->Model = std::make_unique<confocal::filters::PhantomModel>(parameters);
   }
   return this->Internals->Model.get();
 }
 
 int vtkConfocalPhantomSource::GetNumberOfGeneratedCells()
 {
-  const confocal::PhantomModel* model = this->GetModel();
+  const confocal::filters::PhantomModel* model = this->GetModel();
   return model ? static_cast<int>(model->GetCells().size()) : 0;
 }
 
 bool vtkConfocalPhantomSource::GetCellEllipsoid(
   int cell, double center[3], double semiAxes[3], double rotation[9])
 {
-  const confocal::PhantomModel* model = this->GetModel();
+  const confocal::filters::PhantomModel* model = this->GetModel();
   if (!model || cell < 0 || cell >= static_cast<int>(model->GetCells().size()))
   {
     return false;
   }
-  const confocal::Shape& body = model->GetCells()[static_cast<size_t>(cell)].Body;
+  const confocal::filters::Shape& body = model->GetCells()[static_cast<size_t>(cell)].Body;
   std::copy(body.GetCenter().begin(), body.GetCenter().end(), center);
   std::copy(body.GetHalfSize().begin(), body.GetHalfSize().end(), semiAxes);
   std::copy(body.GetRotation().begin(), body.GetRotation().end(), rotation);
@@ -282,13 +283,13 @@ bool vtkConfocalPhantomSource::GetCellEllipsoid(
 
 double vtkConfocalPhantomSource::EvaluateSignedDistance(double x, double y, double z)
 {
-  const confocal::PhantomModel* model = this->GetModel();
+  const confocal::filters::PhantomModel* model = this->GetModel();
   return model ? model->SignedDistance({ x, y, z }) : 0.0;
 }
 
 double vtkConfocalPhantomSource::EvaluateCleanIntensity(int channel, double x, double y, double z)
 {
-  const confocal::PhantomModel* model = this->GetModel();
+  const confocal::filters::PhantomModel* model = this->GetModel();
   if (!model || channel < 0 || channel >= this->NumberOfChannels)
   {
     return 0.0;
@@ -298,7 +299,7 @@ double vtkConfocalPhantomSource::EvaluateCleanIntensity(int channel, double x, d
 
 double vtkConfocalPhantomSource::GetNoiseGain()
 {
-  const confocal::PhantomModel* model = this->GetModel();
+  const confocal::filters::PhantomModel* model = this->GetModel();
   return model ? model->GetGain() : 0.0;
 }
 
@@ -306,7 +307,7 @@ double vtkConfocalPhantomSource::GetNoiseGain()
 int vtkConfocalPhantomSource::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
-  const std::string error = confocal::ValidatePhantomParameters(this->GetParameters());
+  const std::string error = confocal::filters::ValidatePhantomParameters(this->GetParameters());
   if (!error.empty())
   {
     vtkErrorMacro("Invalid phantom parameters: " << error << ".");
@@ -329,7 +330,7 @@ int vtkConfocalPhantomSource::RequestData(
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outInfo);
-  const confocal::PhantomModel* model = this->GetModel();
+  const confocal::filters::PhantomModel* model = this->GetModel();
   if (!output || !model)
   {
     return 0;
@@ -356,7 +357,7 @@ int vtkConfocalPhantomSource::RequestData(
   output->GetPointData()->SetScalars(scalars);
 
   vtkConfocalStackMetadata metadata;
-  metadata.ChannelNames = confocal::PhantomModel::ChannelNames(this->NumberOfChannels);
+  metadata.ChannelNames = confocal::filters::PhantomModel::ChannelNames(this->NumberOfChannels);
   metadata.SpacingUnit = "um";
   metadata.SignificantBits = this->OutputScalarType == VTK_UNSIGNED_CHAR
     ? 8

@@ -29,8 +29,11 @@
 
 namespace confocal
 {
+namespace filters // (nested the C++11 way: VTK 9.1's wrapper parser does not know C++17's)
+{
 class PhantomModel;
 struct PhantomParameters;
+}
 }
 
 class CONFOCALDVRFILTERS_EXPORT vtkConfocalPhantomSource : public vtkImageAlgorithm
@@ -238,10 +241,10 @@ public:
 #ifndef __VTK_WRAP__
   /// The VTK-free model of the current parameters (rebuilt when they change); nullptr if the
   /// parameters are invalid. Owned by this source.
-  const confocal::PhantomModel* GetModel();
+  const confocal::filters::PhantomModel* GetModel();
   /// All parameters at once.
-  confocal::PhantomParameters GetParameters() const;
-  void SetParameters(const confocal::PhantomParameters& parameters);
+  confocal::filters::PhantomParameters GetParameters() const;
+  void SetParameters(const confocal::filters::PhantomParameters& parameters);
 #endif
 
 protected:

@@ -29,7 +29,7 @@ namespace
 /// One thread's workspace, configured on first use.
 struct ThreadFilter
 {
-  confocal::HanningBrickFilter Filter;
+  confocal::filters::HanningBrickFilter Filter;
   bool Configured = false;
 };
 
@@ -37,10 +37,10 @@ struct ThreadFilter
 template <typename T>
 struct BrickWorker
 {
-  confocal::HanningSource<T> Source;
+  confocal::filters::HanningSource<T> Source;
   int Channels = 1;
-  confocal::HanningValueMap Map;
-  const confocal::HanningKernel* Kernel = nullptr;
+  confocal::filters::HanningValueMap Map;
+  const confocal::filters::HanningKernel* Kernel = nullptr;
   int N = 0;
   int Bricks[3] = { 1, 1, 1 };
   float Low = 0.0f, High = 0.0f;
@@ -50,13 +50,14 @@ struct BrickWorker
   void operator()(vtkIdType begin, vtkIdType end)
   {
     ThreadFilter& local = this->Filters.Local();
-    confocal::HanningBrickFilter& filter = local.Filter;
+    confocal::filters::HanningBrickFilter& filter = local.Filter;
     if (!local.Configured)
     {
       filter.Configure(this->Source.Dims, this->N);
       local.Configured = true;
     }
-    float sums[confocal::HanningBrickVoxels], values[confocal::HanningBrickVoxels];
+    float sums[confocal::filters::HanningBrickVoxels],
+      values[confocal::filters::HanningBrickVoxels];
     const int* dims = this->Source.Dims;
     for (vtkIdType brick = begin; brick < end; ++brick)
     {
@@ -64,13 +65,13 @@ struct BrickWorker
       const int by = static_cast<int>((brick / this->Bricks[0]) % this->Bricks[1]);
       const int bz =
         static_cast<int>(brick / (static_cast<vtkIdType>(this->Bricks[0]) * this->Bricks[1]));
-      const int origin[3] = { bx * confocal::HanningBrick, by * confocal::HanningBrick,
-        bz * confocal::HanningBrick };
+      const int origin[3] = { bx * confocal::filters::HanningBrick,
+        by * confocal::filters::HanningBrick, bz * confocal::filters::HanningBrick };
       const int b0[3] = { 0, 0, 0 };
       int b1[3];
       for (int a = 0; a < 3; ++a)
       {
-        b1[a] = std::min(confocal::HanningBrick, dims[a] - origin[a]);
+        b1[a] = std::min(confocal::filters::HanningBrick, dims[a] - origin[a]);
       }
       filter.WeightSums(*this->Kernel, origin, b0, b1, sums);
       for (int c = 0; c < this->Channels; ++c)
@@ -81,7 +82,8 @@ struct BrickWorker
         {
           for (int y = 0; y < b1[1]; ++y)
           {
-            const float* v = values + (z * confocal::HanningBrick + y) * confocal::HanningBrick;
+            const float* v =
+              values + (z * confocal::filters::HanningBrick + y) * confocal::filters::HanningBrick;
             float* o = this->Out +
               ((static_cast<std::ptrdiff_t>(origin[2] + z) * dims[1] + origin[1] + y) * dims[0] +
                 origin[0]) *
@@ -180,8 +182,8 @@ int vtkHanningLineFilter::RequestData(
 
   const int n = this->NeighbourhoodSize;
   std::vector<double> window(static_cast<std::size_t>((2 * n + 1) * (2 * n + 1) * (2 * n + 1)));
-  confocal::HanningWindow(n, this->ActivityRadius * unit, p, m, window.data());
-  confocal::HanningKernel kernel;
+  confocal::filters::HanningWindow(n, this->ActivityRadius * unit, p, m, window.data());
+  confocal::filters::HanningKernel kernel;
   kernel.Build(n, window.data());
 
   const int channels = scalars->GetNumberOfComponents();
@@ -208,8 +210,8 @@ int vtkHanningLineFilter::RequestData(
       worker.Source.Inc[2] = worker.Source.Inc[1] * dims[1];
       worker.Channels = channels;
       worker.Map = normalise
-        ? confocal::HanningValueMap::FromRange(this->ValueRange[0], this->ValueRange[1])
-        : confocal::HanningValueMap();
+        ? confocal::filters::HanningValueMap::FromRange(this->ValueRange[0], this->ValueRange[1])
+        : confocal::filters::HanningValueMap();
       worker.Low = normalise ? 0.0f : -infinity;
       worker.High = normalise ? 1.0f : infinity;
       worker.Kernel = &kernel;
@@ -217,7 +219,8 @@ int vtkHanningLineFilter::RequestData(
       vtkIdType bricks = 1;
       for (int a = 0; a < 3; ++a)
       {
-        worker.Bricks[a] = (dims[a] + confocal::HanningBrick - 1) / confocal::HanningBrick;
+        worker.Bricks[a] =
+          (dims[a] + confocal::filters::HanningBrick - 1) / confocal::filters::HanningBrick;
         bricks *= worker.Bricks[a];
       }
       worker.Out = out->GetPointer(0);

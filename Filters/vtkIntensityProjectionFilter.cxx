@@ -21,44 +21,44 @@ vtkStandardNewMacro(vtkIntensityProjectionFilter);
 namespace
 {
 // Runs the kernel for one scalar type, mode and accumulator over all output rows, in parallel.
-template <confocal::ProjectionMode Mode, typename T, typename A>
-void Project(const T* in, const confocal::ProjectionLayout& layout, double threshold,
+template <confocal::filters::ProjectionMode Mode, typename T, typename A>
+void Project(const T* in, const confocal::filters::ProjectionLayout& layout, double threshold,
   bool fromHighEnd, void* out)
 {
-  auto* output = static_cast<confocal::ProjectionOutput<T, Mode>*>(out);
+  auto* output = static_cast<confocal::filters::ProjectionOutput<T, Mode>*>(out);
   vtkSMPTools::For(0, static_cast<vtkIdType>(layout.OutputHeight()),
     [&](vtkIdType v0, vtkIdType v1)
     {
-      confocal::ProjectRows<Mode, T, A>(in, layout, threshold, fromHighEnd, output,
+      confocal::filters::ProjectRows<Mode, T, A>(in, layout, threshold, fromHighEnd, output,
         static_cast<std::size_t>(v0), static_cast<std::size_t>(v1));
     });
 }
 
 // Sums take the narrowest integer accumulator they cannot overflow (see SumFitsIn).
-template <confocal::ProjectionMode Mode, typename T>
-void ProjectSum(const T* in, const confocal::ProjectionLayout& layout, void* out)
+template <confocal::filters::ProjectionMode Mode, typename T>
+void ProjectSum(const T* in, const confocal::filters::ProjectionLayout& layout, void* out)
 {
   using Narrow16 = std::conditional_t<std::is_signed<T>::value, std::int16_t, std::uint16_t>;
   using Narrow32 = std::conditional_t<std::is_signed<T>::value, std::int32_t, std::uint32_t>;
-  if (confocal::SumFitsIn<T, Narrow16>(layout.SlabLength()))
+  if (confocal::filters::SumFitsIn<T, Narrow16>(layout.SlabLength()))
   {
     Project<Mode, T, Narrow16>(in, layout, 0.0, false, out);
   }
-  else if (confocal::SumFitsIn<T, Narrow32>(layout.SlabLength()))
+  else if (confocal::filters::SumFitsIn<T, Narrow32>(layout.SlabLength()))
   {
     Project<Mode, T, Narrow32>(in, layout, 0.0, false, out);
   }
   else
   {
-    Project<Mode, T, confocal::ProjectionSum<T>>(in, layout, 0.0, false, out);
+    Project<Mode, T, confocal::filters::ProjectionSum<T>>(in, layout, 0.0, false, out);
   }
 }
 
 template <typename T>
-void ProjectAny(int mode, const T* in, const confocal::ProjectionLayout& layout, double threshold,
-  bool fromHighEnd, void* out)
+void ProjectAny(int mode, const T* in, const confocal::filters::ProjectionLayout& layout,
+  double threshold, bool fromHighEnd, void* out)
 {
-  using confocal::ProjectionMode;
+  using confocal::filters::ProjectionMode;
   switch (mode)
   {
     case vtkIntensityProjectionFilter::FIRST:
@@ -211,7 +211,7 @@ int vtkIntensityProjectionFilter::RequestData(
     return 0;
   }
 
-  confocal::ProjectionLayout layout;
+  confocal::filters::ProjectionLayout layout;
   for (int a = 0; a < 3; ++a)
   {
     layout.Dimensions[a] = static_cast<std::size_t>(inExtent[2 * a + 1] - inExtent[2 * a] + 1);

@@ -5,12 +5,10 @@ set(classes
   vtkConfocalStackReader
   vtkConfocalStackWriter)
 
-# The stack layout every producer writes, and the VTK-free kernels the reader and writer use:
-# the TIFF directory walker, ImageJ and OME-XML metadata, units, file series, page placement,
-# memory checks before large allocations.
-set(nowrap_classes
-  vtkConfocalStackMetadata
-  vtkConfocalThreads
+# The VTK-free kernels the reader and writer use (namespace confocal::io): the TIFF directory
+# walker, ImageJ and OME-XML metadata, units, file series, page placement, memory checks before
+# large allocations. The stack layout they write is Common's vtkConfocalStackMetadata.
+set(kernels
   confocalFileSeries
   confocalImageJ
   confocalMemory
@@ -21,6 +19,6 @@ set(nowrap_classes
 
 vtk_module_add_module(ConfocalDVR::IO
   CLASSES        ${classes}
-  NOWRAP_CLASSES ${nowrap_classes})
+  PRIVATE_CLASSES ${kernels})
 vtk_module_link(ConfocalDVR::IO PRIVATE OpenImageIO::OpenImageIO)
 vtk_module_compile_options(ConfocalDVR::IO PRIVATE ${CONFOCAL_WARNING_FLAGS})

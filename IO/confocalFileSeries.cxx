@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-namespace confocal
+namespace confocal::io
 {
 namespace
 {
@@ -204,4 +204,4 @@ std::size_t FindSeriesGap(const std::vector<std::string>& names)
   return 0;
 }
 
-} // namespace confocal
+} // namespace confocal::io

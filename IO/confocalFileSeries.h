@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
+namespace confocal::io
 {
 
 /// Natural order: runs of digits compare by value, so "slice2.tif" < "slice10.tif"; ties (equal
@@ -30,6 +30,6 @@ std::string ExpandFilePattern(
 /// consecutive or the names do not form such a series.
 std::size_t FindSeriesGap(const std::vector<std::string>& names);
 
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

@@ -6,7 +6,7 @@
 #include <cstring>
 #include <sstream>
 
-namespace confocal
+namespace confocal::io
 {
 namespace
 {
@@ -295,4 +295,4 @@ std::string FormatImageJDescription(const ImageJHyperstack& stack)
   return s.str();
 }
 
-} // namespace confocal
+} // namespace confocal::io

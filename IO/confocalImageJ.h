@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
+namespace confocal::io
 {
 
 struct ImageJDescription
@@ -72,6 +72,6 @@ struct ImageJHyperstack
 /// spacing only for a calibrated stack, min/max only when HasRange.
 std::string FormatImageJDescription(const ImageJHyperstack& stack);
 
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <sys/resource.h>
 
-namespace confocal
+namespace confocal::io
 {
 namespace
 {
@@ -190,4 +190,4 @@ std::string FormatBytes(std::uint64_t bytes)
   return text;
 }
 
-} // namespace confocal
+} // namespace confocal::io

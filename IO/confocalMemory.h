@@ -23,7 +23,7 @@
 #include <initializer_list>
 #include <string>
 
-namespace confocal
+namespace confocal::io
 {
 
 /// `product` = the product of `factors`; false (product unset) when it exceeds 2^64 - 1.
@@ -41,6 +41,6 @@ std::string CheckMemory(std::uint64_t bytes, const std::string& what);
 /// "512 B", "3.5 KiB", "410.2 MiB", "16.0 GiB" (powers of 1024, one decimal).
 std::string FormatBytes(std::uint64_t bytes);
 
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-namespace confocal
+namespace confocal::io
 {
 namespace
 {
@@ -523,4 +523,4 @@ std::string MapOmePlanes(
   return std::string();
 }
 
-} // namespace confocal
+} // namespace confocal::io

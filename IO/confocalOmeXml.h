@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
+namespace confocal::io
 {
 
 struct OmeChannel
@@ -75,6 +75,6 @@ std::string ParseOmeXml(const std::string& xml, OmeMetadata& ome);
 std::string MapOmePlanes(
   const OmePixels& pixels, int pageChannels, int pageCount, std::vector<int>& pageOfPlane);
 
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

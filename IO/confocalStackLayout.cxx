@@ -8,7 +8,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace confocal
+namespace confocal::io
 {
 namespace
 {
@@ -548,4 +548,4 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
   return std::string();
 }
 
-} // namespace confocal
+} // namespace confocal::io

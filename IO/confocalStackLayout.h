@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
+namespace confocal::io
 {
 
 /// The sample types a stack can have. UInt16Packed is 10, 12 or 14-bit data packed in the file
@@ -88,6 +88,6 @@ struct StackLayout
 std::string BuildStackLayout(const std::vector<TiffStructure>& files,
   const std::vector<std::string>& names, StackLayout& layout);
 
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

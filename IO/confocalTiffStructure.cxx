@@ -12,7 +12,7 @@
 #include <sstream>
 #include <sys/stat.h>
 
-namespace confocal
+namespace confocal::io
 {
 namespace
 {
@@ -846,4 +846,4 @@ std::string DescribePhotometric(std::uint16_t photometric)
   }
 }
 
-} // namespace confocal
+} // namespace confocal::io

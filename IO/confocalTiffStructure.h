@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
+namespace confocal::io
 {
 
 /// One image file directory (a page), reduced to what a stack reader needs.
@@ -90,6 +90,6 @@ std::string DescribeCompression(std::uint16_t compression);
 /// "min-is-black", "RGB", "palette", ... for a PhotometricInterpretation value.
 std::string DescribePhotometric(std::uint16_t photometric);
 
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

@@ -4,7 +4,7 @@
 #include <cctype>
 #include <utility>
 
-namespace confocal
+namespace confocal::io
 {
 
 double MicrometresPerUnit(const std::string& unit)
@@ -60,4 +60,4 @@ double MicrometresPerResolutionUnit(int resolutionUnit)
   }
 }
 
-} // namespace confocal
+} // namespace confocal::io

@@ -10,7 +10,7 @@
 
 #include <string>
 
-namespace confocal
+namespace confocal::io
 {
 
 /// Micrometres per `unit`: 1 for "um"/"micron"/"µm"/"\u00B5m", 1e-3 for "nm", 25400 for "inch",
@@ -21,6 +21,6 @@ double MicrometresPerUnit(const std::string& unit);
 /// Micrometres per TIFF ResolutionUnit (2 inch, 3 cm); 0 for 1 (none) or anything else.
 double MicrometresPerResolutionUnit(int resolutionUnit);
 
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

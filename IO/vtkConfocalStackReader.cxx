@@ -34,9 +34,9 @@ vtkStandardNewMacro(vtkConfocalStackReader);
 namespace
 {
 
-int VTKType(confocal::SampleType type)
+int VTKType(confocal::io::SampleType type)
 {
-  using confocal::SampleType;
+  using confocal::io::SampleType;
   switch (type)
   {
     case SampleType::UInt8:
@@ -195,7 +195,7 @@ struct PageReader
     std::vector<char> Rows; // rows as the file stores them (ReadRows)
   };
 
-  const confocal::StackLayout* Layout = nullptr;
+  const confocal::io::StackLayout* Layout = nullptr;
   const std::vector<std::string>* Files = nullptr;
   OIIO::TypeDesc Format;
   int ChBegin = 0;
@@ -234,7 +234,7 @@ struct PageReader
 
   std::string Read(const Job& job, ThreadState& state)
   {
-    const confocal::StackLayout& layout = *this->Layout;
+    const confocal::io::StackLayout& layout = *this->Layout;
     int file = 0, local = 0;
     layout.Locate(job.GlobalPage, file, local);
     const std::string& name = (*this->Files)[static_cast<std::size_t>(file)];
@@ -312,7 +312,7 @@ struct vtkConfocalStackReader::Internals
 {
   bool Valid = false;
   std::vector<std::string> Files;
-  confocal::StackLayout Layout;
+  confocal::io::StackLayout Layout;
   int ScalarType = VTK_VOID;
   double FileSpacing[3] = { 1.0, 1.0, 1.0 };
   std::string SpacingUnit;
@@ -374,7 +374,7 @@ vtkMTimeType vtkConfocalStackReader::GetMTime()
 
 int vtkConfocalStackReader::CanReadFile(const char* name)
 {
-  return name && confocal::HasTiffSignature(name) ? 3 : 0;
+  return name && confocal::io::HasTiffSignature(name) ? 3 : 0;
 }
 
 int vtkConfocalStackReader::GetNumberOfChannels() const
@@ -471,8 +471,8 @@ int vtkConfocalStackReader::RequestInformation(
     {
       files.push_back(this->FileNames->GetValue(i));
     }
-    confocal::NaturalSort(files);
-    if (const std::size_t gap = confocal::FindSeriesGap(files); gap > 0)
+    confocal::io::NaturalSort(files);
+    if (const std::size_t gap = confocal::io::FindSeriesGap(files); gap > 0)
     {
       return fail(files[gap] +
         ": the file series has a gap before this file (the previous one is " + files[gap - 1] +
@@ -485,8 +485,8 @@ int vtkConfocalStackReader::RequestInformation(
   }
   else if (this->FilePattern && *this->FilePattern)
   {
-    const std::string problem =
-      confocal::ExpandFilePattern(this->FilePattern, this->FileRange[0], this->FileRange[1], files);
+    const std::string problem = confocal::io::ExpandFilePattern(
+      this->FilePattern, this->FileRange[0], this->FileRange[1], files);
     if (!problem.empty())
     {
       return fail(std::string(this->FilePattern) + ": " + problem);
@@ -507,10 +507,10 @@ int vtkConfocalStackReader::RequestInformation(
   }
 
   // 2. Their TIFF directories (no pixel data is read).
-  std::vector<confocal::TiffStructure> structures(files.size());
+  std::vector<confocal::io::TiffStructure> structures(files.size());
   for (std::size_t i = 0; i < files.size(); ++i)
   {
-    const std::string problem = confocal::ReadTiffStructure(files[i], structures[i]);
+    const std::string problem = confocal::io::ReadTiffStructure(files[i], structures[i]);
     if (!problem.empty())
     {
       return fail(files[i] + ": " + problem);
@@ -518,8 +518,8 @@ int vtkConfocalStackReader::RequestInformation(
   }
 
   // 3. Channels, slices, time points, type, calibration.
-  confocal::StackLayout layout;
-  if (const std::string problem = confocal::BuildStackLayout(structures, files, layout);
+  confocal::io::StackLayout layout;
+  if (const std::string problem = confocal::io::BuildStackLayout(structures, files, layout);
       !problem.empty())
   {
     return fail(problem);
@@ -546,7 +546,7 @@ int vtkConfocalStackReader::RequestInformation(
   // 64 bits (its voxels are counted in vtkIdType downstream).
   const int scalarType = VTKType(layout.Type);
   std::uint64_t stackBytes = 0;
-  if (!confocal::CheckedProduct(
+  if (!confocal::io::CheckedProduct(
         { static_cast<std::uint64_t>(layout.Width), static_cast<std::uint64_t>(layout.Height),
           static_cast<std::uint64_t>(layout.Slices), static_cast<std::uint64_t>(channels),
           static_cast<std::uint64_t>(vtkDataArray::GetDataTypeSize(scalarType)) },
@@ -594,7 +594,7 @@ int vtkConfocalStackReader::RequestData(
   {
     return 0; // RequestInformation reported the problem
   }
-  const confocal::StackLayout& layout = in.Layout;
+  const confocal::io::StackLayout& layout = in.Layout;
 
   // The requested extent, clipped to the stack.
   int ext[6];
@@ -635,7 +635,7 @@ int vtkConfocalStackReader::RequestData(
   if (nx != layout.Width || ny != layout.Height)
   {
     std::uint64_t pages = 0;
-    if (!confocal::CheckedProduct(
+    if (!confocal::io::CheckedProduct(
           { static_cast<std::uint64_t>(layout.Width), static_cast<std::uint64_t>(layout.Height),
             static_cast<std::uint64_t>(chCount), static_cast<std::uint64_t>(es),
             static_cast<std::uint64_t>(std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads())) },
@@ -645,7 +645,7 @@ int vtkConfocalStackReader::RequestData(
       bytes = std::numeric_limits<std::uint64_t>::max();
     }
   }
-  if (const std::string problem = confocal::CheckMemory(bytes, "reading the stack");
+  if (const std::string problem = confocal::io::CheckMemory(bytes, "reading the stack");
       !problem.empty())
   {
     return fail(in.Files[0] + ": " + problem);
@@ -657,7 +657,7 @@ int vtkConfocalStackReader::RequestData(
   if (!scalars->SetNumberOfValues(static_cast<vtkIdType>(voxels * components)))
   {
     return fail(
-      in.Files[0] + ": cannot allocate " + confocal::FormatBytes(bytes) + " for the voxels");
+      in.Files[0] + ": cannot allocate " + confocal::io::FormatBytes(bytes) + " for the voxels");
   }
   char* base = static_cast<char*>(scalars->GetVoidPointer(0));
   const OIIO::stride_t pixelStride = es * components;
@@ -715,7 +715,7 @@ int vtkConfocalStackReader::RequestData(
     }
   }
 
-  if (layout.Type == confocal::SampleType::UInt16Packed)
+  if (layout.Type == confocal::io::SampleType::UInt16Packed)
   {
     // OpenImageIO widens n-bit samples to 16 bits by bit replication; shift them back.
     const int shift = 16 - layout.BitsPerSample;
@@ -727,7 +727,7 @@ int vtkConfocalStackReader::RequestData(
     }
   }
 
-  if (layout.MinIsWhite && layout.Type == confocal::SampleType::UInt8)
+  if (layout.MinIsWhite && layout.Type == confocal::io::SampleType::UInt8)
   {
     // OpenImageIO inverts 8-bit min-is-white samples (and only those); keep them as stored.
     auto* v = static_cast<unsigned char*>(scalars->GetVoidPointer(0));
@@ -775,7 +775,7 @@ void vtkConfocalStackReader::PrintSelf(ostream& os, vtkIndent indent)
   const Internals& in = *this->Internal;
   if (in.Valid)
   {
-    const confocal::StackLayout& l = in.Layout;
+    const confocal::io::StackLayout& l = in.Layout;
     os << indent << "StackKind: " << l.Kind << "\n";
     os << indent << "Dimensions: " << l.Width << " x " << l.Height << " x " << l.Slices << "\n";
     os << indent << "NumberOfChannels: " << l.NumberOfChannels() << "\n";
@@ -784,7 +784,7 @@ void vtkConfocalStackReader::PrintSelf(ostream& os, vtkIndent indent)
       os << indent.GetNextIndent() << name << "\n";
     }
     os << indent << "NumberOfTimePoints: " << l.TimePoints << "\n";
-    os << indent << "ScalarType: " << confocal::SampleTypeName(l.Type) << "\n";
+    os << indent << "ScalarType: " << confocal::io::SampleTypeName(l.Type) << "\n";
     os << indent << "SignificantBits: " << l.SignificantBits << "\n";
     os << indent << "FileSpacing: " << in.FileSpacing[0] << " " << in.FileSpacing[1] << " "
        << in.FileSpacing[2] << " (" << l.SpacingUnit << ", from " << l.SpacingSource << ")\n";

@@ -134,7 +134,7 @@ int vtkConfocalStackWriter::RequestData(
     }
   }
 
-  confocal::ImageJHyperstack stack;
+  confocal::io::ImageJHyperstack stack;
   stack.Channels = C;
   stack.Slices = nz;
   if (calibrated)
@@ -163,7 +163,7 @@ int vtkConfocalStackWriter::RequestData(
   page.attribute("YResolution", 1.0f);
   const int pages = C * nz;
   std::vector<OIIO::ImageSpec> specs(static_cast<std::size_t>(pages), page);
-  specs[0].attribute("ImageDescription", confocal::FormatImageJDescription(stack));
+  specs[0].attribute("ImageDescription", confocal::io::FormatImageJDescription(stack));
 
   // Into a temporary file beside the target, renamed when complete.
   const std::string temporary =
@@ -234,7 +234,7 @@ int vtkConfocalStackWriter::RequestData(
 
   const double xres = calibrated ? 1.0 / spacing[0] : 1.0;
   const double yres = calibrated ? 1.0 / spacing[1] : 1.0;
-  if (const std::string problem = confocal::RewriteTiffResolution(temporary, xres, yres, 1);
+  if (const std::string problem = confocal::io::RewriteTiffResolution(temporary, xres, yres, 1);
       !problem.empty())
   {
     return discard("cannot store the resolution (" + problem + ")", vtkErrorCode::UnknownError);

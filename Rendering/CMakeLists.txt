@@ -21,12 +21,11 @@ set(raycast_kernel_headers
   confocalRayBox.h
   confocalRayCaster.h
   confocalTransferTable.h
-  confocalVec3.h
   confocalVolumeSampler.h
   confocalVoxelTraversal.h)
 
 vtk_module_add_module(ConfocalDVR::Rendering
   CLASSES        ${colour_classes} ${raycast_classes}
-  NOWRAP_CLASSES ${raycast_kernels}
-  NOWRAP_HEADERS ${colour_kernel_headers} ${raycast_kernel_headers})
+  PRIVATE_CLASSES ${raycast_kernels}
+  PRIVATE_HEADERS ${colour_kernel_headers} ${raycast_kernel_headers})
 vtk_module_compile_options(ConfocalDVR::Rendering PRIVATE ${CONFOCAL_WARNING_FLAGS})

@@ -25,7 +25,7 @@
 #include <type_traits>
 #include <vector>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 class BlockGrid
@@ -177,6 +177,6 @@ private:
   std::vector<float> Min, Max;
 };
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -23,7 +23,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 /// One sample: what it adds towards the eye, and what fraction of the light behind it passes.
@@ -119,6 +119,6 @@ inline double RemainingContributionBound(
   return transmittance * std::max(maximumSource, backgroundIntensity);
 }
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

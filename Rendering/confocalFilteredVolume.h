@@ -24,8 +24,9 @@
  * half-diagonal and D its distance from the eye. Each brick takes the kernel of the largest
  * aligned group of 8^3, 4^3, 2^3 bricks (or of itself) that passes, else is split into 4^3 or
  * 2^3 sub-bricks with their own kernels; bricks for which even 2^3 fails (next to the eye) are
- * marked Exact: their samples are evaluated by the exact path. HanningDirectionErrorBound()
- * bounds the resulting value error; the largest bound of the kernels built is kept.
+ * marked Exact: their samples are evaluated by the exact path.
+ * filters::HanningDirectionErrorBound() bounds the resulting value error; the largest bound of the
+ * kernels built is kept.
  *
  * Bricks are computed on demand, when a ray first reads them (Tuple, ShellTuple), so only what
  * the rays reach is filtered: with early ray termination, far less than the volume. Threads
@@ -54,7 +55,7 @@
 #include <thread>
 #include <vector>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 /// The directions the bricks are filtered with (see the file comment).
@@ -84,12 +85,12 @@ inline double VoxelDiagonal(const VolumeGeometry& geometry)
 /// One thread's workspace for computing bricks.
 struct FilteredBrickWorkspace
 {
-  HanningBrickFilter Filter;
+  filters::HanningBrickFilter Filter;
   bool Configured = false;
   std::vector<double> Window;
-  HanningKernel Kernel;
-  float Sums[HanningBrickVoxels];
-  float Scratch[HanningBrickVoxels];
+  filters::HanningKernel Kernel;
+  float Sums[filters::HanningBrickVoxels];
+  float Scratch[filters::HanningBrickVoxels];
   double ErrorBound = 0.0;       ///< the largest bound of the kernels this thread built
   int Group[4] = { 0, 0, 0, 0 }; ///< central projection: Kernel's group (size, first voxel)
 };
@@ -131,12 +132,12 @@ public:
       this->Lock[b].store(0, std::memory_order_relaxed);
     }
     this->ErrorBound = 0.0;
-    this->Shared = HanningKernel();
+    this->Shared = filters::HanningKernel();
     if (directions.Parallel)
     {
       const int n = directions.N, side = 2 * n + 1;
       std::vector<double> window(static_cast<std::size_t>(side * side * side));
-      HanningWindow(
+      filters::HanningWindow(
         n, directions.Radius, directions.Direction.V, geometry.IndexToWorld, window.data());
       this->Shared.Build(n, window.data());
     }
@@ -149,7 +150,7 @@ public:
     layout.Shift = 3;
     for (int a = 0; a < 3; ++a)
     {
-      layout.Dims[a] = (geometry.Dims[a] + HanningBrick - 1) / HanningBrick;
+      layout.Dims[a] = (geometry.Dims[a] + filters::HanningBrick - 1) / filters::HanningBrick;
     }
     return layout;
   }
@@ -208,7 +209,7 @@ public:
     for (int a = 0; a < 3; ++a)
     {
       int lo, hi;
-      if (this->ShellRange(a, b[a] * HanningBrick, lo, hi))
+      if (this->ShellRange(a, b[a] * filters::HanningBrick, lo, hi))
       {
         axes = static_cast<std::uint8_t>(axes | 1u << a);
       }
@@ -228,7 +229,8 @@ public:
         arrays += shell[b] != nullptr;
       }
     }
-    return arrays * HanningBrickVoxels * static_cast<std::size_t>(this->Stored) * sizeof(float) +
+    return arrays * filters::HanningBrickVoxels * static_cast<std::size_t>(this->Stored) *
+      sizeof(float) +
       this->Values.size() * (4 * sizeof(void*) + 2);
   }
   int GetNumberOfBricks() const
@@ -249,8 +251,8 @@ public:
     }
     return count;
   }
-  /// The largest direction error bound (HanningDirectionErrorBound) of the bricks computed: 0
-  /// in parallel projection.
+  /// The largest direction error bound (filters::HanningDirectionErrorBound) of the bricks
+  /// computed: 0 in parallel projection.
   double GetErrorBound() const { return this->ErrorBound; }
   void MergeErrorBound(double bound) { this->ErrorBound = std::max(this->ErrorBound, bound); }
 
@@ -308,19 +310,19 @@ private:
     this->BlockCoordinates(block, bc);
     for (int a = 0; a < 3; ++a)
     {
-      origin[a] = bc[a] * HanningBrick;
-      extent[a] = std::min(HanningBrick, this->Geometry.Dims[a] - origin[a]);
+      origin[a] = bc[a] * filters::HanningBrick;
+      extent[a] = std::min(filters::HanningBrick, this->Geometry.Dims[a] - origin[a]);
     }
     // One kernel for the brick (the view direction, or the one of its group of bricks), or
     // sub-bricks with their own, or the exact path.
-    const HanningKernel* whole =
+    const filters::HanningKernel* whole =
       this->Directions.Parallel ? &this->Shared : this->GroupKernel(bc, ws);
-    const int level = whole ? HanningBrick : this->Level(origin, extent);
+    const int level = whole ? filters::HanningBrick : this->Level(origin, extent);
     if (level == 0)
     {
       return ExactBrick;
     }
-    const std::size_t size = static_cast<std::size_t>(HanningBrickVoxels) * this->Stored;
+    const std::size_t size = static_cast<std::size_t>(filters::HanningBrickVoxels) * this->Stored;
     if (values)
     {
       this->Values[b].reset(new float[size]);
@@ -332,7 +334,7 @@ private:
         this->Shells[a][b].reset(new float[size]);
       }
     }
-    HanningSource<T> source;
+    filters::HanningSource<T> source;
     source.Data = view.Data;
     for (int a = 0; a < 3; ++a)
     {
@@ -348,7 +350,8 @@ private:
           const int b0[3] = { sx, sy, sz };
           const int b1[3] = { std::min(sx + level, extent[0]), std::min(sy + level, extent[1]),
             std::min(sz + level, extent[2]) };
-          const HanningKernel& kernel = whole ? *whole : this->SubBrickKernel(origin, b0, b1, ws);
+          const filters::HanningKernel& kernel =
+            whole ? *whole : this->SubBrickKernel(origin, b0, b1, ws);
           this->ComputeBox(source, view, kernel, origin, b0, b1, values, shellAxes, block, ws);
         }
       }
@@ -368,12 +371,12 @@ private:
   bool ShellRange(int a, int first, int& lo, int& hi) const
   {
     const int n = this->Directions.N, count = this->Geometry.Dims[a];
-    const int last = std::min(first + HanningBrick, count);
+    const int last = std::min(first + filters::HanningBrick, count);
     if (count < 2)
     {
       return false;
     }
-    lo = HanningBrick;
+    lo = filters::HanningBrick;
     hi = 0;
     const int lowEnd = std::min(last, n + 1); // [first, lowEnd)
     if (lowEnd > first)
@@ -431,15 +434,15 @@ private:
    * direction from the eye to the group's centre); null when even the brick is too close to the
    * eye. The thread keeps the last group's kernel: neighbouring bricks share it.
    */
-  const HanningKernel* GroupKernel(const int brick[3], FilteredBrickWorkspace& ws) const
+  const filters::HanningKernel* GroupKernel(const int brick[3], FilteredBrickWorkspace& ws) const
   {
-    for (int g = HanningBrick; g >= 1; g /= 2)
+    for (int g = filters::HanningBrick; g >= 1; g /= 2)
     {
       int first[3], extent[3];
       for (int a = 0; a < 3; ++a)
       {
-        first[a] = brick[a] / g * g * HanningBrick;
-        extent[a] = std::min(g * HanningBrick, this->Geometry.Dims[a] - first[a]);
+        first[a] = brick[a] / g * g * filters::HanningBrick;
+        extent[a] = std::min(g * filters::HanningBrick, this->Geometry.Dims[a] - first[a]);
       }
       const int zero[3] = { 0, 0, 0 };
       Vec3 centre;
@@ -465,17 +468,18 @@ private:
     const Vec3 u = Normalized(centre - this->Directions.Eye);
     const int n = this->Directions.N, side = 2 * n + 1;
     ws.Window.resize(static_cast<std::size_t>(side * side * side));
-    HanningWindow(n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, ws.Window.data());
+    filters::HanningWindow(
+      n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, ws.Window.data());
     ws.Kernel.Build(n, ws.Window.data());
     ws.ErrorBound = std::max(ws.ErrorBound,
-      HanningDirectionErrorBound(
+      filters::HanningDirectionErrorBound(
         n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, angle));
   }
 
   /// Central projection: the sub-brick size (8, 4 or 2) of the brick, 0 if it must be exact.
   int Level(const int origin[3], const int extent[3]) const
   {
-    for (int level = HanningBrick; level >= 2; level /= 2)
+    for (int level = filters::HanningBrick; level >= 2; level /= 2)
     {
       bool ok = true;
       for (int sz = 0; sz < extent[2] && ok; sz += level)
@@ -501,7 +505,7 @@ private:
     return 0;
   }
 
-  const HanningKernel& SubBrickKernel(
+  const filters::HanningKernel& SubBrickKernel(
     const int origin[3], const int b0[3], const int b1[3], FilteredBrickWorkspace& ws) const
   {
     Vec3 centre;
@@ -513,9 +517,9 @@ private:
   }
 
   template <typename T>
-  void ComputeBox(const HanningSource<T>& source, const VolumeView<T>& view,
-    const HanningKernel& kernel, const int origin[3], const int b0[3], const int b1[3], bool values,
-    std::uint8_t shellAxes, int block, FilteredBrickWorkspace& ws)
+  void ComputeBox(const filters::HanningSource<T>& source, const VolumeView<T>& view,
+    const filters::HanningKernel& kernel, const int origin[3], const int b0[3], const int b1[3],
+    bool values, std::uint8_t shellAxes, int block, FilteredBrickWorkspace& ws)
   {
     const std::size_t b = static_cast<std::size_t>(block);
     ws.Filter.WeightSums(kernel, origin, b0, b1, ws.Sums);
@@ -561,7 +565,7 @@ private:
       {
         for (int x = b0[0]; x < b1[0]; ++x)
         {
-          const int local = (z * HanningBrick + y) * HanningBrick + x;
+          const int local = (z * filters::HanningBrick + y) * filters::HanningBrick + x;
           brick[local * this->Stored + slot] = in[local];
         }
       }
@@ -576,7 +580,7 @@ private:
   std::uint8_t StoredMask = 0;
   bool AllStored = true;
   int Slot[MaxChannels] = {};
-  HanningKernel Shared;
+  filters::HanningKernel Shared;
   std::vector<std::unique_ptr<float[]>> Values;       ///< per block; written under its lock
   std::vector<std::unique_ptr<float[]>> Shells[3];    ///< per axis and block
   std::unique_ptr<std::atomic<std::uint8_t>[]> State; ///< ValuesReady | ShellReady << a | Exact
@@ -584,6 +588,6 @@ private:
   double ErrorBound = 0.0;
 };
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -11,9 +11,10 @@
  * normalised values and its gradient the weighted mean of their eq. 13 gradients (eq. 16). The
  * neighbourhood is clipped at the volume's faces (neighbours outside are left out, the weights
  * renormalised). A trilinear sample blends the eight filtered corner values (and corner
- * gradients) of its cell with the weights of confocal::TrilinearValues (TrilinearGradient): the
- * filter commutes with the interpolation, which is what lets the fast path pre-filter the volume
- * and interpolate it. A zero weight sum (r = 0) gives the unfiltered sample. VTK-free.
+ * gradients) of its cell with the weights of confocal::rendering::TrilinearValues
+ * (TrilinearGradient): the filter commutes with the interpolation, which is what lets the fast path
+ * pre-filter the volume and interpolate it. A zero weight sum (r = 0) gives the unfiltered sample.
+ * VTK-free.
  */
 #ifndef confocalHanningSampler_h
 #define confocalHanningSampler_h
@@ -26,7 +27,7 @@
 #include <algorithm>
 #include <vector>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 /// What the filtered evaluators of one rendering share.
@@ -50,7 +51,7 @@ struct HanningContext
     }
     const int side = 2 * this->N + 1;
     scratch.resize(static_cast<std::size_t>(side * side * side));
-    HanningWindow(this->N, this->Radius, direction.V, this->IndexToWorld, scratch.data());
+    filters::HanningWindow(this->N, this->Radius, direction.V, this->IndexToWorld, scratch.data());
     return scratch.data();
   }
 };
@@ -89,7 +90,7 @@ void HanningVoxelValues(
       for (int i = -n; i <= n; ++i)
       {
         const int x = P[0] + i;
-        const double c = w[HanningWindowIndex(n, i, j, k)];
+        const double c = w[filters::HanningWindowIndex(n, i, j, k)];
         if (x < 0 || x >= view.Dims[0] || c == 0.0)
         {
           continue;
@@ -127,7 +128,7 @@ Vec3 HanningVoxelGradient(const VolumeView<T>& view, int n, const double* w, con
       for (int i = -n; i <= n; ++i)
       {
         const int x = P[0] + i, y = P[1] + j, z = P[2] + k;
-        const double weight = w[HanningWindowIndex(n, i, j, k)];
+        const double weight = w[filters::HanningWindowIndex(n, i, j, k)];
         if (x < 0 || x >= view.Dims[0] || y < 0 || y >= view.Dims[1] || z < 0 ||
           z >= view.Dims[2] || weight == 0.0)
         {
@@ -309,15 +310,15 @@ public:
         continue;
       }
       // Neighbours in the same brick are read directly, the others through their brick.
-      const int within = P[a] & (HanningBrick - 1);
+      const int within = P[a] & (filters::HanningBrick - 1);
       const std::ptrdiff_t step = static_cast<std::ptrdiff_t>(a == 0 ? 1
-                                      : a == 1                       ? HanningBrick
-                                               : HanningBrick * HanningBrick) *
+                                      : a == 1                       ? filters::HanningBrick
+                                               : filters::HanningBrick * filters::HanningBrick) *
         stored;
       int lo[3] = { P[0], P[1], P[2] }, hi[3] = { P[0], P[1], P[2] };
       --lo[a];
       ++hi[a];
-      const float high = centre && within < HanningBrick - 1
+      const float high = centre && within < filters::HanningBrick - 1
         ? centre[step + slot]
         : this->Value(hi[0], hi[1], hi[2], slot, c);
       const float low =
@@ -351,7 +352,7 @@ public:
     float raw[MaxChannels];
     if (!this->Store.AreAllChannelsStored())
     {
-      confocal::TrilinearValues(this->View, cell, raw);
+      confocal::rendering::TrilinearValues(this->View, cell, raw);
     }
     for (int c = 0; c < this->View.Channels; ++c)
     {
@@ -371,7 +372,7 @@ public:
   {
     if (this->Store.GetSlot(c) < 0)
     {
-      return confocal::TrilinearGradient(this->View, cell, c);
+      return confocal::rendering::TrilinearGradient(this->View, cell, c);
     }
     Vec3 g;
     for (int corner = 0; corner < 8; ++corner)
@@ -407,6 +408,6 @@ private:
   const double* RayWindow = nullptr;
 };
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

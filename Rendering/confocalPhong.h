@@ -18,7 +18,7 @@
 
 #include <cmath>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 struct PhongMaterial
@@ -120,6 +120,6 @@ inline double PhongMaximum(const PhongLight* lights, int numberOfLights, const P
   return maximum;
 }
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 using Rgb = std::array<float, 3>;
@@ -121,6 +121,6 @@ inline Window PercentileWindow(
   return window;
 }
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -11,7 +11,7 @@
 
 #include <algorithm>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 /**
@@ -45,6 +45,6 @@ inline bool ClipRayToBox(const double origin[3], const double direction[3], cons
   return t0 < t1;
 }
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 namespace
@@ -111,4 +111,4 @@ ViewParameters FrameBox(const double bounds[6], const ViewParameters& view, int 
   return framed;
 }
 
-} // namespace confocal
+} // namespace confocal::rendering

@@ -24,7 +24,7 @@
 
 #include <string>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 /// The camera parameters, as in vtkCamera (see the file comment).
@@ -97,6 +97,6 @@ private:
  */
 ViewParameters FrameBox(const double bounds[6], const ViewParameters& view, int width, int height);
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

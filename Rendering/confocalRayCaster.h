@@ -49,7 +49,7 @@
 #include <limits>
 #include <vector>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 enum class ProjectionMode : int
@@ -1160,6 +1160,6 @@ private:
   CompositeConstants Composite;
 };
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -18,7 +18,7 @@
 #include <cmath>
 #include <vector>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 class TransferTable
@@ -125,6 +125,6 @@ private:
   float MaximumColor = 0.0f;
 };
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

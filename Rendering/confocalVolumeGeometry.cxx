@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 std::string VolumeGeometry::Make(const int dims[3], const double firstPoint[3],
@@ -95,4 +95,4 @@ void VolumeGeometry::Bounds(double bounds[6]) const
   }
 }
 
-} // namespace confocal
+} // namespace confocal::rendering

@@ -17,7 +17,7 @@
 
 #include <string>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 struct VolumeGeometry
@@ -64,6 +64,6 @@ struct VolumeGeometry
   }
 };
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

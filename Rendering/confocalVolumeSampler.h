@@ -20,14 +20,14 @@
 #include <cmath>
 #include <cstddef>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 /// The most channels the ray caster composites (each keeps its own transparency).
 constexpr int MaxChannels = 8;
 
 /// v = clamp((raw - Low) * Scale, 0, 1); NaN gives 0. An empty range (high <= low) is a step:
-/// values above low give 1, the others 0 (as confocal::Window).
+/// values above low give 1, the others 0 (as confocal::rendering::Window).
 struct ValueScale
 {
   float Low = 0.0f;
@@ -205,6 +205,6 @@ inline Vec3 TrilinearGradient(const VolumeView<T>& view, const TrilinearCell& ce
   return Vec3(static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2]));
 }
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -29,7 +29,7 @@
 #include <cstdint>
 #include <limits>
 
-namespace confocal
+namespace confocal::rendering
 {
 
 /// A ray clipped to the volume box, in index space (see the file comment).
@@ -608,6 +608,6 @@ private:
   std::int64_t Count = 1;
 };
 
-} // namespace confocal
+} // namespace confocal::rendering
 
 #endif

@@ -131,28 +131,30 @@ int vtkConfocalPseudocolorFilter::RequestData(
       });
   }
 
-  const std::vector<confocal::Rgb> defaults = confocal::DefaultChannelColors(channels);
-  std::vector<confocal::Rgb> colours(static_cast<size_t>(channels));
-  std::vector<confocal::Window> windows(static_cast<size_t>(channels));
+  const std::vector<confocal::rendering::Rgb> defaults =
+    confocal::rendering::DefaultChannelColors(channels);
+  std::vector<confocal::rendering::Rgb> colours(static_cast<size_t>(channels));
+  std::vector<confocal::rendering::Window> windows(static_cast<size_t>(channels));
   this->UsedWindows.assign(static_cast<size_t>(channels), { 0, 0 });
   for (int c = 0; c < channels; ++c)
   {
     const size_t k = static_cast<size_t>(c);
     const ChannelStyle style =
       c < static_cast<int>(this->Styles.size()) ? this->Styles[k] : ChannelStyle();
-    colours[k] =
-      style.Visible ? (style.HasColor ? style.Color : defaults[k]) : confocal::Rgb{ 0, 0, 0 };
+    colours[k] = style.Visible ? (style.HasColor ? style.Color : defaults[k])
+                               : confocal::rendering::Rgb{ 0, 0, 0 };
     if (this->AutoWindow)
     {
-      windows[k] = confocal::PercentileWindow(values[k], this->LowPercentile, this->HighPercentile);
+      windows[k] =
+        confocal::rendering::PercentileWindow(values[k], this->LowPercentile, this->HighPercentile);
     }
     else if (style.HasWindow)
     {
-      windows[k] = confocal::Window{ style.Window[0], style.Window[1] };
+      windows[k] = confocal::rendering::Window{ style.Window[0], style.Window[1] };
     }
     else
     {
-      windows[k] = confocal::PercentileWindow(values[k], 0.0, 100.0);
+      windows[k] = confocal::rendering::PercentileWindow(values[k], 0.0, 100.0);
     }
     this->UsedWindows[k] = { windows[k].Low, windows[k].High };
   }
@@ -173,8 +175,8 @@ int vtkConfocalPseudocolorFilter::RequestData(
           const size_t k = static_cast<size_t>(c);
           windowed[k] = windows[k](static_cast<double>(values[k][static_cast<size_t>(i)]));
         }
-        const confocal::Rgb mixed =
-          confocal::MixChannels(windowed.data(), colours.data(), channels);
+        const confocal::rendering::Rgb mixed =
+          confocal::rendering::MixChannels(windowed.data(), colours.data(), channels);
         for (int j = 0; j < 3; ++j)
         {
           rgb[3 * i + j] = std::min(mixed[static_cast<size_t>(j)], 1.0f);

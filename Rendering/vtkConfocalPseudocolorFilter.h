@@ -12,8 +12,8 @@
  * HighPercentile-th percentile of the channel's finite values (0.1 and 99.9 by default), so
  * that background and the brightest outliers do not set the contrast. SetChannelWindow fixes a
  * channel's window; SetAutoWindow(false) then uses the fixed windows (channels without one use
- * the data's min–max). Colours default to confocal::DefaultChannelColors (grey for one channel,
- * red/green for two, red/green/blue for three).
+ * the data's min–max). Colours default to confocal::rendering::DefaultChannelColors (grey for one
+ * channel, red/green for two, red/green/blue for three).
  */
 #ifndef vtkConfocalPseudocolorFilter_h
 #define vtkConfocalPseudocolorFilter_h

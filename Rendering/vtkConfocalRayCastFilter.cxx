@@ -33,7 +33,7 @@ vtkStandardNewMacro(vtkConfocalRayCastFilter);
 
 namespace
 {
-constexpr int MaxChannels = confocal::MaxChannels;
+constexpr int MaxChannels = confocal::rendering::MaxChannels;
 static_assert(MaxChannels == vtkConfocalRayCastFilter::MaximumNumberOfChannels, "");
 
 /// Rows of image tiles: one vtkSMPTools::For per band, progress and abort between bands.
@@ -44,7 +44,7 @@ constexpr double HanningBrickMargin = 16.0;
 /// The block grid of the last input, kept until the input (or the filter's apron) changes.
 struct BlockGridCache
 {
-  confocal::BlockGrid Grid;
+  confocal::rendering::BlockGrid Grid;
   bool Valid = false;
   int Apron = 0;
   const void* Data = nullptr;
@@ -65,15 +65,15 @@ struct FilteredVolumeKey
   vtkMTimeType ArrayTime = 0;
   int Type = -1;
   int Channels = 0;
-  confocal::VolumeGeometry Geometry;
-  confocal::FilterDirections Directions;
-  confocal::ValueScale Scales[MaxChannels];
+  confocal::rendering::VolumeGeometry Geometry;
+  confocal::rendering::FilterDirections Directions;
+  confocal::rendering::ValueScale Scales[MaxChannels];
 
   bool operator==(const FilteredVolumeKey& o) const
   {
     auto same = [](const confocal::Vec3& a, const confocal::Vec3& b)
     { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; };
-    const confocal::FilterDirections &d = this->Directions, &e = o.Directions;
+    const confocal::rendering::FilterDirections &d = this->Directions, &e = o.Directions;
     bool equal = this->Data == o.Data && this->InputTime == o.InputTime &&
       this->ArrayTime == o.ArrayTime && this->Type == o.Type && this->Channels == o.Channels &&
       same(this->Geometry.Origin, o.Geometry.Origin) && d.N == e.N && d.Radius == e.Radius &&
@@ -102,17 +102,17 @@ struct FilteredVolumeCache
 {
   bool Valid = false;
   FilteredVolumeKey Key;
-  confocal::FilteredVolume Store;
+  confocal::rendering::FilteredVolume Store;
 };
 
 /// Everything a rendering needs besides the typed voxels.
 struct Job
 {
-  confocal::VolumeGeometry Geometry;
-  confocal::RenderSettings Settings;
-  confocal::ValueScale Scales[MaxChannels];
-  const confocal::RayCamera* Camera = nullptr;
-  confocal::RenderTarget Target;
+  confocal::rendering::VolumeGeometry Geometry;
+  confocal::rendering::RenderSettings Settings;
+  confocal::rendering::ValueScale Scales[MaxChannels];
+  const confocal::rendering::RayCamera* Camera = nullptr;
+  confocal::rendering::RenderTarget Target;
   std::ptrdiff_t Inc[3] = { 0, 0, 0 };
   vtkDataArray* Scalars = nullptr;
   vtkMTimeType InputTime = 0;
@@ -138,16 +138,16 @@ void AutomaticRange(vtkDataArray* scalars, int c, double range[2])
 template <typename T>
 struct TileWorker
 {
-  const confocal::RayCaster<T>& Caster;
-  const confocal::RenderTarget& Target;
+  const confocal::rendering::RayCaster<T>& Caster;
+  const confocal::rendering::RenderTarget& Target;
   vtkAlgorithm* Filter; ///< whose AbortExecute (set by any thread) stops the tiles
   int TilesX = 1;
   int Y0 = 0;
   int Y1 = 0;
-  vtkSMPThreadLocal<confocal::RayScratch> Scratch;
+  vtkSMPThreadLocal<confocal::rendering::RayScratch> Scratch;
 
-  TileWorker(const confocal::RayCaster<T>& caster, const confocal::RenderTarget& target,
-    vtkAlgorithm* filter)
+  TileWorker(const confocal::rendering::RayCaster<T>& caster,
+    const confocal::rendering::RenderTarget& target, vtkAlgorithm* filter)
     : Caster(caster)
     , Target(target)
     , Filter(filter)
@@ -157,7 +157,7 @@ struct TileWorker
 
   void operator()(vtkIdType begin, vtkIdType end)
   {
-    confocal::RayScratch& scratch = this->Scratch.Local();
+    confocal::rendering::RayScratch& scratch = this->Scratch.Local();
     for (vtkIdType tile = begin; tile < end; ++tile)
     {
       const int x0 = static_cast<int>(tile) * TileSize;
@@ -179,7 +179,7 @@ struct TileWorker
 template <typename T>
 struct GridBuilder
 {
-  confocal::BlockGrid& Grid;
+  confocal::rendering::BlockGrid& Grid;
   const T* Data;
   const std::ptrdiff_t* Inc;
   vtkAlgorithm* Filter; ///< a layer of blocks at a time while not aborted
@@ -196,10 +196,10 @@ struct GridBuilder
 /// and it stores every channel that can contribute, else started again (bricks are then
 /// computed as the rays need them).
 template <typename T>
-void UpdateFilteredVolume(
-  const T* data, const Job& job, const confocal::SkipGrid* skip, FilteredVolumeCache& cache)
+void UpdateFilteredVolume(const T* data, const Job& job, const confocal::rendering::SkipGrid* skip,
+  FilteredVolumeCache& cache)
 {
-  const confocal::RenderSettings& s = job.Settings;
+  const confocal::rendering::RenderSettings& s = job.Settings;
   FilteredVolumeKey key;
   key.Data = data;
   key.InputTime = job.InputTime;
@@ -208,7 +208,7 @@ void UpdateFilteredVolume(
   key.Channels = s.Channels;
   key.Geometry = job.Geometry;
   std::copy(job.Scales, job.Scales + MaxChannels, key.Scales);
-  confocal::FilterDirections& d = key.Directions;
+  confocal::rendering::FilterDirections& d = key.Directions;
   d.N = s.Hanning.N;
   d.Radius = s.Hanning.Radius;
   d.Parallel = job.Camera->IsParallel();
@@ -222,12 +222,13 @@ void UpdateFilteredVolume(
     d.Tolerance = job.FastTolerance;
     // A voxel sample is within half a diagonal of its ray, a trilinear corner within one (and a
     // Bresenham voxel clamped at a face within one): one diagonal for all.
-    d.Reach = confocal::VoxelDiagonal(job.Geometry);
+    d.Reach = confocal::rendering::VoxelDiagonal(job.Geometry);
   }
-  const confocal::BlockLayout layout = confocal::FilteredVolume::LayoutOf(job.Geometry);
-  const std::uint8_t channels =
-    confocal::ContributingChannels(skip, layout.Dims[0] * layout.Dims[1] * layout.Dims[2], s);
-  confocal::FilteredVolume& store = cache.Store;
+  const confocal::rendering::BlockLayout layout =
+    confocal::rendering::FilteredVolume::LayoutOf(job.Geometry);
+  const std::uint8_t channels = confocal::rendering::ContributingChannels(
+    skip, layout.Dims[0] * layout.Dims[1] * layout.Dims[2], s);
+  confocal::rendering::FilteredVolume& store = cache.Store;
   const bool same = cache.Valid && cache.Key == key;
   if (!same || (channels & ~store.GetStoredMask()) != 0)
   {
@@ -244,7 +245,7 @@ template <typename T>
 bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolumeCache& filtered,
   vtkConfocalRayCastFilter* filter)
 {
-  confocal::VolumeView<T> view;
+  confocal::rendering::VolumeView<T> view;
   view.Data = data;
   for (int a = 0; a < 3; ++a)
   {
@@ -254,9 +255,9 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
   view.Channels = job.Settings.Channels;
   std::copy(job.Scales, job.Scales + MaxChannels, view.Scales);
 
-  const confocal::HanningSettings& hanning = job.Settings.Hanning;
+  const confocal::rendering::HanningSettings& hanning = job.Settings.Hanning;
   const int apron = hanning.Active() ? hanning.N : 0;
-  confocal::SkipGrid skip;
+  confocal::rendering::SkipGrid skip;
   if (job.Settings.SkipEmptySpace)
   {
     const int type = job.Scalars->GetDataType();
@@ -285,11 +286,11 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
     }
     skip.Build(cache.Grid, view.Scales, job.Settings);
   }
-  const confocal::SkipGrid* skipGrid = job.Settings.SkipEmptySpace ? &skip : nullptr;
+  const confocal::rendering::SkipGrid* skipGrid = job.Settings.SkipEmptySpace ? &skip : nullptr;
 
   // The neighbourhood filter: the window of the view direction in parallel projection (every
   // ray's), and for the fast path the filtered volume.
-  confocal::HanningContext context;
+  confocal::rendering::HanningContext context;
   std::vector<double> window;
   if (hanning.Active())
   {
@@ -301,7 +302,7 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
     {
       const int side = 2 * hanning.N + 1;
       window.resize(static_cast<std::size_t>(side * side * side));
-      confocal::HanningWindow(hanning.N, hanning.Radius, job.Camera->GetForward().V,
+      confocal::filters::HanningWindow(hanning.N, hanning.Radius, job.Camera->GetForward().V,
         job.Geometry.IndexToWorld, window.data());
       context.SharedWindow = window.data();
     }
@@ -312,7 +313,7 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
     }
   }
 
-  const confocal::RayCaster<T> caster(
+  const confocal::rendering::RayCaster<T> caster(
     view, job.Geometry, *job.Camera, job.Settings, skipGrid, &context);
   TileWorker<T> worker(caster, job.Target, filter);
   const int bands = (job.Target.Height + TileSize - 1) / TileSize;
@@ -329,7 +330,7 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
   }
   if (context.Fast)
   {
-    for (const confocal::RayScratch& scratch : worker.Scratch)
+    for (const confocal::rendering::RayScratch& scratch : worker.Scratch)
     {
       context.Fast->MergeErrorBound(scratch.Bricks.ErrorBound);
     }
@@ -342,12 +343,12 @@ bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolume
 class vtkConfocalRayCastFilter::vtkInternals
 {
 public:
-  std::vector<confocal::PhongLight> Lights;
+  std::vector<confocal::rendering::PhongLight> Lights;
   bool ColorSet[MaxChannels] = {};
-  confocal::Rgb Colors[MaxChannels];
+  confocal::rendering::Rgb Colors[MaxChannels];
   vtkSmartPointer<vtkPiecewiseFunction> Opacity[MaxChannels];
   vtkSmartPointer<vtkColorTransferFunction> Color[MaxChannels];
-  confocal::TransferTable Tables[MaxChannels];
+  confocal::rendering::TransferTable Tables[MaxChannels];
   BlockGridCache Cache;
   FilteredVolumeCache Filtered;
 };
@@ -438,7 +439,7 @@ void vtkConfocalRayCastFilter::SetChannelColor(int c, double r, double g, double
     return;
   }
   auto clamp = [](double x) { return static_cast<float>(std::min(std::max(x, 0.0), 1.0)); };
-  const confocal::Rgb colour{ clamp(r), clamp(g), clamp(b) };
+  const confocal::rendering::Rgb colour{ clamp(r), clamp(g), clamp(b) };
   if (!this->Internals->ColorSet[c] || this->Internals->Colors[c] != colour)
   {
     this->Internals->ColorSet[c] = true;
@@ -468,7 +469,7 @@ void vtkConfocalRayCastFilter::RemoveAllChannelColors()
 
 void vtkConfocalRayCastFilter::AddLight(const double vector[3], double intensity, bool positional)
 {
-  confocal::PhongLight light;
+  confocal::rendering::PhongLight light;
   light.Vector = confocal::Vec3(vector);
   light.Intensity = std::max(intensity, 0.0);
   light.Positional = positional;
@@ -519,21 +520,21 @@ int vtkConfocalRayCastFilter::GetNumberOfLights() const
 namespace
 {
 /// The geometry of an image's point extent (see confocalVolumeGeometry.h).
-std::string ImageGeometry(vtkImageData* image, confocal::VolumeGeometry& geometry)
+std::string ImageGeometry(vtkImageData* image, confocal::rendering::VolumeGeometry& geometry)
 {
   int dims[3], extent[6];
   image->GetDimensions(dims);
   image->GetExtent(extent);
   double first[3];
   image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], first);
-  return confocal::VolumeGeometry::Make(
+  return confocal::rendering::VolumeGeometry::Make(
     dims, first, image->GetSpacing(), image->GetDirectionMatrix()->GetData(), geometry);
 }
 }
 
 bool vtkConfocalRayCastFilter::ResetCamera(vtkImageData* volume)
 {
-  confocal::VolumeGeometry geometry;
+  confocal::rendering::VolumeGeometry geometry;
   if (!volume || volume->GetNumberOfPoints() < 1 || !ImageGeometry(volume, geometry).empty())
   {
     return false;
@@ -546,11 +547,11 @@ bool vtkConfocalRayCastFilter::ResetCamera(vtkImageData* volume)
 
 void vtkConfocalRayCastFilter::ResetCamera(const double bounds[6])
 {
-  confocal::ViewParameters view;
+  confocal::rendering::ViewParameters view;
   view.ViewAngle = this->Camera ? this->Camera->GetViewAngle() : this->ViewAngle;
   view.HorizontalViewAngle = this->Camera && this->Camera->GetUseHorizontalViewAngle();
-  const confocal::ViewParameters framed =
-    confocal::FrameBox(bounds, view, this->OutputSize[0], this->OutputSize[1]);
+  const confocal::rendering::ViewParameters framed =
+    confocal::rendering::FrameBox(bounds, view, this->OutputSize[0], this->OutputSize[1]);
   if (this->Camera)
   {
     this->Camera->SetFocalPoint(framed.FocalPoint.V);
@@ -718,7 +719,7 @@ int vtkConfocalRayCastFilter::RequestData(
   job.InputTime = input->GetMTime();
 
   // The camera.
-  confocal::ViewParameters view;
+  confocal::rendering::ViewParameters view;
   if (this->Camera)
   {
     view.Position = confocal::Vec3(this->Camera->GetPosition());
@@ -741,23 +742,23 @@ int vtkConfocalRayCastFilter::RequestData(
     {
       double bounds[6];
       job.Geometry.Bounds(bounds);
-      view = confocal::FrameBox(bounds, view, width, height);
+      view = confocal::rendering::FrameBox(bounds, view, width, height);
     }
   }
-  const std::string cameraError = confocal::RayCamera::Validate(view, width, height);
+  const std::string cameraError = confocal::rendering::RayCamera::Validate(view, width, height);
   if (!cameraError.empty())
   {
     return fail(cameraError);
   }
-  const confocal::RayCamera camera(view, width, height);
+  const confocal::rendering::RayCamera camera(view, width, height);
   job.Camera = &camera;
 
   // Settings, in normalised units.
-  confocal::RenderSettings& s = job.Settings;
-  s.Mode = static_cast<confocal::ProjectionMode>(this->Mode);
-  s.Traversal = static_cast<confocal::TraversalMethod>(this->Traversal);
-  s.Opacity = static_cast<confocal::OpacityModel>(this->OpacityModel);
-  s.Emission = static_cast<confocal::EmissionModel>(this->EmissionModel);
+  confocal::rendering::RenderSettings& s = job.Settings;
+  s.Mode = static_cast<confocal::rendering::ProjectionMode>(this->Mode);
+  s.Traversal = static_cast<confocal::rendering::TraversalMethod>(this->Traversal);
+  s.Opacity = static_cast<confocal::rendering::OpacityModel>(this->OpacityModel);
+  s.Emission = static_cast<confocal::rendering::EmissionModel>(this->EmissionModel);
   s.Threshold = static_cast<float>(this->Threshold);
   s.Transparency = static_cast<float>(this->Transparency);
   s.BackgroundIntensity = static_cast<float>(this->BackgroundIntensity);
@@ -773,7 +774,7 @@ int vtkConfocalRayCastFilter::RequestData(
   s.Lights = internals.Lights;
   if (s.Lights.empty())
   {
-    confocal::PhongLight headlight;
+    confocal::rendering::PhongLight headlight;
     headlight.Vector = -camera.GetForward();
     headlight.Intensity = 1.0;
     s.Lights.push_back(headlight);
@@ -801,7 +802,8 @@ int vtkConfocalRayCastFilter::RequestData(
   }
   job.FastTolerance = vtkMath::RadiansFromDegrees(this->FastAngularTolerance);
   s.Channels = channels;
-  const std::vector<confocal::Rgb> defaults = confocal::DefaultChannelColors(channels);
+  const std::vector<confocal::rendering::Rgb> defaults =
+    confocal::rendering::DefaultChannelColors(channels);
   for (int c = 0; c < channels; ++c)
   {
     s.ChannelColors[c] =
@@ -811,15 +813,15 @@ int vtkConfocalRayCastFilter::RequestData(
     {
       AutomaticRange(scalars, c, range);
     }
-    job.Scales[c] = confocal::ValueScale::FromRange(range[0], range[1]);
+    job.Scales[c] = confocal::rendering::ValueScale::FromRange(range[0], range[1]);
   }
   if (compositing && this->OpacityModel == TRANSFER_FUNCTION_MODEL)
   {
-    constexpr int n = confocal::TransferTable::Size;
+    constexpr int n = confocal::rendering::TransferTable::Size;
     std::vector<float> table(3 * n);
     for (int c = 0; c < channels; ++c)
     {
-      confocal::TransferTable& t = internals.Tables[c];
+      confocal::rendering::TransferTable& t = internals.Tables[c];
       if (vtkPiecewiseFunction* opacity = internals.Opacity[c])
       {
         opacity->GetTable(0.0, 1.0, n, table.data());
@@ -841,7 +843,7 @@ int vtkConfocalRayCastFilter::RequestData(
       {
         t.SetColor(nullptr);
       }
-      if (s.Traversal == confocal::TraversalMethod::Trilinear)
+      if (s.Traversal == confocal::rendering::TraversalMethod::Trilinear)
       {
         t.SetFixedLength(s.SampleDistance);
       }
@@ -947,7 +949,7 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
     }
     if (this->Internals->ColorSet[c])
     {
-      const confocal::Rgb& rgb = this->Internals->Colors[c];
+      const confocal::rendering::Rgb& rgb = this->Internals->Colors[c];
       os << indent << "ChannelColor " << c << ": (" << rgb[0] << ", " << rgb[1] << ", " << rgb[2]
          << ")\n";
     }
@@ -961,7 +963,7 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
   os << indent << "Lights: " << this->Internals->Lights.size()
      << (this->Internals->Lights.empty() ? " (headlight)\n" : "\n");
-  for (const confocal::PhongLight& light : this->Internals->Lights)
+  for (const confocal::rendering::PhongLight& light : this->Internals->Lights)
   {
     os << indent.GetNextIndent() << (light.Positional ? "positional " : "directional ");
     vec(light.Vector.V);

@@ -1,4 +1,4 @@
-# The ParaView plugin: server-manager XML over the three modules, which stay free of ParaView.
+# The ParaView plugin: server-manager XML over the four modules, which stay free of ParaView.
 # The modules are built (and client-server wrapped here) by the top level.
 set(xml_files
   xml/ConfocalReaders.xml
@@ -8,7 +8,7 @@ set(xml_files
 
 paraview_add_plugin(ConfocalDVR
   VERSION            "${PROJECT_VERSION}"
-  MODULES            ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
+  MODULES            ConfocalDVR::Common ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
   SERVER_MANAGER_XML ${xml_files}
   PYTHON_MODULES     confocaldvr.py
   SOURCES            ConfocalDVRPluginStartup.cxx ConfocalDVRPluginStartup.h

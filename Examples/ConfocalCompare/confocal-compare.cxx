@@ -243,7 +243,8 @@ struct DistanceStatistics
 
 // |signed distance| of every surface point to the phantom's true boundary; the distances are
 // kept on the surface as the point array "SignedDistance".
-DistanceStatistics SurfaceDistance(vtkPolyData* surface, const confocal::PhantomModel& model)
+DistanceStatistics SurfaceDistance(
+  vtkPolyData* surface, const confocal::filters::PhantomModel& model)
 {
   const vtkIdType n = surface->GetNumberOfPoints();
   vtkNew<vtkDoubleArray> distance;
@@ -553,7 +554,7 @@ int Run(const confocal::CompareOptions& o)
   std::string distanceText = "n/a (not the phantom)", psnrText = "n/a (not the phantom)";
   if (phantom)
   {
-    const confocal::PhantomModel* model = phantom->GetModel();
+    const confocal::filters::PhantomModel* model = phantom->GetModel();
     if (!model)
     {
       throw RunError("the phantom has no model");

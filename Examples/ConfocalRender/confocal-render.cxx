@@ -475,8 +475,8 @@ vtkSmartPointer<vtkImageData> Colour(const confocal::RenderOptions& o, vtkImageD
   errors->Watch(colour);
   colour->SetInputData(image);
   const int components = image->GetPointData()->GetScalars()->GetNumberOfComponents();
-  const std::vector<confocal::Rgb> defaults =
-    confocal::DefaultChannelColors(static_cast<int>(channels.size()));
+  const std::vector<confocal::rendering::Rgb> defaults =
+    confocal::rendering::DefaultChannelColors(static_cast<int>(channels.size()));
   if (!o.Colors.empty() && o.Colors.size() != channels.size())
   {
     throw confocal::UsageError("--colors: " + std::to_string(o.Colors.size()) + " colours for " +
@@ -488,8 +488,8 @@ vtkSmartPointer<vtkImageData> Colour(const confocal::RenderOptions& o, vtkImageD
   }
   for (size_t k = 0; k < channels.size(); ++k)
   {
-    confocal::Rgb rgb = defaults[k];
-    if (!o.Colors.empty() && !confocal::ParseColor(o.Colors[k], rgb))
+    confocal::rendering::Rgb rgb = defaults[k];
+    if (!o.Colors.empty() && !confocal::rendering::ParseColor(o.Colors[k], rgb))
     {
       throw confocal::UsageError("--colors: unknown colour '" + o.Colors[k] + "'");
     }
@@ -540,8 +540,8 @@ std::vector<std::array<double, 2>> FilmWindows(const confocal::RenderOptions& o,
         values.push_back(static_cast<float>(scalars->GetComponent(i, c)));
       }
     }
-    const confocal::Window w =
-      confocal::PercentileWindow(std::move(values), o.Percentiles[0], o.Percentiles[1]);
+    const confocal::rendering::Window w =
+      confocal::rendering::PercentileWindow(std::move(values), o.Percentiles[0], o.Percentiles[1]);
     windows.push_back({ w.Low, w.High });
   }
   return windows;
@@ -575,7 +575,7 @@ void CheckMemory(const confocal::RenderOptions& o, vtkAlgorithm* source, const s
   constexpr std::uint64_t huge = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t volume = 0, picture = 0, filtered = 0;
   const auto pixels = static_cast<std::uint64_t>(o.Size[0]) * static_cast<std::uint64_t>(o.Size[1]);
-  if (!confocal::CheckedProduct({ dims[0], dims[1], dims[2], channels, size }, volume))
+  if (!confocal::io::CheckedProduct({ dims[0], dims[1], dims[2], channels, size }, volume))
   {
     volume = huge;
   }
@@ -604,7 +604,7 @@ void CheckMemory(const confocal::RenderOptions& o, vtkAlgorithm* source, const s
           stored += bricks / std::max<std::uint64_t>(blocks[a], 1) * std::min(blocks[a], layers);
         }
       }
-      if (!confocal::CheckedProduct({ stored, 512, channels, 4 }, filtered))
+      if (!confocal::io::CheckedProduct({ stored, 512, channels, 4 }, filtered))
       {
         filtered = huge;
       }
@@ -617,7 +617,7 @@ void CheckMemory(const confocal::RenderOptions& o, vtkAlgorithm* source, const s
     total = part.second > huge - total ? huge : total + part.second;
   }
   std::string limitedBy;
-  const std::uint64_t available = confocal::AvailableMemoryBytes(&limitedBy);
+  const std::uint64_t available = confocal::io::AvailableMemoryBytes(&limitedBy);
   if (total <= available)
   {
     return;
@@ -631,15 +631,15 @@ void CheckMemory(const confocal::RenderOptions& o, vtkAlgorithm* source, const s
     if (parts[k].second > 0)
     {
       detail += (detail.empty() ? "" : ", ") + parts[k].first + " " +
-        confocal::FormatBytes(parts[k].second);
+        confocal::io::FormatBytes(parts[k].second);
     }
   }
   const std::string what = parts[0].first == "the Hanning filter's filtered volume"
     ? parts[0].first + " needs up to "
     : parts[0].first + " needs ";
-  throw RunError(input + ": " + what + confocal::FormatBytes(parts[0].second) +
+  throw RunError(input + ": " + what + confocal::io::FormatBytes(parts[0].second) +
     (detail.empty() ? "" : " (with " + detail + ")") + " but only " +
-    confocal::FormatBytes(available) + " of memory is available (" + limitedBy + ")" +
+    confocal::io::FormatBytes(available) + " of memory is available (" + limitedBy + ")" +
     (parts[0].first == "the output image" ? ": ask for a smaller --size" : ""));
 }
 
@@ -751,7 +751,7 @@ int Run(const confocal::RenderOptions& o)
     else
     {
       std::vector<std::string> names;
-      confocal::ExpandFilePattern(o.Output, 0, o.Turntable - 1, names); // checked by the parser
+      confocal::io::ExpandFilePattern(o.Output, 0, o.Turntable - 1, names); // checked by the parser
       for (std::size_t k = 0; k < pictures.size(); ++k)
       {
         confocal::WritePicture(pictures[k], names[k]);

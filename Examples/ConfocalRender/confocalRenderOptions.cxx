@@ -525,7 +525,7 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
     std::vector<std::string> names;
     if (LowerCaseExtension(o.Output) != "gif")
     {
-      const std::string problem = ExpandFilePattern(o.Output, 0, o.Turntable - 1, names);
+      const std::string problem = io::ExpandFilePattern(o.Output, 0, o.Turntable - 1, names);
       if (!problem.empty())
       {
         throw UsageError("--turntable: -o must be a .gif or a pattern such as turn_%03d.png: " +
@@ -542,7 +542,7 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
     // The pattern's syntax and the range are the command line's; missing files are the input's.
     std::vector<std::string> names;
     const std::string problem =
-      ExpandFilePattern(o.Inputs.front(), (*o.FileRange)[0], (*o.FileRange)[1], names);
+      io::ExpandFilePattern(o.Inputs.front(), (*o.FileRange)[0], (*o.FileRange)[1], names);
     if (!problem.empty())
     {
       throw UsageError("--files: " + problem);

@@ -14,7 +14,7 @@ bool InUnitInterval(double x)
 }
 
 // Empty, or what is wrong with the material of `what`.
-std::string CheckMaterial(const PhongMaterial& m, const std::string& what)
+std::string CheckMaterial(const rendering::PhongMaterial& m, const std::string& what)
 {
   std::ostringstream error;
   if (!InUnitInterval(m.Ambient) || !InUnitInterval(m.Diffuse) || !InUnitInterval(m.Specular))
@@ -38,9 +38,9 @@ std::string CheckMaterial(const PhongMaterial& m, const std::string& what)
 constexpr double Figure5AmbientIntensity = 0.3;
 constexpr double Figure5Shininess = 30.0;
 
-PhongMaterial Figure5Material(double s, double d, double a)
+rendering::PhongMaterial Figure5Material(double s, double d, double a)
 {
-  PhongMaterial m;
+  rendering::PhongMaterial m;
   m.AmbientIntensity = Figure5AmbientIntensity;
   m.Ambient = a;
   m.Diffuse = d;
@@ -50,7 +50,7 @@ PhongMaterial Figure5Material(double s, double d, double a)
 }
 } // namespace
 
-const PhongMaterial& CheckerFloor::MaterialAt(const Vec3& p) const
+const rendering::PhongMaterial& CheckerFloor::MaterialAt(const Vec3& p) const
 {
   const double i = std::floor(p[0] / this->Square);
   const double k = std::floor(p[2] / this->Square);
@@ -96,7 +96,7 @@ std::string ValidateScene(const PhongScene& scene)
   }
   for (std::size_t i = 0; i < scene.Lights.size() && error.empty(); ++i)
   {
-    const PhongLight& light = scene.Lights[i];
+    const rendering::PhongLight& light = scene.Lights[i];
     const std::string what = "light " + std::to_string(i);
     if (!IsFinite(light.Vector) || !(std::isfinite(light.Intensity) && light.Intensity >= 0.0))
     {
@@ -144,9 +144,9 @@ PhongScene Figure5Scene()
   return scene;
 }
 
-ViewParameters Figure5View()
+rendering::ViewParameters Figure5View()
 {
-  ViewParameters view;
+  rendering::ViewParameters view;
   view.Position = Vec3(0.0, 3.0, 8.0);
   view.FocalPoint = Vec3(0.0, 0.9, -0.8);
   view.ViewUp = Vec3(0.0, 1.0, 0.0);

@@ -3,8 +3,8 @@
  * @brief What the Phong ray tracer renders: opaque balls, an optional chequered floor, lights;
  * and the scene of the paper's Fig. 5 (five balls lit by three lights, §2.2).
  *
- * Every surface carries the material of eq. 1 (confocal::PhongMaterial: a, d, s, h and the
- * ambient intensity Ia); its specular coefficient s is also the weight of the light it mirrors
+ * Every surface carries the material of eq. 1 (confocal::rendering::PhongMaterial: a, d, s, h and
+ * the ambient intensity Ia); its specular coefficient s is also the weight of the light it mirrors
  * (see confocalPhongTracer.h). World units are arbitrary; y is up. VTK-free.
  */
 #ifndef confocalPhongScene_h
@@ -24,7 +24,7 @@ struct Sphere
 {
   Vec3 Centre;
   double Radius = 1.0;
-  PhongMaterial Material;
+  rendering::PhongMaterial Material;
 };
 
 /**
@@ -36,10 +36,10 @@ struct CheckerFloor
 {
   double Height = 0.0;
   double Square = 1.0;
-  PhongMaterial Light;
-  PhongMaterial Dark;
+  rendering::PhongMaterial Light;
+  rendering::PhongMaterial Dark;
 
-  const PhongMaterial& MaterialAt(const Vec3& p) const;
+  const rendering::PhongMaterial& MaterialAt(const Vec3& p) const;
 };
 
 struct PhongScene
@@ -47,7 +47,7 @@ struct PhongScene
   std::vector<Sphere> Spheres;
   bool HasFloor = false;
   CheckerFloor Floor;
-  std::vector<PhongLight> Lights;
+  std::vector<rendering::PhongLight> Lights;
   double Background = 0.0; ///< the intensity brought back by a ray that leaves the scene
 };
 
@@ -70,7 +70,7 @@ std::string ValidateScene(const PhongScene& scene);
  */
 PhongScene Figure5Scene();
 /// The camera of Fig. 5 (a central projection looking slightly down at the balls).
-ViewParameters Figure5View();
+rendering::ViewParameters Figure5View();
 
 } // namespace confocal
 

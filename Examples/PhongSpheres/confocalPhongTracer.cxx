@@ -71,9 +71,9 @@ bool PhongTracer::FindNearestHit(const Ray& ray, int skip, SurfaceHit& hit) cons
   return true;
 }
 
-bool PhongTracer::IsShadowed(const Vec3& p, const PhongLight& light, int skip) const
+bool PhongTracer::IsShadowed(const Vec3& p, const rendering::PhongLight& light, int skip) const
 {
-  const Ray shadow{ p, DirectionToLight(light, p) };
+  const Ray shadow{ p, rendering::DirectionToLight(light, p) };
   const double reach =
     light.Positional ? Norm(light.Vector - p) : std::numeric_limits<double>::infinity();
   SurfaceHit blocker;
@@ -82,18 +82,19 @@ bool PhongTracer::IsShadowed(const Vec3& p, const PhongLight& light, int skip) c
 
 double PhongTracer::LocalIntensity(const SurfaceHit& hit, const Vec3& toViewer) const
 {
-  PhongLight reaching[MaximumNumberOfLights];
+  rendering::PhongLight reaching[MaximumNumberOfLights];
   int count = 0;
-  for (const PhongLight& light : this->Scene.Lights)
+  for (const rendering::PhongLight& light : this->Scene.Lights)
   {
     // A light behind the surface adds nothing to eq. 1: no shadow ray for it.
-    if (Dot(DirectionToLight(light, hit.Point), hit.Normal) > 0.0 &&
+    if (Dot(rendering::DirectionToLight(light, hit.Point), hit.Normal) > 0.0 &&
       !this->IsShadowed(hit.Point, light, hit.Object))
     {
       reaching[count++] = light;
     }
   }
-  return PhongIntensity(hit.Normal, toViewer, hit.Point, reaching, count, *hit.Material, false);
+  return rendering::PhongIntensity(
+    hit.Normal, toViewer, hit.Point, reaching, count, *hit.Material, false);
 }
 
 double PhongTracer::Trace(Ray ray, int depth) const
@@ -130,7 +131,7 @@ std::string PhongTracer::ValidateEye(const Vec3& eye) const
   return std::string();
 }
 
-void PhongTracer::RenderRows(const RayCamera& camera, int width, int height, int depth,
+void PhongTracer::RenderRows(const rendering::RayCamera& camera, int width, int height, int depth,
   int rowBegin, int rowEnd, float* rows) const
 {
   for (int row = rowBegin; row < rowEnd; ++row)
@@ -146,8 +147,8 @@ void PhongTracer::RenderRows(const RayCamera& camera, int width, int height, int
   }
 }
 
-std::vector<float> RenderPicture(const PhongTracer& tracer, const ViewParameters& view, int width,
-  int height, int depth, int threads, int samples)
+std::vector<float> RenderPicture(const PhongTracer& tracer, const rendering::ViewParameters& view,
+  int width, int height, int depth, int threads, int samples)
 {
   if (samples < 1 || samples > MaximumSamples)
   {
@@ -157,7 +158,7 @@ std::vector<float> RenderPicture(const PhongTracer& tracer, const ViewParameters
   // A k x k grid of rays per pixel is the picture k times as wide and high, averaged in blocks.
   const int fineWidth = width * samples;
   const int fineHeight = height * samples;
-  std::string error = RayCamera::Validate(view, fineWidth, fineHeight);
+  std::string error = rendering::RayCamera::Validate(view, fineWidth, fineHeight);
   if (error.empty())
   {
     error = tracer.ValidateEye(view.Position);
@@ -166,7 +167,7 @@ std::vector<float> RenderPicture(const PhongTracer& tracer, const ViewParameters
   {
     throw std::invalid_argument(error);
   }
-  const RayCamera camera(view, fineWidth, fineHeight);
+  const rendering::RayCamera camera(view, fineWidth, fineHeight);
   std::vector<float> picture(static_cast<std::size_t>(width) * height);
   // Rows in turn (row r to thread r mod n): the balls sit in a band, so blocks would not balance.
   const auto work = [&](int first, int stride)

@@ -12,8 +12,8 @@
  * with B the scene's background, V = -direction the unit vector from P back along the ray, s
  * the surface's specular coefficient and the reflected ray leaving P in the mirror direction
  * D - 2 (D . N) N (Whitted's model, with s as the mirror weight). E is eq. 1, evaluated by
- * confocal::PhongIntensity (Rendering/confocalPhong.h) with the lights that reach P: a light
- * counts when it is in front of the surface (L . N > 0) and no object lies between P and it.
+ * confocal::rendering::PhongIntensity (Rendering/confocalPhong.h) with the lights that reach P: a
+ * light counts when it is in front of the surface (L . N > 0) and no object lies between P and it.
  * So depth 0 brings back nothing (a black picture), depth 1 is eq. 1 with shadows and no
  * reflection, depth 5 is the paper's Fig. 5.
  *
@@ -29,7 +29,7 @@
 #define confocalPhongTracer_h
 
 #include "confocalPhongScene.h"
-#include "confocalRayCamera.h" // RayCamera, ViewParameters
+#include "confocalRayCamera.h" // rendering::RayCamera, rendering::ViewParameters
 #include "confocalRayIntersection.h"
 
 #include <string>
@@ -45,7 +45,7 @@ struct SurfaceHit
   int Object = -1; ///< ball index, or the number of balls for the floor
   Vec3 Point;
   Vec3 Normal; ///< unit, facing the ray's origin
-  const PhongMaterial* Material = nullptr;
+  const rendering::PhongMaterial* Material = nullptr;
 };
 
 class PhongTracer
@@ -62,7 +62,7 @@ public:
   bool FindNearestHit(const Ray& ray, int skip, SurfaceHit& hit) const;
   /// Whether an object other than `skip` lies between p and the light (before it, for a
   /// positional light; anywhere along the direction, for a directional one).
-  bool IsShadowed(const Vec3& p, const PhongLight& light, int skip) const;
+  bool IsShadowed(const Vec3& p, const rendering::PhongLight& light, int skip) const;
   /// Eq. 1 at the hit seen from the unit direction `toViewer`, with the lights that reach it.
   double LocalIntensity(const SurfaceHit& hit, const Vec3& toViewer) const;
   /// T(ray, depth) of the file comment. The ray's origin must lie outside every ball.
@@ -72,8 +72,8 @@ public:
   std::string ValidateEye(const Vec3& eye) const;
   /// Rows [rowBegin, rowEnd) of a width x height picture, row 0 at the top, into `rows`
   /// ((rowEnd - rowBegin) * width values, row by row). `camera` was made for width x height.
-  void RenderRows(const RayCamera& camera, int width, int height, int depth, int rowBegin,
-    int rowEnd, float* rows) const;
+  void RenderRows(const rendering::RayCamera& camera, int width, int height, int depth,
+    int rowBegin, int rowEnd, float* rows) const;
 
 private:
   PhongScene Scene;
@@ -88,10 +88,11 @@ constexpr int MaximumSamples = 16;
  * pixel centre (the paper's method); samples = k averages a regular k x k grid of rays over the
  * pixel (the centres of the pixels of the k times finer picture), which removes the moire of
  * the distant floor. Throws std::invalid_argument when the view is not usable for that size
- * (RayCamera::Validate), the eye is inside a ball or samples is not in [1, MaximumSamples].
+ * (rendering::RayCamera::Validate), the eye is inside a ball or samples is not in [1,
+ * MaximumSamples].
  */
-std::vector<float> RenderPicture(const PhongTracer& tracer, const ViewParameters& view, int width,
-  int height, int depth, int threads = 1, int samples = 1);
+std::vector<float> RenderPicture(const PhongTracer& tracer, const rendering::ViewParameters& view,
+  int width, int height, int depth, int threads = 1, int samples = 1);
 
 } // namespace confocal
 

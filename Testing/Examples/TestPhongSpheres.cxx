@@ -25,13 +25,13 @@
 #include <string>
 #include <vector>
 
-using confocal::PhongLight;
-using confocal::PhongMaterial;
 using confocal::PhongScene;
 using confocal::PhongTracer;
 using confocal::Ray;
 using confocal::Vec3;
-using confocal::ViewParameters;
+using confocal::rendering::PhongLight;
+using confocal::rendering::PhongMaterial;
+using confocal::rendering::ViewParameters;
 
 namespace
 {
@@ -673,7 +673,7 @@ TEST(PhongSpheresFigure5, TheSamePictureForAnyThreadsAndRowRanges)
   EXPECT_EQ(one, confocal::RenderPicture(tracer, view, w, h, 5, 2));
   EXPECT_EQ(one, confocal::RenderPicture(tracer, view, w, h, 5, 3));
   // RenderRows over uneven ranges gives the same rows.
-  const confocal::RayCamera camera(view, w, h);
+  const confocal::rendering::RayCamera camera(view, w, h);
   std::vector<float> pieces(one.size());
   for (const auto& range : { std::pair<int, int>(0, 7), { 7, 8 }, { 8, 40 }, { 40, 48 } })
   {

@@ -96,10 +96,10 @@ std::map<int, double> SampledGaussian(double sigma)
 
 // Brute-force distance from p to an ellipsoid's surface: a dense parametric grid, then finer
 // grids around the best sample.
-double BruteForceEllipsoidDistance(const confocal::Shape& e, const Vec3& p)
+double BruteForceEllipsoidDistance(const confocal::filters::Shape& e, const Vec3& p)
 {
   const Vec3& a = e.GetHalfSize();
-  const confocal::Mat3& r = e.GetRotation();
+  const confocal::filters::Mat3& r = e.GetRotation();
   const Vec3& c = e.GetCenter();
   auto distance = [&](double theta, double phi)
   {
@@ -154,16 +154,16 @@ double BruteForceEllipsoidDistance(const confocal::Shape& e, const Vec3& p)
   return best;
 }
 
-confocal::PhantomParameters SmallCellParameters()
+confocal::filters::PhantomParameters SmallCellParameters()
 {
-  confocal::PhantomParameters p;
+  confocal::filters::PhantomParameters p;
   p.Dimensions = { 48, 40, 12 };
   p.Spacing = { 0.5, 0.5, 1.5 };
   p.NumberOfChannels = 3;
-  p.SampleType = confocal::PhantomParameters::Float32;
-  p.Scene = confocal::PhantomParameters::Cells;
+  p.SampleType = confocal::filters::PhantomParameters::Float32;
+  p.Scene = confocal::filters::PhantomParameters::Cells;
   p.NumberOfCells = 1;
-  p.Arrangement = confocal::PhantomParameters::Pair; // one centred cell
+  p.Arrangement = confocal::filters::PhantomParameters::Pair; // one centred cell
   p.CellSemiAxesMinimum = { 10, 7, 5 };
   p.CellSemiAxesMaximum = { 10, 7, 5 };
   p.MembraneThickness = 1.0;
@@ -181,13 +181,13 @@ confocal::PhantomParameters SmallCellParameters()
 }
 
 template <typename T>
-std::vector<T> GenerateWithModel(const confocal::PhantomModel& model)
+std::vector<T> GenerateWithModel(const confocal::filters::PhantomModel& model)
 {
   const auto& d = model.GetParameters().Dimensions;
   const int extent[6] = { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 };
   std::vector<T> out(static_cast<size_t>(d[0]) * d[1] * d[2] *
     static_cast<size_t>(model.GetParameters().NumberOfChannels));
-  confocal::PhantomModel::Workspace ws;
+  confocal::filters::PhantomModel::Workspace ws;
   model.GenerateRows(extent, 0, d[1] - 1, out.data(), ws);
   return out;
 }
@@ -230,7 +230,8 @@ TEST(PhantomRandom, UniformAndNormalMoments)
   int below = 0;
   for (int i = 0; i < n; ++i)
   {
-    confocal::CounterRandom random(confocal::StreamKey(12345, static_cast<std::uint64_t>(i)));
+    confocal::filters::CounterRandom random(
+      confocal::filters::StreamKey(12345, static_cast<std::uint64_t>(i)));
     const double u = random.Uniform();
     ASSERT_GT(u, 0.0);
     ASSERT_LT(u, 1.0);
@@ -250,7 +251,8 @@ TEST(PhantomRandom, UniformAndNormalMoments)
   int counts[11] = {};
   for (int i = 0; i < m; ++i)
   {
-    confocal::CounterRandom random(confocal::StreamKey(54321, static_cast<std::uint64_t>(i)));
+    confocal::filters::CounterRandom random(
+      confocal::filters::StreamKey(54321, static_cast<std::uint64_t>(i)));
     const double z = random.Normal();
     for (int p = 0; p < 11; ++p)
     {
@@ -271,7 +273,7 @@ TEST(PhantomRandom, LogFactorialMatchesLgamma)
   for (long long k = 0; k < 3000; k += (k < 200 ? 1 : 37))
   {
     const double expected = std::lgamma(static_cast<double>(k) + 1.0);
-    EXPECT_NEAR(confocal::LogFactorial(k), expected, 1e-12 * std::max(1.0, expected)) << k;
+    EXPECT_NEAR(confocal::filters::LogFactorial(k), expected, 1e-12 * std::max(1.0, expected)) << k;
   }
 }
 
@@ -286,7 +288,8 @@ TEST(PhantomRandom, PoissonMatchesPmf)
     double sum = 0, sum2 = 0;
     for (int i = 0; i < n; ++i)
     {
-      confocal::CounterRandom random(confocal::StreamKey(777, static_cast<std::uint64_t>(i)));
+      confocal::filters::CounterRandom random(
+        confocal::filters::StreamKey(777, static_cast<std::uint64_t>(i)));
       const long long k = random.Poisson(lambda);
       ASSERT_GE(k, 0);
       histogram[k]++;
@@ -334,8 +337,8 @@ TEST(PhantomRandom, PoissonMatchesPmf)
 
 TEST(PhantomGeometry, EllipsoidSignedDistanceMatchesBruteForce)
 {
-  const confocal::Shape e = confocal::Shape::MakeEllipsoid(
-    { 1, 2, 3 }, { 5, 3, 1.5 }, confocal::RotationFromAngles(0.3, 0.5, -0.7));
+  const confocal::filters::Shape e = confocal::filters::Shape::MakeEllipsoid(
+    { 1, 2, 3 }, { 5, 3, 1.5 }, confocal::filters::RotationFromAngles(0.3, 0.5, -0.7));
   std::mt19937_64 engine(99);
   std::uniform_real_distribution<double> coordinate(-7, 7);
   int inside = 0;
@@ -359,13 +362,14 @@ TEST(PhantomGeometry, EllipsoidSignedDistanceMatchesBruteForce)
 
 TEST(PhantomGeometry, BoxAndCapsuleDistances)
 {
-  const confocal::Shape box =
-    confocal::Shape::MakeBox({ 0, 0, 0 }, { 2, 1, 0.5 }, confocal::IdentityMatrix);
+  const confocal::filters::Shape box = confocal::filters::Shape::MakeBox(
+    { 0, 0, 0 }, { 2, 1, 0.5 }, confocal::filters::IdentityMatrix);
   EXPECT_NEAR(box.SignedDistance({ 3, 0, 0 }), 1.0, 1e-12);
   EXPECT_NEAR(box.SignedDistance({ 0, 0, 0 }), -0.5, 1e-12);
   EXPECT_NEAR(box.SignedDistance({ 3, 2, 0 }), std::sqrt(2.0), 1e-12);
   EXPECT_NEAR(box.SignedDistance({ 1.9, 0, 0.1 }), -0.1, 1e-12);
-  const confocal::Shape capsule = confocal::Shape::MakeCapsule({ 0, 0, 0 }, { 2, 0, 0 }, 0.5);
+  const confocal::filters::Shape capsule =
+    confocal::filters::Shape::MakeCapsule({ 0, 0, 0 }, { 2, 0, 0 }, 0.5);
   EXPECT_NEAR(capsule.SignedDistance({ 1, 1, 0 }), 0.5, 1e-12);
   EXPECT_NEAR(capsule.SignedDistance({ -1, 0, 0 }), 0.5, 1e-12);
   EXPECT_NEAR(capsule.SignedDistance({ 1, 0, 0 }), -0.5, 1e-12);
@@ -374,14 +378,15 @@ TEST(PhantomGeometry, BoxAndCapsuleDistances)
 
 TEST(PhantomGeometry, LineIntervalsAgreeWithContains)
 {
-  const confocal::Mat3 r = confocal::RotationFromAngles(0.4, -0.3, 1.1);
-  const std::vector<confocal::Shape> shapes = {
-    confocal::Shape::MakeEllipsoid({ 0.5, -0.2, 0.1 }, { 3, 2, 1 }, r),
-    confocal::Shape::MakeBox({ 0.1, 0.2, -0.3 }, { 2, 1.5, 0.7 }, r),
-    confocal::Shape::MakeBox({ 0, 0, 0 }, { 2, 1.5, 0.7 }, confocal::IdentityMatrix),
-    confocal::Shape::MakeCapsule({ -2, -1, 0.5 }, { 2, 1.5, -0.5 }, 0.8),
-    confocal::Shape::MakeCapsule({ -2, 0.3, 0.2 }, { 2, 0.3, 0.2 }, 0.8), // parallel to x
-    confocal::Shape::MakeCapsule({ 0.2, 0.3, -2 }, { 0.2, 0.3, 2 }, 0.8), // parallel to z
+  const confocal::filters::Mat3 r = confocal::filters::RotationFromAngles(0.4, -0.3, 1.1);
+  const std::vector<confocal::filters::Shape> shapes = {
+    confocal::filters::Shape::MakeEllipsoid({ 0.5, -0.2, 0.1 }, { 3, 2, 1 }, r),
+    confocal::filters::Shape::MakeBox({ 0.1, 0.2, -0.3 }, { 2, 1.5, 0.7 }, r),
+    confocal::filters::Shape::MakeBox(
+      { 0, 0, 0 }, { 2, 1.5, 0.7 }, confocal::filters::IdentityMatrix),
+    confocal::filters::Shape::MakeCapsule({ -2, -1, 0.5 }, { 2, 1.5, -0.5 }, 0.8),
+    confocal::filters::Shape::MakeCapsule({ -2, 0.3, 0.2 }, { 2, 0.3, 0.2 }, 0.8), // parallel to x
+    confocal::filters::Shape::MakeCapsule({ 0.2, 0.3, -2 }, { 0.2, 0.3, 2 }, 0.8), // parallel to z
   };
   std::mt19937_64 engine(5);
   std::uniform_real_distribution<double> coordinate(-3.5, 3.5);
@@ -537,7 +542,8 @@ TEST(PhantomSource, InformationBeforeDataAndMetadata)
       EXPECT_EQ(array->GetNumberOfComponents(), channels);
       EXPECT_EQ(array->GetNumberOfTuples(), 40 * 30 * 6);
       const vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(image, channels);
-      const std::vector<std::string> names = confocal::PhantomModel::ChannelNames(channels);
+      const std::vector<std::string> names =
+        confocal::filters::PhantomModel::ChannelNames(channels);
       ASSERT_EQ(metadata.ChannelNames.size(), static_cast<size_t>(channels));
       for (int c = 0; c < channels; ++c)
       {
@@ -551,8 +557,8 @@ TEST(PhantomSource, InformationBeforeDataAndMetadata)
       EXPECT_EQ(spacing[0], 0.3);
     }
   }
-  EXPECT_EQ(confocal::PhantomModel::ChannelNames(2)[0], "nucleus");
-  EXPECT_EQ(confocal::PhantomModel::ChannelNames(2)[1], "structures");
+  EXPECT_EQ(confocal::filters::PhantomModel::ChannelNames(2)[0], "nucleus");
+  EXPECT_EQ(confocal::filters::PhantomModel::ChannelNames(2)[1], "structures");
 }
 
 TEST(PhantomSource, PresetsHaveTheDocumentedShapes)
@@ -606,8 +612,8 @@ TEST(PhantomSource, PresetsHaveTheDocumentedShapes)
   EXPECT_GE(tobacco->GetSNR(), 2.0);
   EXPECT_LE(tobacco->GetSNR(), 3.0);
   // PhantomParameters' defaults are paramecium-18 too.
-  confocal::PhantomParameters defaults, preset;
-  ASSERT_TRUE(confocal::ApplyPhantomPreset("paramecium-18", preset));
+  confocal::filters::PhantomParameters defaults, preset;
+  ASSERT_TRUE(confocal::filters::ApplyPhantomPreset("paramecium-18", preset));
   EXPECT_EQ(defaults.Dimensions, preset.Dimensions);
   EXPECT_EQ(defaults.Spacing, preset.Spacing);
   EXPECT_EQ(defaults.CellSemiAxesMinimum, preset.CellSemiAxesMinimum);
@@ -869,12 +875,12 @@ TEST(PhantomSource, MeasuredSnrOfNucleusIsTheClaimedSnr)
 
 TEST(PhantomModel, BlurOfAPointIsTheAnisotropicGaussian)
 {
-  confocal::PhantomParameters p;
+  confocal::filters::PhantomParameters p;
   p.Dimensions = { 41, 31, 21 };
   p.Spacing = { 0.2, 0.3, 1.0 };
   p.NumberOfChannels = 1;
-  p.SampleType = confocal::PhantomParameters::Float32;
-  p.Scene = confocal::PhantomParameters::Cells;
+  p.SampleType = confocal::filters::PhantomParameters::Float32;
+  p.Scene = confocal::filters::PhantomParameters::Cells;
   p.NumberOfCells = 0;
   p.PsfSigmaXY = 0.5;
   p.PsfSigmaZ = 1.5;
@@ -882,13 +888,13 @@ TEST(PhantomModel, BlurOfAPointIsTheAnisotropicGaussian)
   p.Background = 0;
   p.Signal = 1;
   p.Noise = false;
-  confocal::PhantomModel model(p);
+  confocal::filters::PhantomModel model(p);
   // A tiny box around the centre of voxel (20, 15, 10), 2 * eps thick along z.
   const double eps = 0.005;
   const Vec3 center = model.VoxelCenter(20, 15, 10);
-  confocal::PhantomStructure point;
-  point.Shapes.push_back(
-    confocal::Shape::MakeBox(center, { 0.01, 0.01, eps }, confocal::IdentityMatrix));
+  confocal::filters::PhantomStructure point;
+  point.Shapes.push_back(confocal::filters::Shape::MakeBox(
+    center, { 0.01, 0.01, eps }, confocal::filters::IdentityMatrix));
   point.Weight = { 1, 0, 0 };
   model.SetScene({ point }, {});
   const std::vector<float> v = GenerateWithModel<float>(model);
@@ -983,8 +989,8 @@ TEST(PhantomModel, VoxelsAreMeansOfDensityAtSubsamples)
 {
   // Without PSF a voxel is the mean of the point density over its 2 x 3 x 4 sub-samples:
   // brute force with PhantomModel::Density, every voxel, every channel.
-  const confocal::PhantomParameters p = SmallCellParameters();
-  const confocal::PhantomModel model(p);
+  const confocal::filters::PhantomParameters p = SmallCellParameters();
+  const confocal::filters::PhantomModel model(p);
   ASSERT_EQ(model.GetCells().size(), 1u);
   const std::vector<float> v = GenerateWithModel<float>(model);
   size_t mismatches = 0, nonzero = 0;
@@ -1027,7 +1033,7 @@ TEST(PhantomModel, VoxelsAreMeansOfDensityAtSubsamples)
   EXPECT_GT(nonzero, 5000u);
 
   // Channel semantics at known points (3 channels: nucleus, structures, vacuoles).
-  const confocal::PhantomCell& cell = model.GetCells()[0];
+  const confocal::filters::PhantomCell& cell = model.GetCells()[0];
   const Vec3 nucleus = cell.Nucleus.GetCenter();
   EXPECT_DOUBLE_EQ(model.Density(0, nucleus), 1.0);
   EXPECT_NEAR(model.Density(1, nucleus), 0.0, 1e-6); // nuclei exclude the cytoplasm stain
@@ -1038,7 +1044,7 @@ TEST(PhantomModel, VoxelsAreMeansOfDensityAtSubsamples)
   EXPECT_NEAR(model.Density(2, vacuole), 0.8, 1e-6);
   EXPECT_DOUBLE_EQ(model.Density(0, vacuole), 0.0);
   // A point of the membrane shell: inside the body, outside the interior.
-  const confocal::Shape& body = cell.Body;
+  const confocal::filters::Shape& body = cell.Body;
   const Vec3 axis = { body.GetRotation()[1], body.GetRotation()[4], body.GetRotation()[7] };
   const double r = body.GetHalfSize()[1] - 0.5 * p.MembraneThickness;
   const Vec3 membrane = { body.GetCenter()[0] + r * axis[0], body.GetCenter()[1] + r * axis[1],
@@ -1055,26 +1061,26 @@ TEST(PhantomModel, CellsRespectTheirInvariants)
   // are disjoint from nuclei and from each other, densities are >= 0, a pair overlaps.
   for (const char* name : { "paramecium-18", "tobacco-100", "paramecium-56", "euplotes-2x27" })
   {
-    confocal::PhantomParameters p;
-    ASSERT_TRUE(confocal::ApplyPhantomPreset(name, p));
-    ASSERT_EQ(confocal::ValidatePhantomParameters(p), "");
-    const confocal::PhantomModel model(p);
+    confocal::filters::PhantomParameters p;
+    ASSERT_TRUE(confocal::filters::ApplyPhantomPreset(name, p));
+    ASSERT_EQ(confocal::filters::ValidatePhantomParameters(p), "");
+    const confocal::filters::PhantomModel model(p);
     ASSERT_EQ(model.GetCells().size(), static_cast<size_t>(p.NumberOfCells)) << name;
     std::mt19937_64 engine(3);
     std::uniform_real_distribution<double> unit(0, 1);
-    for (const confocal::PhantomCell& cell : model.GetCells())
+    for (const confocal::filters::PhantomCell& cell : model.GetCells())
     {
-      const confocal::Shape& interior = cell.Interior;
+      const confocal::filters::Shape& interior = cell.Interior;
       for (int s = 0; s < 200; ++s)
       {
         // Random points of the nucleus and micronucleus surfaces are inside the interior.
         const double theta = std::acos(2 * unit(engine) - 1), phi = 6.283185307 * unit(engine);
         const Vec3 u = { std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
           std::cos(theta) };
-        for (const confocal::Shape* e : { &cell.Nucleus, &cell.Micronucleus })
+        for (const confocal::filters::Shape* e : { &cell.Nucleus, &cell.Micronucleus })
         {
           const Vec3& h = e->GetHalfSize();
-          const confocal::Mat3& r = e->GetRotation();
+          const confocal::filters::Mat3& r = e->GetRotation();
           Vec3 q;
           for (size_t i = 0; i < 3; ++i)
           {
@@ -1087,13 +1093,13 @@ TEST(PhantomModel, CellsRespectTheirInvariants)
       EXPECT_GT(cell.Nucleus.SignedDistance(cell.Micronucleus.GetCenter()), 0) << name;
       for (size_t a = 0; a < cell.Vacuoles.size(); ++a)
       {
-        const confocal::Shape& va = cell.Vacuoles[a];
+        const confocal::filters::Shape& va = cell.Vacuoles[a];
         EXPECT_LE(interior.SignedDistance(va.GetCenter()), -va.GetRadius()) << name;
         EXPECT_GE(cell.Nucleus.SignedDistance(va.GetCenter()), va.GetRadius()) << name;
         EXPECT_GE(cell.Micronucleus.SignedDistance(va.GetCenter()), va.GetRadius()) << name;
         for (size_t b = a + 1; b < cell.Vacuoles.size(); ++b)
         {
-          const confocal::Shape& vb = cell.Vacuoles[b];
+          const confocal::filters::Shape& vb = cell.Vacuoles[b];
           double d2 = 0;
           for (size_t i = 0; i < 3; ++i)
           {
@@ -1113,7 +1119,7 @@ TEST(PhantomModel, CellsRespectTheirInvariants)
       EXPECT_GT(cell.Filaments.size(), static_cast<size_t>(p.FilamentsPerCell / 2)) << name;
     }
     // Densities are never negative; the pair's bodies share points.
-    const confocal::Shape& first = model.GetCells()[0].Body;
+    const confocal::filters::Shape& first = model.GetCells()[0].Body;
     int shared = 0;
     for (int s = 0; s < 20000; ++s)
     {
@@ -1131,7 +1137,7 @@ TEST(PhantomModel, CellsRespectTheirInvariants)
         shared += first.Contains(q) && model.GetCells()[1].Body.Contains(q) ? 1 : 0;
       }
     }
-    if (p.Arrangement == confocal::PhantomParameters::Pair && p.NumberOfCells >= 2)
+    if (p.Arrangement == confocal::filters::PhantomParameters::Pair && p.NumberOfCells >= 2)
     {
       EXPECT_GT(shared, 0) << name;
     }
@@ -1140,9 +1146,9 @@ TEST(PhantomModel, CellsRespectTheirInvariants)
 
 TEST(PhantomModel, SignedDistanceToCellsMatchesBruteForce)
 {
-  confocal::PhantomParameters p;
-  ASSERT_TRUE(confocal::ApplyPhantomPreset("paramecium-18", p));
-  const confocal::PhantomModel model(p);
+  confocal::filters::PhantomParameters p;
+  ASSERT_TRUE(confocal::filters::ApplyPhantomPreset("paramecium-18", p));
+  const confocal::filters::PhantomModel model(p);
   ASSERT_EQ(model.GetCells().size(), 2u);
   std::mt19937_64 engine(11);
   std::uniform_real_distribution<double> unit(0, 1);
@@ -1150,7 +1156,7 @@ TEST(PhantomModel, SignedDistanceToCellsMatchesBruteForce)
   for (int n = 0; n < 12; ++n)
   {
     // Points near the cells.
-    const confocal::Shape& body = model.GetCells()[static_cast<size_t>(n % 2)].Body;
+    const confocal::filters::Shape& body = model.GetCells()[static_cast<size_t>(n % 2)].Body;
     Vec3 q;
     for (size_t i = 0; i < 3; ++i)
     {
@@ -1158,7 +1164,7 @@ TEST(PhantomModel, SignedDistanceToCellsMatchesBruteForce)
     }
     double nearest = 1e300;
     bool in = false;
-    for (const confocal::PhantomCell& cell : model.GetCells())
+    for (const confocal::filters::PhantomCell& cell : model.GetCells())
     {
       nearest = std::min(nearest, BruteForceEllipsoidDistance(cell.Body, q));
       const Vec3 l = cell.Body.ToLocal(q);
@@ -1178,7 +1184,7 @@ TEST(PhantomModel, SignedDistanceToCellsMatchesBruteForce)
   ASSERT_EQ(source->GetNumberOfGeneratedCells(), 2);
   double center[3], semi[3], rotation[9];
   ASSERT_TRUE(source->GetCellEllipsoid(1, center, semi, rotation));
-  const confocal::Shape& body = model.GetCells()[1].Body;
+  const confocal::filters::Shape& body = model.GetCells()[1].Body;
   for (size_t i = 0; i < 3; ++i)
   {
     EXPECT_EQ(center[i], body.GetCenter()[i]);

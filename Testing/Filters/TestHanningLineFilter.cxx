@@ -162,7 +162,7 @@ TEST(HanningKernel, WindowIsEquations14And15)
       const double r = 0.3 + 2.0 * (u(random) + 1.0);
       std::vector<double> window(static_cast<std::size_t>((2 * n + 1) * (2 * n + 1) * (2 * n + 1)));
       // Any length of p: the kernel divides by |p| (eq. 14).
-      confocal::HanningWindow(n, r, p, m, window.data());
+      confocal::filters::HanningWindow(n, r, p, m, window.data());
       const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
       BruteForce brute{ { 1, 1, 1 }, {}, { p[0] / length, p[1] / length, p[2] / length }, r, n,
         nullptr };
@@ -173,18 +173,20 @@ TEST(HanningKernel, WindowIsEquations14And15)
         {
           for (int i = -n; i <= n; ++i)
           {
-            EXPECT_NEAR(window[static_cast<std::size_t>(confocal::HanningWindowIndex(n, i, j, k))],
+            EXPECT_NEAR(
+              window[static_cast<std::size_t>(confocal::filters::HanningWindowIndex(n, i, j, k))],
               brute.Weight(i, j, k), 1e-12);
           }
         }
       }
       // The centre is on the line.
-      EXPECT_EQ(window[static_cast<std::size_t>(confocal::HanningWindowIndex(n, 0, 0, 0))], 1.0);
+      EXPECT_EQ(
+        window[static_cast<std::size_t>(confocal::filters::HanningWindowIndex(n, 0, 0, 0))], 1.0);
     }
   }
-  EXPECT_EQ(confocal::HanningWeight(0.0, 0.0), 0.0);
-  EXPECT_EQ(confocal::HanningWeight(3.0, 3.0), 0.0);
-  EXPECT_NEAR(confocal::HanningWeight(1.5, 3.0), 0.5, 1e-15);
+  EXPECT_EQ(confocal::filters::HanningWeight(0.0, 0.0), 0.0);
+  EXPECT_EQ(confocal::filters::HanningWeight(3.0, 3.0), 0.0);
+  EXPECT_NEAR(confocal::filters::HanningWeight(1.5, 3.0), 0.5, 1e-15);
 }
 
 TEST(HanningKernel, SeparableOnlyAlongTheLine)
@@ -197,8 +199,8 @@ TEST(HanningKernel, SeparableOnlyAlongTheLine)
   const double axes[3][3] = { { 1, 0, 0 }, { 0, -1, 0 }, { 0, 0, 1 } };
   for (int a = 0; a < 3; ++a)
   {
-    confocal::HanningWindow(n, 2.5, axes[a], m, window.data());
-    confocal::HanningKernel kernel;
+    confocal::filters::HanningWindow(n, 2.5, axes[a], m, window.data());
+    confocal::filters::HanningKernel kernel;
     kernel.Build(n, window.data());
     EXPECT_EQ(kernel.SeparableAxis, a);
     // The plane's taps: the disc of radius 2.5 (world) perpendicular to the axis.
@@ -210,8 +212,8 @@ TEST(HanningKernel, SeparableOnlyAlongTheLine)
     EXPECT_EQ(kernel.InteriorWeightSum, sum);
   }
   const double oblique[3] = { 1.0, 0.5, 0.25 };
-  confocal::HanningWindow(n, 2.5, oblique, m, window.data());
-  confocal::HanningKernel kernel;
+  confocal::filters::HanningWindow(n, 2.5, oblique, m, window.data());
+  confocal::filters::HanningKernel kernel;
   kernel.Build(n, window.data());
   EXPECT_EQ(kernel.SeparableAxis, -1);
   std::size_t nonZero = 0;
@@ -241,11 +243,11 @@ TEST(HanningKernel, DirectionErrorBoundHolds)
     const double radius = (1.0 + n) * 0.4;
     const double angle = (trial % 4 + 1) * 0.01; // radians
     double a[3] = { u(random), u(random), u(random) };
-    const double bound = confocal::HanningDirectionErrorBound(n, radius, a, m, angle);
+    const double bound = confocal::filters::HanningDirectionErrorBound(n, radius, a, m, angle);
     EXPECT_LT(bound, 1.0);
     const int side = 2 * n + 1;
     std::vector<double> wu(static_cast<std::size_t>(side * side * side)), wp(wu.size());
-    confocal::HanningWindow(n, radius, a, m, wu.data());
+    confocal::filters::HanningWindow(n, radius, a, m, wu.data());
     // p: a turned by `angle` (or less) about an axis perpendicular to it.
     double axis[3] = { u(random), u(random), u(random) };
     const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
@@ -267,7 +269,7 @@ TEST(HanningKernel, DirectionErrorBoundHolds)
     {
       p[r] = std::cos(turn) * a[r] + std::sin(turn) * axis[r] / std::sqrt(ln);
     }
-    confocal::HanningWindow(n, radius, p, m, wp.data());
+    confocal::filters::HanningWindow(n, radius, p, m, wp.data());
     for (const double sign : { 1.0, -1.0 })
     {
       double su = 0.0, sp = 0.0, fu = 0.0, fp = 0.0;

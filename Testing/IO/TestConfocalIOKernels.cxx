@@ -16,6 +16,7 @@
 #include <cmath>
 
 using namespace confocal;
+using namespace confocal::io;
 using confocal_test::Data;
 using confocal_test::Fixture;
 

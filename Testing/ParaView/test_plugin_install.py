@@ -8,7 +8,8 @@ there in the three documented ways, with the build tree out of the picture:
    at start-up): LoadDistributedPlugin("ConfocalDVR") by name.
 
 Then Examples/MinimalVTK is configured, built and run on its own with find_package(ConfocalDVR)
-against the prefix, as an application would.
+against the prefix, as an application would, and every installed header (the public API only:
+no kernel header is installed) is compiled in one file.
 
 Each run renders the sphere phantom (MIP along z: 1 inside the disc of radius 24 voxels, 0
 outside), imports the embedded confocaldvr module, and checks in /proc/self/maps that every
@@ -55,11 +56,12 @@ SCRIPT = textwrap.dedent('''
     i = np.arange(64) - 31.5
     disc = (i[:, None] ** 2 + i[None, :] ** 2) <= 24 ** 2
     assert np.array_equal(image, disc.astype(np.float32)), "MIP of the sphere"
+    # The four modules and the plugin, all from the installed prefix.
     libraries = sorted({line.split()[-1] for line in open("/proc/self/maps")
                         if "ConfocalDVR" in line.split()[-1]})
     print("LIBRARIES", *libraries)
     outside = [name for name in libraries if not name.startswith(prefix)]
-    assert len(libraries) == 4 and not outside, f"libraries from elsewhere: {outside}"
+    assert len(libraries) == 5 and not outside, f"libraries from elsewhere: {outside}"
     print("INSTALLED PLUGIN OK")
 ''')
 
@@ -107,6 +109,38 @@ for step in steps:
     run = subprocess.run(step, capture_output=True, text=True, timeout=300)
     check(f"find_package(ConfocalDVR) application: {os.path.basename(step[0])} {step[1]}",
           run.returncode == 0, (run.stdout + run.stderr)[-3000:])
+    if run.returncode != 0:
+        break
+
+# The installed headers are the public API only (the VTK classes and their export headers; the
+# kernels are private), and they compile together in one file.
+include = os.path.join(PREFIX, "include", "ConfocalDVR")
+headers = sorted(os.listdir(include)) if os.path.isdir(include) else []
+kernels = [h for h in headers if not h.startswith("vtk") and not h.endswith("Module.h")]
+check(f"{len(headers)} installed headers, none of them a kernel", headers and not kernels,
+      f"kernel headers installed: {kernels}")
+together = os.path.join(TEMP, "headers-together")
+shutil.rmtree(together, ignore_errors=True)
+os.makedirs(together)
+with open(os.path.join(together, "all_headers.cxx"), "w", encoding="utf-8") as f:
+    f.writelines(f'#include "{h}"\n' for h in headers)
+    f.write("int main() { return 0; }\n")
+with open(os.path.join(together, "CMakeLists.txt"), "w", encoding="utf-8") as f:
+    f.write(textwrap.dedent("""\
+        cmake_minimum_required(VERSION 3.25)
+        project(HeadersTogether C CXX)
+        set(CMAKE_CXX_STANDARD 17)
+        find_package(ConfocalDVR REQUIRED)
+        add_executable(all_headers all_headers.cxx)
+        target_link_libraries(all_headers PRIVATE ConfocalDVR::Common ConfocalDVR::IO
+          ConfocalDVR::Filters ConfocalDVR::Rendering)
+        """))
+for step in ([CMAKE, "-S", together, "-B", os.path.join(together, "build"),
+              f"-DCMAKE_PREFIX_PATH={PREFIX}"],
+             [CMAKE, "--build", os.path.join(together, "build")]):
+    run = subprocess.run(step, capture_output=True, text=True, timeout=300)
+    check(f"every installed header in one file: cmake {step[1]}", run.returncode == 0,
+          (run.stdout + run.stderr)[-3000:])
     if run.returncode != 0:
         break
 

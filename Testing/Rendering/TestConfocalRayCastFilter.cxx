@@ -31,25 +31,26 @@ const double Zero[3] = { 0.0, 0.0, 0.0 };
 /// can enumerate the voxels a traversal visits.
 template <typename T>
 bool KernelRay(vtkImageData* image, vtkConfocalRayCastFilter* filter, int i, int j,
-  confocal::IndexRay& ray, confocal::Vec3* worldDirection = nullptr)
+  confocal::rendering::IndexRay& ray, confocal::Vec3* worldDirection = nullptr)
 {
   int dims[3];
   image->GetDimensions(dims);
-  confocal::VolumeGeometry geometry;
-  EXPECT_TRUE(
-    confocal::VolumeGeometry::Make(dims, image->GetOrigin(), image->GetSpacing(), nullptr, geometry)
-      .empty());
-  confocal::ViewParameters view;
+  confocal::rendering::VolumeGeometry geometry;
+  EXPECT_TRUE(confocal::rendering::VolumeGeometry::Make(
+    dims, image->GetOrigin(), image->GetSpacing(), nullptr, geometry)
+                .empty());
+  confocal::rendering::ViewParameters view;
   view.Position = confocal::Vec3(filter->GetPosition());
   view.FocalPoint = confocal::Vec3(filter->GetFocalPoint());
   view.ViewUp = confocal::Vec3(filter->GetViewUp());
   view.ViewAngle = filter->GetViewAngle();
   view.ParallelScale = filter->GetParallelScale();
   view.ParallelProjection = filter->GetParallelProjection() != 0;
-  const confocal::RayCamera camera(view, filter->GetOutputSize()[0], filter->GetOutputSize()[1]);
-  confocal::VolumeView<T> volume;
-  confocal::RenderSettings settings;
-  const confocal::RayCaster<T> caster(volume, geometry, camera, settings, nullptr);
+  const confocal::rendering::RayCamera camera(
+    view, filter->GetOutputSize()[0], filter->GetOutputSize()[1]);
+  confocal::rendering::VolumeView<T> volume;
+  confocal::rendering::RenderSettings settings;
+  const confocal::rendering::RayCaster<T> caster(volume, geometry, camera, settings, nullptr);
   confocal::Vec3 origin, direction;
   const bool hit = caster.PixelRay(i, j, origin, direction, ray);
   if (worldDirection)
@@ -64,7 +65,7 @@ struct FirstVoxel
 {
   confocal::Vec3 Voxel;
   bool CanSkipBlock(int) { return false; }
-  bool Visit(const confocal::VoxelSample& s)
+  bool Visit(const confocal::rendering::VoxelSample& s)
   {
     this->Voxel = confocal::Vec3(s.Index[0], s.Index[1], s.Index[2]);
     return false;
@@ -247,7 +248,7 @@ TEST(ConfocalRayCastFilter, ObliqueMipIsTheMaximumOverTheTraversedVoxels)
   {
     for (int i = 0; i < 24; ++i)
     {
-      confocal::IndexRay ray;
+      confocal::rendering::IndexRay ray;
       if (!KernelRay<unsigned char>(volume, filter, i, j, ray))
       {
         EXPECT_EQ(bresenham.I(i, j), 0.0f);
@@ -255,7 +256,7 @@ TEST(ConfocalRayCastFilter, ObliqueMipIsTheMaximumOverTheTraversedVoxels)
         continue;
       }
       ++hits;
-      confocal::BresenhamTraversal walk;
+      confocal::rendering::BresenhamTraversal walk;
       walk.Setup(ray, dims);
       int mx = 0;
       for (std::int64_t k = 0; k < walk.GetSteps(); ++k)
@@ -265,8 +266,8 @@ TEST(ConfocalRayCastFilter, ObliqueMipIsTheMaximumOverTheTraversedVoxels)
         mx = std::max(mx, at(v[0], v[1], v[2]));
       }
       // The same normalisation as the filter's, so that equality is exact.
-      EXPECT_EQ(
-        bresenham.I(i, j), confocal::ValueScale::FromRange(0.0, 255.0)(static_cast<float>(mx)))
+      EXPECT_EQ(bresenham.I(i, j),
+        confocal::rendering::ValueScale::FromRange(0.0, 255.0)(static_cast<float>(mx)))
         << i << " " << j;
       // Brute force for the exact walk: the chord of the ray in every voxel.
       int strict = 0, loose = 0;
@@ -280,7 +281,7 @@ TEST(ConfocalRayCastFilter, ObliqueMipIsTheMaximumOverTheTraversedVoxels)
             const double blo[3] = { x - 0.5, y - 0.5, z - 0.5 },
                          bhi[3] = { x + 0.5, y + 0.5, z + 0.5 };
             double t0 = ray.T0, t1 = ray.T1;
-            if (confocal::ClipRayToBox(start.V, ray.Direction.V, blo, bhi, t0, t1))
+            if (confocal::rendering::ClipRayToBox(start.V, ray.Direction.V, blo, bhi, t0, t1))
             {
               loose = std::max(loose, at(x, y, z));
               if (t1 - t0 > 1e-6)
@@ -340,7 +341,7 @@ TEST(ConfocalRayCastFilter, UniformMediumClosedForm)
         {
           for (int i = 0; i < 20; ++i)
           {
-            confocal::IndexRay ray;
+            confocal::rendering::IndexRay ray;
             const bool hit = KernelRay<float>(volume, filter, i, j, ray);
             const double length = hit ? ray.T1 - ray.T0 : 0.0;
             hits += hit;
@@ -504,7 +505,7 @@ TEST(ConfocalRayCastFilter, PhongOnALinearRamp)
         {
           for (int i = 0; i < dims[0]; ++i)
           {
-            confocal::IndexRay ray;
+            confocal::rendering::IndexRay ray;
             confocal::Vec3 d;
             if (!KernelRay<unsigned short>(volume, filter, i, j, ray, &d) || ray.T0 <= 0.0 ||
               std::abs(ray.Entry[2] - (dims[2] - 0.5)) > 1e-9)
@@ -520,13 +521,13 @@ TEST(ConfocalRayCastFilter, PhongOnALinearRamp)
               FirstVoxel first;
               if (traversal == 0)
               {
-                confocal::BresenhamTraversal walk;
+                confocal::rendering::BresenhamTraversal walk;
                 walk.Setup(ray, dims);
                 walk.Walk(first, nullptr);
               }
               else
               {
-                confocal::ExactTraversal walk;
+                confocal::rendering::ExactTraversal walk;
                 walk.Setup(ray, dims);
                 walk.Walk(first, nullptr);
               }
@@ -688,7 +689,7 @@ TEST(ConfocalRayCastFilter, SumAndAverageAlongObliqueRays)
     {
       for (int i = 0; i < 16; ++i)
       {
-        confocal::IndexRay ray;
+        confocal::rendering::IndexRay ray;
         if (KernelRay<unsigned char>(volume, filter, i, j, ray))
         {
           EXPECT_NEAR(aip.I(i, j), 0.2, 1e-6);
@@ -731,18 +732,18 @@ TEST(ConfocalRayCastFilter, FirstIntensityAndDepthAlongObliqueRays)
   {
     for (int i = 0; i < 20; ++i)
     {
-      confocal::IndexRay ray;
+      confocal::rendering::IndexRay ray;
       float expected = 0.0f, depth = -1.0f;
       if (KernelRay<unsigned char>(volume, filter, i, j, ray))
       {
-        confocal::BresenhamTraversal walk;
+        confocal::rendering::BresenhamTraversal walk;
         walk.Setup(ray, dims);
         for (std::int64_t k = 0; k < walk.GetSteps(); ++k)
         {
           int v[3];
           walk.Voxel(k, v);
-          const float value =
-            confocal::ValueScale::FromRange(0.0, 255.0)(static_cast<float>(at(v[0], v[1], v[2])));
+          const float value = confocal::rendering::ValueScale::FromRange(0.0, 255.0)(
+            static_cast<float>(at(v[0], v[1], v[2])));
           if (value > 0.5f)
           {
             expected = value;

@@ -61,7 +61,7 @@ vtkSmartPointer<vtkImageData> NoisyCells(int nc = 2, const int* size = nullptr)
 /// Eq. 14-16 by brute force on a normalised volume.
 struct Brute
 {
-  const confocal::VolumeView<unsigned char>* View = nullptr;
+  const confocal::rendering::VolumeView<unsigned char>* View = nullptr;
   double M[3][3];
   int N = 0;
   double R = 0.0;
@@ -69,7 +69,7 @@ struct Brute
   double F(int i, int j, int k, int c) const
   {
     const double raw = this->View->Data[this->View->Offset(i, j, k) + c];
-    const confocal::ValueScale& s = this->View->Scales[c];
+    const confocal::rendering::ValueScale& s = this->View->Scales[c];
     return std::min(
       std::max((raw - static_cast<double>(s.Low)) * static_cast<double>(s.Scale), 0.0), 1.0);
   }
@@ -134,8 +134,8 @@ struct Brute
 /// The typed view and geometry of a test volume, as the filter builds them.
 struct TestVolume
 {
-  confocal::VolumeView<unsigned char> View;
-  confocal::VolumeGeometry Geometry;
+  confocal::rendering::VolumeView<unsigned char> View;
+  confocal::rendering::VolumeGeometry Geometry;
 
   TestVolume(vtkImageData* image, double low, double high)
   {
@@ -153,9 +153,9 @@ struct TestVolume
     this->View.Inc[2] = this->View.Inc[1] * dims[1];
     for (int c = 0; c < this->View.Channels; ++c)
     {
-      this->View.Scales[c] = confocal::ValueScale::FromRange(low, high);
+      this->View.Scales[c] = confocal::rendering::ValueScale::FromRange(low, high);
     }
-    confocal::VolumeGeometry::Make(dims, image->GetOrigin(), image->GetSpacing(),
+    confocal::rendering::VolumeGeometry::Make(dims, image->GetOrigin(), image->GetSpacing(),
       image->GetDirectionMatrix()->GetData(), this->Geometry);
   }
 };
@@ -224,9 +224,9 @@ double RelativeError(const std::vector<float>& a, const std::vector<float>& b)
 /// Samples of a traversal, in order.
 struct Collector
 {
-  std::vector<confocal::VoxelSample> Samples;
+  std::vector<confocal::rendering::VoxelSample> Samples;
   bool CanSkipBlock(int) const { return false; }
-  bool Visit(const confocal::VoxelSample& s)
+  bool Visit(const confocal::rendering::VoxelSample& s)
   {
     this->Samples.push_back(s);
     return true;
@@ -260,18 +260,19 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
       const confocal::Vec3 p(u(random), u(random), u(random));
       const int side = 2 * n + 1;
       std::vector<double> w(static_cast<std::size_t>(side * side * side));
-      confocal::HanningWindow(n, brute.R, p.V, setup.Geometry.IndexToWorld, w.data());
+      confocal::filters::HanningWindow(n, brute.R, p.V, setup.Geometry.IndexToWorld, w.data());
       const int* d = setup.View.Dims;
       const int P[3] = { trial % 3 == 0 ? 0 : static_cast<int>((u(random) + 1) * 0.5 * (d[0] - 1)),
         trial % 4 == 0 ? d[1] - 1 : static_cast<int>((u(random) + 1) * 0.5 * (d[1] - 1)),
         trial % 5 < 2 ? trial % 2 * (d[2] - 1)
                       : static_cast<int>((u(random) + 1) * 0.5 * (d[2] - 1)) };
-      float values[confocal::MaxChannels];
-      confocal::HanningVoxelValues(setup.View, n, w.data(), P, values);
+      float values[confocal::rendering::MaxChannels];
+      confocal::rendering::HanningVoxelValues(setup.View, n, w.data(), P, values);
       for (int c = 0; c < 2; ++c)
       {
         EXPECT_NEAR(values[c], brute.Filtered(p, P, c), 1e-6);
-        const confocal::Vec3 g = confocal::HanningVoxelGradient(setup.View, n, w.data(), P, c);
+        const confocal::Vec3 g =
+          confocal::rendering::HanningVoxelGradient(setup.View, n, w.data(), P, c);
         for (int a = 0; a < 3; ++a)
         {
           EXPECT_NEAR(g[a], brute.Filtered(p, P, c, a), 1e-6); // eq. 13 in float, as unfiltered
@@ -279,8 +280,8 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
       }
       // A trilinear sample: the blend of the eight filtered corners.
       const double position[3] = { P[0] * 0.9 + 0.3, P[1] * 0.8 + 0.45, P[2] * 0.7 + 0.2 };
-      const confocal::TrilinearCell cell = confocal::LocateCell(d, position);
-      confocal::HanningTrilinearValues(setup.View, n, w.data(), cell, values);
+      const confocal::rendering::TrilinearCell cell = confocal::rendering::LocateCell(d, position);
+      confocal::rendering::HanningTrilinearValues(setup.View, n, w.data(), cell, values);
       for (int c = 0; c < 2; ++c)
       {
         double expected = 0.0;
@@ -303,7 +304,7 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
         }
         EXPECT_NEAR(values[c], expected, 2e-6);
         const confocal::Vec3 g =
-          confocal::HanningTrilinearGradient(setup.View, n, w.data(), cell, c);
+          confocal::rendering::HanningTrilinearGradient(setup.View, n, w.data(), cell, c);
         for (int a = 0; a < 3; ++a)
         {
           EXPECT_NEAR(g[a], gradient[a], 1e-6);
@@ -341,16 +342,16 @@ TEST(ConfocalRayCastHanning, ExactRaysMatchBruteForce)
       const Image image = Render(filter, volume);
       ASSERT_TRUE(image.Ok);
       // The rays, as the filter makes them.
-      confocal::ViewParameters view;
+      confocal::rendering::ViewParameters view;
       view.Position = confocal::Vec3(filter->GetPosition());
       view.FocalPoint = confocal::Vec3(filter->GetFocalPoint());
       view.ViewUp = confocal::Vec3(filter->GetViewUp());
       view.ViewAngle = filter->GetViewAngle();
       view.ParallelScale = filter->GetParallelScale();
       view.ParallelProjection = parallel;
-      const confocal::RayCamera camera(view, 9, 9);
-      confocal::RenderSettings settings;
-      const confocal::RayCaster<unsigned char> caster(
+      const confocal::rendering::RayCamera camera(view, 9, 9);
+      confocal::rendering::RenderSettings settings;
+      const confocal::rendering::RayCaster<unsigned char> caster(
         setup.View, setup.Geometry, camera, settings, nullptr);
       int rays = 0;
       for (int j = 0; j < 9; ++j)
@@ -358,19 +359,19 @@ TEST(ConfocalRayCastHanning, ExactRaysMatchBruteForce)
         for (int i = 0; i < 9; ++i)
         {
           confocal::Vec3 origin, direction;
-          confocal::IndexRay ray;
+          confocal::rendering::IndexRay ray;
           Collector samples;
           if (caster.PixelRay(i, j, origin, direction, ray))
           {
             if (traversal == 0)
             {
-              confocal::BresenhamTraversal t;
+              confocal::rendering::BresenhamTraversal t;
               t.Setup(ray, setup.View.Dims);
               t.Walk(samples, nullptr);
             }
             else
             {
-              confocal::ExactTraversal t;
+              confocal::rendering::ExactTraversal t;
               t.Setup(ray, setup.View.Dims);
               t.Walk(samples, nullptr);
             }
@@ -378,7 +379,7 @@ TEST(ConfocalRayCastHanning, ExactRaysMatchBruteForce)
           for (int c = 0; c < 2; ++c)
           {
             double expected = 0.0;
-            for (const confocal::VoxelSample& s : samples.Samples)
+            for (const confocal::rendering::VoxelSample& s : samples.Samples)
             {
               expected += brute.Filtered(direction, s.Index, c) * s.Length;
             }
@@ -586,13 +587,13 @@ TEST(ConfocalRayCastHanning, ZeroRadiusIsUnfiltered)
   TestVolume setup(volume, 0.0, 255.0);
   std::vector<double> w(343, 0.0);
   const int P[3] = { 3, 4, 5 };
-  float filtered[confocal::MaxChannels], plain[confocal::MaxChannels];
-  confocal::HanningVoxelValues(setup.View, 3, w.data(), P, filtered);
-  confocal::VoxelValues(setup.View, P, plain);
+  float filtered[confocal::rendering::MaxChannels], plain[confocal::rendering::MaxChannels];
+  confocal::rendering::HanningVoxelValues(setup.View, 3, w.data(), P, filtered);
+  confocal::rendering::VoxelValues(setup.View, P, plain);
   EXPECT_EQ(filtered[0], plain[0]);
   EXPECT_EQ(filtered[1], plain[1]);
-  const confocal::Vec3 g = confocal::HanningVoxelGradient(setup.View, 3, w.data(), P, 1);
-  const confocal::Vec3 h = confocal::VoxelGradient(setup.View, 3, 4, 5, 1);
+  const confocal::Vec3 g = confocal::rendering::HanningVoxelGradient(setup.View, 3, w.data(), P, 1);
+  const confocal::Vec3 h = confocal::rendering::VoxelGradient(setup.View, 3, 4, 5, 1);
   EXPECT_TRUE(g[0] == h[0] && g[1] == h[1] && g[2] == h[2]);
 }
 

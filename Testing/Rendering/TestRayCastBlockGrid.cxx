@@ -1,5 +1,5 @@
-// Tests of the empty-space skipping structures: confocal::BlockGrid against brute-force
-// minima and maxima, confocal::TransferTable against its definition, the sampler's
+// Tests of the empty-space skipping structures: confocal::rendering::BlockGrid against brute-force
+// minima and maxima, confocal::rendering::TransferTable against its definition, the sampler's
 // normalisation, trilinear interpolation and gradients (eq. 13) against closed forms.
 #include "confocalBlockGrid.h"
 #include "confocalTransferTable.h"
@@ -14,6 +14,7 @@
 #include <vector>
 
 using namespace confocal;
+using namespace confocal::rendering;
 
 TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
 {

@@ -1,5 +1,5 @@
-// Tests of confocal::RayCamera and confocal::FrameBox: pixel rays against the pinhole and
-// orthographic models written out independently, parameter validation, default framing.
+// Tests of confocal::rendering::RayCamera and confocal::rendering::FrameBox: pixel rays against the
+// pinhole and orthographic models written out independently, parameter validation, default framing.
 #include "confocalRayCamera.h"
 
 #include <gtest/gtest.h>
@@ -7,9 +7,9 @@
 #include <cmath>
 #include <limits>
 
-using confocal::RayCamera;
 using confocal::Vec3;
-using confocal::ViewParameters;
+using confocal::rendering::RayCamera;
+using confocal::rendering::ViewParameters;
 
 namespace
 {
@@ -137,7 +137,7 @@ TEST(RayCastCamera, FrameBoxSeesTheWholeBoxFromAbove)
       view.ViewAngle = 25.0;
       view.ParallelProjection = parallel;
       const int h = 60;
-      const ViewParameters framed = confocal::FrameBox(bounds, view, w, h);
+      const ViewParameters framed = confocal::rendering::FrameBox(bounds, view, w, h);
       EXPECT_DOUBLE_EQ(framed.FocalPoint[0], 1.0);
       EXPECT_DOUBLE_EQ(framed.FocalPoint[1], 1.0);
       EXPECT_DOUBLE_EQ(framed.FocalPoint[2], 25.0);

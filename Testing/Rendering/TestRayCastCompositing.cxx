@@ -9,6 +9,7 @@
 #include <vector>
 
 using namespace confocal;
+using namespace confocal::rendering;
 
 namespace
 {

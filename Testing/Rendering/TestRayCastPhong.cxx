@@ -7,6 +7,7 @@
 #include <random>
 
 using namespace confocal;
+using namespace confocal::rendering;
 
 TEST(RayCastPhong, OneLightByHand)
 {

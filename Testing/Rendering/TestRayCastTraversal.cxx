@@ -14,6 +14,7 @@
 #include <vector>
 
 using namespace confocal;
+using namespace confocal::rendering;
 
 namespace
 {

@@ -16,7 +16,7 @@
 #ifndef vtkConfocalStackMetadata_h
 #define vtkConfocalStackMetadata_h
 
-#include "ConfocalDVRIOModule.h" // for export macro
+#include "ConfocalDVRCommonModule.h" // for export macro
 
 #include <string>
 #include <vector>
@@ -24,7 +24,7 @@
 class vtkDataArray;
 class vtkDataObject;
 
-class CONFOCALDVRIO_EXPORT vtkConfocalStackMetadata
+class CONFOCALDVRCOMMON_EXPORT vtkConfocalStackMetadata
 {
 public:
   /// Name of the point-data array that holds the intensities.

@@ -12,9 +12,9 @@
 #ifndef vtkConfocalThreads_h
 #define vtkConfocalThreads_h
 
-#include "ConfocalDVRIOModule.h" // for export macro
+#include "ConfocalDVRCommonModule.h" // for export macro
 
-class CONFOCALDVRIO_EXPORT vtkConfocalThreads
+class CONFOCALDVRCOMMON_EXPORT vtkConfocalThreads
 {
 public:
   /// Chooses a parallel backend if VTK's is sequential and the user did not choose; then, if

@@ -1,6 +1,7 @@
 /**
  * @file confocalVec3.h
- * @brief A three-component double vector for the ray caster's geometry (rays, normals, lights).
+ * @brief A three-component double vector for the kernels' geometry (rays, normals, lights,
+ * the phantom's shapes).
  *
  * VTK-free; indexable (v[0], v[1], v[2]) so that loops over the three axes stay loops.
  */
@@ -28,6 +29,10 @@ struct Vec3
 
   constexpr double operator[](int i) const { return this->V[i]; }
   constexpr double& operator[](int i) { return this->V[i]; }
+  const double* begin() const { return this->V; }
+  const double* end() const { return this->V + 3; }
+  double* begin() { return this->V; }
+  double* end() { return this->V + 3; }
 
   Vec3& operator+=(const Vec3& o)
   {
@@ -55,6 +60,14 @@ struct Vec3
   }
 };
 
+inline bool operator==(const Vec3& a, const Vec3& b)
+{
+  return a[0] == b[0] && a[1] == b[1] && a[2] == b[2];
+}
+inline bool operator!=(const Vec3& a, const Vec3& b)
+{
+  return !(a == b);
+}
 inline Vec3 operator+(Vec3 a, const Vec3& b)
 {
   return a += b;
