@@ -12,6 +12,9 @@ set(raycast_classes
 set(raycast_kernels
   confocalRayCamera
   confocalVolumeGeometry)
+# The core under the VTK adapters (the filter, the volume mapper): caches, threads, abort.
+set(raycast_private_classes
+  vtkConfocalRayCastEngine)
 set(raycast_kernel_headers
   confocalBlockGrid.h
   confocalCompositing.h
@@ -20,12 +23,16 @@ set(raycast_kernel_headers
   confocalPhong.h
   confocalRayBox.h
   confocalRayCaster.h
+  confocalRayIntegrators.h
+  confocalRenderSettings.h
+  confocalSampleEvaluators.h
+  confocalSkipGrid.h
   confocalTransferTable.h
   confocalVolumeSampler.h
   confocalVoxelTraversal.h)
 
 vtk_module_add_module(ConfocalDVR::Rendering
   CLASSES        ${colour_classes} ${raycast_classes}
-  PRIVATE_CLASSES ${raycast_kernels}
+  PRIVATE_CLASSES ${raycast_kernels} ${raycast_private_classes}
   PRIVATE_HEADERS ${colour_kernel_headers} ${raycast_kernel_headers})
 vtk_module_compile_options(ConfocalDVR::Rendering PRIVATE ${CONFOCAL_WARNING_FLAGS})

@@ -1,8 +1,8 @@
 #include "vtkConfocalRayCastFilter.h"
 
-#include "confocalBlockGrid.h"
-#include "confocalFilteredVolume.h"
-#include "confocalRayCaster.h"
+#include "confocalRayCamera.h"
+#include "confocalRenderSettings.h"
+#include "vtkConfocalRayCastEngine.h"
 #include "vtkConfocalStackMetadata.h"
 
 #include "vtkCamera.h"
@@ -13,13 +13,10 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
-#include "vtkMatrix3x3.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
-#include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
@@ -31,328 +28,55 @@
 
 vtkStandardNewMacro(vtkConfocalRayCastFilter);
 
+namespace cr = confocal::rendering;
+
 namespace
 {
-constexpr int MaxChannels = confocal::rendering::MaxChannels;
+constexpr int MaxChannels = cr::MaxChannels;
 static_assert(MaxChannels == vtkConfocalRayCastFilter::MaximumNumberOfChannels, "");
 
-/// Rows of image tiles: one vtkSMPTools::For per band, progress and abort between bands.
-constexpr int TileSize = 16;
-/// Voxels around the volume within which an eye makes the fast Hanning path fall back to exact.
-constexpr double HanningBrickMargin = 16.0;
-
-/// The block grid of the last input, kept until the input (or the filter's apron) changes.
-struct BlockGridCache
-{
-  confocal::rendering::BlockGrid Grid;
-  bool Valid = false;
-  int Apron = 0;
-  const void* Data = nullptr;
-  vtkMTimeType InputTime = 0;
-  vtkMTimeType ArrayTime = 0;
-  int Dims[3] = { 0, 0, 0 };
-  int Channels = 0;
-  int Type = -1;
-};
-
-/// What the fast path's bricks depend on: the input, the geometry, n, r, the value scales, the
-/// directions (the view direction in parallel projection; the eye, the tolerance and the
-/// traversal's reach in central projection).
-struct FilteredVolumeKey
-{
-  const void* Data = nullptr;
-  vtkMTimeType InputTime = 0;
-  vtkMTimeType ArrayTime = 0;
-  int Type = -1;
-  int Channels = 0;
-  confocal::rendering::VolumeGeometry Geometry;
-  confocal::rendering::FilterDirections Directions;
-  confocal::rendering::ValueScale Scales[MaxChannels];
-
-  bool operator==(const FilteredVolumeKey& o) const
-  {
-    auto same = [](const confocal::Vec3& a, const confocal::Vec3& b)
-    { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2]; };
-    const confocal::rendering::FilterDirections &d = this->Directions, &e = o.Directions;
-    bool equal = this->Data == o.Data && this->InputTime == o.InputTime &&
-      this->ArrayTime == o.ArrayTime && this->Type == o.Type && this->Channels == o.Channels &&
-      same(this->Geometry.Origin, o.Geometry.Origin) && d.N == e.N && d.Radius == e.Radius &&
-      d.Parallel == e.Parallel &&
-      (d.Parallel ? same(d.Direction, e.Direction)
-                  : same(d.Eye, e.Eye) && d.Tolerance == e.Tolerance && d.Reach == e.Reach);
-    for (int a = 0; a < 3 && equal; ++a)
-    {
-      equal = this->Geometry.Dims[a] == o.Geometry.Dims[a];
-      for (int b = 0; b < 3 && equal; ++b)
-      {
-        equal = this->Geometry.IndexToWorld[a][b] == o.Geometry.IndexToWorld[a][b];
-      }
-    }
-    for (int c = 0; c < this->Channels && equal; ++c)
-    {
-      equal = this->Scales[c].Low == o.Scales[c].Low && this->Scales[c].Scale == o.Scales[c].Scale;
-    }
-    return equal;
-  }
-};
-
-/// The fast path's filtered volume, kept until its key changes; bricks a later rendering needs
-/// are added, a channel it needs is a reason to start again.
-struct FilteredVolumeCache
-{
-  bool Valid = false;
-  FilteredVolumeKey Key;
-  confocal::rendering::FilteredVolume Store;
-};
-
-/// Everything a rendering needs besides the typed voxels.
-struct Job
-{
-  confocal::rendering::VolumeGeometry Geometry;
-  confocal::rendering::RenderSettings Settings;
-  confocal::rendering::ValueScale Scales[MaxChannels];
-  const confocal::rendering::RayCamera* Camera = nullptr;
-  confocal::rendering::RenderTarget Target;
-  std::ptrdiff_t Inc[3] = { 0, 0, 0 };
-  vtkDataArray* Scalars = nullptr;
-  vtkMTimeType InputTime = 0;
-  double FastTolerance = 0.0; ///< radians
-};
-
-/// The automatic value range of one channel: its finite data range; [0, c] for a constant
-/// c > 0; [0, 1] for a channel without finite values.
-void AutomaticRange(vtkDataArray* scalars, int c, double range[2])
-{
-  scalars->GetFiniteRange(range, c);
-  if (!(range[0] <= range[1]))
-  {
-    range[0] = 0.0;
-    range[1] = 1.0;
-  }
-  else if (range[1] == range[0] && range[1] > 0.0)
-  {
-    range[0] = 0.0;
-  }
-}
-
-template <typename T>
-struct TileWorker
-{
-  const confocal::rendering::RayCaster<T>& Caster;
-  const confocal::rendering::RenderTarget& Target;
-  vtkAlgorithm* Filter; ///< whose AbortExecute (set by any thread) stops the tiles
-  int TilesX = 1;
-  int Y0 = 0;
-  int Y1 = 0;
-  vtkSMPThreadLocal<confocal::rendering::RayScratch> Scratch;
-
-  TileWorker(const confocal::rendering::RayCaster<T>& caster,
-    const confocal::rendering::RenderTarget& target, vtkAlgorithm* filter)
-    : Caster(caster)
-    , Target(target)
-    , Filter(filter)
-  {
-    this->TilesX = (target.Width + TileSize - 1) / TileSize;
-  }
-
-  void operator()(vtkIdType begin, vtkIdType end)
-  {
-    confocal::rendering::RayScratch& scratch = this->Scratch.Local();
-    for (vtkIdType tile = begin; tile < end; ++tile)
-    {
-      const int x0 = static_cast<int>(tile) * TileSize;
-      const int x1 = std::min(x0 + TileSize, this->Target.Width);
-      // Row by row, so that an abort is seen after at most 16 rays (slow scenes, such as the
-      // exact Hanning filter, take milliseconds per ray).
-      for (int y = this->Y0; y < this->Y1; ++y)
-      {
-        if (this->Filter->GetAbortExecute())
-        {
-          return;
-        }
-        this->Caster.RenderTile(x0, x1, y, y + 1, this->Target, scratch);
-      }
-    }
-  }
-};
-
-template <typename T>
-struct GridBuilder
-{
-  confocal::rendering::BlockGrid& Grid;
-  const T* Data;
-  const std::ptrdiff_t* Inc;
-  vtkAlgorithm* Filter; ///< a layer of blocks at a time while not aborted
-  void operator()(vtkIdType begin, vtkIdType end)
-  {
-    for (vtkIdType layer = begin; layer < end && !this->Filter->GetAbortExecute(); ++layer)
-    {
-      this->Grid.Build(this->Data, this->Inc, static_cast<int>(layer), static_cast<int>(layer + 1));
-    }
-  }
-};
-
-/// Makes the cache's filtered volume the one of this rendering: kept when its key is the same
-/// and it stores every channel that can contribute, else started again (bricks are then
-/// computed as the rays need them).
-template <typename T>
-void UpdateFilteredVolume(const T* data, const Job& job, const confocal::rendering::SkipGrid* skip,
-  FilteredVolumeCache& cache)
-{
-  const confocal::rendering::RenderSettings& s = job.Settings;
-  FilteredVolumeKey key;
-  key.Data = data;
-  key.InputTime = job.InputTime;
-  key.ArrayTime = job.Scalars->GetMTime();
-  key.Type = job.Scalars->GetDataType();
-  key.Channels = s.Channels;
-  key.Geometry = job.Geometry;
-  std::copy(job.Scales, job.Scales + MaxChannels, key.Scales);
-  confocal::rendering::FilterDirections& d = key.Directions;
-  d.N = s.Hanning.N;
-  d.Radius = s.Hanning.Radius;
-  d.Parallel = job.Camera->IsParallel();
-  if (d.Parallel)
-  {
-    d.Direction = job.Camera->GetForward();
-  }
-  else
-  {
-    d.Eye = job.Camera->GetEye();
-    d.Tolerance = job.FastTolerance;
-    // A voxel sample is within half a diagonal of its ray, a trilinear corner within one (and a
-    // Bresenham voxel clamped at a face within one): one diagonal for all.
-    d.Reach = confocal::rendering::VoxelDiagonal(job.Geometry);
-  }
-  const confocal::rendering::BlockLayout layout =
-    confocal::rendering::FilteredVolume::LayoutOf(job.Geometry);
-  const std::uint8_t channels = confocal::rendering::ContributingChannels(
-    skip, layout.Dims[0] * layout.Dims[1] * layout.Dims[2], s);
-  confocal::rendering::FilteredVolume& store = cache.Store;
-  const bool same = cache.Valid && cache.Key == key;
-  if (!same || (channels & ~store.GetStoredMask()) != 0)
-  {
-    const std::uint8_t stored =
-      static_cast<std::uint8_t>(channels | (same ? store.GetStoredMask() : 0));
-    cache.Valid = true;
-    cache.Key = key;
-    store.Reset(cache.Key.Geometry, s.Channels, stored, cache.Key.Directions);
-  }
-}
-
-/// Renders with voxels of type T; returns false when aborted.
-template <typename T>
-bool RenderVolume(const T* data, Job& job, BlockGridCache& cache, FilteredVolumeCache& filtered,
-  vtkConfocalRayCastFilter* filter)
-{
-  confocal::rendering::VolumeView<T> view;
-  view.Data = data;
-  for (int a = 0; a < 3; ++a)
-  {
-    view.Dims[a] = job.Geometry.Dims[a];
-    view.Inc[a] = job.Inc[a];
-  }
-  view.Channels = job.Settings.Channels;
-  std::copy(job.Scales, job.Scales + MaxChannels, view.Scales);
-
-  const confocal::rendering::HanningSettings& hanning = job.Settings.Hanning;
-  const int apron = hanning.Active() ? hanning.N : 0;
-  confocal::rendering::SkipGrid skip;
-  if (job.Settings.SkipEmptySpace)
-  {
-    const int type = job.Scalars->GetDataType();
-    const bool same = cache.Valid && cache.Data == data && cache.InputTime == job.InputTime &&
-      cache.ArrayTime == job.Scalars->GetMTime() && cache.Channels == view.Channels &&
-      cache.Type == type && std::equal(view.Dims, view.Dims + 3, cache.Dims) &&
-      cache.Apron == apron;
-    if (!same)
-    {
-      cache.Grid.Allocate(view.Dims, view.Channels, apron);
-      GridBuilder<T> builder{ cache.Grid, data, view.Inc, filter };
-      vtkSMPTools::For(0, cache.Grid.GetLayout().Dims[2], builder);
-      if (filter->GetAbortExecute())
-      {
-        cache.Valid = false; // (a part of the grid is missing)
-        return false;
-      }
-      cache.Valid = true;
-      cache.Data = data;
-      cache.InputTime = job.InputTime;
-      cache.ArrayTime = job.Scalars->GetMTime();
-      cache.Channels = view.Channels;
-      cache.Type = type;
-      cache.Apron = apron;
-      std::copy(view.Dims, view.Dims + 3, cache.Dims);
-    }
-    skip.Build(cache.Grid, view.Scales, job.Settings);
-  }
-  const confocal::rendering::SkipGrid* skipGrid = job.Settings.SkipEmptySpace ? &skip : nullptr;
-
-  // The neighbourhood filter: the window of the view direction in parallel projection (every
-  // ray's), and for the fast path the filtered volume.
-  confocal::rendering::HanningContext context;
-  std::vector<double> window;
-  if (hanning.Active())
-  {
-    context.N = hanning.N;
-    context.Radius = hanning.Radius;
-    std::copy(&job.Geometry.IndexToWorld[0][0], &job.Geometry.IndexToWorld[0][0] + 9,
-      &context.IndexToWorld[0][0]);
-    if (job.Camera->IsParallel())
-    {
-      const int side = 2 * hanning.N + 1;
-      window.resize(static_cast<std::size_t>(side * side * side));
-      confocal::filters::HanningWindow(hanning.N, hanning.Radius, job.Camera->GetForward().V,
-        job.Geometry.IndexToWorld, window.data());
-      context.SharedWindow = window.data();
-    }
-    if (hanning.Fast)
-    {
-      UpdateFilteredVolume(data, job, skipGrid, filtered);
-      context.Fast = &filtered.Store;
-    }
-  }
-
-  const confocal::rendering::RayCaster<T> caster(
-    view, job.Geometry, *job.Camera, job.Settings, skipGrid, &context);
-  TileWorker<T> worker(caster, job.Target, filter);
-  const int bands = (job.Target.Height + TileSize - 1) / TileSize;
-  for (int band = 0; band < bands; ++band)
-  {
-    worker.Y0 = band * TileSize;
-    worker.Y1 = std::min(worker.Y0 + TileSize, job.Target.Height);
-    vtkSMPTools::For(0, worker.TilesX, 1, worker);
-    filter->UpdateProgress(static_cast<double>(band + 1) / bands);
-    if (filter->GetAbortExecute())
-    {
-      break;
-    }
-  }
-  if (context.Fast)
-  {
-    for (const confocal::rendering::RayScratch& scratch : worker.Scratch)
-    {
-      context.Fast->MergeErrorBound(scratch.Bricks.ErrorBound);
-    }
-  }
-  return !filter->GetAbortExecute();
-}
+// The filter's enumerations are the kernel's, value for value (they are cast).
+static_assert(static_cast<int>(cr::ProjectionMode::FirstIntensity) ==
+      vtkConfocalRayCastFilter::FIRST_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::MaximumIntensity) ==
+      vtkConfocalRayCastFilter::MAXIMUM_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::SumIntensity) == vtkConfocalRayCastFilter::SUM_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::AverageIntensity) ==
+      vtkConfocalRayCastFilter::AVERAGE_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::BackToFront) == vtkConfocalRayCastFilter::BACK_TO_FRONT &&
+    static_cast<int>(cr::ProjectionMode::FrontToBack) == vtkConfocalRayCastFilter::FRONT_TO_BACK,
+  "ProjectionModes");
+static_assert(
+  static_cast<int>(cr::TraversalMethod::Bresenham) == vtkConfocalRayCastFilter::BRESENHAM &&
+    static_cast<int>(cr::TraversalMethod::Exact) == vtkConfocalRayCastFilter::EXACT &&
+    static_cast<int>(cr::TraversalMethod::Trilinear) == vtkConfocalRayCastFilter::TRILINEAR,
+  "Traversals");
+static_assert(static_cast<int>(cr::OpacityModel::Transparency) ==
+      vtkConfocalRayCastFilter::TRANSPARENCY_MODEL &&
+    static_cast<int>(cr::OpacityModel::TransferFunction) ==
+      vtkConfocalRayCastFilter::TRANSFER_FUNCTION_MODEL,
+  "OpacityModels");
+static_assert(
+  static_cast<int>(cr::EmissionModel::Value) == vtkConfocalRayCastFilter::VALUE_EMISSION &&
+    static_cast<int>(cr::EmissionModel::Unit) == vtkConfocalRayCastFilter::UNIT_EMISSION,
+  "EmissionModels");
 } // namespace
 
 //------------------------------------------------------------------------------
 class vtkConfocalRayCastFilter::vtkInternals
 {
 public:
-  std::vector<confocal::rendering::PhongLight> Lights;
+  std::vector<cr::PhongLight> Lights;
   bool ColorSet[MaxChannels] = {};
-  confocal::rendering::Rgb Colors[MaxChannels];
+  cr::Rgb Colors[MaxChannels];
   vtkSmartPointer<vtkPiecewiseFunction> Opacity[MaxChannels];
   vtkSmartPointer<vtkColorTransferFunction> Color[MaxChannels];
-  confocal::rendering::TransferTable Tables[MaxChannels];
-  BlockGridCache Cache;
-  FilteredVolumeCache Filtered;
-};
+  cr::TransferTable Tables[MaxChannels];
+  vtkConfocalRayCastEngine Engine;
 
+  /// The transfer-function model's tables of the channels, into `settings`.
+  void MakeTransferTables(cr::RenderSettings& settings);
+};
 //------------------------------------------------------------------------------
 vtkConfocalRayCastFilter::vtkConfocalRayCastFilter()
   : Internals(new vtkInternals)
@@ -439,7 +163,7 @@ void vtkConfocalRayCastFilter::SetChannelColor(int c, double r, double g, double
     return;
   }
   auto clamp = [](double x) { return static_cast<float>(std::min(std::max(x, 0.0), 1.0)); };
-  const confocal::rendering::Rgb colour{ clamp(r), clamp(g), clamp(b) };
+  const cr::Rgb colour{ clamp(r), clamp(g), clamp(b) };
   if (!this->Internals->ColorSet[c] || this->Internals->Colors[c] != colour)
   {
     this->Internals->ColorSet[c] = true;
@@ -469,7 +193,7 @@ void vtkConfocalRayCastFilter::RemoveAllChannelColors()
 
 void vtkConfocalRayCastFilter::AddLight(const double vector[3], double intensity, bool positional)
 {
-  confocal::rendering::PhongLight light;
+  cr::PhongLight light;
   light.Vector = confocal::Vec3(vector);
   light.Intensity = std::max(intensity, 0.0);
   light.Positional = positional;
@@ -517,25 +241,11 @@ int vtkConfocalRayCastFilter::GetNumberOfLights() const
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-/// The geometry of an image's point extent (see confocalVolumeGeometry.h).
-std::string ImageGeometry(vtkImageData* image, confocal::rendering::VolumeGeometry& geometry)
-{
-  int dims[3], extent[6];
-  image->GetDimensions(dims);
-  image->GetExtent(extent);
-  double first[3];
-  image->TransformIndexToPhysicalPoint(extent[0], extent[2], extent[4], first);
-  return confocal::rendering::VolumeGeometry::Make(
-    dims, first, image->GetSpacing(), image->GetDirectionMatrix()->GetData(), geometry);
-}
-}
-
 bool vtkConfocalRayCastFilter::ResetCamera(vtkImageData* volume)
 {
-  confocal::rendering::VolumeGeometry geometry;
-  if (!volume || volume->GetNumberOfPoints() < 1 || !ImageGeometry(volume, geometry).empty())
+  cr::VolumeGeometry geometry;
+  if (!volume || volume->GetNumberOfPoints() < 1 ||
+    !vtkConfocalRayCastEngine::ImageGeometry(volume, geometry).empty())
   {
     return false;
   }
@@ -547,11 +257,11 @@ bool vtkConfocalRayCastFilter::ResetCamera(vtkImageData* volume)
 
 void vtkConfocalRayCastFilter::ResetCamera(const double bounds[6])
 {
-  confocal::rendering::ViewParameters view;
+  cr::ViewParameters view;
   view.ViewAngle = this->Camera ? this->Camera->GetViewAngle() : this->ViewAngle;
   view.HorizontalViewAngle = this->Camera && this->Camera->GetUseHorizontalViewAngle();
-  const confocal::rendering::ViewParameters framed =
-    confocal::rendering::FrameBox(bounds, view, this->OutputSize[0], this->OutputSize[1]);
+  const cr::ViewParameters framed =
+    cr::FrameBox(bounds, view, this->OutputSize[0], this->OutputSize[1]);
   if (this->Camera)
   {
     this->Camera->SetFocalPoint(framed.FocalPoint.V);
@@ -565,7 +275,6 @@ void vtkConfocalRayCastFilter::ResetCamera(const double bounds[6])
   this->SetViewUp(framed.ViewUp.V);
   this->SetParallelScale(framed.ParallelScale);
 }
-
 //------------------------------------------------------------------------------
 const char* vtkConfocalRayCastFilter::GetFilterMethodAsString() const
 {
@@ -574,25 +283,22 @@ const char* vtkConfocalRayCastFilter::GetFilterMethodAsString() const
 
 vtkIdType vtkConfocalRayCastFilter::GetFilteredVolumeBytes()
 {
-  const FilteredVolumeCache& cache = this->Internals->Filtered;
-  return cache.Valid ? static_cast<vtkIdType>(cache.Store.GetBytes()) : 0;
+  return static_cast<vtkIdType>(this->Internals->Engine.GetFilteredVolumeBytes());
 }
 
 int vtkConfocalRayCastFilter::GetNumberOfFilteredBricks()
 {
-  const FilteredVolumeCache& cache = this->Internals->Filtered;
-  return cache.Valid ? cache.Store.GetNumberOfBricks() : 0;
+  return this->Internals->Engine.GetNumberOfFilteredBricks();
 }
 
 double vtkConfocalRayCastFilter::GetFastErrorBound()
 {
-  const FilteredVolumeCache& cache = this->Internals->Filtered;
-  return cache.Valid ? cache.Store.GetErrorBound() : 0.0;
+  return this->Internals->Engine.GetFastErrorBound();
 }
 
 void vtkConfocalRayCastFilter::ReleaseFilteredVolume()
 {
-  this->Internals->Filtered = FilteredVolumeCache();
+  this->Internals->Engine.ReleaseFilteredVolume();
 }
 
 //------------------------------------------------------------------------------
@@ -651,8 +357,166 @@ int vtkConfocalRayCastFilter::RequestUpdateExtent(
     inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
   return 1;
 }
-
 //------------------------------------------------------------------------------
+// RequestData's steps: parameters, camera, settings, value scales and transfer tables, output.
+namespace
+{
+/// The parameters that do not depend on the input; an empty string or what is wrong.
+std::string CheckParameters(vtkConfocalRayCastFilter* f)
+{
+  std::ostringstream message;
+  const int width = f->GetOutputSize()[0], height = f->GetOutputSize()[1];
+  if (width < 1 || height < 1 || width > 32768 || height > 32768)
+  {
+    message << "the output size " << width << " x " << height
+            << " is outside [1, 32768] x [1, 32768]";
+  }
+  else if (!(std::isfinite(f->GetSampleDistance()) && f->GetSampleDistance() >= 1e-3))
+  {
+    message << "the sample distance " << f->GetSampleDistance()
+            << " is not a number >= 0.001 (voxel units)";
+  }
+  return message.str();
+}
+
+/// The view: the camera object's, or the plain properties (framed on the volume with
+/// AutomaticCamera).
+cr::ViewParameters MakeView(vtkConfocalRayCastFilter* f, const cr::VolumeGeometry& geometry)
+{
+  cr::ViewParameters view;
+  if (vtkCamera* camera = f->GetCamera())
+  {
+    view.Position = confocal::Vec3(camera->GetPosition());
+    view.FocalPoint = confocal::Vec3(camera->GetFocalPoint());
+    view.ViewUp = confocal::Vec3(camera->GetViewUp());
+    view.ViewAngle = camera->GetViewAngle();
+    view.HorizontalViewAngle = camera->GetUseHorizontalViewAngle() != 0;
+    view.ParallelScale = camera->GetParallelScale();
+    view.ParallelProjection = camera->GetParallelProjection() != 0;
+    return view;
+  }
+  view.Position = confocal::Vec3(f->GetPosition());
+  view.FocalPoint = confocal::Vec3(f->GetFocalPoint());
+  view.ViewUp = confocal::Vec3(f->GetViewUp());
+  view.ViewAngle = f->GetViewAngle();
+  view.ParallelScale = f->GetParallelScale();
+  view.ParallelProjection = f->GetParallelProjection() != 0;
+  if (f->GetAutomaticCamera())
+  {
+    double bounds[6];
+    geometry.Bounds(bounds);
+    view = cr::FrameBox(bounds, view, f->GetOutputSize()[0], f->GetOutputSize()[1]);
+  }
+  return view;
+}
+
+/// The settings of eq. 1-16 in the kernel's units (world lengths, normalised values). The
+/// transfer tables are added by MakeTransferTables.
+cr::RenderSettings MakeSettings(vtkConfocalRayCastFilter* f,
+  const std::vector<cr::PhongLight>& lights, const vtkConfocalRayCastEngine::Volume& volume,
+  const cr::RayCamera& camera)
+{
+  cr::RenderSettings s;
+  const double unit = volume.Geometry.VoxelUnit;
+  s.Mode = static_cast<cr::ProjectionMode>(f->GetMode());
+  s.Traversal = static_cast<cr::TraversalMethod>(f->GetTraversal());
+  s.Opacity = static_cast<cr::OpacityModel>(f->GetOpacityModel());
+  s.Emission = static_cast<cr::EmissionModel>(f->GetEmissionModel());
+  s.Threshold = static_cast<float>(f->GetThreshold());
+  s.Transparency = static_cast<float>(f->GetTransparency());
+  s.BackgroundIntensity = static_cast<float>(f->GetBackgroundIntensity());
+  s.SampleDistance = f->GetSampleDistance() * unit;
+  s.Shade = s.IsCompositing() && f->GetShade();
+  s.TwoSidedLighting = f->GetTwoSidedLighting() != 0;
+  s.Material.AmbientIntensity = f->GetAmbientLightIntensity();
+  s.Material.Ambient = f->GetAmbient();
+  s.Material.Diffuse = f->GetDiffuse();
+  s.Material.Specular = f->GetSpecular();
+  s.Material.Shininess = f->GetSpecularPower();
+  s.Lights = lights;
+  if (s.Lights.empty())
+  {
+    cr::PhongLight headlight;
+    headlight.Vector = -camera.GetForward();
+    headlight.Intensity = 1.0;
+    s.Lights.push_back(headlight);
+  }
+  s.EarlyTermination = f->GetEarlyRayTermination() != 0;
+  s.TerminationTolerance = f->GetTerminationTolerance();
+  s.SkipEmptySpace = f->GetEmptySpaceSkipping() != 0;
+  s.Hanning.N = f->GetNeighbourhoodSize();
+  s.Hanning.Radius = f->GetActivityRadius() * unit;
+  s.Hanning.Fast = f->GetFilterMethod() == vtkConfocalRayCastFilter::FAST_FILTER &&
+    !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
+  s.Channels = volume.Channels;
+  return s;
+}
+
+/// Per channel the raw values that [0, 1] stands for: ValueRange, or the channel's data range.
+void MakeValueScales(vtkConfocalRayCastFilter* f, const vtkConfocalRayCastEngine::Volume& volume,
+  cr::ValueScale scales[])
+{
+  for (int c = 0; c < volume.Channels; ++c)
+  {
+    double range[2] = { f->GetValueRange()[0], f->GetValueRange()[1] };
+    if (!(range[1] > range[0]))
+    {
+      vtkConfocalRayCastEngine::AutomaticRange(volume.Scalars, c, range);
+    }
+    scales[c] = cr::ValueScale::FromRange(range[0], range[1]);
+  }
+}
+
+/// The output image: its arrays and the target the engine writes into.
+struct Output
+{
+  vtkNew<vtkFloatArray> Intensity;
+  vtkNew<vtkFloatArray> Rgba;
+  vtkNew<vtkFloatArray> Depth;
+  cr::RenderTarget Target;
+
+  Output(int width, int height, int channels, bool depth)
+  {
+    const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
+    this->Intensity->SetName(vtkConfocalStackMetadata::IntensityArrayName);
+    this->Intensity->SetNumberOfComponents(channels);
+    this->Intensity->SetNumberOfTuples(pixels);
+    this->Rgba->SetName("RGBA");
+    this->Rgba->SetNumberOfComponents(4);
+    this->Rgba->SetNumberOfTuples(pixels);
+    this->Depth->SetName("Depth");
+    if (depth)
+    {
+      this->Depth->SetNumberOfTuples(pixels);
+    }
+    this->Target.Width = width;
+    this->Target.Height = height;
+    this->Target.Intensity = this->Intensity->GetPointer(0);
+    this->Target.Rgba = this->Rgba->GetPointer(0);
+    this->Target.Depth = depth ? this->Depth->GetPointer(0) : nullptr;
+  }
+};
+} // namespace
+
+void vtkConfocalRayCastFilter::vtkInternals::MakeTransferTables(cr::RenderSettings& settings)
+{
+  if (!(settings.IsCompositing() && settings.Opacity == cr::OpacityModel::TransferFunction))
+  {
+    return;
+  }
+  for (int c = 0; c < settings.Channels; ++c)
+  {
+    // The filter's functions are defined over normalised values.
+    cr::TransferTable& table = this->Tables[c];
+    vtkConfocalRayCastEngine::FillTransferTable(table, this->Opacity[c], this->Color[c], 0.0, 1.0);
+    if (settings.Traversal == cr::TraversalMethod::Trilinear)
+    {
+      table.SetFixedLength(settings.SampleDistance);
+    }
+    settings.Tables[c] = &table;
+  }
+}
+
 int vtkConfocalRayCastFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -666,243 +530,65 @@ int vtkConfocalRayCastFilter::RequestData(
     return 0;
   };
 
-  // Parameters that do not depend on the input.
+  std::string error = CheckParameters(this);
+  vtkConfocalRayCastEngine::Volume volume;
+  if (error.empty())
+  {
+    error = vtkConfocalRayCastEngine::DescribeVolume(
+      input, this->GetInputArrayToProcess(0, inputVector), volume);
+  }
   const int width = this->OutputSize[0], height = this->OutputSize[1];
-  if (width < 1 || height < 1 || width > 32768 || height > 32768)
+  const cr::ViewParameters view = MakeView(this, volume.Geometry);
+  if (error.empty())
   {
-    std::ostringstream message;
-    message << "the output size " << width << " x " << height
-            << " is outside [1, 32768] x [1, 32768]";
-    return fail(message.str());
+    error = cr::RayCamera::Validate(view, width, height);
   }
-  if (!(std::isfinite(this->SampleDistance) && this->SampleDistance >= 1e-3))
+  if (!error.empty())
   {
-    std::ostringstream message;
-    message << "the sample distance " << this->SampleDistance
-            << " is not a number >= 0.001 (voxel units)";
-    return fail(message.str());
+    return fail(error);
   }
+  const cr::RayCamera camera(view, width, height);
 
-  // The volume.
-  if (!input || input->GetNumberOfPoints() < 1)
+  cr::RenderSettings settings = MakeSettings(this, internals.Lights, volume, camera);
+  const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(volume.Channels);
+  for (int c = 0; c < volume.Channels; ++c)
   {
-    return fail("the input has no voxels");
-  }
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars)
-  {
-    return fail("the input has no point scalars (array to process)");
-  }
-  const int channels = scalars->GetNumberOfComponents();
-  if (channels < 1 || channels > MaxChannels)
-  {
-    std::ostringstream message;
-    message << "the scalars \"" << (scalars->GetName() ? scalars->GetName() : "") << "\" have "
-            << channels << " components (1 to " << MaxChannels << " channels are supported)";
-    return fail(message.str());
-  }
-  if (scalars->GetNumberOfTuples() != input->GetNumberOfPoints() ||
-    !scalars->HasStandardMemoryLayout())
-  {
-    return fail("the scalars are not one contiguous tuple per point");
-  }
-  Job job;
-  const std::string geometryError = ImageGeometry(input, job.Geometry);
-  if (!geometryError.empty())
-  {
-    return fail(geometryError);
-  }
-  job.Inc[0] = channels;
-  job.Inc[1] = static_cast<std::ptrdiff_t>(channels) * job.Geometry.Dims[0];
-  job.Inc[2] = job.Inc[1] * job.Geometry.Dims[1];
-  job.Scalars = scalars;
-  job.InputTime = input->GetMTime();
-
-  // The camera.
-  confocal::rendering::ViewParameters view;
-  if (this->Camera)
-  {
-    view.Position = confocal::Vec3(this->Camera->GetPosition());
-    view.FocalPoint = confocal::Vec3(this->Camera->GetFocalPoint());
-    view.ViewUp = confocal::Vec3(this->Camera->GetViewUp());
-    view.ViewAngle = this->Camera->GetViewAngle();
-    view.HorizontalViewAngle = this->Camera->GetUseHorizontalViewAngle() != 0;
-    view.ParallelScale = this->Camera->GetParallelScale();
-    view.ParallelProjection = this->Camera->GetParallelProjection() != 0;
-  }
-  else
-  {
-    view.Position = confocal::Vec3(this->Position);
-    view.FocalPoint = confocal::Vec3(this->FocalPoint);
-    view.ViewUp = confocal::Vec3(this->ViewUp);
-    view.ViewAngle = this->ViewAngle;
-    view.ParallelScale = this->ParallelScale;
-    view.ParallelProjection = this->ParallelProjection != 0;
-    if (this->AutomaticCamera)
-    {
-      double bounds[6];
-      job.Geometry.Bounds(bounds);
-      view = confocal::rendering::FrameBox(bounds, view, width, height);
-    }
-  }
-  const std::string cameraError = confocal::rendering::RayCamera::Validate(view, width, height);
-  if (!cameraError.empty())
-  {
-    return fail(cameraError);
-  }
-  const confocal::rendering::RayCamera camera(view, width, height);
-  job.Camera = &camera;
-
-  // Settings, in normalised units.
-  confocal::rendering::RenderSettings& s = job.Settings;
-  s.Mode = static_cast<confocal::rendering::ProjectionMode>(this->Mode);
-  s.Traversal = static_cast<confocal::rendering::TraversalMethod>(this->Traversal);
-  s.Opacity = static_cast<confocal::rendering::OpacityModel>(this->OpacityModel);
-  s.Emission = static_cast<confocal::rendering::EmissionModel>(this->EmissionModel);
-  s.Threshold = static_cast<float>(this->Threshold);
-  s.Transparency = static_cast<float>(this->Transparency);
-  s.BackgroundIntensity = static_cast<float>(this->BackgroundIntensity);
-  s.SampleDistance = this->SampleDistance * job.Geometry.VoxelUnit;
-  const bool compositing = this->Mode == BACK_TO_FRONT || this->Mode == FRONT_TO_BACK;
-  s.Shade = compositing && this->Shade;
-  s.TwoSidedLighting = this->TwoSidedLighting != 0;
-  s.Material.AmbientIntensity = this->AmbientLightIntensity;
-  s.Material.Ambient = this->Ambient;
-  s.Material.Diffuse = this->Diffuse;
-  s.Material.Specular = this->Specular;
-  s.Material.Shininess = this->SpecularPower;
-  s.Lights = internals.Lights;
-  if (s.Lights.empty())
-  {
-    confocal::rendering::PhongLight headlight;
-    headlight.Vector = -camera.GetForward();
-    headlight.Intensity = 1.0;
-    s.Lights.push_back(headlight);
-  }
-  s.EarlyTermination = this->EarlyRayTermination != 0;
-  s.TerminationTolerance = this->TerminationTolerance;
-  s.SkipEmptySpace = this->EmptySpaceSkipping != 0;
-  s.Hanning.N = this->NeighbourhoodSize;
-  s.Hanning.Radius = this->ActivityRadius * job.Geometry.VoxelUnit;
-  s.Hanning.Fast = this->FilterMethod == FAST_FILTER;
-  if (s.Hanning.Fast && !camera.IsParallel())
-  {
-    // The fast path filters boxes of voxels with the direction from the eye to their centre.
-    // With the eye in or next to the volume (Fig. 18) the boxes around it are too close for any
-    // grouping, and the fast path would do the exact path's work and more (measured: twice
-    // the time): the exact path then.
-    const confocal::Vec3 eye = job.Geometry.PointToIndex(camera.GetEye());
-    const double margin = HanningBrickMargin;
-    bool near = true;
-    for (int a = 0; a < 3; ++a)
-    {
-      near = near && eye[a] > -margin && eye[a] < job.Geometry.Dims[a] - 1 + margin;
-    }
-    s.Hanning.Fast = !near;
-  }
-  job.FastTolerance = vtkMath::RadiansFromDegrees(this->FastAngularTolerance);
-  s.Channels = channels;
-  const std::vector<confocal::rendering::Rgb> defaults =
-    confocal::rendering::DefaultChannelColors(channels);
-  for (int c = 0; c < channels; ++c)
-  {
-    s.ChannelColors[c] =
+    settings.ChannelColors[c] =
       internals.ColorSet[c] ? internals.Colors[c] : defaults[static_cast<std::size_t>(c)];
-    double range[2] = { this->ValueRange[0], this->ValueRange[1] };
-    if (!(range[1] > range[0]))
-    {
-      AutomaticRange(scalars, c, range);
-    }
-    job.Scales[c] = confocal::rendering::ValueScale::FromRange(range[0], range[1]);
   }
-  if (compositing && this->OpacityModel == TRANSFER_FUNCTION_MODEL)
-  {
-    constexpr int n = confocal::rendering::TransferTable::Size;
-    std::vector<float> table(3 * n);
-    for (int c = 0; c < channels; ++c)
-    {
-      confocal::rendering::TransferTable& t = internals.Tables[c];
-      if (vtkPiecewiseFunction* opacity = internals.Opacity[c])
-      {
-        opacity->GetTable(0.0, 1.0, n, table.data());
-      }
-      else
-      {
-        for (int i = 0; i < n; ++i)
-        {
-          table[static_cast<std::size_t>(i)] = static_cast<float>(i) / (n - 1);
-        }
-      }
-      t.SetOpacity(table.data());
-      if (vtkColorTransferFunction* colour = internals.Color[c])
-      {
-        colour->GetTable(0.0, 1.0, n, table.data());
-        t.SetColor(table.data());
-      }
-      else
-      {
-        t.SetColor(nullptr);
-      }
-      if (s.Traversal == confocal::rendering::TraversalMethod::Trilinear)
-      {
-        t.SetFixedLength(s.SampleDistance);
-      }
-      s.Tables[c] = &t;
-    }
-  }
+  cr::ValueScale scales[MaxChannels];
+  MakeValueScales(this, volume, scales);
+  internals.MakeTransferTables(settings);
 
-  // The output.
-  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
-  output->SetSpacing(1.0, 1.0, 1.0);
-  output->SetOrigin(0.0, 0.0, 0.0);
-  const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
-  vtkNew<vtkFloatArray> intensity;
-  intensity->SetName(vtkConfocalStackMetadata::IntensityArrayName);
-  intensity->SetNumberOfComponents(channels);
-  intensity->SetNumberOfTuples(pixels);
-  vtkNew<vtkFloatArray> rgba;
-  rgba->SetName("RGBA");
-  rgba->SetNumberOfComponents(4);
-  rgba->SetNumberOfTuples(pixels);
-  vtkNew<vtkFloatArray> depth;
-  depth->SetName("Depth");
-  if (this->ComputeDepth)
+  Output image(width, height, volume.Channels, this->ComputeDepth != 0);
+  vtkConfocalRayCastEngine::RenderControl control;
+  control.PollAbort = [this] { return this->GetAbortExecute() != 0; };
+  control.BandDone = [this](double done)
   {
-    depth->SetNumberOfTuples(pixels);
-  }
-  job.Target.Width = width;
-  job.Target.Height = height;
-  job.Target.Intensity = intensity->GetPointer(0);
-  job.Target.Rgba = rgba->GetPointer(0);
-  job.Target.Depth = this->ComputeDepth ? depth->GetPointer(0) : nullptr;
-
-  bool completed = false;
-  const void* voxels = scalars->GetVoidPointer(0);
-  switch (scalars->GetDataType())
-  {
-    vtkTemplateMacro(completed = RenderVolume(static_cast<const VTK_TT*>(voxels), job,
-                       internals.Cache, internals.Filtered, this));
-    default:
-      return fail(
-        std::string("the scalar type ") + scalars->GetDataTypeAsString() + " is not supported");
-  }
-  if (!completed)
+    this->UpdateProgress(done);
+    return false;
+  };
+  if (!internals.Engine.Render(volume, camera, settings, scales,
+        vtkMath::RadiansFromDegrees(this->FastAngularTolerance), image.Target, control))
   {
     output->Initialize(); // aborted: no partial image
     return 0;
   }
 
+  output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
   vtkPointData* pointData = output->GetPointData();
   pointData->Initialize();
-  pointData->SetScalars(intensity);
-  pointData->AddArray(rgba);
+  pointData->SetScalars(image.Intensity);
+  pointData->AddArray(image.Rgba);
   if (this->ComputeDepth)
   {
-    pointData->AddArray(depth);
+    pointData->AddArray(image.Depth);
   }
-  vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(input, channels);
+  vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(input, volume.Channels);
   metadata.SpacingUnit = "pixel";
-  metadata.WriteTo(output, intensity);
+  metadata.WriteTo(output, image.Intensity);
   return 1;
 }
 
@@ -949,7 +635,7 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
     }
     if (this->Internals->ColorSet[c])
     {
-      const confocal::rendering::Rgb& rgb = this->Internals->Colors[c];
+      const cr::Rgb& rgb = this->Internals->Colors[c];
       os << indent << "ChannelColor " << c << ": (" << rgb[0] << ", " << rgb[1] << ", " << rgb[2]
          << ")\n";
     }
@@ -963,7 +649,7 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
   os << indent << "Lights: " << this->Internals->Lights.size()
      << (this->Internals->Lights.empty() ? " (headlight)\n" : "\n");
-  for (const confocal::rendering::PhongLight& light : this->Internals->Lights)
+  for (const cr::PhongLight& light : this->Internals->Lights)
   {
     os << indent.GetNextIndent() << (light.Positional ? "positional " : "directional ");
     vec(light.Vector.V);

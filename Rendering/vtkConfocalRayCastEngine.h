@@ -1,0 +1,123 @@
+/**
+ * @class vtkConfocalRayCastEngine
+ * @brief The one ray-casting core under the two VTK adapters: vtkConfocalRayCastFilter (an image
+ * of a vtkImageData for a camera of its own) and vtkConfocalVolumeMapper (a volume in a render
+ * window).
+ *
+ * It turns a checked vtkImageData into the kernels' view of it (confocalVolumeGeometry.h,
+ * confocalVolumeSampler.h), keeps what outlives one image (the min-max block grid of the input,
+ * the Hanning fast path's filtered volume), and renders image tiles with the kernel
+ * (confocalRayCaster.h) on vtkSMPTools threads. A pixel depends on nothing but its ray, so the
+ * image is the same for any number of threads. Rendering can be interrupted: workers poll
+ * RenderControl::PollAbort before every row of a tile, and RenderControl::BandDone runs on the
+ * calling thread after every band of 16 rows (progress, and a second chance to abort, e.g.
+ * vtkRenderWindow::CheckAbortStatus, which must not be called from a worker).
+ *
+ * Not a vtkObject and not installed: a private part of the Rendering module, with its helpers
+ * for what both adapters must decide alike (value ranges, transfer tables, the Hanning path).
+ */
+#ifndef vtkConfocalRayCastEngine_h
+#define vtkConfocalRayCastEngine_h
+
+#include "confocalRayCamera.h"      // for RayCamera
+#include "confocalRenderSettings.h" // for RenderSettings, RenderTarget
+#include "confocalVolumeGeometry.h" // for VolumeGeometry
+#include "confocalVolumeSampler.h"  // for ValueScale
+
+#include "vtkType.h" // for vtkIdType
+
+#include <cstddef>    // for std::size_t
+#include <functional> // for std::function
+#include <memory>     // for std::unique_ptr
+#include <string>     // for std::string
+
+class vtkColorTransferFunction;
+class vtkDataArray;
+class vtkImageData;
+class vtkPiecewiseFunction;
+
+class vtkConfocalRayCastEngine
+{
+public:
+  vtkConfocalRayCastEngine();
+  ~vtkConfocalRayCastEngine();
+  vtkConfocalRayCastEngine(const vtkConfocalRayCastEngine&) = delete;
+  vtkConfocalRayCastEngine& operator=(const vtkConfocalRayCastEngine&) = delete;
+
+  /// A volume to render: an image and the scalars chosen by the adapter (its input array).
+  struct Volume
+  {
+    vtkImageData* Image = nullptr;
+    vtkDataArray* Scalars = nullptr;
+    confocal::rendering::VolumeGeometry Geometry;
+    int Channels = 0;
+  };
+
+  /**
+   * Checks that `scalars` of `image` can be rendered (1 to MaxChannels components, one contiguous
+   * tuple per point, a numeric type, a usable geometry) and fills `volume`. Returns an empty
+   * string, or a sentence saying what is wrong.
+   */
+  static std::string DescribeVolume(vtkImageData* image, vtkDataArray* scalars, Volume& volume);
+
+  /// The world geometry of an image's point extent (see confocalVolumeGeometry.h); an empty
+  /// string or what is wrong with it.
+  static std::string ImageGeometry(vtkImageData* image, confocal::rendering::VolumeGeometry& g);
+
+  /// The automatic value range of one channel: its finite data range; [0, c] for a constant
+  /// c > 0; [0, 1] for a channel without finite values.
+  static void AutomaticRange(vtkDataArray* scalars, int c, double range[2]);
+
+  /**
+   * Fills a channel's transfer table from VTK's functions tabulated over the raw values
+   * [low, high] (the channel's value range, which the table's [0, 1] stands for). A null opacity
+   * function gives the ramp alpha = v; a null colour function no colour table.
+   */
+  static void FillTransferTable(confocal::rendering::TransferTable& table,
+    vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color, double low, double high);
+
+  /**
+   * The Hanning fast path filters boxes of voxels with the direction from the eye to their
+   * centre. With the eye in or within 16 voxels of the volume (the paper's Fig. 18) the boxes
+   * around it are too close for any grouping, and the fast path would do the exact path's work
+   * and more (measured: twice the time): true when the exact path should be used instead.
+   */
+  static bool EyeTooCloseForFastFilter(
+    const confocal::rendering::VolumeGeometry& geometry, const confocal::rendering::RayCamera& c);
+
+  /// How a rendering is watched and stopped (see the class comment). Both may be empty.
+  struct RenderControl
+  {
+    std::function<bool()> PollAbort;      ///< any thread, before every row: true stops
+    std::function<bool(double)> BandDone; ///< calling thread, fraction done: true stops
+  };
+
+  /**
+   * Renders `target` (Width x Height pixels of `camera`) of `volume` with `settings` and the
+   * channels' value scales. `fastTolerance` (radians) is the Hanning fast path's angular
+   * tolerance in central projection. Returns false when aborted (the target is then incomplete).
+   * The objects must stay valid during the call.
+   */
+  bool Render(const Volume& volume, const confocal::rendering::RayCamera& camera,
+    const confocal::rendering::RenderSettings& settings,
+    const confocal::rendering::ValueScale scales[], double fastTolerance,
+    const confocal::rendering::RenderTarget& target, const RenderControl& control);
+
+  ///@{
+  /// The Hanning fast path's filtered volume kept for the next rendering: its bytes, bricks and
+  /// the largest bound of its value error (0 in parallel projection); Release frees it.
+  std::size_t GetFilteredVolumeBytes() const;
+  int GetNumberOfFilteredBricks() const;
+  double GetFastErrorBound() const;
+  void ReleaseFilteredVolume();
+  ///@}
+
+  /// Frees every cache (block grid, filtered volume).
+  void ReleaseCaches();
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Caches;
+};
+
+#endif
