@@ -26,7 +26,8 @@ set(CONFOCAL_SANITIZE "" CACHE STRING "Sanitizers for our code, e.g. address,und
 # Only VTK API of 9.1 is used, so both work; the plugin needs ParaView.
 set(confocal_vtk_components
   CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
-  CommonTransforms FiltersCore FiltersGeneral FiltersGeometry ImagingCore ImagingGeneral
+  CommonTransforms FiltersCore FiltersGeneral FiltersGeometry FiltersSources ImagingCore
+  ImagingGeneral
   IOImage IOLegacy IOXML RenderingCore RenderingOpenGL2 RenderingVolume
   RenderingVolumeOpenGL2 RenderingFreeType InteractionStyle)
 if (CONFOCAL_WITH_PARAVIEW)
@@ -58,13 +59,15 @@ if (CONFOCAL_SANITIZE)
   add_link_options(-fsanitize=${CONFOCAL_SANITIZE})
 endif ()
 
-# The four VTK modules: Common (shared by the others), IO, Filters, Rendering.
+# The five VTK modules: Common (shared by the others), IO, Filters, Rendering (the CPU ray
+# caster, no OpenGL) and RenderingVolume (the ray caster as a volume mapper in render windows).
 vtk_module_find_modules(confocal_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Common"
-  "${CMAKE_CURRENT_SOURCE_DIR}/IO"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
+  "${CMAKE_CURRENT_SOURCE_DIR}/IO" "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering" "${CMAKE_CURRENT_SOURCE_DIR}/RenderingVolume")
 vtk_module_scan(
   MODULE_FILES     ${confocal_module_files}
   REQUEST_MODULES  ConfocalDVR::Common ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
+                   ConfocalDVR::RenderingVolume
   PROVIDES_MODULES confocal_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(

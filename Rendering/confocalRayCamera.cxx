@@ -80,6 +80,79 @@ RayCamera::RayCamera(const ViewParameters& view, int width, int height)
   }
 }
 
+std::string RayCamera::FromProjection(const double ndcToWorld[16], const Vec3& eye, bool parallel,
+  const double window[4], int width, int height, RayCamera& camera)
+{
+  std::ostringstream error;
+  bool finite = IsFinite(eye);
+  for (int k = 0; k < 16; ++k)
+  {
+    finite = finite && std::isfinite(ndcToWorld[k]);
+  }
+  for (int k = 0; k < 4; ++k)
+  {
+    finite = finite && std::isfinite(window[k]);
+  }
+  if (width < 1 || height < 1)
+  {
+    error << "the image size " << width << " x " << height << " is empty";
+    return error.str();
+  }
+  if (!finite)
+  {
+    return "the camera's projection, eye or window is not finite";
+  }
+  if (!(window[1] > window[0] && window[3] > window[2]))
+  {
+    return "the window of the image on the view is empty";
+  }
+  RayCamera c;
+  std::copy(ndcToWorld, ndcToWorld + 16, c.NdcToWorld);
+  std::copy(window, window + 4, c.Window);
+  c.Projected = true;
+  c.Parallel = parallel;
+  c.Eye = eye;
+  c.Width = width;
+  c.Height = height;
+  // The frame of the view: the axis through the centre of NDC, and its x and y directions.
+  const Vec3 nearCentre = c.Unproject(0.0, 0.0, -1.0), farCentre = c.Unproject(0.0, 0.0, 1.0);
+  c.Forward = Normalized(farCentre - nearCentre);
+  c.Right = Normalized(c.Unproject(1.0, 0.0, -1.0) - c.Unproject(-1.0, 0.0, -1.0));
+  c.Up = Normalized(Cross(c.Right, c.Forward));
+  if (!IsFinite(c.Forward) || !(Norm(c.Forward) > 0.5) || !(Norm(c.Right) > 0.5))
+  {
+    return "the camera's projection is singular";
+  }
+  camera = c;
+  return std::string();
+}
+
+Vec3 RayCamera::Unproject(double x, double y, double z) const
+{
+  const double* m = this->NdcToWorld;
+  const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
+  const double s = 1.0 / w;
+  return Vec3((m[0] * x + m[1] * y + m[2] * z + m[3]) * s,
+    (m[4] * x + m[5] * y + m[6] * z + m[7]) * s, (m[8] * x + m[9] * y + m[10] * z + m[11]) * s);
+}
+
+void RayCamera::ProjectedRay(int i, int j, Vec3& origin, Vec3& direction) const
+{
+  const double x = this->Window[0] + (this->Window[1] - this->Window[0]) * (i + 0.5) / this->Width;
+  const double y = this->Window[2] + (this->Window[3] - this->Window[2]) * (j + 0.5) / this->Height;
+  const Vec3 nearPoint = this->Unproject(x, y, -1.0);
+  if (this->Parallel)
+  {
+    direction = this->Forward;
+    origin = nearPoint - Dot(nearPoint - this->Eye, this->Forward) * this->Forward;
+  }
+  else
+  {
+    direction = Normalized(this->Unproject(x, y, 1.0) - nearPoint);
+    origin = this->Eye;
+  }
+}
+
 ViewParameters FrameBox(const double bounds[6], const ViewParameters& view, int width, int height)
 {
   ViewParameters framed = view;

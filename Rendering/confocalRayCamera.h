@@ -16,6 +16,13 @@
  *   plane through the eye, at x_ndc * ParallelScale * W/H * Right + y_ndc * ParallelScale * Up.
  * Rays are half-lines (t >= 0): what lies behind the eye, or behind the plane through the eye
  * in parallel projection, is not seen. This is what makes a camera inside the volume work.
+ *
+ * A render window's camera is given instead by its projection (FromProjection): the matrix
+ * from world to normalised device coordinates, as OpenGL draws the window's geometry with it
+ * (explicit projection matrices, window centres and tiles included). The ray of pixel (i, j)
+ * then goes through the world points of its centre on the near and far planes (NDC z = -1, +1),
+ * from the eye (central) or from the plane through the eye (parallel); the W x H pixels cover a
+ * rectangle of NDC (the whole viewport, or the part of it the volume covers).
  */
 #ifndef confocalRayCamera_h
 #define confocalRayCamera_h
@@ -42,6 +49,9 @@ struct ViewParameters
 class RayCamera
 {
 public:
+  /// A camera at the origin looking down -z, central projection, one pixel (replace it).
+  RayCamera() = default;
+
   /// Checks the parameters for a W x H image: an empty string when they are usable, otherwise
   /// a sentence saying what is wrong (non-finite values, eye on the focal point, view-up
   /// parallel to the view direction, view angle outside (0, 180), non-positive parallel
@@ -51,9 +61,23 @@ public:
   /// Precondition: Validate(view, width, height) is empty.
   RayCamera(const ViewParameters& view, int width, int height);
 
+  /**
+   * The rays of a projection (see the file comment): `ndcToWorld` is the inverse of the
+   * world-to-NDC matrix (row-major 4 x 4, column vectors), `eye` the camera position, and the
+   * W x H pixels cover NDC [window[0], window[1]] x [window[2], window[3]]. Returns an empty
+   * string, or what is wrong (a singular or non-finite matrix, an empty image or window).
+   */
+  static std::string FromProjection(const double ndcToWorld[16], const Vec3& eye, bool parallel,
+    const double window[4], int width, int height, RayCamera& camera);
+
   /// The ray through the centre of pixel (i, j): its start and its unit direction (world).
   void PixelRay(int i, int j, Vec3& origin, Vec3& direction) const
   {
+    if (this->Projected)
+    {
+      this->ProjectedRay(i, j, origin, direction);
+      return;
+    }
     const double x = (2.0 * (i + 0.5)) / this->Width - 1.0;
     const double y = (2.0 * (j + 0.5)) / this->Height - 1.0;
     if (this->Parallel)
@@ -76,14 +100,24 @@ public:
   const Vec3& GetUp() const { return this->Up; }
   const Vec3& GetEye() const { return this->Eye; }
 
+  int GetWidth() const { return this->Width; }
+  int GetHeight() const { return this->Height; }
+
 private:
-  Vec3 Eye, Forward, Right, Up;
+  void ProjectedRay(int i, int j, Vec3& origin, Vec3& direction) const;
+  /// The world point of NDC (x, y, z).
+  Vec3 Unproject(double x, double y, double z) const;
+
+  Vec3 Eye, Forward{ 0.0, 0.0, -1.0 }, Right{ 1.0, 0.0, 0.0 }, Up{ 0.0, 1.0, 0.0 };
   /// Half the size of the view: tangents of the half angles (central) or world units (parallel).
   double HalfWidth = 1.0;
   double HalfHeight = 1.0;
   int Width = 1;
   int Height = 1;
   bool Parallel = false;
+  bool Projected = false;              ///< rays from NdcToWorld (FromProjection)
+  double NdcToWorld[16] = {};          ///< row-major
+  double Window[4] = { -1, 1, -1, 1 }; ///< the NDC rectangle the pixels cover
 };
 
 /**

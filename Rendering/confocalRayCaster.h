@@ -199,13 +199,26 @@ private:
     context.Bricks = &scratch.Bricks;
     const bool composite = this->Settings.Mode == ProjectionMode::BackToFront ||
       this->Settings.Mode == ProjectionMode::FrontToBack;
+    const float background = this->Settings.BackgroundIntensity;
     for (int j = y0; j < y1; ++j)
     {
       for (int i = x0; i < x1; ++i)
       {
+        const std::size_t index = static_cast<std::size_t>(j) * target.Width + i;
         PixelValue pixel;
         IndexRay ray;
-        if (this->PixelRay(i, j, context.Origin, context.Direction, ray))
+        bool hit = this->PixelRay(i, j, context.Origin, context.Direction, ray);
+        bool blocked = false; // by opaque geometry in front of the far side of the volume
+        if (hit && target.MaxDistance)
+        {
+          const double stop = static_cast<double>(target.MaxDistance[index]);
+          blocked = stop < ray.T1;
+          hit = stop > ray.T0;
+          ray.T1 = std::min(ray.T1, stop);
+        }
+        const bool lit = !blocked || this->Settings.BackgroundEverywhere;
+        context.Background = lit ? background : 0.0f;
+        if (hit)
         {
           context.Length = ray.T1 - ray.T0;
           Traversal traversal;
@@ -221,9 +234,9 @@ private:
         }
         else
         {
-          this->Miss(pixel, composite);
+          this->Miss(
+            pixel, composite, blocked || !this->Settings.BackgroundEverywhere ? 0.0f : background);
         }
-        const std::size_t index = static_cast<std::size_t>(j) * target.Width + i;
         std::copy(pixel.Intensity, pixel.Intensity + nc, target.Intensity + index * nc);
         float* rgba = target.Rgba + 4 * index;
         rgba[0] = pixel.Rgb[0];
@@ -261,12 +274,13 @@ private:
     std::copy(rgb.begin(), rgb.end(), pixel.Rgb);
   }
 
-  /// A ray that misses the volume: nothing for the projections; the light from behind, I0,
-  /// for compositing (with opacity 0).
-  void Miss(PixelValue& pixel, bool composite) const
+  /// A ray that misses the volume: nothing for the projections; the light from behind,
+  /// `background` (I0 or 0, see RenderSettings::BackgroundEverywhere), for compositing (with
+  /// opacity 0).
+  void Miss(PixelValue& pixel, bool composite, float background) const
   {
     const int nc = this->Settings.Channels;
-    const float i0 = composite ? this->Settings.BackgroundIntensity : 0.0f;
+    const float i0 = composite ? background : 0.0f;
     std::fill(pixel.Intensity, pixel.Intensity + nc, i0);
     this->MixInto(pixel, nc);
     pixel.Alpha = composite ? 0.0f : 1.0f;

@@ -44,8 +44,11 @@ struct CompositeConstants
     for (int c = 0; c < s.Channels; ++c)
     {
       const TransferTable* table = s.Tables[c];
+      // A channel with a colour table gets its RGB from it (in either opacity model); its
+      // colours are at most 1, so they raise the bound only in the transfer-function model.
+      this->Colored[c] = table && table->HasColor();
+      this->AnyColored = this->AnyColored || this->Colored[c];
       double source;
-      this->Colored[c] = false;
       if (s.Opacity == OpacityModel::Transparency)
       {
         source = s.Transparency < 1.0f ? 1.0 / (1.0 - static_cast<double>(s.Transparency))
@@ -53,13 +56,8 @@ struct CompositeConstants
       }
       else
       {
-        source = 1.0;
-        if (table && table->HasColor())
-        {
-          this->Colored[c] = true;
-          this->AnyColored = true;
-          source = std::max(source, static_cast<double>(table->GetMaximumColor()));
-        }
+        source =
+          this->Colored[c] ? std::max(1.0, static_cast<double>(table->GetMaximumColor())) : 1.0;
       }
       this->Bound[c] = std::max(source * shadeMax, static_cast<double>(s.BackgroundIntensity));
     }
@@ -363,7 +361,7 @@ public:
   {
     const RenderSettings& settings = *this->Ray.Settings;
     const int nc = settings.Channels;
-    const double i0 = static_cast<double>(settings.BackgroundIntensity);
+    const double i0 = static_cast<double>(this->Ray.Background);
     double rgb[3] = { 0.0, 0.0, 0.0 };
     double transmittance = 1.0;
     if (this->BackToFrontMode)

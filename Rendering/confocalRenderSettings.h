@@ -88,6 +88,11 @@ struct RenderSettings
   bool TwoSidedLighting = true;
   PhongMaterial Material;
   std::vector<PhongLight> Lights; ///< world coordinates; the caster adds none
+  /// Compositing: whether the light from behind, I0, is seen where a ray misses the volume or
+  /// is stopped by opaque geometry (RenderTarget::MaxDistance) as well as through the volume.
+  /// The filter's picture has it everywhere; the volume mapper only through the volume, since
+  /// the render window's own background (or the geometry) is what lies behind elsewhere.
+  bool BackgroundEverywhere = true;
   bool EarlyTermination = true;
   double TerminationTolerance = 1e-4;
   bool SkipEmptySpace = true;
@@ -104,7 +109,8 @@ struct RenderSettings
 };
 
 /// Where the pixels go: W x H row-major (j = 0 the bottom row), Intensity with one value per
-/// channel, RGBA four, Depth one (may be null).
+/// channel, RGBA four, Depth one (may be null). MaxDistance (may be null) stops each ray at that
+/// world distance from its start: opaque geometry drawn before the volume (the depth buffer).
 struct RenderTarget
 {
   int Width = 0;
@@ -112,6 +118,7 @@ struct RenderTarget
   float* Intensity = nullptr;
   float* Rgba = nullptr;
   float* Depth = nullptr;
+  const float* MaxDistance = nullptr;
 };
 
 } // namespace confocal::rendering

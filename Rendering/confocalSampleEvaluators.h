@@ -43,6 +43,7 @@ struct RayContext
   Vec3 Origin, Direction;     ///< world ray
   double Length = 0.0;        ///< T1 - T0, world units
   double NominalLength = 1.0; ///< the length of one whole sample of the traversal
+  float Background = 0.0f;    ///< the light entering from behind this ray (I0, or 0)
   const CompositeConstants* Composite = nullptr;
   std::vector<float>* Record = nullptr;     ///< back-to-front samples, the thread's buffer
   const HanningContext* Hanning = nullptr;  ///< the neighbourhood filter, when on

@@ -13,6 +13,7 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <vector>
 
@@ -381,13 +382,23 @@ void vtkConfocalRayCastEngine::AutomaticRange(vtkDataArray* scalars, int c, doub
 }
 
 void vtkConfocalRayCastEngine::FillTransferTable(cr::TransferTable& table,
-  vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color, double low, double high)
+  vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color, double low, double high,
+  double unitDistance)
 {
   constexpr int n = cr::TransferTable::Size;
   std::vector<float> values(3 * n);
   if (opacity)
   {
     opacity->GetTable(low, high, n, values.data());
+    if (unitDistance != 1.0 && unitDistance > 0.0)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        float& alpha = values[static_cast<std::size_t>(i)];
+        const double a = std::min(std::max(static_cast<double>(alpha), 0.0), 1.0);
+        alpha = a < 1.0 ? static_cast<float>(-std::expm1(std::log1p(-a) / unitDistance)) : 1.0f;
+      }
+    }
   }
   else
   {

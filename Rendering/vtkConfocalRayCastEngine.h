@@ -70,11 +70,14 @@ public:
 
   /**
    * Fills a channel's transfer table from VTK's functions tabulated over the raw values
-   * [low, high] (the channel's value range, which the table's [0, 1] stands for). A null opacity
-   * function gives the ramp alpha = v; a null colour function no colour table.
+   * [low, high] (the channel's value range, which the table's [0, 1] stands for). The opacity
+   * function gives the opacity of a length `unitDistance` (world units; vtkVolumeProperty's
+   * ScalarOpacityUnitDistance), the table's is per unit length: 1 - (1 - alpha)^(1 / unit).
+   * A null opacity function gives the ramp alpha = v; a null colour function no colour table.
    */
   static void FillTransferTable(confocal::rendering::TransferTable& table,
-    vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color, double low, double high);
+    vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color, double low, double high,
+    double unitDistance = 1.0);
 
   /**
    * The Hanning fast path filters boxes of voxels with the direction from the eye to their

@@ -1,0 +1,640 @@
+#include "vtkConfocalVolumeMapper.h"
+
+#include "confocalRayCamera.h"
+#include "confocalRenderSettings.h"
+#include "vtkConfocalImageDisplay.h"
+#include "vtkConfocalRayCastEngine.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTimerLog.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkConfocalVolumeMapper);
+
+namespace cr = confocal::rendering;
+
+namespace
+{
+constexpr int MaxChannels = cr::MaxChannels;
+static_assert(MaxChannels == vtkConfocalVolumeMapper::MaximumNumberOfChannels, "");
+// The mapper's enumerations are the kernel's, value for value (they are cast).
+static_assert(static_cast<int>(cr::ProjectionMode::FirstIntensity) ==
+      vtkConfocalVolumeMapper::FIRST_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::MaximumIntensity) ==
+      vtkConfocalVolumeMapper::MAXIMUM_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::SumIntensity) == vtkConfocalVolumeMapper::SUM_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::AverageIntensity) ==
+      vtkConfocalVolumeMapper::AVERAGE_INTENSITY &&
+    static_cast<int>(cr::ProjectionMode::BackToFront) == vtkConfocalVolumeMapper::BACK_TO_FRONT &&
+    static_cast<int>(cr::ProjectionMode::FrontToBack) == vtkConfocalVolumeMapper::FRONT_TO_BACK,
+  "ProjectionModes");
+static_assert(
+  static_cast<int>(cr::TraversalMethod::Bresenham) == vtkConfocalVolumeMapper::BRESENHAM &&
+    static_cast<int>(cr::TraversalMethod::Exact) == vtkConfocalVolumeMapper::EXACT &&
+    static_cast<int>(cr::TraversalMethod::Trilinear) == vtkConfocalVolumeMapper::TRILINEAR,
+  "Traversals");
+static_assert(
+  static_cast<int>(cr::OpacityModel::Transparency) == vtkConfocalVolumeMapper::TRANSPARENCY_MODEL &&
+    static_cast<int>(cr::OpacityModel::TransferFunction) ==
+      vtkConfocalVolumeMapper::TRANSFER_FUNCTION_MODEL,
+  "OpacityModels");
+
+/// The part of the viewport an image covers, in image pixels of the frame's sample distance.
+struct ImageFootprint
+{
+  int ViewportSize[2] = { 1, 1 }; ///< the whole viewport in image pixels
+  int Origin[2] = { 0, 0 };       ///< first image pixel covered
+  int Size[2] = { 0, 0 };         ///< image pixels covered (0: nothing to cast)
+};
+
+/// The rows of a 4 x 4 matrix times the column vector (x, y, z, 1).
+void Transform(const double m[16], const double in[3], double out[4])
+{
+  for (int r = 0; r < 4; ++r)
+  {
+    out[r] = m[4 * r] * in[0] + m[4 * r + 1] * in[1] + m[4 * r + 2] * in[2] + m[4 * r + 3];
+  }
+}
+
+/// The image pixels covered by the projection of the volume's box (its 8 corners, data
+/// coordinates, through dataToNdc); the whole viewport when a corner is at or behind the eye.
+ImageFootprint Footprint(const double dataToNdc[16], const double bounds[6], int width, int height)
+{
+  ImageFootprint f;
+  f.ViewportSize[0] = width;
+  f.ViewportSize[1] = height;
+  double lo[2] = { std::numeric_limits<double>::infinity(),
+    std::numeric_limits<double>::infinity() };
+  double hi[2] = { -lo[0], -lo[1] };
+  bool whole = false;
+  for (int corner = 0; corner < 8 && !whole; ++corner)
+  {
+    const double p[3] = { bounds[corner & 1], bounds[2 + (corner >> 1 & 1)],
+      bounds[4 + (corner >> 2 & 1)] };
+    double h[4];
+    Transform(dataToNdc, p, h);
+    if (!(h[3] > 1e-12))
+    {
+      whole = true; // (behind the eye: the projection wraps)
+      break;
+    }
+    for (int a = 0; a < 2; ++a)
+    {
+      lo[a] = std::min(lo[a], h[a] / h[3]);
+      hi[a] = std::max(hi[a], h[a] / h[3]);
+    }
+  }
+  const int size[2] = { width, height };
+  for (int a = 0; a < 2; ++a)
+  {
+    int first = 0, last = size[a];
+    if (!whole)
+    {
+      // NDC to image pixels, widened to whole pixels (a pixel whose centre is covered is cast).
+      first = static_cast<int>(std::floor((lo[a] + 1.0) * 0.5 * size[a]));
+      last = static_cast<int>(std::ceil((hi[a] + 1.0) * 0.5 * size[a]));
+      first = std::max(first, 0);
+      last = std::min(last, size[a]);
+    }
+    f.Origin[a] = first;
+    f.Size[a] = std::max(last - first, 0);
+  }
+  return f;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+class vtkConfocalVolumeMapper::vtkInternals
+{
+public:
+  vtkConfocalRayCastEngine Engine;
+  vtkConfocalImageDisplay Display;
+  vtkNew<vtkTimerLog> Timer;
+  bool ColorSet[MaxChannels] = {};
+  cr::Rgb Colors[MaxChannels];
+  cr::TransferTable Tables[MaxChannels];
+  /// Seconds per ray of the last frames (for the interactive image size); 0 before any.
+  double SecondsPerRay = 0.0;
+  std::string LastError; ///< so that a broken input is reported once, not every frame
+  // Per-frame buffers, reused.
+  std::vector<float> Intensity, Rgba, MaxDistance, ZBuffer;
+  std::vector<unsigned char> Image;
+
+  void Error(vtkConfocalVolumeMapper* self, const std::string& message)
+  {
+    if (message != this->LastError)
+    {
+      vtkErrorWithObjectMacro(self, "Cannot render: " << message);
+      this->LastError = message;
+    }
+  }
+};
+
+//------------------------------------------------------------------------------
+vtkConfocalVolumeMapper::vtkConfocalVolumeMapper()
+  : Internals(new vtkInternals)
+{
+  this->BlendMode = COMPOSITE_BLEND;
+}
+
+vtkConfocalVolumeMapper::~vtkConfocalVolumeMapper() = default;
+
+const char* vtkConfocalVolumeMapper::GetModeAsString() const
+{
+  static const char* const names[] = { "FIP", "MIP", "SIP", "AIP", "BtF", "FtB" };
+  return names[this->Mode];
+}
+
+void vtkConfocalVolumeMapper::SetBlendMode(int mode)
+{
+  int ours;
+  switch (mode)
+  {
+    case COMPOSITE_BLEND:
+      ours = this->Mode == FRONT_TO_BACK ? FRONT_TO_BACK : BACK_TO_FRONT;
+      break;
+    case MAXIMUM_INTENSITY_BLEND:
+      ours = MAXIMUM_INTENSITY;
+      break;
+    case AVERAGE_INTENSITY_BLEND:
+      ours = AVERAGE_INTENSITY;
+      break;
+    case ADDITIVE_BLEND:
+      ours = SUM_INTENSITY;
+      break;
+    default:
+      vtkErrorMacro("Blend mode " << mode
+                                  << " has no meaning in the paper's model (composite, maximum, "
+                                     "average and additive do)");
+      return;
+  }
+  this->Superclass::SetBlendMode(mode);
+  this->SetMode(ours);
+}
+
+double vtkConfocalVolumeMapper::GetEffectiveExposure() const
+{
+  if (this->Exposure > 0.0)
+  {
+    return this->Exposure;
+  }
+  return this->OpacityModel == TRANSPARENCY_MODEL ? 1.0 - this->Transparency : 1.0;
+}
+
+void vtkConfocalVolumeMapper::SetChannelColor(int c, double r, double g, double b)
+{
+  if (c < 0 || c >= MaxChannels)
+  {
+    vtkErrorMacro("Channel " << c << " is not in [0, " << MaxChannels << ")");
+    return;
+  }
+  auto clamp = [](double x) { return static_cast<float>(std::min(std::max(x, 0.0), 1.0)); };
+  const cr::Rgb colour{ clamp(r), clamp(g), clamp(b) };
+  if (!this->Internals->ColorSet[c] || this->Internals->Colors[c] != colour)
+  {
+    this->Internals->ColorSet[c] = true;
+    this->Internals->Colors[c] = colour;
+    this->Modified();
+  }
+}
+
+void vtkConfocalVolumeMapper::RemoveAllChannelColors()
+{
+  std::fill(this->Internals->ColorSet, this->Internals->ColorSet + MaxChannels, false);
+  this->Modified();
+}
+
+vtkIdType vtkConfocalVolumeMapper::GetFilteredVolumeBytes()
+{
+  return static_cast<vtkIdType>(this->Internals->Engine.GetFilteredVolumeBytes());
+}
+
+void vtkConfocalVolumeMapper::ReleaseFilteredVolume()
+{
+  this->Internals->Engine.ReleaseFilteredVolume();
+}
+
+void vtkConfocalVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Internals->Display.ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// The renderer's switched-on lights in data coordinates (dataFromWorld); a headlight along
+/// the view when none is on.
+std::vector<cr::PhongLight> SceneLights(
+  vtkRenderer* ren, vtkMatrix4x4* dataFromWorld, const cr::RayCamera& camera)
+{
+  std::vector<cr::PhongLight> lights;
+  vtkLightCollection* collection = ren->GetLights();
+  vtkCollectionSimpleIterator it;
+  collection->InitTraversal(it);
+  while (vtkLight* light = collection->GetNextLight(it))
+  {
+    if (!light->GetSwitch() || !(light->GetIntensity() > 0.0))
+    {
+      continue;
+    }
+    double position[4] = { 0, 0, 0, 1 }, focal[4] = { 0, 0, 0, 1 };
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focal);
+    double p[4], f[4];
+    dataFromWorld->MultiplyPoint(position, p);
+    dataFromWorld->MultiplyPoint(focal, f);
+    cr::PhongLight phong;
+    phong.Intensity = light->GetIntensity();
+    phong.Positional = light->GetPositional() != 0;
+    phong.Vector = phong.Positional ? confocal::Vec3(p[0] / p[3], p[1] / p[3], p[2] / p[3])
+                                    : confocal::Vec3(p[0] / p[3] - f[0] / f[3],
+                                        p[1] / p[3] - f[1] / f[3], p[2] / p[3] - f[2] / f[3]);
+    if (phong.Positional || confocal::Norm(phong.Vector) > 0.0)
+    {
+      lights.push_back(phong);
+    }
+  }
+  if (lights.empty())
+  {
+    cr::PhongLight headlight;
+    headlight.Vector = -camera.GetForward();
+    headlight.Intensity = 1.0;
+    lights.push_back(headlight);
+  }
+  return lights;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  vtkInternals& internals = *this->Internals;
+  internals.Timer->StartTimer();
+  this->TimeToDraw = 0.0;
+
+  // The volume: the input, updated, and the array chosen by the scalar mode.
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!input)
+  {
+    internals.Error(this, "the input is not image data");
+    return;
+  }
+  if (vtkAlgorithm* producer = this->GetInputAlgorithm())
+  {
+    producer->UpdateWholeExtent();
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkConfocalRayCastEngine::Volume volume;
+  std::string error = cellFlag ? std::string("cell scalars are not supported (point data only)")
+                               : vtkConfocalRayCastEngine::DescribeVolume(input, scalars, volume);
+  vtkRenderWindow* window = ren->GetRenderWindow();
+  vtkCamera* vtkcamera = ren->GetActiveCamera();
+  if (error.empty() && (!window || !vtkcamera))
+  {
+    error = "the renderer has no window or camera";
+  }
+  if (!error.empty())
+  {
+    internals.Error(this, error);
+    return;
+  }
+
+  // The image: the viewport at the frame's sample distance, the part the volume covers.
+  int width = 0, height = 0, left = 0, bottom = 0;
+  ren->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
+  if (width < 1 || height < 1)
+  {
+    return;
+  }
+  const bool interactive = vol->GetAllocatedRenderTime() < 1.0;
+  double distance = this->ImageSampleDistance;
+  if (interactive && this->AutoAdjustSampleDistances && internals.SecondsPerRay > 0.0)
+  {
+    // Rays the budget affords at the last frames' cost; the distance that gives that many.
+    const double rays = vol->GetAllocatedRenderTime() / internals.SecondsPerRay;
+    const double needed = std::sqrt(static_cast<double>(width) * height / std::max(rays, 1.0));
+    distance = std::min(std::max(needed, this->ImageSampleDistance),
+      std::max(this->MaximumImageSampleDistance, this->ImageSampleDistance));
+  }
+  const int imageWidth = std::max(1, static_cast<int>(width / distance));
+  const int imageHeight = std::max(1, static_cast<int>(height / distance));
+
+  // The camera in data coordinates: world-to-NDC of the view (as OpenGL draws the window) times
+  // the volume's matrix.
+  vtkNew<vtkMatrix4x4> dataToNdc, ndcToData, dataFromWorld;
+  vtkMatrix4x4::Multiply4x4(vtkcamera->GetCompositeProjectionTransformMatrix(
+                              static_cast<double>(width) / height, -1.0, 1.0),
+    vol->GetMatrix(), dataToNdc);
+  vtkMatrix4x4::Invert(dataToNdc, ndcToData);
+  vtkMatrix4x4::Invert(vol->GetMatrix(), dataFromWorld);
+  double bounds[6];
+  volume.Geometry.Bounds(bounds);
+  const ImageFootprint footprint = Footprint(dataToNdc->GetData(), bounds, imageWidth, imageHeight);
+  this->LastImageSize[0] = footprint.Size[0];
+  this->LastImageSize[1] = footprint.Size[1];
+  this->LastImageSampleDistance = distance;
+  this->LastFrameInteractive = interactive;
+  if (footprint.Size[0] < 1 || footprint.Size[1] < 1)
+  {
+    return; // (the volume is outside the view)
+  }
+  const double window4[4] = { 2.0 * footprint.Origin[0] / imageWidth - 1.0,
+    2.0 * (footprint.Origin[0] + footprint.Size[0]) / imageWidth - 1.0,
+    2.0 * footprint.Origin[1] / imageHeight - 1.0,
+    2.0 * (footprint.Origin[1] + footprint.Size[1]) / imageHeight - 1.0 };
+  double eyeWorld[4] = { 0, 0, 0, 1 }, eye[4];
+  vtkcamera->GetPosition(eyeWorld);
+  dataFromWorld->MultiplyPoint(eyeWorld, eye);
+  cr::RayCamera camera;
+  error = cr::RayCamera::FromProjection(ndcToData->GetData(),
+    confocal::Vec3(eye[0] / eye[3], eye[1] / eye[3], eye[2] / eye[3]),
+    vtkcamera->GetParallelProjection() != 0, window4, footprint.Size[0], footprint.Size[1], camera);
+  if (!error.empty())
+  {
+    internals.Error(this, error);
+    return;
+  }
+  internals.LastError.clear();
+
+  // Settings: the paper's model, the property's shading and transfer functions.
+  vtkVolumeProperty* property = vol->GetProperty();
+  cr::RenderSettings s;
+  const int nc = volume.Channels;
+  const double unit = volume.Geometry.VoxelUnit;
+  s.Mode = static_cast<cr::ProjectionMode>(this->Mode);
+  s.Traversal = static_cast<cr::TraversalMethod>(this->Traversal);
+  s.Opacity = static_cast<cr::OpacityModel>(this->OpacityModel);
+  s.Threshold = static_cast<float>(this->Threshold);
+  s.Transparency = static_cast<float>(this->Transparency);
+  s.BackgroundIntensity = static_cast<float>(this->BackgroundIntensity);
+  s.BackgroundEverywhere = false;
+  s.SampleDistance = this->SampleDistance * unit;
+  s.Shade = s.IsCompositing() && property->GetShade(0) != 0;
+  s.Material.AmbientIntensity = 1.0;
+  s.Material.Ambient = property->GetAmbient(0);
+  s.Material.Diffuse = property->GetDiffuse(0);
+  s.Material.Specular = property->GetSpecular(0);
+  s.Material.Shininess = property->GetSpecularPower(0);
+  if (s.Shade)
+  {
+    s.Lights = SceneLights(ren, dataFromWorld, camera);
+  }
+  s.EarlyTermination = this->EarlyRayTermination != 0;
+  s.TerminationTolerance = this->TerminationTolerance;
+  s.SkipEmptySpace = this->EmptySpaceSkipping != 0;
+  s.Hanning.N = this->NeighbourhoodSize;
+  s.Hanning.Radius = this->ActivityRadius * unit;
+  s.Hanning.Fast = this->FilterMethod == FAST_FILTER &&
+    !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
+  s.Channels = nc;
+  const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(nc);
+  cr::ValueScale scales[MaxChannels];
+  double ranges[MaxChannels][2];
+  const bool independent = property->GetIndependentComponents() != 0;
+  for (int c = 0; c < nc; ++c)
+  {
+    s.ChannelColors[c] =
+      internals.ColorSet[c] ? internals.Colors[c] : defaults[static_cast<std::size_t>(c)];
+    double* range = ranges[c];
+    range[0] = this->ValueRange[0];
+    range[1] = this->ValueRange[1];
+    if (!(range[1] > range[0]))
+    {
+      vtkConfocalRayCastEngine::AutomaticRange(scalars, c, range);
+    }
+    scales[c] = cr::ValueScale::FromRange(range[0], range[1]);
+    // One channel: the property's colour map (and opacity); several: the channel colours.
+    const int component = independent ? c : 0;
+    const bool transfer = s.IsCompositing() && s.Opacity == cr::OpacityModel::TransferFunction;
+    // (An RGB function set with SetColor; GetRGBTransferFunction would make a default one.)
+    vtkColorTransferFunction* colour =
+      nc == 1 && property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0) : nullptr;
+    if (transfer || colour)
+    {
+      vtkConfocalRayCastEngine::FillTransferTable(internals.Tables[c],
+        transfer ? property->GetScalarOpacity(component) : nullptr, colour, range[0], range[1],
+        property->GetScalarOpacityUnitDistance(component));
+      if (transfer && s.Traversal == cr::TraversalMethod::Trilinear)
+      {
+        internals.Tables[c].SetFixedLength(s.SampleDistance);
+      }
+      s.Tables[c] = &internals.Tables[c];
+    }
+  }
+
+  // Opaque geometry drawn before the volume stops the rays: the depth buffer over the image's
+  // footprint (window pixels), read at each ray's pixel centre and turned into a distance.
+  const std::size_t rays = static_cast<std::size_t>(footprint.Size[0]) * footprint.Size[1];
+  cr::RenderTarget target;
+  target.Width = footprint.Size[0];
+  target.Height = footprint.Size[1];
+  internals.Intensity.resize(rays * static_cast<std::size_t>(nc));
+  internals.Rgba.resize(rays * 4);
+  target.Intensity = internals.Intensity.data();
+  target.Rgba = internals.Rgba.data();
+  if (this->IntermixIntersectingGeometry && ren->GetNumberOfPropsRendered() > 0)
+  {
+    const double scaleX = static_cast<double>(width) / imageWidth;
+    const double scaleY = static_cast<double>(height) / imageHeight;
+    const int x0 = static_cast<int>(footprint.Origin[0] * scaleX);
+    const int y0 = static_cast<int>(footprint.Origin[1] * scaleY);
+    const int x1 = std::min(
+      width, static_cast<int>(std::ceil((footprint.Origin[0] + footprint.Size[0]) * scaleX)));
+    const int y1 = std::min(
+      height, static_cast<int>(std::ceil((footprint.Origin[1] + footprint.Size[1]) * scaleY)));
+    const int zw = x1 - x0, zh = y1 - y0;
+    internals.ZBuffer.resize(static_cast<std::size_t>(zw) * zh);
+    window->GetZbufferData(
+      left + x0, bottom + y0, left + x1 - 1, bottom + y1 - 1, internals.ZBuffer.data());
+    internals.MaxDistance.resize(rays);
+    const double* m = ndcToData->GetData();
+    for (int j = 0; j < target.Height; ++j)
+    {
+      for (int i = 0; i < target.Width; ++i)
+      {
+        // The window pixel under the ray's centre, and its depth.
+        const double px = (footprint.Origin[0] + i + 0.5) * scaleX;
+        const double py = (footprint.Origin[1] + j + 0.5) * scaleY;
+        const int zx = std::min(std::max(static_cast<int>(px) - x0, 0), zw - 1);
+        const int zy = std::min(std::max(static_cast<int>(py) - y0, 0), zh - 1);
+        const double depth = internals.ZBuffer[static_cast<std::size_t>(zy) * zw + zx];
+        float stop = std::numeric_limits<float>::infinity();
+        if (depth < 1.0)
+        {
+          confocal::Vec3 origin, direction;
+          camera.PixelRay(i, j, origin, direction);
+          const double ndc[4] = { 2.0 * px / width - 1.0, 2.0 * py / height - 1.0,
+            2.0 * depth - 1.0, 1.0 };
+          double h[4];
+          for (int r = 0; r < 4; ++r)
+          {
+            h[r] = m[4 * r] * ndc[0] + m[4 * r + 1] * ndc[1] + m[4 * r + 2] * ndc[2] + m[4 * r + 3];
+          }
+          const confocal::Vec3 point(h[0] / h[3], h[1] / h[3], h[2] / h[3]);
+          stop = static_cast<float>(std::max(confocal::Dot(point - origin, direction), 0.0));
+        }
+        internals.MaxDistance[static_cast<std::size_t>(j) * target.Width + i] = stop;
+      }
+    }
+    target.MaxDistance = internals.MaxDistance.data();
+  }
+
+  // Cast, then draw; an abandoned frame draws nothing.
+  vtkConfocalRayCastEngine::RenderControl control;
+  control.BandDone = [window](double) { return window->CheckAbortStatus() != 0; };
+  vtkNew<vtkTimerLog> cast;
+  cast->StartTimer();
+  const bool completed = internals.Engine.Render(volume, camera, s, scales,
+    vtkMath::RadiansFromDegrees(this->FastAngularTolerance), target, control);
+  cast->StopTimer();
+  this->LastCastTime = cast->GetElapsedTime();
+  if (!completed)
+  {
+    return;
+  }
+  internals.SecondsPerRay = this->LastCastTime / static_cast<double>(rays);
+
+  // Premultiplied 8-bit RGBA: compositing as cast; projections as light of opacity equal to
+  // their value (SIP per length of the volume's diagonal).
+  internals.Image.resize(rays * 4);
+  const bool compositing = s.IsCompositing();
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  const float projectionScale = s.Mode == cr::ProjectionMode::SumIntensity && diagonal > 0.0
+    ? static_cast<float>(1.0 / diagonal)
+    : 1.0f;
+  auto byte = [](float x)
+  {
+    x = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; // (NaN to 0)
+    return static_cast<unsigned char>(x * 255.0f + 0.5f);
+  };
+  const cr::TransferTable* colourTable = nc == 1 ? s.Tables[0] : nullptr;
+  const float exposure = static_cast<float>(this->GetEffectiveExposure());
+  for (std::size_t k = 0; k < rays; ++k)
+  {
+    float rgba[4];
+    std::copy(&internals.Rgba[4 * k], &internals.Rgba[4 * k] + 4, rgba);
+    if (compositing)
+    {
+      for (int q = 0; q < 3; ++q)
+      {
+        rgba[q] *= exposure;
+      }
+    }
+    else
+    {
+      if (colourTable && colourTable->HasColor())
+      {
+        const float v = std::min(std::max(internals.Intensity[k] * projectionScale, 0.0f), 1.0f);
+        float rgb[3];
+        colourTable->GetColor(v, rgb);
+        rgba[0] = rgb[0] * v;
+        rgba[1] = rgb[1] * v;
+        rgba[2] = rgb[2] * v;
+        rgba[3] = v;
+      }
+      else
+      {
+        for (int q = 0; q < 3; ++q)
+        {
+          rgba[q] *= projectionScale;
+        }
+        rgba[3] = std::max({ rgba[0], rgba[1], rgba[2] });
+      }
+    }
+    unsigned char* out = &internals.Image[4 * k];
+    for (int q = 0; q < 4; ++q)
+    {
+      out[q] = byte(rgba[q]);
+    }
+  }
+
+  // The image quad at the depth of the volume's nearest corner (in front of the eye), so that
+  // geometry nearer than the whole volume hides it.
+  double nearest = 1.0;
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const double p[3] = { bounds[corner & 1], bounds[2 + (corner >> 1 & 1)],
+      bounds[4 + (corner >> 2 & 1)] };
+    double h[4];
+    Transform(dataToNdc->GetData(), p, h);
+    nearest = h[3] > 1e-12 ? std::min(nearest, 0.5 * (h[2] / h[3] + 1.0)) : 0.0;
+  }
+  const float depth = static_cast<float>(std::min(std::max(nearest, 1e-6), 1.0));
+  int viewportSize[2] = { imageWidth, imageHeight };
+  int inUse[2] = { footprint.Size[0], footprint.Size[1] };
+  int origin[2] = { footprint.Origin[0], footprint.Origin[1] };
+  internals.Display.Draw(
+    ren, viewportSize, origin, inUse, depth, distance != 1.0, internals.Image.data());
+
+  internals.Timer->StopTimer();
+  this->TimeToDraw = internals.Timer->GetElapsedTime();
+}
+
+//------------------------------------------------------------------------------
+void vtkConfocalVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mode: " << this->GetModeAsString() << "\n";
+  static const char* const traversals[] = { "Bresenham", "Exact", "Trilinear" };
+  os << indent << "Traversal: " << traversals[this->Traversal] << "\n";
+  os << indent << "SampleDistance: " << this->SampleDistance << "\n";
+  os << indent << "ValueRange: " << this->ValueRange[0] << ", " << this->ValueRange[1]
+     << (this->ValueRange[1] > this->ValueRange[0] ? "\n" : " (per-channel data range)\n");
+  os << indent << "OpacityModel: "
+     << (this->OpacityModel == TRANSPARENCY_MODEL ? "Transparency" : "TransferFunction") << "\n";
+  os << indent << "Threshold: " << this->Threshold << "\n";
+  os << indent << "Transparency: " << this->Transparency << "\n";
+  os << indent << "BackgroundIntensity: " << this->BackgroundIntensity << "\n";
+  os << indent << "Exposure: " << this->Exposure << (this->Exposure > 0.0 ? "\n" : " (automatic: ")
+     << this->GetEffectiveExposure() << (this->Exposure > 0.0 ? "" : ")\n");
+  for (int c = 0; c < MaxChannels; ++c)
+  {
+    if (this->Internals->ColorSet[c])
+    {
+      const cr::Rgb& rgb = this->Internals->Colors[c];
+      os << indent << "ChannelColor " << c << ": (" << rgb[0] << ", " << rgb[1] << ", " << rgb[2]
+         << ")\n";
+    }
+  }
+  os << indent << "NeighbourhoodSize: " << this->NeighbourhoodSize
+     << (this->NeighbourhoodSize > 0 ? "\n" : " (filter off)\n");
+  os << indent << "ActivityRadius: " << this->ActivityRadius << " voxels\n";
+  os << indent << "FilterMethod: " << (this->FilterMethod == EXACT_FILTER ? "Exact" : "Fast")
+     << "\n";
+  os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";
+  os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "TerminationTolerance: " << this->TerminationTolerance << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "IntermixIntersectingGeometry: " << this->IntermixIntersectingGeometry << "\n";
+  os << indent << "LastImageSize: " << this->LastImageSize[0] << " x " << this->LastImageSize[1]
+     << "\n";
+  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
+  os << indent << "LastFrameInteractive: " << this->LastFrameInteractive << "\n";
+  os << indent << "LastCastTime: " << this->LastCastTime << " s\n";
+}

@@ -1,0 +1,269 @@
+/**
+ * @class vtkConfocalVolumeMapper
+ * @brief The paper's CPU direct volume rendering in a VTK render window: a vtkVolumeMapper over
+ * the ray-casting core of vtkConfocalRayCastFilter.
+ *
+ * Every frame casts one ray per pixel of the renderer's active camera (parallel or central, any
+ * view angle, the camera anywhere, inside the cell too), with the same kernels, settings and
+ * caches as vtkConfocalRayCastFilter (vtkConfocalRayCastEngine), and draws the image into the
+ * window as premultiplied RGBA (alpha = the accumulated opacity), a textured quad blended
+ * "over" the scene, as vtkFixedPointVolumeRayCastMapper does with its image display helper (but
+ * pixel for pixel: vtkConfocalImageDisplay). Rays are built from the camera's
+ * projection matrix (explicit projections, tiles and window centres included), so they agree
+ * with the geometry OpenGL draws: opaque props rendered before the volume (a Marching Cubes
+ * surface, an outline, a slice) stop the rays at the depth buffer (IntermixIntersectingGeometry).
+ * The volume's matrix (position, orientation, scale) is honoured.
+ *
+ * Input: vtkImageData with 1 to 8 components (channels) of any numeric type, the array chosen
+ * with the mapper's scalar mode / SelectScalarArray (point data). Values are normalised per
+ * channel by ValueRange (empty: the channel's data range) to [0, 1], the units of Threshold.
+ *
+ * What it reads from the vtkVolumeProperty: Shade, Ambient, Diffuse, Specular, SpecularPower of
+ * component 0 (Phong's eq. 1, the renderer's switched-on lights; a headlight when there is none;
+ * the ambient term is Ambient), ScalarOpacityUnitDistance, and the transfer functions:
+ * - one channel: the colour transfer function gives the RGB of a sample (of a projection's
+ *   value), and with OpacityModel TRANSFER_FUNCTION_MODEL the scalar opacity gives its opacity
+ *   per ScalarOpacityUnitDistance;
+ * - several channels: each channel in its colour (SetChannelColor, else the stack's channel
+ *   colours, else red, green, blue, ...), opacities per component with IndependentComponents
+ *   (component 0's function for all channels otherwise).
+ * Its own settings are the paper's model, as the filter's: Mode (FIP, MIP, SIP, AIP, BtF, FtB;
+ * SetBlendMode maps VTK's COMPOSITE, MAXIMUM_INTENSITY, AVERAGE_INTENSITY and ADDITIVE blend
+ * modes to BtF, MIP, AIP and SIP and refuses the others), Traversal, SampleDistance, the
+ * transparency model (Threshold, Transparency, BackgroundIntensity I0: the light entering from
+ * behind the stack, seen through the volume only; elsewhere the window's background is what lies
+ * behind), and the Hanning filter (NeighbourhoodSize n, ActivityRadius r_max, FilterMethod).
+ *
+ * Drawn pictures: compositing draws RGB times Exposure (premultiplied) and alpha = 1 - T. In
+ * the transparency model a sample emits its value v (eq. 5), so a ray can reach v / (1 - t);
+ * the automatic exposure (Exposure 0, the default) is 1 - t there, which makes the light a
+ * sample adds v (1 - t) = v alpha, a premultiplied colour (RGB <= alpha), and 1 in the transfer-
+ * function model, whose emission is already v alpha. The projections draw
+ * their value as light of opacity equal to it: one channel through its colour function,
+ * several as the sum of colour times value; SIP is divided by the length of the volume's
+ * diagonal (a sum of values times µm is otherwise unbounded).
+ *
+ * Interaction: when the volume's allocated render time is below 1 s (VTK's interactor and
+ * ParaView set it while the camera moves) and AutoAdjustSampleDistances is on, the image is
+ * rendered at a lower resolution chosen from the last frames' cost per ray to meet the budget
+ * (at most MaximumImageSampleDistance pixels per ray); when still, one ray per pixel
+ * (ImageSampleDistance). Only the pixels the volume's box covers are cast. Caches (the block
+ * grid, the fast Hanning volume of a direction) are kept across frames. A frame is abandoned
+ * when the render window's CheckAbortStatus() says so (checked between bands of 16 rows).
+ */
+#ifndef vtkConfocalVolumeMapper_h
+#define vtkConfocalVolumeMapper_h
+
+#include "ConfocalDVRRenderingVolumeModule.h" // for export macro
+#include "vtkVolumeMapper.h"
+
+#include <memory> // for std::unique_ptr
+
+class vtkRenderer;
+class vtkVolume;
+class vtkWindow;
+
+class CONFOCALDVRRENDERINGVOLUME_EXPORT vtkConfocalVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkConfocalVolumeMapper* New();
+  vtkTypeMacro(vtkConfocalVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// The most channels rendered at once.
+  static constexpr int MaximumNumberOfChannels = 8;
+
+  /// The same values as vtkConfocalRayCastFilter's enumerations.
+  enum ProjectionModes
+  {
+    FIRST_INTENSITY = 0,
+    MAXIMUM_INTENSITY = 1,
+    SUM_INTENSITY = 2,
+    AVERAGE_INTENSITY = 3,
+    BACK_TO_FRONT = 4,
+    FRONT_TO_BACK = 5
+  };
+  enum Traversals
+  {
+    BRESENHAM = 0,
+    EXACT = 1,
+    TRILINEAR = 2
+  };
+  enum OpacityModels
+  {
+    TRANSPARENCY_MODEL = 0,
+    TRANSFER_FUNCTION_MODEL = 1
+  };
+  enum FilterMethods
+  {
+    EXACT_FILTER = 0,
+    FAST_FILTER = 1
+  };
+
+  /// Renders the volume into the renderer (see the class comment).
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  /// VTK's blend modes where they mean one of ours (COMPOSITE: BtF unless FtB is set); others
+  /// are an error and change nothing.
+  void SetBlendMode(int mode) override;
+
+  ///@{
+  /// The projection mode, as vtkConfocalRayCastFilter's. Default BACK_TO_FRONT.
+  vtkSetClampMacro(Mode, int, FIRST_INTENSITY, FRONT_TO_BACK);
+  vtkGetMacro(Mode, int);
+  /// "FIP", "MIP", "SIP", "AIP", "BtF" or "FtB".
+  const char* GetModeAsString() const;
+  ///@}
+
+  ///@{
+  /// The voxel traversal (BRESENHAM, the paper's, by default) and the trilinear traversal's step
+  /// in units of the smallest spacing (> 0.001, default 1).
+  vtkSetClampMacro(Traversal, int, BRESENHAM, TRILINEAR);
+  vtkGetMacro(Traversal, int);
+  vtkSetClampMacro(SampleDistance, double, 1e-3, 1e3);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /// Raw values [low, high] mapped to [0, 1] for every channel; empty (high <= low, the
+  /// default 0 0): each channel's data range.
+  vtkSetVector2Macro(ValueRange, double);
+  vtkGetVector2Macro(ValueRange, double);
+  ///@}
+
+  ///@{
+  /// The transparency model (the paper's, default) or the property's scalar opacity.
+  vtkSetClampMacro(OpacityModel, int, TRANSPARENCY_MODEL, TRANSFER_FUNCTION_MODEL);
+  vtkGetMacro(OpacityModel, int);
+  /// Samples with a normalised value above Threshold count (FIP, the transparency model), in
+  /// [0, 1]. Default 0.15.
+  vtkSetClampMacro(Threshold, double, 0.0, 1.0);
+  vtkGetMacro(Threshold, double);
+  /// t of the transparency model: the transparency of one whole sample, in [0, 1]. Default 0.85.
+  vtkSetClampMacro(Transparency, double, 0.0, 1.0);
+  vtkGetMacro(Transparency, double);
+  /// I0 of eq. 5-6, the light entering from behind the stack (>= 0). Default 0.
+  vtkSetClampMacro(BackgroundIntensity, double, 0.0, 1e30);
+  vtkGetMacro(BackgroundIntensity, double);
+  ///@}
+
+  ///@{
+  /// The factor of the drawn RGB of compositing (>= 0); 0 (the default) chooses it: 1 - t in
+  /// the transparency model, 1 in the transfer-function model (see the class comment).
+  vtkSetClampMacro(Exposure, double, 0.0, 1e6);
+  vtkGetMacro(Exposure, double);
+  /// The exposure the next frame uses.
+  double GetEffectiveExposure() const;
+  ///@}
+
+  ///@{
+  /// The colour of channel c in [0, MaximumNumberOfChannels) for multichannel stacks (each
+  /// component clamped to [0, 1]); RemoveAllChannelColors goes back to the stack's colours.
+  void SetChannelColor(int channel, double r, double g, double b);
+  void RemoveAllChannelColors();
+  ///@}
+
+  ///@{
+  /// The paper's neighbourhood filter (eq. 14-16): n in [0, 8] (0: off, default), r_max in
+  /// voxels of the smallest spacing (default 3), the path (FAST_FILTER by default) and the fast
+  /// path's angular tolerance in central projection (degrees, default 1); see
+  /// vtkConfocalRayCastFilter.
+  vtkSetClampMacro(NeighbourhoodSize, int, 0, 8);
+  vtkGetMacro(NeighbourhoodSize, int);
+  vtkSetClampMacro(ActivityRadius, double, 0.0, 1e6);
+  vtkGetMacro(ActivityRadius, double);
+  vtkSetClampMacro(FilterMethod, int, EXACT_FILTER, FAST_FILTER);
+  vtkGetMacro(FilterMethod, int);
+  vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
+  vtkGetMacro(FastAngularTolerance, double);
+  ///@}
+
+  ///@{
+  /// Early ray termination (FtB stops when what the rest can add is below TerminationTolerance,
+  /// in [0, 1], default 1e-4) and empty-space skipping; both on by default.
+  vtkSetMacro(EarlyRayTermination, vtkTypeBool);
+  vtkGetMacro(EarlyRayTermination, vtkTypeBool);
+  vtkBooleanMacro(EarlyRayTermination, vtkTypeBool);
+  vtkSetClampMacro(TerminationTolerance, double, 0.0, 1.0);
+  vtkGetMacro(TerminationTolerance, double);
+  vtkSetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkGetMacro(EmptySpaceSkipping, vtkTypeBool);
+  vtkBooleanMacro(EmptySpaceSkipping, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Image resolution: pixels per ray when still (ImageSampleDistance, >= 1, default 1) and,
+  /// with AutoAdjustSampleDistances (default on), between that and MaximumImageSampleDistance
+  /// (default 8) while interacting, chosen to meet the allocated render time.
+  vtkSetClampMacro(ImageSampleDistance, double, 1.0, 64.0);
+  vtkGetMacro(ImageSampleDistance, double);
+  vtkSetClampMacro(MaximumImageSampleDistance, double, 1.0, 64.0);
+  vtkGetMacro(MaximumImageSampleDistance, double);
+  vtkSetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// Whether opaque geometry drawn before the volume stops the rays (default on).
+  vtkSetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  vtkGetMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  vtkBooleanMacro(IntermixIntersectingGeometry, vtkTypeBool);
+  ///@}
+
+  ///@{
+  /// What the last frame did: its image size in rays (the part of the viewport the volume
+  /// covers, at the frame's image sample distance), that distance, whether the frame was
+  /// interactive, and its ray-casting time (seconds, drawing excluded).
+  vtkGetVector2Macro(LastImageSize, int);
+  vtkGetMacro(LastImageSampleDistance, double);
+  vtkGetMacro(LastFrameInteractive, bool);
+  vtkGetMacro(LastCastTime, double);
+  ///@}
+
+  ///@{
+  /// Bytes of the Hanning fast path's filtered volume kept for the next frame; Release frees it.
+  vtkIdType GetFilteredVolumeBytes();
+  void ReleaseFilteredVolume();
+  ///@}
+
+protected:
+  vtkConfocalVolumeMapper();
+  ~vtkConfocalVolumeMapper() override;
+
+  int Mode = BACK_TO_FRONT;
+  int Traversal = BRESENHAM;
+  double SampleDistance = 1.0;
+  double ValueRange[2] = { 0.0, 0.0 };
+  int OpacityModel = TRANSPARENCY_MODEL;
+  double Threshold = 0.15;
+  double Transparency = 0.85;
+  double BackgroundIntensity = 0.0;
+  double Exposure = 0.0;
+  int NeighbourhoodSize = 0;
+  double ActivityRadius = 3.0;
+  int FilterMethod = FAST_FILTER;
+  double FastAngularTolerance = 1.0;
+  vtkTypeBool EarlyRayTermination = 1;
+  double TerminationTolerance = 1e-4;
+  vtkTypeBool EmptySpaceSkipping = 1;
+  double ImageSampleDistance = 1.0;
+  double MaximumImageSampleDistance = 8.0;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
+  vtkTypeBool IntermixIntersectingGeometry = 1;
+
+  int LastImageSize[2] = { 0, 0 };
+  double LastImageSampleDistance = 1.0;
+  bool LastFrameInteractive = false;
+  double LastCastTime = 0.0;
+
+private:
+  vtkConfocalVolumeMapper(const vtkConfocalVolumeMapper&) = delete;
+  void operator=(const vtkConfocalVolumeMapper&) = delete;
+
+  class vtkInternals;
+  std::unique_ptr<vtkInternals> Internals;
+};
+
+#endif

@@ -1,0 +1,16 @@
+# vtkConfocalVolumeMapper in real render windows: one GoogleTest executable run under Xvfb (one X
+# server for all its tests).
+add_executable(TestConfocalVolumeMapper TestConfocalVolumeMapper.cxx
+  "${CMAKE_CURRENT_SOURCE_DIR}/../Common/confocalTestMain.cxx")
+target_link_libraries(TestConfocalVolumeMapper PRIVATE GTest::gtest confocal_warnings
+  ConfocalDVR::RenderingVolume ConfocalDVR::Rendering ConfocalDVR::Filters ConfocalDVR::IO
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersSources VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::RenderingVolume)
+target_include_directories(TestConfocalVolumeMapper PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Common")
+vtk_module_autoinit(TARGETS TestConfocalVolumeMapper
+  MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume)
+if (CONFOCAL_XVFB_RUN)
+  add_test(NAME rendering.volume-mapper
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestConfocalVolumeMapper>)
+  set_tests_properties(rendering.volume-mapper PROPERTIES LABELS xvfb TIMEOUT 600)
+endif ()

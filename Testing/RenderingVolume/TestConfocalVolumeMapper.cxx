@@ -1,0 +1,451 @@
+// Tests of vtkConfocalVolumeMapper in a real (Xvfb) render window: its still image against
+// vtkConfocalRayCastFilter's for the same camera and settings (parallel, central, inside the
+// cell; several modes; the Hanning filter), opaque geometry in front of and behind the volume
+// against the premultiplied "over" of the two pictures, interactive frames, errors.
+#include "vtkConfocalPhantomSource.h"
+#include "vtkConfocalRayCastFilter.h"
+#include "vtkConfocalVolumeMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkSphereSource.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int Size = 160;
+
+/// 8-bit RGB of a W x H image, row 0 at the bottom.
+struct Picture
+{
+  std::vector<int> Rgb;
+  int At(int i, int j, int k) const
+  {
+    return this->Rgb[static_cast<std::size_t>(3 * (j * Size + i) + k)];
+  }
+};
+
+struct Comparison
+{
+  double Rms = 0.0; // in units of 1/255
+  int Largest = 0;
+};
+
+/// With CONFOCAL_TEST_SAVE set, writes a picture there as a PPM (to look at failures).
+void Save(const Picture& p, const std::string& name)
+{
+  const char* dir = std::getenv("CONFOCAL_TEST_SAVE");
+  if (!dir)
+  {
+    return;
+  }
+  std::string file = std::string(dir) + "/" + name + ".ppm";
+  std::replace(
+    file.begin() + static_cast<std::ptrdiff_t>(std::strlen(dir)) + 1, file.end(), ' ', '_');
+  std::ofstream out(file, std::ios::binary);
+  out << "P6\n" << Size << " " << Size << "\n255\n";
+  for (int j = Size - 1; j >= 0; --j)
+  {
+    for (int i = 0; i < Size; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        out.put(static_cast<char>(p.At(i, j, k)));
+      }
+    }
+  }
+}
+
+Comparison Compare(const Picture& a, const Picture& b)
+{
+  Comparison c;
+  double sum = 0.0;
+  for (std::size_t k = 0; k < a.Rgb.size(); ++k)
+  {
+    const int d = std::abs(a.Rgb[k] - b.Rgb[k]);
+    sum += static_cast<double>(d) * d;
+    c.Largest = std::max(c.Largest, d);
+  }
+  c.Rms = std::sqrt(sum / static_cast<double>(a.Rgb.size()));
+  return c;
+}
+
+/// A smooth test cell: 72 x 64 x 40 points, spacing 1 x 1 x 1.5, uint16; channel 0 a bright
+/// nucleus and a dimmer shell, channel 1 (if any) blobs elsewhere. Smooth, so that shading and
+/// compositing show gradations (a picture that saturates compares nothing).
+vtkSmartPointer<vtkImageData> Cell(int channels)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(72, 64, 40);
+  image->SetSpacing(1.0, 1.0, 1.5);
+  image->SetOrigin(-10.0, 5.0, 2.0);
+  vtkNew<vtkUnsignedShortArray> scalars;
+  scalars->SetName("Intensity");
+  scalars->SetNumberOfComponents(channels);
+  scalars->SetNumberOfTuples(72 * 64 * 40);
+  unsigned short* p = scalars->GetPointer(0);
+  auto blob = [](double x, double y, double z, double cx, double cy, double cz, double r) {
+    return std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz)) / (r * r));
+  };
+  for (int k = 0; k < 40; ++k)
+  {
+    for (int j = 0; j < 64; ++j)
+    {
+      for (int i = 0; i < 72; ++i)
+      {
+        const double x = i, y = j, z = 1.5 * k;
+        const double shell =
+          std::exp(-std::pow(std::sqrt((x - 36) * (x - 36) / 900.0 + (y - 32) * (y - 32) / 625.0 +
+                               (z - 30) * (z - 30) / 576.0) -
+                       1.0,
+                     2) /
+            0.01);
+        const double nucleus = blob(x, y, z, 40, 30, 28, 9);
+        *p++ = static_cast<unsigned short>(3000.0 * nucleus + 1200.0 * shell);
+        if (channels > 1)
+        {
+          *p++ = static_cast<unsigned short>(
+            2500.0 * (blob(x, y, z, 22, 40, 36, 6) + blob(x, y, z, 50, 44, 24, 5)));
+        }
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(scalars);
+  return image;
+}
+
+/// A phantom volume (small presets, clean: deterministic and quick).
+vtkSmartPointer<vtkImageData> Phantom(const char* preset)
+{
+  vtkNew<vtkConfocalPhantomSource> source;
+  source->SetPreset(preset);
+  source->Update();
+  return source->GetOutput();
+}
+
+/// The one render window of the tests: creating and destroying many windows makes VTK's X
+/// window (Mesa on Xvfb) fail to open its display now and then, with or without our mapper.
+vtkRenderWindow* SharedWindow()
+{
+  static vtkSmartPointer<vtkRenderWindow> window;
+  if (!window)
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetSize(Size, Size);
+    window->SetMultiSamples(0);
+  }
+  return window;
+}
+
+/// A renderer of the shared window with the volume drawn by the mapper.
+struct Scene
+{
+  vtkRenderWindow* Window = SharedWindow();
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkConfocalVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Volume;
+  vtkNew<vtkVolumeProperty> Property;
+
+  explicit Scene(vtkImageData* image)
+  {
+    this->Window->SetDesiredUpdateRate(0.0001);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(0.0, 0.0, 0.0);
+    this->Mapper->SetInputData(image);
+    this->Volume->SetMapper(this->Mapper);
+    this->Volume->SetProperty(this->Property);
+    this->Renderer->AddVolume(this->Volume);
+    this->Renderer->ResetCamera();
+  }
+  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
+
+  Picture Shot()
+  {
+    this->Window->Render();
+    vtkNew<vtkUnsignedCharArray> pixels;
+    this->Window->GetPixelData(0, 0, Size - 1, Size - 1, 0, pixels);
+    Picture p;
+    p.Rgb.assign(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Size * Size);
+    return p;
+  }
+};
+
+/// The filter with the mapper's settings and the renderer's camera, as an 8-bit picture over
+/// black; also its float RGBA for "over" oracles.
+struct FilterPicture
+{
+  Picture Eight;
+  std::vector<float> Rgba;
+};
+
+FilterPicture Filtered(Scene& scene, vtkImageData* image)
+{
+  vtkConfocalVolumeMapper* m = scene.Mapper;
+  vtkVolumeProperty* p = scene.Property;
+  vtkNew<vtkConfocalRayCastFilter> filter;
+  filter->SetInputData(image);
+  filter->SetCamera(scene.Renderer->GetActiveCamera());
+  filter->SetOutputSize(Size, Size);
+  filter->SetMode(m->GetMode());
+  filter->SetTraversal(m->GetTraversal());
+  filter->SetThreshold(m->GetThreshold());
+  filter->SetTransparency(m->GetTransparency());
+  filter->SetBackgroundIntensity(m->GetBackgroundIntensity());
+  filter->SetShade(p->GetShade());
+  filter->SetAmbientLightIntensity(1.0);
+  filter->SetAmbient(p->GetAmbient());
+  filter->SetDiffuse(p->GetDiffuse());
+  filter->SetSpecular(p->GetSpecular());
+  filter->SetSpecularPower(p->GetSpecularPower());
+  filter->SetNeighbourhoodSize(m->GetNeighbourhoodSize());
+  filter->SetActivityRadius(m->GetActivityRadius());
+  filter->SetFilterMethod(m->GetFilterMethod());
+  filter->Update();
+  vtkFloatArray* rgba =
+    vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA"));
+  FilterPicture f;
+  if (!rgba || rgba->GetNumberOfTuples() != Size * Size)
+  {
+    ADD_FAILURE() << "the filter did not render";
+    return f;
+  }
+  f.Rgba.assign(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * Size * Size);
+  const bool projection = m->GetMode() < vtkConfocalVolumeMapper::BACK_TO_FRONT;
+  const float exposure = projection ? 1.0f : static_cast<float>(m->GetEffectiveExposure());
+  for (int k = 0; k < Size * Size; ++k)
+  {
+    for (int q = 0; q < 3; ++q)
+    {
+      float x = f.Rgba[static_cast<std::size_t>(4 * k + q)];
+      if (m->GetMode() == vtkConfocalVolumeMapper::SUM_INTENSITY && projection)
+      {
+        x = 0.0f; // (not compared)
+      }
+      x = std::min(std::max(x * exposure, 0.0f), 1.0f);
+      f.Eight.Rgb.push_back(static_cast<int>(x * 255.0f + 0.5f));
+    }
+  }
+  return f;
+}
+
+void Aim(vtkCamera* camera, const double position[3], const double focal[3], bool parallel,
+  double angle, double scale)
+{
+  camera->SetPosition(position[0], position[1], position[2]);
+  camera->SetFocalPoint(focal[0], focal[1], focal[2]);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->OrthogonalizeViewUp();
+  camera->SetParallelProjection(parallel);
+  camera->SetViewAngle(angle);
+  camera->SetParallelScale(scale);
+}
+} // namespace
+
+TEST(ConfocalVolumeMapper, StillImageIsTheFiltersForTheSameCamera)
+{
+  struct Case
+  {
+    std::string Name;
+    double Position[3];
+    bool Parallel;
+    double Angle;
+    int Mode;
+    bool Shade;
+    int Hanning;
+    int Method;
+    int Channels;
+  };
+  double c[3];
+  Cell(1)->GetCenter(c);
+  const Case cases[] = {
+    { "parallel BtF shaded", { c[0] + 60, c[1] + 40, c[2] + 120 }, true, 30, 4, true, 0, 1, 1 },
+    { "parallel MIP", { c[0] - 70, c[1] + 20, c[2] + 100 }, true, 30, 1, false, 0, 1, 1 },
+    { "central FtB", { c[0] + 50, c[1] - 60, c[2] + 110 }, false, 35, 5, false, 0, 1, 1 },
+    { "central BtF shaded", { c[0] - 30, c[1] + 50, c[2] - 120 }, false, 25, 4, true, 0, 1, 1 },
+    { "central FIP", { c[0] + 90, c[1] + 10, c[2] + 40 }, false, 40, 0, false, 0, 1, 1 },
+    { "central AIP", { c[0] + 10, c[1] + 90, c[2] + 40 }, false, 40, 3, false, 0, 1, 1 },
+    { "inside BtF shaded", { c[0] + 5, c[1] + 3, c[2] + 2 }, false, 60, 4, true, 0, 1, 1 },
+    { "parallel BtF Hanning fast", { c[0] + 60, c[1] + 40, c[2] + 120 }, true, 30, 4, true, 2, 1,
+      1 },
+    { "central BtF Hanning exact", { c[0] + 50, c[1] - 60, c[2] + 110 }, false, 35, 4, false, 1, 0,
+      1 },
+    { "two channels central BtF", { c[0] - 40, c[1] - 50, c[2] + 100 }, false, 35, 4, true, 0, 1,
+      2 },
+    { "two channels parallel MIP", { c[0] + 40, c[1] + 50, c[2] + 100 }, true, 30, 1, false, 0, 1,
+      2 },
+  };
+  for (const Case& k : cases)
+  {
+    vtkSmartPointer<vtkImageData> image = Cell(k.Channels);
+    Scene scene(image);
+    Aim(scene.Renderer->GetActiveCamera(), k.Position, c, k.Parallel, k.Angle, 40.0);
+    scene.Renderer->ResetCameraClippingRange();
+    scene.Mapper->SetMode(k.Mode);
+    scene.Mapper->SetThreshold(0.1);
+    scene.Mapper->SetTransparency(0.93);
+    scene.Mapper->SetExposure(0.3); // (about 4 times the automatic: bright, barely saturated)
+    scene.Mapper->SetNeighbourhoodSize(k.Hanning);
+    scene.Mapper->SetFilterMethod(k.Method);
+    scene.Property->SetShade(k.Shade);
+    scene.Property->SetAmbient(0.2);
+    scene.Property->SetDiffuse(0.6);
+    scene.Property->SetSpecular(0.3);
+    const Picture mapped = scene.Shot();
+    const FilterPicture filtered = Filtered(scene, image);
+    ASSERT_EQ(filtered.Eight.Rgb.size(), mapped.Rgb.size()) << k.Name;
+    const Comparison d = Compare(mapped, filtered.Eight);
+    Save(mapped, k.Name + " mapper");
+    Save(filtered.Eight, k.Name + " filter");
+    EXPECT_LE(d.Rms, 1.0) << k.Name << ": RMS " << d.Rms << "/255, largest " << d.Largest;
+    EXPECT_LE(d.Largest, 8) << k.Name;
+    // Not black: the comparison compares pictures.
+    int lit = 0;
+    for (int v : filtered.Eight.Rgb)
+    {
+      lit += v > 16 ? 1 : 0;
+    }
+    EXPECT_GT(lit, 300) << k.Name;
+    std::cout << k.Name << ": RMS " << d.Rms << "/255, largest " << d.Largest << "/255\n";
+  }
+}
+
+TEST(ConfocalVolumeMapper, OpaqueGeometryInFrontHidesItAndBehindDoesNot)
+{
+  vtkSmartPointer<vtkImageData> image = Phantom("sphere");
+  double c[3], bounds[6];
+  image->GetCenter(c);
+  image->GetBounds(bounds);
+  const double eye[3] = { c[0], c[1], c[2] + 200.0 };
+  for (const double z : { bounds[5] + 30.0, bounds[4] - 30.0 }) // in front, behind
+  {
+    const bool front = z > c[2];
+    vtkNew<vtkSphereSource> ball;
+    ball->SetCenter(c[0], c[1], z);
+    ball->SetRadius(12.0);
+    ball->SetThetaResolution(48);
+    ball->SetPhiResolution(48);
+    vtkNew<vtkPolyDataMapper> ballMapper;
+    ballMapper->SetInputConnection(ball->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(ballMapper);
+    actor->GetProperty()->SetColor(0.2, 0.4, 1.0);
+    actor->GetProperty()->SetAmbient(1.0);
+    actor->GetProperty()->SetDiffuse(0.0);
+
+    Scene scene(image);
+    Aim(scene.Renderer->GetActiveCamera(), eye, c, true, 30.0, 45.0);
+    scene.Renderer->AddActor(actor);
+    scene.Renderer->ResetCameraClippingRange();
+    scene.Mapper->SetMode(vtkConfocalVolumeMapper::BACK_TO_FRONT);
+    scene.Mapper->SetThreshold(0.2);
+    scene.Mapper->SetTransparency(0.9);
+    const Picture both = scene.Shot();
+    // The ball alone, and the volume's own picture.
+    scene.Volume->SetVisibility(0);
+    const Picture ballOnly = scene.Shot();
+    const FilterPicture volume = Filtered(scene, image);
+    ASSERT_FALSE(volume.Rgba.empty());
+    const double exposure = scene.Mapper->GetEffectiveExposure();
+    int inside = 0, wrong = 0;
+    for (int j = 0; j < Size; ++j)
+    {
+      for (int i = 0; i < Size; ++i)
+      {
+        const bool onBall = ballOnly.At(i, j, 2) > 200; // the ball's blue
+        if (!onBall)
+        {
+          continue;
+        }
+        ++inside;
+        const float* v = &volume.Rgba[static_cast<std::size_t>(4 * (j * Size + i))];
+        for (int k = 0; k < 3; ++k)
+        {
+          // In front: the ball. Behind: the volume over the ball (premultiplied "over").
+          const double expected = front ? ballOnly.At(i, j, k)
+                                        : 255.0 *
+              std::min(1.0,
+                exposure * static_cast<double>(v[k]) +
+                  (1.0 - static_cast<double>(v[3])) * ballOnly.At(i, j, k) / 255.0);
+          wrong += std::abs(both.At(i, j, k) - expected) > 3.0 ? 1 : 0;
+        }
+      }
+    }
+    EXPECT_GT(inside, 200) << "the ball covers pixels";
+    EXPECT_EQ(wrong, 0) << (front ? "in front" : "behind") << ": of " << inside << " pixels";
+    if (!front)
+    {
+      // And the volume really is over it: the ball's centre pixel is not the ball's colour.
+      EXPECT_NE(both.At(Size / 2, Size / 2, 0), ballOnly.At(Size / 2, Size / 2, 0));
+    }
+  }
+}
+
+TEST(ConfocalVolumeMapper, InteractiveFramesAreSmallerAndFaster)
+{
+  vtkSmartPointer<vtkImageData> image = Phantom("sphere");
+  Scene scene(image);
+  scene.Mapper->SetNeighbourhoodSize(1);
+  scene.Mapper->SetFilterMethod(vtkConfocalVolumeMapper::EXACT_FILTER); // slow: a clear budget
+  // The window's desired update rate gives the volume its render time (VTK's interactor sets
+  // 0.0001 frames per second when still).
+  scene.Window->SetDesiredUpdateRate(0.0001);
+  scene.Shot();
+  const int stillRays = scene.Mapper->GetLastImageSize()[0] * scene.Mapper->GetLastImageSize()[1];
+  const double stillTime = scene.Mapper->GetLastCastTime();
+  EXPECT_FALSE(scene.Mapper->GetLastFrameInteractive());
+  EXPECT_EQ(scene.Mapper->GetLastImageSampleDistance(), 1.0);
+  // A budget of a tenth of the still frame's cost: about ten times fewer rays.
+  scene.Window->SetDesiredUpdateRate(10.0 / stillTime);
+  scene.Shot();
+  const int movingRays = scene.Mapper->GetLastImageSize()[0] * scene.Mapper->GetLastImageSize()[1];
+  EXPECT_TRUE(scene.Mapper->GetLastFrameInteractive());
+  EXPECT_GT(scene.Mapper->GetLastImageSampleDistance(), 2.0);
+  EXPECT_LE(movingRays * 4, stillRays);
+  EXPECT_LT(scene.Mapper->GetLastCastTime(), stillTime);
+  // Still again: full resolution.
+  scene.Window->SetDesiredUpdateRate(0.0001);
+  scene.Shot();
+  EXPECT_EQ(scene.Mapper->GetLastImageSize()[0] * scene.Mapper->GetLastImageSize()[1], stillRays);
+}
+
+TEST(ConfocalVolumeMapper, BadInputIsReportedOnceAndDrawsNothing)
+{
+  vtkNew<vtkImageData> empty;
+  empty->SetDimensions(4, 4, 4);
+  Scene scene(empty); // no scalars
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&errors);
+  count->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  scene.Mapper->AddObserver(vtkCommand::ErrorEvent, count);
+  const Picture a = scene.Shot();
+  scene.Shot();
+  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(*std::max_element(a.Rgb.begin(), a.Rgb.end()), 0);
+}
