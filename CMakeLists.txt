@@ -28,7 +28,7 @@ set(confocal_vtk_components
   CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMath CommonSystem
   CommonTransforms FiltersCore FiltersGeneral FiltersGeometry FiltersSources ImagingCore
   ImagingGeneral
-  IOImage IOLegacy IOXML RenderingCore RenderingOpenGL2 RenderingVolume
+  IOImage IOLegacy IOXML RenderingCore RenderingOpenGL2 RenderingUI RenderingVolume
   RenderingVolumeOpenGL2 RenderingFreeType InteractionStyle)
 if (CONFOCAL_WITH_PARAVIEW)
   find_package(ParaView 5.11 QUIET)

@@ -19,6 +19,17 @@ target_link_libraries(confocal-render PRIVATE
   ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering)
 install(TARGETS confocal-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
+# confocal-view: an interactive viewer (a VTK window, the trackball camera and our mapper).
+add_executable(confocal-view ConfocalView/confocal-view.cxx)
+target_link_libraries(confocal-view PRIVATE
+  confocal_program_support confocal_warnings
+  ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::RenderingVolume
+  VTK::IOImage VTK::InteractionStyle VTK::RenderingCore VTK::RenderingOpenGL2
+  VTK::RenderingUI)
+vtk_module_autoinit(TARGETS confocal-view
+  MODULES VTK::InteractionStyle VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingUI)
+install(TARGETS confocal-view RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
 # phong-spheres: the recursive Phong ray tracer of the paper's Fig. 5. Its VTK-free kernel is a
 # library of its own (the test links it); eq. 1 comes from Rendering/confocalPhong.h and the
 # camera from the Rendering module's confocalRayCamera.

@@ -66,6 +66,30 @@ struct ImageFootprint
   int Size[2] = { 0, 0 };         ///< image pixels covered (0: nothing to cast)
 };
 
+/// The factor that makes the 99.9th percentile of the brightest component of the lit pixels
+/// (RGBA floats) white; 1 for a black picture.
+double AutomaticExposure(const float* rgba, std::size_t pixels)
+{
+  std::vector<float> lit;
+  lit.reserve(pixels);
+  for (std::size_t k = 0; k < pixels; ++k)
+  {
+    const float* p = rgba + 4 * k;
+    const float brightest = std::max({ p[0], p[1], p[2] });
+    if (brightest > 0.0f && std::isfinite(brightest))
+    {
+      lit.push_back(brightest);
+    }
+  }
+  if (lit.empty())
+  {
+    return 1.0;
+  }
+  const std::size_t rank = std::min(lit.size() - 1, static_cast<std::size_t>(0.999 * lit.size()));
+  std::nth_element(lit.begin(), lit.begin() + static_cast<std::ptrdiff_t>(rank), lit.end());
+  return 1.0 / static_cast<double>(lit[rank]);
+}
+
 /// The rows of a 4 x 4 matrix times the column vector (x, y, z, 1).
 void Transform(const double m[16], const double in[3], double out[4])
 {
@@ -134,6 +158,8 @@ public:
   cr::TransferTable Tables[MaxChannels];
   /// Seconds per ray of the last frames (for the interactive image size); 0 before any.
   double SecondsPerRay = 0.0;
+  /// The automatic exposure of the last still frame (0: none yet).
+  double AutomaticExposure = 0.0;
   std::string LastError; ///< so that a broken input is reported once, not every frame
   // Per-frame buffers, reused.
   std::vector<float> Intensity, Rgba, MaxDistance, ZBuffer;
@@ -193,11 +219,7 @@ void vtkConfocalVolumeMapper::SetBlendMode(int mode)
 
 double vtkConfocalVolumeMapper::GetEffectiveExposure() const
 {
-  if (this->Exposure > 0.0)
-  {
-    return this->Exposure;
-  }
-  return this->OpacityModel == TRANSPARENCY_MODEL ? 1.0 - this->Transparency : 1.0;
+  return this->Exposure > 0.0 ? this->Exposure : this->Internals->AutomaticExposure;
 }
 
 void vtkConfocalVolumeMapper::SetChannelColor(int c, double r, double g, double b)
@@ -516,8 +538,7 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   internals.SecondsPerRay = this->LastCastTime / static_cast<double>(rays);
 
   // Premultiplied 8-bit RGBA: compositing as cast; projections as light of opacity equal to
-  // their value (SIP per length of the volume's diagonal).
-  internals.Image.resize(rays * 4);
+  // their brightest component (SIP per length of the volume's diagonal); times the exposure.
   const bool compositing = s.IsCompositing();
   const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
     (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
@@ -525,50 +546,50 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const float projectionScale = s.Mode == cr::ProjectionMode::SumIntensity && diagonal > 0.0
     ? static_cast<float>(1.0 / diagonal)
     : 1.0f;
+  const cr::TransferTable* colourTable = nc == 1 ? s.Tables[0] : nullptr;
+  float* light = internals.Rgba.data();
+  for (std::size_t k = 0; k < rays && !compositing; ++k)
+  {
+    float* rgba = light + 4 * k;
+    if (colourTable && colourTable->HasColor())
+    {
+      const float v = std::min(std::max(internals.Intensity[k] * projectionScale, 0.0f), 1.0f);
+      colourTable->GetColor(v, rgba);
+      for (int q = 0; q < 3; ++q)
+      {
+        rgba[q] *= v;
+      }
+    }
+    else
+    {
+      for (int q = 0; q < 3; ++q)
+      {
+        rgba[q] *= projectionScale;
+      }
+    }
+  }
+  if (!(this->Exposure > 0.0) && (!interactive || !(internals.AutomaticExposure > 0.0)))
+  {
+    internals.AutomaticExposure = AutomaticExposure(light, rays);
+  }
+  const float exposure = static_cast<float>(this->GetEffectiveExposure());
+  internals.Image.resize(rays * 4);
   auto byte = [](float x)
   {
     x = x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; // (NaN to 0)
     return static_cast<unsigned char>(x * 255.0f + 0.5f);
   };
-  const cr::TransferTable* colourTable = nc == 1 ? s.Tables[0] : nullptr;
-  const float exposure = static_cast<float>(this->GetEffectiveExposure());
   for (std::size_t k = 0; k < rays; ++k)
   {
-    float rgba[4];
-    std::copy(&internals.Rgba[4 * k], &internals.Rgba[4 * k] + 4, rgba);
-    if (compositing)
-    {
-      for (int q = 0; q < 3; ++q)
-      {
-        rgba[q] *= exposure;
-      }
-    }
-    else
-    {
-      if (colourTable && colourTable->HasColor())
-      {
-        const float v = std::min(std::max(internals.Intensity[k] * projectionScale, 0.0f), 1.0f);
-        float rgb[3];
-        colourTable->GetColor(v, rgb);
-        rgba[0] = rgb[0] * v;
-        rgba[1] = rgb[1] * v;
-        rgba[2] = rgb[2] * v;
-        rgba[3] = v;
-      }
-      else
-      {
-        for (int q = 0; q < 3; ++q)
-        {
-          rgba[q] *= projectionScale;
-        }
-        rgba[3] = std::max({ rgba[0], rgba[1], rgba[2] });
-      }
-    }
+    const float* rgba = light + 4 * k;
     unsigned char* out = &internals.Image[4 * k];
-    for (int q = 0; q < 4; ++q)
+    float drawn[3];
+    for (int q = 0; q < 3; ++q)
     {
-      out[q] = byte(rgba[q]);
+      drawn[q] = rgba[q] * exposure;
+      out[q] = byte(drawn[q]);
     }
+    out[3] = byte(compositing ? rgba[3] : std::max({ drawn[0], drawn[1], drawn[2] }));
   }
 
   // The image quad at the depth of the volume's nearest corner (in front of the eye), so that

@@ -34,14 +34,13 @@
  * behind the stack, seen through the volume only; elsewhere the window's background is what lies
  * behind), and the Hanning filter (NeighbourhoodSize n, ActivityRadius r_max, FilterMethod).
  *
- * Drawn pictures: compositing draws RGB times Exposure (premultiplied) and alpha = 1 - T. In
- * the transparency model a sample emits its value v (eq. 5), so a ray can reach v / (1 - t);
- * the automatic exposure (Exposure 0, the default) is 1 - t there, which makes the light a
- * sample adds v (1 - t) = v alpha, a premultiplied colour (RGB <= alpha), and 1 in the transfer-
- * function model, whose emission is already v alpha. The projections draw
- * their value as light of opacity equal to it: one channel through its colour function,
- * several as the sum of colour times value; SIP is divided by the length of the volume's
- * diagonal (a sum of values times µm is otherwise unbounded).
+ * Drawn pictures: RGB times Exposure, premultiplied; alpha = 1 - T for compositing, and for the
+ * projections the brightest drawn component (their value as light of that opacity: one
+ * channel through its colour function, several as the sum of colour times value; SIP divided
+ * by the length of the volume's diagonal, since a sum of values times µm is unbounded).
+ * Exposure 0 (the default) is automatic, as confocal-render's window: each still frame is
+ * scaled so that its 99.9th percentile of lit pixels is white, and interactive frames keep the
+ * last still frame's factor (no flicker while turning). GetEffectiveExposure() tells the factor.
  *
  * Interaction: when the volume's allocated render time is below 1 s (VTK's interactor and
  * ParaView set it while the camera moves) and AutoAdjustSampleDistances is on, the image is
@@ -149,11 +148,10 @@ public:
   ///@}
 
   ///@{
-  /// The factor of the drawn RGB of compositing (>= 0); 0 (the default) chooses it: 1 - t in
-  /// the transparency model, 1 in the transfer-function model (see the class comment).
+  /// The factor of the drawn RGB (>= 0); 0 (the default): automatic (see the class comment).
   vtkSetClampMacro(Exposure, double, 0.0, 1e6);
   vtkGetMacro(Exposure, double);
-  /// The exposure the next frame uses.
+  /// The factor of the last frame (Exposure, or the automatic one; 1 before any frame).
   double GetEffectiveExposure() const;
   ///@}
 

@@ -236,7 +236,7 @@ FilterPicture Filtered(Scene& scene, vtkImageData* image)
   }
   f.Rgba.assign(rgba->GetPointer(0), rgba->GetPointer(0) + 4 * Size * Size);
   const bool projection = m->GetMode() < vtkConfocalVolumeMapper::BACK_TO_FRONT;
-  const float exposure = projection ? 1.0f : static_cast<float>(m->GetEffectiveExposure());
+  const float exposure = static_cast<float>(m->GetEffectiveExposure());
   for (int k = 0; k < Size * Size; ++k)
   {
     for (int q = 0; q < 3; ++q)
@@ -308,7 +308,8 @@ TEST(ConfocalVolumeMapper, StillImageIsTheFiltersForTheSameCamera)
     scene.Mapper->SetMode(k.Mode);
     scene.Mapper->SetThreshold(0.1);
     scene.Mapper->SetTransparency(0.93);
-    scene.Mapper->SetExposure(0.3); // (about 4 times the automatic: bright, barely saturated)
+    // Bright, barely saturated (the automatic exposure is tested on its own).
+    scene.Mapper->SetExposure(k.Mode < vtkConfocalVolumeMapper::BACK_TO_FRONT ? 1.0 : 0.3);
     scene.Mapper->SetNeighbourhoodSize(k.Hanning);
     scene.Mapper->SetFilterMethod(k.Method);
     scene.Property->SetShade(k.Shade);
@@ -448,4 +449,36 @@ TEST(ConfocalVolumeMapper, BadInputIsReportedOnceAndDrawsNothing)
   scene.Shot();
   EXPECT_EQ(errors, 1);
   EXPECT_EQ(*std::max_element(a.Rgb.begin(), a.Rgb.end()), 0);
+}
+
+TEST(ConfocalVolumeMapper, AutomaticExposureWhitensThe999thPercentileAndHoldsWhileTurning)
+{
+  vtkSmartPointer<vtkImageData> image = Cell(1);
+  Scene scene(image);
+  scene.Mapper->SetTransparency(0.95); // (rays reach values of about 20: far from white)
+  const Picture still = scene.Shot();
+  const double exposure = scene.Mapper->GetEffectiveExposure();
+  EXPECT_GT(exposure, 0.0);
+  EXPECT_LT(exposure, 1.0);
+  int lit = 0, white = 0, brightest = 0;
+  for (int k = 0; k < Size * Size; ++k)
+  {
+    const int b = std::max({ still.Rgb[3 * k], still.Rgb[3 * k + 1], still.Rgb[3 * k + 2] });
+    lit += b > 0 ? 1 : 0;
+    white += b == 255 ? 1 : 0;
+    brightest = std::max(brightest, b);
+  }
+  EXPECT_GT(lit, 1000);
+  EXPECT_EQ(brightest, 255);
+  EXPECT_LE(white, lit / 500 + 2) << "about 0.1 % of the lit pixels saturate";
+  // Turning (an interactive frame from another side) keeps the factor.
+  scene.Renderer->GetActiveCamera()->Azimuth(60.0);
+  scene.Window->SetDesiredUpdateRate(1000.0);
+  scene.Shot();
+  EXPECT_TRUE(scene.Mapper->GetLastFrameInteractive());
+  EXPECT_EQ(scene.Mapper->GetEffectiveExposure(), exposure);
+  // A fixed exposure is used as given.
+  scene.Mapper->SetExposure(2.5);
+  scene.Shot();
+  EXPECT_EQ(scene.Mapper->GetEffectiveExposure(), 2.5);
 }

@@ -1,0 +1,339 @@
+// confocal-view: a small interactive viewer for people without ParaView. A VTK window with the
+// trackball camera and vtkConfocalVolumeMapper (the paper's ray caster); keys switch the mode,
+// the traversal, the Hanning filter and shading, reset the view and save screenshots.
+#include "confocalCommandLine.h"
+#include "confocalProgramSupport.h"
+
+#include "vtkConfocalPhantomSource.h"
+#include "vtkConfocalStackReader.h"
+#include "vtkConfocalThreads.h"
+#include "vtkConfocalVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkCommand.h"
+#include "vtkImageData.h"
+#include "vtkInteractorStyleTrackballCamera.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPNGWriter.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderWindowInteractor.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+struct ViewOptions
+{
+  std::vector<std::string> Inputs;
+  std::string Phantom = "euplotes-2x27";
+  int Width = 800, Height = 800;
+  int Mode = vtkConfocalVolumeMapper::BACK_TO_FRONT;
+  int Hanning = 3;
+  bool HanningOn = false;
+  bool Shade = true;
+  std::string Screenshot; ///< save one still frame there and exit (no interaction)
+};
+
+const std::vector<std::string> ModeNames = { "fip", "mip", "sip", "aip", "btf", "ftb" };
+const char* const TraversalNames[] = { "Bresenham", "exact", "trilinear" };
+
+const char* const Keys = "Keys (in the window):\n"
+                         "  m  next mode (FIP, MIP, SIP, AIP, BtF, FtB)\n"
+                         "  t  next traversal (Bresenham, exact, trilinear)\n"
+                         "  h  Hanning filter on/off (n as --hanning)\n"
+                         "  f  Hanning filter fast/exact\n"
+                         "  s  Phong shading on/off\n"
+                         "  +  brighter   -  darker (exposure)\n"
+                         "  r  reset the view\n"
+                         "  p  save a screenshot (confocal-view-001.png, ...)\n"
+                         "  q  quit\n"
+                         "Mouse: left turns, middle pans, right or wheel zooms.\n";
+
+ViewOptions Parse(int argc, char* argv[])
+{
+  ViewOptions o;
+  confocal::CommandLine cl("confocal-view", "[STACK ...] [options]",
+    "Shows a confocal stack (a multi-page TIFF, ImageJ hyperstack, OME-TIFF, or a series of "
+    "single-page files) or, without STACK, the built-in phantom, volume-rendered with the "
+    "paper's method in a window that turns with the mouse.");
+  cl.AddOption("--phantom", "", "NAME", "the phantom preset without STACK (default euplotes-2x27)",
+    [&o](const std::string& v) { o.Phantom = v; });
+  cl.AddOption("--size", "", "WxH", "window size in pixels (default 800x800)",
+    [&o](const std::string& v)
+    {
+      const std::vector<std::string> wh = confocal::SplitList(v, 'x');
+      if (wh.size() != 2)
+      {
+        throw confocal::UsageError("--size: expected WxH, got '" + v + "'");
+      }
+      o.Width = confocal::ParseInteger(wh[0], "--size width");
+      o.Height = confocal::ParseInteger(wh[1], "--size height");
+      if (o.Width < 16 || o.Height < 16 || o.Width > 8192 || o.Height > 8192)
+      {
+        throw confocal::UsageError("--size: each side must be in [16, 8192]");
+      }
+    });
+  cl.AddOption("--mode", "", "MODE", "fip|mip|sip|aip|btf|ftb at start (default btf)",
+    [&o](const std::string& v) { o.Mode = confocal::ParseChoice(v, ModeNames, "--mode"); });
+  cl.AddOption("--hanning", "", "N", "the Hanning filter's n when on (default 3; 'h' toggles it)",
+    [&o](const std::string& v)
+    {
+      o.Hanning = confocal::ParseInteger(v, "--hanning");
+      if (o.Hanning < 1 || o.Hanning > 8)
+      {
+        throw confocal::UsageError("--hanning: n must be in [1, 8]");
+      }
+      o.HanningOn = true;
+    });
+  cl.AddFlag("--no-shade", "", "start without Phong shading", [&o]() { o.Shade = false; });
+  cl.AddOption("--screenshot", "", "OUT.png",
+    "render one still frame to OUT.png and exit, without interaction",
+    [&o](const std::string& v) { o.Screenshot = v; });
+  cl.AddFlag("--help", "-h", "print this help",
+    [&cl]()
+    {
+      std::cout << cl.Help() << "\n" << Keys;
+      std::exit(0);
+    });
+  cl.SetEpilog(Keys);
+  o.Inputs = cl.Parse(argc, argv);
+  return o;
+}
+
+vtkSmartPointer<vtkAlgorithm> MakeSource(const ViewOptions& o)
+{
+  if (o.Inputs.empty())
+  {
+    auto phantom = vtkSmartPointer<vtkConfocalPhantomSource>::New();
+    bool found = false;
+    for (int i = 0; i < vtkConfocalPhantomSource::GetNumberOfPresets(); ++i)
+    {
+      found = found || o.Phantom == vtkConfocalPhantomSource::GetPresetName(i);
+    }
+    if (!found)
+    {
+      throw confocal::UsageError("--phantom: unknown preset '" + o.Phantom + "'");
+    }
+    phantom->SetPreset(o.Phantom.c_str());
+    return phantom;
+  }
+  auto reader = vtkSmartPointer<vtkConfocalStackReader>::New();
+  if (o.Inputs.size() == 1)
+  {
+    reader->SetFileName(o.Inputs.front().c_str());
+  }
+  else
+  {
+    vtkNew<vtkStringArray> names;
+    for (const std::string& name : o.Inputs)
+    {
+      names->InsertNextValue(name);
+    }
+    reader->SetFileNames(names);
+  }
+  return reader;
+}
+
+/// The viewer's state and its keys.
+struct Viewer
+{
+  vtkRenderWindow* Window = nullptr;
+  vtkRenderer* Renderer = nullptr;
+  vtkConfocalVolumeMapper* Mapper = nullptr;
+  vtkVolumeProperty* Property = nullptr;
+  int Hanning = 3;
+  int Screenshots = 0;
+
+  void Describe() const
+  {
+    std::cout << "mode " << this->Mapper->GetModeAsString() << ", "
+              << TraversalNames[this->Mapper->GetTraversal()] << ", Hanning "
+              << (this->Mapper->GetNeighbourhoodSize() > 0
+                     ? "n = " + std::to_string(this->Mapper->GetNeighbourhoodSize()) +
+                       (this->Mapper->GetFilterMethod() == vtkConfocalVolumeMapper::FAST_FILTER
+                           ? " (fast)"
+                           : " (exact)")
+                     : std::string("off"))
+              << ", shading " << (this->Property->GetShade() ? "on" : "off") << ", exposure "
+              << this->Mapper->GetEffectiveExposure() << std::endl;
+  }
+
+  void Save(const std::string& name) const
+  {
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(name.c_str());
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->Write();
+    std::cout << "saved " << name << std::endl;
+  }
+
+  /// True when the key changed something to show.
+  bool Key(const std::string& key)
+  {
+    vtkConfocalVolumeMapper* m = this->Mapper;
+    if (key == "m")
+    {
+      m->SetMode((m->GetMode() + 1) % 6);
+    }
+    else if (key == "t")
+    {
+      m->SetTraversal((m->GetTraversal() + 1) % 3);
+    }
+    else if (key == "h")
+    {
+      m->SetNeighbourhoodSize(m->GetNeighbourhoodSize() > 0 ? 0 : this->Hanning);
+    }
+    else if (key == "f")
+    {
+      m->SetFilterMethod(1 - m->GetFilterMethod());
+    }
+    else if (key == "s")
+    {
+      this->Property->SetShade(!this->Property->GetShade());
+    }
+    else if (key == "plus" || key == "equal" || key == "KP_Add")
+    {
+      m->SetExposure(m->GetEffectiveExposure() * 1.25);
+    }
+    else if (key == "minus" || key == "KP_Subtract")
+    {
+      m->SetExposure(m->GetEffectiveExposure() / 1.25);
+    }
+    else if (key == "r")
+    {
+      this->Renderer->ResetCamera();
+    }
+    else if (key == "p")
+    {
+      char name[64];
+      std::snprintf(name, sizeof name, "confocal-view-%03d.png", ++this->Screenshots);
+      this->Save(name);
+      return false;
+    }
+    else
+    {
+      return false;
+    }
+    this->Describe();
+    return true;
+  }
+};
+
+/// The trackball camera with the viewer's keys instead of the style's own (whose 'p' picks,
+/// 'f' flies, 's' and 'w' change the actors' representation); 'q' and 'e' still quit.
+class ViewerStyle : public vtkInteractorStyleTrackballCamera
+{
+public:
+  static ViewerStyle* New();
+  vtkTypeMacro(ViewerStyle, vtkInteractorStyleTrackballCamera);
+  Viewer* Target = nullptr;
+
+  void OnKeyPress() override
+  {
+    const char* sym = this->Interactor->GetKeySym();
+    if (sym && this->Target->Key(sym))
+    {
+      this->Interactor->Render();
+    }
+  }
+  void OnChar() override
+  {
+    const char key = this->Interactor->GetKeyCode();
+    if (key == 'q' || key == 'e')
+    {
+      this->Superclass::OnChar();
+    }
+  }
+};
+vtkStandardNewMacro(ViewerStyle);
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  try
+  {
+    const ViewOptions o = Parse(argc, argv);
+    vtkConfocalThreads::UseParallelBackend();
+    vtkNew<confocal::ErrorCollector> errors;
+    errors->SetWarningPrefix("confocal-view: warning: ");
+    vtkSmartPointer<vtkAlgorithm> source = MakeSource(o);
+    errors->Watch(source);
+    source->Update();
+    errors->Check(o.Inputs.empty() ? "phantom " + o.Phantom : o.Inputs.front());
+    vtkImageData* volume = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
+
+    vtkNew<vtkConfocalVolumeMapper> mapper;
+    mapper->SetInputData(volume);
+    mapper->SetMode(o.Mode);
+    mapper->SetNeighbourhoodSize(o.HanningOn ? o.Hanning : 0);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetShade(o.Shade);
+    property->SetAmbient(0.2);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.3);
+    property->SetSpecularPower(20.0);
+    property->SetIndependentComponents(1);
+    vtkNew<vtkVolume> actor;
+    actor->SetMapper(mapper);
+    actor->SetProperty(property);
+    vtkNew<vtkRenderer> renderer;
+    renderer->AddVolume(actor);
+    renderer->SetBackground(0.0, 0.0, 0.0);
+    renderer->ResetCamera();
+    vtkNew<vtkRenderWindow> window;
+    window->SetSize(o.Width, o.Height);
+    window->SetWindowName("confocal-view");
+    window->AddRenderer(renderer);
+
+    Viewer viewer;
+    viewer.Window = window;
+    viewer.Renderer = renderer;
+    viewer.Mapper = mapper;
+    viewer.Property = property;
+    viewer.Hanning = o.Hanning;
+    if (!o.Screenshot.empty())
+    {
+      window->SetOffScreenRendering(1);
+      window->Render();
+      viewer.Save(o.Screenshot);
+      return 0;
+    }
+
+    vtkNew<vtkRenderWindowInteractor> interactor;
+    vtkNew<ViewerStyle> style;
+    style->Target = &viewer;
+    interactor->SetInteractorStyle(style);
+    interactor->SetRenderWindow(window);
+    std::cout << Keys;
+    viewer.Describe();
+    interactor->Initialize();
+    window->Render();
+    interactor->Start();
+    return 0;
+  }
+  catch (const confocal::UsageError& e)
+  {
+    std::cerr << "confocal-view: " << e.what() << "\n";
+    return 2;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "confocal-view: " << e.what() << "\n";
+    return 1;
+  }
+}
