@@ -61,13 +61,20 @@ endif ()
 
 # The five VTK modules: Common (shared by the others), IO, Filters, Rendering (the CPU ray
 # caster, no OpenGL) and RenderingVolume (the ray caster as a volume mapper in render windows).
-vtk_module_find_modules(confocal_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Common"
-  "${CMAKE_CURRENT_SOURCE_DIR}/IO" "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
-  "${CMAKE_CURRENT_SOURCE_DIR}/Rendering" "${CMAKE_CURRENT_SOURCE_DIR}/RenderingVolume")
+# With ParaView, also the plugin's representation module (ParaView's RemotingViews), built here
+# since a plugin cannot build modules into a package that already has some.
+set(confocal_module_dirs Common IO Filters Rendering RenderingVolume)
+set(confocal_requested_modules ConfocalDVR::Common ConfocalDVR::IO ConfocalDVR::Filters
+  ConfocalDVR::Rendering ConfocalDVR::RenderingVolume)
+if (ParaView_FOUND)
+  list(APPEND confocal_module_dirs paraview-plugin/Representation)
+  list(APPEND confocal_requested_modules ConfocalDVR::ParaViewRepresentation)
+endif ()
+list(TRANSFORM confocal_module_dirs PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
+vtk_module_find_modules(confocal_module_files ${confocal_module_dirs})
 vtk_module_scan(
   MODULE_FILES     ${confocal_module_files}
-  REQUEST_MODULES  ConfocalDVR::Common ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
-                   ConfocalDVR::RenderingVolume
+  REQUEST_MODULES  ${confocal_requested_modules}
   PROVIDES_MODULES confocal_modules
   ENABLE_TESTS     OFF)
 vtk_module_build(

@@ -1,14 +1,17 @@
-# The ParaView plugin: server-manager XML over the four modules, which stay free of ParaView.
-# The modules are built (and client-server wrapped here) by the top level.
+# The ParaView plugin: server-manager XML over the modules, which stay free of ParaView, and the
+# "Confocal Volume" representation (Representation/, which needs ParaView's RemotingViews). All
+# are built by the top level (and client-server wrapped here).
 set(xml_files
   xml/ConfocalReaders.xml
   xml/ConfocalSources.xml
   xml/ConfocalFilters.xml
-  xml/ConfocalRendering.xml)
+  xml/ConfocalRendering.xml
+  xml/ConfocalRepresentation.xml)
 
 paraview_add_plugin(ConfocalDVR
   VERSION            "${PROJECT_VERSION}"
   MODULES            ConfocalDVR::Common ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
+                     ConfocalDVR::RenderingVolume ConfocalDVR::ParaViewRepresentation
   SERVER_MANAGER_XML ${xml_files}
   PYTHON_MODULES     confocaldvr.py
   SOURCES            ConfocalDVRPluginStartup.cxx ConfocalDVRPluginStartup.h

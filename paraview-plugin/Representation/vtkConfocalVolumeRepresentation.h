@@ -1,0 +1,60 @@
+/**
+ * @class vtkConfocalVolumeRepresentation
+ * @brief "Confocal Volume": ParaView's image volume representation drawn by
+ * vtkConfocalVolumeMapper, the paper's CPU ray caster.
+ *
+ * Everything ParaView's own "Volume" representation does (the colour map and opacity of the
+ * Color Map Editor, Shade, Ambient, Diffuse, Specular, SpecularPower, ScalarOpacityUnitDistance,
+ * ordered compositing of the ranks' images under MPI) with the mapper swapped, as ParaView's
+ * NVIDIA IndeX plugin does. The paper's settings are the Confocal* properties, passed to the
+ * mapper (see vtkConfocalVolumeMapper for their meaning and ranges). ParaView's BlendMode does
+ * not apply (ConfocalMode chooses the mode).
+ */
+#ifndef vtkConfocalVolumeRepresentation_h
+#define vtkConfocalVolumeRepresentation_h
+
+#include "ConfocalDVRParaViewRepresentationModule.h" // for export macro
+#include "vtkImageVolumeRepresentation.h"
+
+class vtkConfocalVolumeMapper;
+
+class CONFOCALDVRPARAVIEWREPRESENTATION_EXPORT vtkConfocalVolumeRepresentation
+  : public vtkImageVolumeRepresentation
+{
+public:
+  static vtkConfocalVolumeRepresentation* New();
+  vtkTypeMacro(vtkConfocalVolumeRepresentation, vtkImageVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The paper's settings, passed to vtkConfocalVolumeMapper (same names without "Confocal").
+  void SetConfocalMode(int mode);
+  void SetConfocalTraversal(int traversal);
+  void SetConfocalSampleDistance(double distance);
+  void SetConfocalOpacityModel(int model);
+  void SetConfocalThreshold(double threshold);
+  void SetConfocalTransparency(double transparency);
+  void SetConfocalBackgroundIntensity(double intensity);
+  void SetConfocalExposure(double exposure);
+  void SetConfocalNeighbourhoodSize(int n);
+  void SetConfocalActivityRadius(double radius);
+  void SetConfocalFilterMethod(int method);
+  void SetConfocalMaximumImageSampleDistance(double distance);
+  ///@}
+
+  /// ParaView's blend modes are not the paper's: ConfocalMode decides (this does nothing).
+  void SetBlendMode(int) {}
+
+  /// The mapper (for tests and scripts that inspect the last frame).
+  vtkConfocalVolumeMapper* GetConfocalMapper();
+
+protected:
+  vtkConfocalVolumeRepresentation();
+  ~vtkConfocalVolumeRepresentation() override;
+
+private:
+  vtkConfocalVolumeRepresentation(const vtkConfocalVolumeRepresentation&) = delete;
+  void operator=(const vtkConfocalVolumeRepresentation&) = delete;
+};
+
+#endif
