@@ -446,6 +446,8 @@
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Confocal"/>
+        <!-- Shown as the picture (Confocal Picture), not as a colour-mapped slice. -->
+        <RepresentationType view="RenderView" type="Confocal Picture"/>
       </Hints>
     </SourceProxy>
 

@@ -112,9 +112,35 @@
       </DoubleVectorProperty>
     </RepresentationProxy>
 
+    <!-- "Confocal Picture": a rendered image (the Confocal Volume Rendering filter's output)
+         drawn as confocal-render's picture: channels windowed and coloured, no colour map. -->
+    <RepresentationProxy name="ConfocalPictureRepresentation"
+                         class="vtkConfocalPictureRepresentation"
+                         processes="client|renderserver|dataserver"
+                         base_proxygroup="representations"
+                         base_proxyname="ImageSliceRepresentation">
+      <Documentation short_help="A rendered image, drawn as the picture.">
+        The image's channels windowed (0.1th to 99.9th percentile) and mixed in their colours,
+        drawn directly (no colour map), as confocal-render writes its pictures.
+      </Documentation>
+    </RepresentationProxy>
+
     <Extension name="UniformGridRepresentation">
-      <Documentation>Adds "Confocal Volume" to the representations of image data.</Documentation>
+      <Documentation>
+        Adds "Confocal Volume" and "Confocal Picture" to the representations of image data.
+      </Documentation>
       <RepresentationType subproxy="ConfocalVolumeRepresentation" text="Confocal Volume"/>
+      <RepresentationType subproxy="ConfocalPictureRepresentation" text="Confocal Picture"/>
+      <SubProxy>
+        <Proxy name="ConfocalPictureRepresentation" proxygroup="representations"
+               proxyname="ConfocalPictureRepresentation"/>
+        <ShareProperties subproxy="SliceRepresentation">
+          <Exception name="Input"/>
+          <Exception name="Visibility"/>
+          <Exception name="Representation"/>
+          <Exception name="MapScalars"/>
+        </ShareProperties>
+      </SubProxy>
       <SubProxy>
         <Proxy name="ConfocalVolumeRepresentation" proxygroup="representations"
                proxyname="ConfocalVolumeRepresentation"/>
