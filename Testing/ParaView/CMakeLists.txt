@@ -24,6 +24,19 @@ else ()
   confocal_skip_paraview_test(paraview.plugin.screenshot)
 endif ()
 
+# The "Confocal Volume" representation against the filter for two cameras, its properties, the
+# colour map; the filter's output shown as "Confocal Picture" against confocal-render.
+if (CONFOCAL_XVFB_RUN)
+  add_test(NAME paraview.representation
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1280x1024x24 -noreset"
+      "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConfocalVolumeRepresentation.py"
+      "$<TARGET_FILE:ConfocalDVR>" "$<TARGET_FILE:confocal-render>"
+      "${CONFOCAL_TEST_TEMP_DIR}/paraview-representation")
+  set_tests_properties(paraview.representation PROPERTIES LABELS "paraview;xvfb")
+else ()
+  confocal_skip_paraview_test(paraview.representation)
+endif ()
+
 # cmake --install into a temporary prefix, then load the plugin from there (PV_PLUGIN_PATH,
 # path, PV_PLUGIN_CONFIG_FILE).
 add_test(NAME paraview.plugin.install

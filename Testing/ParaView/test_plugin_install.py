@@ -37,6 +37,8 @@ def check(what, ok, detail=""):
 
 # The pvbatch side: how to load is the first argument ("path", "name" or "auto").
 SCRIPT = textwrap.dedent('''
+    import glob
+    import os
     import sys
     import numpy as np
     from paraview.simple import *
@@ -56,12 +58,15 @@ SCRIPT = textwrap.dedent('''
     i = np.arange(64) - 31.5
     disc = (i[:, None] ** 2 + i[None, :] ** 2) <= 24 ** 2
     assert np.array_equal(image, disc.astype(np.float32)), "MIP of the sphere"
-    # The four modules and the plugin, all from the installed prefix.
+    # Every module library installed and the plugin, all from the installed prefix.
+
+    installed = glob.glob(os.path.join(prefix, "lib", "libConfocalDVR*.so.*.*.*"))
     libraries = sorted({line.split()[-1] for line in open("/proc/self/maps")
                         if "ConfocalDVR" in line.split()[-1]})
     print("LIBRARIES", *libraries)
     outside = [name for name in libraries if not name.startswith(prefix)]
-    assert len(libraries) == 5 and not outside, f"libraries from elsewhere: {outside}"
+    assert len(libraries) == len(installed) + 1 and not outside, \
+        f"{len(libraries)} libraries mapped, {len(installed)} modules installed; from elsewhere: {outside}"
     print("INSTALLED PLUGIN OK")
 ''')
 
@@ -133,7 +138,10 @@ with open(os.path.join(together, "CMakeLists.txt"), "w", encoding="utf-8") as f:
         find_package(ConfocalDVR REQUIRED)
         add_executable(all_headers all_headers.cxx)
         target_link_libraries(all_headers PRIVATE ConfocalDVR::Common ConfocalDVR::IO
-          ConfocalDVR::Filters ConfocalDVR::Rendering)
+          ConfocalDVR::Filters ConfocalDVR::Rendering ConfocalDVR::RenderingVolume)
+        if (TARGET ConfocalDVR::ParaViewRepresentation)
+          target_link_libraries(all_headers PRIVATE ConfocalDVR::ParaViewRepresentation)
+        endif ()
         """))
 for step in ([CMAKE, "-S", together, "-B", os.path.join(together, "build"),
               f"-DCMAKE_PREFIX_PATH={PREFIX}"],

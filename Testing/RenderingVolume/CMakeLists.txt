@@ -11,6 +11,7 @@ vtk_module_autoinit(TARGETS TestConfocalVolumeMapper
   MODULES VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume)
 if (CONFOCAL_XVFB_RUN)
   add_test(NAME rendering.volume-mapper
-    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24" $<TARGET_FILE:TestConfocalVolumeMapper>)
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24 -noreset"
+      $<TARGET_FILE:TestConfocalVolumeMapper>)
   set_tests_properties(rendering.volume-mapper PROPERTIES LABELS xvfb TIMEOUT 600)
 endif ()

@@ -147,8 +147,8 @@ vtkSmartPointer<vtkImageData> Phantom(const char* preset)
   return source->GetOutput();
 }
 
-/// The one render window of the tests: creating and destroying many windows makes VTK's X
-/// window (Mesa on Xvfb) fail to open its display now and then, with or without our mapper.
+/// The one render window of the tests (one X connection: an Xvfb started without -noreset
+/// resets when its last client leaves, and a window opened meanwhile cannot connect).
 vtkRenderWindow* SharedWindow()
 {
   static vtkSmartPointer<vtkRenderWindow> window;

@@ -1,0 +1,197 @@
+"""pvbatch test of the "Confocal Volume" representation and the "Confocal Picture" default of the
+Confocal Volume Rendering filter's output.
+
+A smooth two-channel cell written by tifffile is read by the plugin's reader and shown as
+Confocal Volume in a render view. For two cameras (parallel and central) the screenshot must
+equal, to 8 bits, the Confocal Volume Rendering filter's image for that camera and the same
+settings (its RGBA times the exposure the representation was given: the two are the same core
+under two adapters); the two screenshots must differ from each other (the representation
+follows the view's camera). Every Confocal* property must reach the mapper (a change of each
+changes the picture), ParaView's colour map must colour a one-channel stack, and the filter's
+output must be shown as Confocal Picture: confocal-render's picture for the same camera.
+
+Run by CTest as: pvbatch TestConfocalVolumeRepresentation.py PLUGIN CONFOCAL_RENDER TEMP_DIR
+"""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import tifffile
+from paraview import servermanager
+from paraview.simple import *  # noqa: F401,F403 (pvbatch's usual namespace)
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+plugin, confocal_render, temp = sys.argv[1], sys.argv[2], sys.argv[3]
+os.makedirs(temp, exist_ok=True)
+LoadPlugin(plugin, remote=False, ns=globals())
+
+failures = []
+
+
+def check(what, ok, detail=""):
+    print(("ok   " if ok else "FAIL ") + what + ("" if ok else f" {detail}"))
+    if not ok:
+        failures.append(what)
+
+
+def read_png(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)
+    return pixels[..., :3].astype(np.int32)  # rows bottom-up, as VTK's
+
+
+def compare(what, a, b, rms=1.0, largest=4):
+    d = np.abs(a - b)
+    r = float(np.sqrt(np.mean(d.astype(np.float64) ** 2)))
+    check(f"{what}: RMS {r:.3f}/255, largest {int(d.max())}/255", r <= rms and d.max() <= largest)
+
+
+# The stack: a nucleus and a shell in channel 0, two blobs in channel 1 (12-bit, 0.5 x 0.5 x 1 um).
+NZ, NY, NX = 24, 48, 56
+z, y, x = np.meshgrid(np.arange(NZ) * 1.0, np.arange(NY) * 0.5, np.arange(NX) * 0.5, indexing="ij")
+
+
+def blob(cx, cy, cz, r):
+    return np.exp(-((x - cx) ** 2 + (y - cy) ** 2 + (z - cz) ** 2) / r ** 2)
+
+
+shell = np.exp(-(np.sqrt(((x - 14) / 11) ** 2 + ((y - 12) / 9) ** 2 + ((z - 12) / 9) ** 2) - 1) ** 2 / 0.01)
+c0 = 3000 * blob(15, 11, 12, 4) + 1000 * shell
+c1 = 2500 * (blob(9, 15, 15, 2.5) + blob(19, 8, 9, 2))
+stack = np.stack([c0, c1], axis=1).astype(np.uint16)  # ZCYX
+path = os.path.join(temp, "cell.tif")
+tifffile.imwrite(path, stack, imagej=True, resolution=(2.0, 2.0),
+                 metadata={"spacing": 1.0, "unit": "um", "axes": "ZCYX"})
+
+SIZE = [240, 200]
+reader = ConfocalStackReader(FileName=path)
+view = CreateView("RenderView")
+view.ViewSize = SIZE
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.0, 0.0, 0.0]
+view.UseLight = 0  # no light kit: a headlight only (ours when none is on), as the filter's
+view.EnableRenderOnInteraction = 0
+display = Show(reader, view)
+display.SetRepresentationType("Confocal Volume")
+ColorBy(display, ("POINTS", "Intensity"))
+display.ConfocalExposure = 0.4
+display.ConfocalThreshold = 0.1
+display.ConfocalTransparency = 0.9
+display.Shade = 1
+display.Ambient = 0.2
+display.Diffuse = 0.7
+display.Specular = 0.2
+view.ResetCamera()
+
+settings = dict(Mode=4, Threshold=0.1, Transparency=0.9, Shade=1, AmbientLightIntensity=1.0,
+                Ambient=0.2, Diffuse=0.7, Specular=0.2, SpecularPower=display.SpecularPower)
+cameras = {
+    "parallel": dict(CameraPosition=[60, 40, 90], CameraFocalPoint=[14, 12, 12],
+                     CameraViewUp=[0, 1, 0], CameraParallelProjection=1, CameraParallelScale=20),
+    "central": dict(CameraPosition=[-30, 50, 70], CameraFocalPoint=[14, 12, 12],
+                    CameraViewUp=[0, 1, 0], CameraParallelProjection=0, CameraViewAngle=30),
+}
+shots = {}
+for name, camera in cameras.items():
+    for key, value in camera.items():
+        setattr(view, key, value)
+    view.CenterOfRotation = camera["CameraFocalPoint"]
+    Render(view)
+    shot = os.path.join(temp, f"volume-{name}.png")
+    SaveScreenshot(shot, view, ImageResolution=SIZE)
+    shots[name] = read_png(shot)
+    # The filter for the same camera and settings.
+    cam = view.GetActiveCamera()
+    dvr = ConfocalVolumeRendering(Input=reader, OutputSize=SIZE, AutomaticCamera=0,
+                                  Position=list(cam.GetPosition()),
+                                  FocalPoint=list(cam.GetFocalPoint()),
+                                  ViewUp=list(cam.GetViewUp()), ViewAngle=cam.GetViewAngle(),
+                                  ParallelScale=cam.GetParallelScale(),
+                                  ParallelProjection=cam.GetParallelProjection(), **settings)
+    image = servermanager.Fetch(dvr)
+    rgba = vtk_to_numpy(image.GetPointData().GetArray("RGBA")).reshape(SIZE[1], SIZE[0], 4)
+    expected = np.clip(rgba[..., :3] * 0.4, 0, 1) * 255.0
+    expected = np.floor(expected + 0.5).astype(np.int32)
+    compare(f"{name} camera: the representation's picture is the filter's", shots[name], expected)
+    check(f"{name} camera: the picture is not empty", (expected > 20).sum() > 1000)
+    Delete(dvr)
+d = np.abs(shots["parallel"] - shots["central"])
+check("two cameras give two different pictures", (d > 16).sum() > 500, f"{(d > 16).sum()} pixels")
+
+# Every Confocal* property reaches the mapper: changing it changes the picture.
+Render(view)
+base = os.path.join(temp, "base.png")
+SaveScreenshot(base, view, ImageResolution=SIZE)
+reference = read_png(base)
+changes = [("ConfocalMode", 1), ("ConfocalTraversal", 2), ("ConfocalOpacityModel", 1),
+           ("ConfocalThreshold", 0.5), ("ConfocalTransparency", 0.6),
+           ("ConfocalBackgroundIntensity", 0.5), ("ConfocalExposure", 0.8),
+           ("ConfocalNeighbourhoodSize", 2), ("ConfocalShade", 0)]
+for prop, value in changes:
+    old = getattr(display, prop)
+    setattr(display, prop, value)
+    Render(view)
+    shot = os.path.join(temp, f"changed-{prop}.png")
+    SaveScreenshot(shot, view, ImageResolution=SIZE)
+    changed = np.abs(read_png(shot) - reference).max()
+    check(f"{prop} = {value} reaches the mapper", changed > 8, f"largest change {changed}")
+    setattr(display, prop, old)
+
+# One channel: ParaView's colour map colours it (a red-only map gives a red picture).
+one = ExtractComponent(Input=reader, Component=0)
+shown = Show(one, view)
+Hide(reader, view)
+shown.SetRepresentationType("Confocal Volume")
+ColorBy(shown, ("POINTS", "Result"))
+lut = GetColorTransferFunction("Result")
+lut.RGBPoints = [0.0, 0.0, 0.0, 0.0, 3500.0, 1.0, 0.0, 0.0]
+lut.ColorSpace = "RGB"
+shown.ConfocalExposure = 2.0
+Render(view)
+red = os.path.join(temp, "red.png")
+SaveScreenshot(red, view, ImageResolution=SIZE)
+pixels = read_png(red)
+check("one channel through the colour map: red, no green or blue",
+      pixels[..., 0].max() > 100 and pixels[..., 1:].max() <= 1)
+Hide(one, view)
+
+# The filter's output is shown as the picture: Confocal Picture, confocal-render's picture.
+dvr = ConfocalVolumeRendering(Input=reader, OutputSize=SIZE, AutomaticCamera=1, Mode=1)
+picture_view = CreateView("RenderView")
+picture_view.ViewSize = SIZE
+picture_view.OrientationAxesVisibility = 0
+shown = Show(dvr, picture_view)
+check("the filter's output is shown as Confocal Picture",
+      shown.Representation == "Confocal Picture", shown.Representation)
+# Pixel for pixel: a parallel camera that fits the image.
+picture_view.CameraParallelProjection = 1
+picture_view.CameraFocalPoint = [(SIZE[0] - 1) / 2, (SIZE[1] - 1) / 2, 0]
+picture_view.CameraPosition = [(SIZE[0] - 1) / 2, (SIZE[1] - 1) / 2, 100]
+picture_view.CameraViewUp = [0, 1, 0]
+picture_view.CameraParallelScale = SIZE[1] / 2
+Render(picture_view)
+shot = os.path.join(temp, "picture.png")
+SaveScreenshot(shot, picture_view, ImageResolution=SIZE)
+rendered = os.path.join(temp, "confocal-render-mip.png")
+run = subprocess.run([confocal_render, path, "--mode", "mip", "--size", f"{SIZE[0]}x{SIZE[1]}",
+                      "-o", rendered], capture_output=True, text=True)
+check("confocal-render renders the same picture", run.returncode == 0, run.stderr)
+if run.returncode == 0:
+    # (The slice's quad ends on the centres of the outer rows and columns: the view's
+    # background shows along two of its edges.)
+    compare("Confocal Picture is confocal-render's picture", read_png(shot)[2:-2, 2:-2],
+            read_png(rendered)[2:-2, 2:-2], rms=1.0, largest=32)
+
+print(f"{len(failures)} failed")
+# Views go first, the later one before the earlier (two render windows torn down at exit in
+# another order make Mesa's GLX fail with GLXBadContext).
+Delete(picture_view)
+Delete(view)
+sys.exit(1 if failures else 0)
