@@ -59,7 +59,6 @@ SCRIPT = textwrap.dedent('''
     disc = (i[:, None] ** 2 + i[None, :] ** 2) <= 24 ** 2
     assert np.array_equal(image, disc.astype(np.float32)), "MIP of the sphere"
     # Every module library installed and the plugin, all from the installed prefix.
-
     installed = glob.glob(os.path.join(prefix, "lib", "libConfocalDVR*.so.*.*.*"))
     libraries = sorted({line.split()[-1] for line in open("/proc/self/maps")
                         if "ConfocalDVR" in line.split()[-1]})
