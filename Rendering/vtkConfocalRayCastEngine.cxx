@@ -172,7 +172,7 @@ struct GridBuilder
 /// computed as the rays need them).
 void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
   const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
-  double fastTolerance, const cr::SkipGrid* skip, FilteredVolumeCache& cache)
+  double fastTolerance, bool keepDirections, const cr::SkipGrid* skip, FilteredVolumeCache& cache)
 {
   FilteredVolumeKey key;
   key.Voxels = VolumeKey::Of(volume);
@@ -198,6 +198,10 @@ void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
   const std::uint8_t channels =
     cr::ContributingChannels(skip, layout.Dims[0] * layout.Dims[1] * layout.Dims[2], s);
   cr::FilteredVolume& store = cache.Store;
+  if (keepDirections && cache.Valid && cache.Key.Directions.Parallel == d.Parallel)
+  {
+    key.Directions = cache.Key.Directions; // (a preview: the earlier directions will do)
+  }
   const bool same = cache.Valid && cache.Key == key;
   if (!same || (channels & ~store.GetStoredMask()) != 0)
   {
@@ -220,13 +224,14 @@ struct vtkConfocalRayCastEngine::Internals
   template <typename T>
   bool Render(const T* data, const Volume& volume, const cr::RayCamera& camera,
     const cr::RenderSettings& settings, const cr::ValueScale* scales, double fastTolerance,
-    const cr::RenderTarget& target, const RenderControl& control);
+    bool keepDirections, const cr::RenderTarget& target, const RenderControl& control);
 };
 
 template <typename T>
 bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& volume,
   const cr::RayCamera& camera, const cr::RenderSettings& settings, const cr::ValueScale* scales,
-  double fastTolerance, const cr::RenderTarget& target, const RenderControl& control)
+  double fastTolerance, bool keepDirections, const cr::RenderTarget& target,
+  const RenderControl& control)
 {
   cr::VolumeView<T> view;
   view.Data = data;
@@ -285,7 +290,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
     if (hanning.Fast)
     {
       UpdateFilteredVolume(
-        volume, camera, settings, scales, fastTolerance, skipGrid, this->Filtered);
+        volume, camera, settings, scales, fastTolerance, keepDirections, skipGrid, this->Filtered);
       context.Fast = &this->Filtered.Store;
     }
   }
@@ -444,7 +449,7 @@ bool vtkConfocalRayCastEngine::Render(const Volume& volume, const cr::RayCamera&
   switch (volume.Scalars->GetDataType())
   {
     vtkTemplateMacro(return this->Caches->Render(static_cast<const VTK_TT*>(voxels), volume, camera,
-      settings, scales, fastTolerance, target, control));
+      settings, scales, fastTolerance, this->KeepFilterDirections, target, control));
   }
   return false; // (DescribeVolume refuses other types)
 }

@@ -106,6 +106,16 @@ public:
     const confocal::rendering::ValueScale scales[], double fastTolerance,
     const confocal::rendering::RenderTarget& target, const RenderControl& control);
 
+  /**
+   * A preview while the camera moves: when on, the Hanning fast path keeps the filtered volume
+   * of an earlier rendering whatever the new view direction (or eye), instead of filtering the
+   * volume again along it. Samples are then filtered across a direction up to the camera's turn
+   * away from the ray's; the next rendering with it off filters along the view again. Off by
+   * default.
+   */
+  void SetKeepFilterDirections(bool keep) { this->KeepFilterDirections = keep; }
+  bool GetKeepFilterDirections() const { return this->KeepFilterDirections; }
+
   ///@{
   /// The Hanning fast path's filtered volume kept for the next rendering: its bytes, bricks and
   /// the largest bound of its value error (0 in parallel projection); Release frees it.
@@ -121,6 +131,7 @@ public:
 private:
   struct Internals;
   std::unique_ptr<Internals> Caches;
+  bool KeepFilterDirections = false;
 };
 
 #endif

@@ -525,6 +525,9 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // Cast, then draw; an abandoned frame draws nothing.
   vtkConfocalRayCastEngine::RenderControl control;
   control.BandDone = [window](double) { return window->CheckAbortStatus() != 0; };
+  // While the camera moves, the Hanning fast path keeps the volume it filtered for the last
+  // direction (filtering it again for every frame's direction costs seconds).
+  internals.Engine.SetKeepFilterDirections(interactive && this->AutoAdjustSampleDistances);
   vtkNew<vtkTimerLog> cast;
   cast->StartTimer();
   const bool completed = internals.Engine.Render(volume, camera, s, scales,

@@ -45,10 +45,13 @@
  * Interaction: when the volume's allocated render time is below 1 s (VTK's interactor and
  * ParaView set it while the camera moves) and AutoAdjustSampleDistances is on, the image is
  * rendered at a lower resolution chosen from the last frames' cost per ray to meet the budget
- * (at most MaximumImageSampleDistance pixels per ray); when still, one ray per pixel
- * (ImageSampleDistance). Only the pixels the volume's box covers are cast. Caches (the block
- * grid, the fast Hanning volume of a direction) are kept across frames. A frame is abandoned
- * when the render window's CheckAbortStatus() says so (checked between bands of 16 rows).
+ * (at most MaximumImageSampleDistance pixels per ray), and the Hanning fast path keeps the
+ * volume it filtered for the last view direction instead of filtering it again for each new one
+ * (the preview's samples are filtered across a direction up to the camera's turn away from the
+ * ray's); when still, one ray per pixel (ImageSampleDistance), filtered along the view. Only the
+ * pixels the volume's box covers are cast. Caches (the block grid, the fast Hanning volume of a
+ * direction) are kept across frames. A frame is abandoned when the render window's
+ * CheckAbortStatus() says so (checked between bands of 16 rows).
  */
 #ifndef vtkConfocalVolumeMapper_h
 #define vtkConfocalVolumeMapper_h

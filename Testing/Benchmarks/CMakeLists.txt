@@ -53,3 +53,20 @@ add_test(NAME benchmark.memory.smoke
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/memory_peak.py"
     --render "$<TARGET_FILE:confocal-render>" --smoke)
 set_tests_properties(benchmark.memory.smoke PROPERTIES LABELS benchmark)
+
+# vtkConfocalVolumeMapper in a render window: frames per second while turning, still frames
+# against the filter (docs/benchmarks.md, "The volume mapper").
+add_executable(BenchmarkVolumeMapper BenchmarkVolumeMapper.cxx)
+target_link_libraries(BenchmarkVolumeMapper PRIVATE confocal_warnings ConfocalDVR::Filters
+  ConfocalDVR::Rendering ConfocalDVR::RenderingVolume VTK::CommonCore VTK::CommonDataModel
+  VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume)
+vtk_module_autoinit(TARGETS BenchmarkVolumeMapper MODULES VTK::RenderingOpenGL2)
+if (CONFOCAL_XVFB_RUN)
+  add_test(NAME benchmark.volume-mapper.smoke
+    COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24 -noreset"
+      "$<TARGET_FILE:BenchmarkVolumeMapper>" --smoke)
+else ()
+  add_test(NAME benchmark.volume-mapper.smoke COMMAND BenchmarkVolumeMapper --smoke)
+endif ()
+set_tests_properties(benchmark.volume-mapper.smoke PROPERTIES LABELS benchmark
+  SKIP_RETURN_CODE 77)
