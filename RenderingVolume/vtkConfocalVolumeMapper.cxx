@@ -451,7 +451,9 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const bool transfer = s.IsCompositing() && s.Opacity == cr::OpacityModel::TransferFunction;
     // (An RGB function set with SetColor; GetRGBTransferFunction would make a default one.)
     vtkColorTransferFunction* colour =
-      nc == 1 && property->GetColorChannels(0) == 3 ? property->GetRGBTransferFunction(0) : nullptr;
+      nc == 1 && this->UseColorTransferFunction && property->GetColorChannels(0) == 3
+      ? property->GetRGBTransferFunction(0)
+      : nullptr;
     if (transfer || colour)
     {
       vtkConfocalRayCastEngine::FillTransferTable(internals.Tables[c],
@@ -656,6 +658,7 @@ void vtkConfocalVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "IntermixIntersectingGeometry: " << this->IntermixIntersectingGeometry << "\n";
+  os << indent << "UseColorTransferFunction: " << this->UseColorTransferFunction << "\n";
   os << indent << "LastImageSize: " << this->LastImageSize[0] << " x " << this->LastImageSize[1]
      << "\n";
   os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";

@@ -207,6 +207,15 @@ public:
   ///@}
 
   ///@{
+  /// Whether a one-channel volume takes its colours from the property's RGB transfer function
+  /// (when one is set with vtkVolumeProperty::SetColor; default on). ParaView's representation
+  /// turns it off while no colour array is chosen (its lookup table then means nothing).
+  vtkSetMacro(UseColorTransferFunction, vtkTypeBool);
+  vtkGetMacro(UseColorTransferFunction, vtkTypeBool);
+  vtkBooleanMacro(UseColorTransferFunction, vtkTypeBool);
+  ///@}
+
+  ///@{
   /// Whether opaque geometry drawn before the volume stops the rays (default on).
   vtkSetMacro(IntermixIntersectingGeometry, vtkTypeBool);
   vtkGetMacro(IntermixIntersectingGeometry, vtkTypeBool);
@@ -253,6 +262,7 @@ protected:
   double MaximumImageSampleDistance = 8.0;
   vtkTypeBool AutoAdjustSampleDistances = 1;
   vtkTypeBool IntermixIntersectingGeometry = 1;
+  vtkTypeBool UseColorTransferFunction = 1;
 
   int LastImageSize[2] = { 0, 0 };
   double LastImageSampleDistance = 1.0;

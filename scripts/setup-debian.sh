@@ -33,8 +33,8 @@ packages=(cmake ninja-build g++ make pkg-config git
   libopenimageio-dev openimageio-tools
   libopencv-core-dev # OpenImageIO's CMake target names /usr/include/opencv4
   libgtest-dev libbenchmark-dev
-  xvfb xauth
-  python3 python3-numpy python3-tifffile python3-skimage
+  xvfb xauth imagemagick xdotool # screenshots of the real GUI (Testing/ParaView/test_gui.py)
+  python3 python3-numpy python3-tifffile python3-skimage python3-pil
   imagej
   clang-14 libclang-rt-14-dev) # libFuzzer and the sanitizers' runtime (scripts/fuzz.sh)
 if [ "$sdk" = paraview ]; then

@@ -37,6 +37,20 @@ else ()
   confocal_skip_paraview_test(paraview.representation)
 endif ()
 
+# The real ParaView GUI (its own Xvfb, Qt events replayed): Sources > Confocal Phantom, Apply,
+# "Confocal Volume" in the toolbar; the frame against the filter's picture.
+find_program(CONFOCAL_PARAVIEW NAMES paraview)
+find_program(CONFOCAL_XVFB NAMES Xvfb)
+find_program(CONFOCAL_IMPORT NAMES import PATHS /usr/bin NO_DEFAULT_PATH)
+if (CONFOCAL_PARAVIEW AND CONFOCAL_XVFB AND CONFOCAL_IMPORT)
+  add_test(NAME paraview.gui
+    COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_gui.py" "${CONFOCAL_PARAVIEW}"
+      "$<TARGET_FILE:ConfocalDVR>" "${CONFOCAL_TEST_TEMP_DIR}/paraview-gui")
+  set_tests_properties(paraview.gui PROPERTIES LABELS "paraview;xvfb" TIMEOUT 400)
+else ()
+  confocal_skip_paraview_test(paraview.gui)
+endif ()
+
 # cmake --install into a temporary prefix, then load the plugin from there (PV_PLUGIN_PATH,
 # path, PV_PLUGIN_CONFIG_FILE).
 add_test(NAME paraview.plugin.install

@@ -1,7 +1,10 @@
 #include "vtkConfocalVolumeRepresentation.h"
 
 #include "vtkConfocalVolumeMapper.h"
+#include "vtkDataObject.h"
+#include "vtkInformation.h"
 #include "vtkObjectFactory.h"
+#include "vtkPVLODVolume.h"
 
 vtkStandardNewMacro(vtkConfocalVolumeRepresentation);
 
@@ -11,6 +14,23 @@ vtkConfocalVolumeRepresentation::vtkConfocalVolumeRepresentation()
 }
 
 vtkConfocalVolumeRepresentation::~vtkConfocalVolumeRepresentation() = default;
+
+void vtkConfocalVolumeRepresentation::UpdateMapperParameters()
+{
+  this->Superclass::UpdateMapperParameters();
+  vtkInformation* info = this->GetInputArrayInformation(0);
+  const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+    ? info->Get(vtkDataObject::FIELD_NAME())
+    : nullptr;
+  const bool chosen = name && name[0];
+  this->GetConfocalMapper()->SetUseColorTransferFunction(chosen);
+  if (!chosen)
+  {
+    // (The superclass hid the volume: volume mappers of other kinds need an array.)
+    this->VolumeMapper->SetScalarModeToUsePointData();
+    this->Actor->SetVisibility(this->GetVisibility());
+  }
+}
 
 vtkConfocalVolumeMapper* vtkConfocalVolumeRepresentation::GetConfocalMapper()
 {

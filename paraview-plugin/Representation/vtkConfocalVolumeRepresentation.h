@@ -8,7 +8,9 @@
  * ordered compositing of the ranks' images under MPI) with the mapper swapped, as ParaView's
  * NVIDIA IndeX plugin does. The paper's settings are the Confocal* properties, passed to the
  * mapper (see vtkConfocalVolumeMapper for their meaning and ranges). ParaView's BlendMode does
- * not apply (ConfocalMode chooses the mode).
+ * not apply (ConfocalMode chooses the mode). Unlike ParaView's Volume, it draws the stack
+ * without a colour array chosen (ParaView chooses one only for its own volume types): the active
+ * point scalars, each channel in its colour; a chosen array is drawn through the colour map.
  */
 #ifndef vtkConfocalVolumeRepresentation_h
 #define vtkConfocalVolumeRepresentation_h
@@ -51,6 +53,9 @@ public:
 protected:
   vtkConfocalVolumeRepresentation();
   ~vtkConfocalVolumeRepresentation() override;
+
+  /// The superclass's, then the active point scalars when no colour array is chosen.
+  void UpdateMapperParameters() override;
 
 private:
   vtkConfocalVolumeRepresentation(const vtkConfocalVolumeRepresentation&) = delete;
