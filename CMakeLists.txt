@@ -21,6 +21,14 @@ option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(CONFOCAL_BUILD_TESTING "Build the tests and benchmarks" ON)
 option(CONFOCAL_WITH_PARAVIEW "Build the ParaView plugin when the ParaView SDK is found" ON)
 set(CONFOCAL_SANITIZE "" CACHE STRING "Sanitizers for our code, e.g. address,undefined")
+# Not with sanitizers: python3 cannot load an ASan-instrumented extension module.
+if (CONFOCAL_SANITIZE)
+  set(confocal_python_default OFF)
+else ()
+  set(confocal_python_default ON)
+endif ()
+option(CONFOCAL_WRAP_PYTHON "Build the Python package confocaldvr when VTK is wrapped for Python"
+  ${confocal_python_default})
 
 # VTK comes either with the ParaView SDK (VTK 9.2) or on its own (Debian's VTK 9.1).
 # Only VTK API of 9.1 is used, so both work; the plugin needs ParaView.
@@ -41,6 +49,7 @@ endif ()
 # Without the plugin (CONFOCAL_WITH_PARAVIEW off) the ParaView SDK's VTK still serves, if it is
 # the VTK installed: its CMake package lives under ParaView's.
 find_package(VTK 9.1 REQUIRED COMPONENTS ${confocal_vtk_components}
+  OPTIONAL_COMPONENTS Python WrappingPythonCore
   HINTS "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/paraview-5.11/vtk")
 message(STATUS "ConfocalDVR: VTK ${VTK_VERSION}")
 find_package(OpenImageIO REQUIRED)
@@ -59,13 +68,22 @@ if (CONFOCAL_SANITIZE)
   add_link_options(-fsanitize=${CONFOCAL_SANITIZE})
 endif ()
 
-# The five VTK modules: Common (shared by the others), IO, Filters, Rendering (the CPU ray
-# caster, no OpenGL) and RenderingVolume (the ray caster as a volume mapper in render windows).
-# With ParaView, also the plugin's representation module (ParaView's RemotingViews), built here
-# since a plugin cannot build modules into a package that already has some.
-set(confocal_module_dirs Common IO Filters Rendering RenderingVolume)
-set(confocal_requested_modules ConfocalDVR::Common ConfocalDVR::IO ConfocalDVR::Filters
-  ConfocalDVR::Rendering ConfocalDVR::RenderingVolume)
+# The VTK modules, a folder each with its vtk.module (module ConfocalDVR::<folder>): Common
+# (shared by the others), IO, Filters, Rendering (the CPU ray caster, no OpenGL) and
+# RenderingVolume (the ray caster as a volume mapper in render windows). A new module is one
+# more name here; the Python package wraps each of them (Wrapping/Python). With ParaView, also
+# the plugin's representation module (ParaView's RemotingViews, not wrapped for Python), built
+# here since a plugin cannot build modules into a package that already has some.
+set(confocal_module_folders
+  Common
+  IO
+  Filters
+  Rendering
+  RenderingVolume)
+list(TRANSFORM confocal_module_folders PREPEND "ConfocalDVR::"
+  OUTPUT_VARIABLE confocal_library_modules)
+set(confocal_module_dirs ${confocal_module_folders})
+set(confocal_requested_modules ${confocal_library_modules})
 if (ParaView_FOUND)
   list(APPEND confocal_module_dirs paraview-plugin/Representation)
   list(APPEND confocal_requested_modules ConfocalDVR::ParaViewRepresentation)
@@ -95,6 +113,16 @@ write_basic_package_version_file("${confocal_package_dir}/ConfocalDVRConfigVersi
 install(FILES "${confocal_package_dir}/ConfocalDVRConfig.cmake"
   "${confocal_package_dir}/ConfocalDVRConfigVersion.cmake"
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/ConfocalDVR")
+
+# The Python package (Wrapping/Python), when VTK itself is wrapped for Python.
+if (CONFOCAL_WRAP_PYTHON AND VTK_WRAP_PYTHON AND TARGET VTK::WrappingPythonCore)
+  add_subdirectory(Wrapping/Python)
+  set(CONFOCAL_PYTHON_PACKAGE_DIR "${CMAKE_BINARY_DIR}/${confocal_python_destination}")
+else ()
+  message(STATUS "ConfocalDVR: no Python package (CONFOCAL_WRAP_PYTHON off, or VTK not wrapped"
+    " for Python)")
+  set(CONFOCAL_PYTHON_PACKAGE_DIR "")
+endif ()
 
 add_subdirectory(Examples)
 

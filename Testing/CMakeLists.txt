@@ -45,12 +45,18 @@ function (confocal_add_gtest name)
     PROPERTIES ${properties})
 endfunction ()
 
-# confocal_skip_paraview_test(<name>): a pvbatch test in a build without the plugin. CTest lists
-# it as "Not Run (Disabled)" instead of leaving it out silently.
+# confocal_skip_test(<name> <labels> <what it needs>): a test this build cannot run (a tool or
+# a part of the build not found). CTest lists it as "Not Run (Disabled)" instead of leaving it
+# out silently.
+function (confocal_skip_test name labels needs)
+  add_test(NAME ${name} COMMAND "${CMAKE_COMMAND}" -E echo "${name} needs ${needs}")
+  set_tests_properties(${name} PROPERTIES DISABLED TRUE LABELS "${labels}")
+endfunction ()
+
+# confocal_skip_paraview_test(<name>): a pvbatch test in a build without the plugin.
 function (confocal_skip_paraview_test name)
-  add_test(NAME ${name} COMMAND "${CMAKE_COMMAND}" -E echo
-    "${name} needs the ParaView plugin (ParaView 5.11 SDK not found or CONFOCAL_WITH_PARAVIEW off)")
-  set_tests_properties(${name} PROPERTIES DISABLED TRUE LABELS paraview)
+  confocal_skip_test(${name} paraview
+    "the ParaView plugin (ParaView 5.11 SDK not found or CONFOCAL_WITH_PARAVIEW off)")
 endfunction ()
 
 add_subdirectory(IO)
@@ -61,6 +67,7 @@ add_subdirectory(Examples)
 add_subdirectory(Benchmarks)
 add_subdirectory(Fuzz)
 add_subdirectory(Hardening)
+add_subdirectory(Python)
 if (ParaView_FOUND)
   add_subdirectory(ParaView)
 else ()
@@ -69,4 +76,6 @@ else ()
   confocal_skip_paraview_test(paraview.plugin.screenshot)
   confocal_skip_paraview_test(paraview.plugin.install)
   confocal_skip_paraview_test(paraview.compare.script)
+  confocal_skip_paraview_test(paraview.python.embedded)
+  confocal_skip_paraview_test(paraview.python.path)
 endif ()

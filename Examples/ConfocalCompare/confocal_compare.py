@@ -10,7 +10,7 @@ contouring of image data: the vertices of Marching Cubes) at Otsu's iso-value, o
 Laplacian smoothing (ParaView's Smooth; ParaView 5.11 has no windowed-sinc filter), shown in a
 render view with one directional scene light instead of the light kit (Gouraud shading: ParaView
 has no Phong interpolation); the renderer ConfocalVolumeRendering with that view's camera
-(confocaldvr.set_camera_from_view) and the same light; ConfocalIntensityProjection AIP and MIP
+(confocaldvr.paraview.set_camera_from_view) and the same light; ConfocalIntensityProjection AIP and MIP
 through ConfocalPseudocolor. A 2 x 2 layout with a label in each view is saved with
 SaveScreenshot, and a JSON table of times, sizes and, on the phantom, the DVR's PSNR against the
 clean volume's rendering and (sphere and cube presets) the surface's distance to the true
@@ -87,7 +87,7 @@ def main():
     width, height = (int(n) for n in args.size.split("x"))
     if args.plugin:
         LoadPlugin(args.plugin, remote=False, ns=globals())
-    import confocaldvr  # embedded in the plugin
+    import confocaldvr.paraview  # embedded in the plugin
 
     times = {}
     clock = time.perf_counter()
@@ -183,13 +183,13 @@ def main():
                                   BackgroundIntensity=0.2, Shade=1, Lights=light_values + [0],
                                   NeighbourhoodSize=args.neighbourhood,
                                   ActivityRadius=args.radius)
-    confocaldvr.set_camera_from_view(dvr, surface_view)
+    confocaldvr.paraview.set_camera_from_view(dvr, surface_view)
     clock = time.perf_counter()
     dvr.UpdatePipeline()
     times["dvr"] = time.perf_counter() - clock
     visible = [1 if c == args.channel else 0 for c in range(volume.GetPointData()
                                                              .GetScalars().GetNumberOfComponents())]
-    confocaldvr.show_image(ConfocalPseudocolor(Input=dvr, ChannelVisibility=visible), views[1],
+    confocaldvr.paraview.show_image(ConfocalPseudocolor(Input=dvr, ChannelVisibility=visible), views[1],
                            fit=(width, height))
     projections = {}
     for name, mode, view in (("aip", 3, views[2]), ("mip", 1, views[3])):
@@ -197,7 +197,7 @@ def main():
         projection = ConfocalIntensityProjection(Input=source, Mode=mode, Axis=2)
         projection.UpdatePipeline()
         projections[name] = time.perf_counter() - clock
-        confocaldvr.show_image(ConfocalPseudocolor(Input=projection), view, fit=(width, height))
+        confocaldvr.paraview.show_image(ConfocalPseudocolor(Input=projection), view, fit=(width, height))
     label(surface_view, f"Surface: Contour, iso {iso:.1f}\n{information.GetNumberOfCells()} "
                         f"triangles")
     label(views[1], "Volume: BtF, t 0.85\nI0 0.2, Phong" +
@@ -215,8 +215,8 @@ def main():
                      "Shade", "Lights", "AutomaticCamera", "Position", "FocalPoint", "ViewUp",
                      "ViewAngle", "OutputSize"):
             setattr(reference, name, getattr(dvr, name))
-        ours = confocaldvr.fetch_image(dvr)[..., args.channel].astype(np.float64)
-        theirs = confocaldvr.fetch_image(reference)[..., args.channel].astype(np.float64)
+        ours = confocaldvr.paraview.fetch_image(dvr)[..., args.channel].astype(np.float64)
+        theirs = confocaldvr.paraview.fetch_image(reference)[..., args.channel].astype(np.float64)
         mse = float(np.mean((ours - theirs) ** 2))
         truth["dvr_psnr_db"] = 10 * math.log10(theirs.max() ** 2 / mse) if mse > 0 else None
         if args.phantom in ("sphere", "cube"):

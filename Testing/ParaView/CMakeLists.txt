@@ -43,3 +43,23 @@ if (CONFOCAL_XVFB_RUN)
 else ()
   confocal_skip_paraview_test(paraview.compare.script)
 endif ()
+
+# The package confocaldvr beside the plugin: embedded in the plugin (no PYTHONPATH; it finds the
+# wrapped modules beside the plugin) and from PYTHONPATH (the build's package comes first).
+foreach (origin IN ITEMS embedded path)
+  set(test paraview.python.${origin})
+  if (CONFOCAL_PYTHON_PACKAGE_DIR)
+    add_test(NAME ${test}
+      COMMAND "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPythonPackage.py"
+        "$<TARGET_FILE:ConfocalDVR>" ${origin} "${CONFOCAL_PYTHON_PACKAGE_DIR}/confocaldvr")
+    if (origin STREQUAL "path")
+      set(pythonpath "${CONFOCAL_PYTHON_PACKAGE_DIR}")
+    else ()
+      set(pythonpath "")
+    endif ()
+    set_tests_properties(${test} PROPERTIES LABELS "paraview;python"
+      ENVIRONMENT "PYTHONPATH=${pythonpath}")
+  else ()
+    confocal_skip_test(${test} "paraview;python" "the Python package (CONFOCAL_WRAP_PYTHON off)")
+  endif ()
+endforeach ()

@@ -23,7 +23,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 plugin, confocal_render, temp = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(temp, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
-import confocaldvr  # noqa: E402 (embedded in the plugin: importable once it is loaded)
+import confocaldvr.paraview  # noqa: E402 (embedded in the plugin: importable once it is loaded)
 
 failures = []
 passed = 0
@@ -82,7 +82,7 @@ dvr = ConfocalVolumeRendering(
 def render(array="Intensity", **properties):
     for name, value in properties.items():
         setattr(dvr, name, value)
-    return confocaldvr.fetch_image(dvr, array)
+    return confocaldvr.paraview.fetch_image(dvr, array)
 
 
 close("MIP = column maximum", render(Mode=1), v.max(axis=0), 1e-6)
@@ -176,13 +176,13 @@ shaded = ConfocalVolumeRendering(
     Threshold=51 / 255, Transparency=0.8, BackgroundIntensity=0.1, Shade=1,
     Lights=[1, 1, 2, 0.8, 0, -1, 0, 1, 0.4, 0], AmbientLightIntensity=0.3, Ambient=0.25,
     Diffuse=0.5, Specular=0.3, SpecularPower=8, Traversal=1)
-ours = confocaldvr.fetch_image(shaded)[::-1, :, 0]  # top row first, as in the file
+ours = confocaldvr.paraview.fetch_image(shaded)[::-1, :, 0]  # top row first, as in the file
 theirs = tifffile.imread(reference)
 close("shaded central-projection BtF = confocal-render --float", ours, theirs, 1e-6)
 check("the shaded image is not empty", float(theirs.max()) > 0.1, theirs.max())
 shaded.TwoSidedLighting = 0
 check("TwoSidedLighting changes the shaded image",
-      np.abs(confocaldvr.fetch_image(shaded)[::-1, :, 0] - theirs).max() > 1e-3)
+      np.abs(confocaldvr.paraview.fetch_image(shaded)[::-1, :, 0] - theirs).max() > 1e-3)
 
 # The Hanning filter (eq. 14-16) by brute force: every voxel the weighted mean of the
 # (2n+1)^3 voxels around it, weight 1/2 (1 + cos(pi d / r)) of the distance d from the line

@@ -1,11 +1,11 @@
 """pvbatch test (under xvfb-run) of the rendered image in ParaView's own render views.
 
 1. The renderer's output, windowed by the pseudocolour filter and shown with
-   confocaldvr.show_image, saved with SaveScreenshot, equals the PNG that confocal-render writes
+   confocaldvr.paraview.show_image, saved with SaveScreenshot, equals the PNG that confocal-render writes
    for the same phantom, camera and parameters. This compares pixels on the screen, not arrays:
    it checks the display path a ParaView user sees (Slice representation, no colour mapping, no
    anti-aliasing, one screen pixel per image pixel) as well as the renderer's properties.
-2. confocaldvr.set_camera_from_view: a render view's camera, moved as a user would, is copied to
+2. confocaldvr.paraview.set_camera_from_view: a render view's camera, moved as a user would, is copied to
    the renderer; a single bright voxel then lands in the image where VTK's own renderer projects
    it (vtkRenderer.WorldToDisplay of the view), and the image equals confocal-render's for the
    same camera.
@@ -24,7 +24,7 @@ from PIL import Image
 plugin, confocal_render, temp = sys.argv[1], sys.argv[2], sys.argv[3]
 os.makedirs(temp, exist_ok=True)
 LoadPlugin(plugin, remote=False, ns=globals())
-import confocaldvr  # noqa: E402 (embedded in the plugin)
+import confocaldvr.paraview  # noqa: E402 (embedded in the plugin)
 
 failures = []
 passed = 0
@@ -58,7 +58,7 @@ dvr = ConfocalVolumeRendering(
     Threshold=600 / 4095, Transparency=0.85, BackgroundIntensity=0.2, Shade=1,
     Lights=[-1, -2, 3, 1, 0])
 picture = ConfocalPseudocolor(Input=dvr)
-view = confocaldvr.show_image(picture)
+view = confocaldvr.paraview.show_image(picture)
 screenshot = os.path.join(temp, "screenshot_paraview.png")
 SaveScreenshot(screenshot, view)
 ours, theirs = png(screenshot), png(reference)
@@ -97,10 +97,10 @@ camera.Dolly(1.3)
 camera.SetViewAngle(25)
 Render(view3d)
 mip = ConfocalVolumeRendering(Input=reader, Mode=1)
-confocaldvr.set_camera_from_view(mip, view3d)
+confocaldvr.paraview.set_camera_from_view(mip, view3d)
 check("set_camera_from_view: AutomaticCamera off, OutputSize = view size",
       mip.AutomaticCamera == 0 and list(mip.OutputSize) == [96, 80], list(mip.OutputSize))
-image = confocaldvr.fetch_image(mip)[..., 0]
+image = confocaldvr.paraview.fetch_image(mip)[..., 0]
 # The voxel's footprint (the pixels whose rays visit it: value 1), row 0 at the bottom.
 rows, columns = np.nonzero(image > 0.5)
 check("the bright voxel is in the image", rows.size > 0, image.max())
@@ -139,7 +139,7 @@ check("the ConfocalCameraFromView macro", selected.AutomaticCamera == 0 and
 # The reverse: the view follows the renderer (AutomaticCamera off).
 view3d.CameraPosition = [0, 0, 100]
 view3d.CameraViewAngle = 30
-confocaldvr.set_view_from_renderer(view3d, mip)
+confocaldvr.paraview.set_view_from_renderer(view3d, mip)
 check("set_view_from_renderer", np.allclose(view3d.CameraPosition, position) and
       np.allclose(view3d.CameraFocalPoint, focal) and abs(view3d.CameraViewAngle - 25) < 1e-12)
 

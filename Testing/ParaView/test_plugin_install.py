@@ -12,8 +12,10 @@ against the prefix, as an application would, and every installed header (the pub
 no kernel header is installed) is compiled in one file.
 
 Each run renders the sphere phantom (MIP along z: 1 inside the disc of radius 24 voxels, 0
-outside), imports the embedded confocaldvr module, and checks in /proc/self/maps that every
-ConfocalDVR library it mapped comes from the prefix (the plugin's RUNPATH), none from the build.
+outside), imports the package confocaldvr embedded in the plugin, which finds the installed
+wrapped modules beside the installed plugin, and checks in /proc/self/maps that every
+ConfocalDVR library it mapped (the modules, the plugin, the wrapped modules) comes from the
+prefix (RUNPATHs), none from the build.
 
 Run by CTest as: python3 test_plugin_install.py CMAKE PVBATCH BUILD_DIR TEMP_DIR
 """
@@ -56,12 +58,16 @@ SCRIPT = textwrap.dedent('''
     i = np.arange(64) - 31.5
     disc = (i[:, None] ** 2 + i[None, :] ** 2) <= 24 ** 2
     assert np.array_equal(image, disc.astype(np.float32)), "MIP of the sphere"
-    # The four modules and the plugin, all from the installed prefix.
+    # The embedded package found the installed wrapped modules beside the installed plugin.
+    from confocaldvr import vtkConfocalRayCastFilter
+    from confocaldvr._wrapped import MODULES
+    assert [p.startswith(prefix) for p in confocaldvr.__path__] == [True], confocaldvr.__path__
+    # The modules, the plugin and the wrapped modules, all from the installed prefix.
     libraries = sorted({line.split()[-1] for line in open("/proc/self/maps")
                         if "ConfocalDVR" in line.split()[-1]})
     print("LIBRARIES", *libraries)
     outside = [name for name in libraries if not name.startswith(prefix)]
-    assert len(libraries) == 5 and not outside, f"libraries from elsewhere: {outside}"
+    assert len(libraries) == 1 + 2 * len(MODULES) and not outside, f"from elsewhere: {outside}"
     print("INSTALLED PLUGIN OK")
 ''')
 

@@ -5,10 +5,10 @@
 # Pipeline Browser, click into the 3D view and run the macro from the Macros menu.
 from paraview.simple import GetActiveSource, GetActiveView, RenderAllViews
 
-import confocaldvr  # embedded in the ConfocalDVR plugin
+import confocaldvr.paraview  # embedded in the ConfocalDVR plugin
 
 renderer = GetActiveSource()
 if renderer is None or renderer.GetXMLName() != "ConfocalVolumeRendering":
     raise RuntimeError("Select a Confocal Volume Rendering filter in the Pipeline Browser first")
-confocaldvr.set_camera_from_view(renderer, GetActiveView())
+confocaldvr.paraview.set_camera_from_view(renderer, GetActiveView())
 RenderAllViews()

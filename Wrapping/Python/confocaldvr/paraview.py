@@ -1,21 +1,24 @@
 """ConfocalDVR helpers for paraview.simple (pvpython, pvbatch, the Python shell of ParaView).
 
-The module is embedded in the ConfocalDVR plugin: after the plugin is loaded, ``import
-confocaldvr`` works in the same interpreter, wherever the plugin was installed.
+The submodule ``confocaldvr.paraview`` of the package ``confocaldvr``; the ConfocalDVR plugin
+embeds both, so after the plugin is loaded ``import confocaldvr.paraview`` works in the same
+interpreter wherever the plugin was installed (the build tree's package, when it is on
+PYTHONPATH, is the same code). ``confocaldvr.set_camera_from_view`` and the other names below
+still work through the package, as before they moved here.
 
 The renderer (``ConfocalVolumeRendering``) has its own camera: it runs in the data server and
 renders an image, so it does not follow the camera of a render view. These functions copy
 cameras between the two and show the rendered image pixel for pixel::
 
     from paraview.simple import *
-    import confocaldvr
+    from confocaldvr.paraview import set_camera_from_view, show_image
     stack = ConfocalPhantom()
     view = GetActiveViewOrCreate('RenderView')
     Show(stack, view)                        # e.g. as an Outline or Volume, to aim the camera
     dvr = ConfocalVolumeRendering(Input=stack)
-    confocaldvr.set_camera_from_view(dvr, view)   # the renderer now looks as the view does
-    picture = ConfocalPseudocolor(Input=dvr)      # windowed RGB, as confocal-render's pictures
-    image_view = confocaldvr.show_image(picture)  # in a render view of its own, pixel for pixel
+    set_camera_from_view(dvr, view)          # the renderer now looks as the view does
+    picture = ConfocalPseudocolor(Input=dvr) # windowed RGB, as confocal-render's pictures
+    image_view = show_image(picture)         # in a render view of its own, pixel for pixel
     SaveScreenshot('dvr.png', image_view)
 """
 
