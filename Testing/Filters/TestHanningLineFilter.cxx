@@ -229,7 +229,8 @@ TEST(HanningKernel, SeparableOnlyAlongTheLine)
 
 // The direction error bound holds: for lines p turned from u by up to the angle, and values
 // chosen to make F_u - F_p as large as possible (1 where u weighs more, 0 elsewhere, and the
-// reverse), |F_u - F_p| stays below the bound; and the bound is not vacuous for small angles.
+// reverse), |F_u - F_p| stays below the bound; and the bound is tight: for p turned by the whole
+// angle, the worst of those errors is at least 1/8 of it.
 TEST(HanningKernel, DirectionErrorBoundHolds)
 {
   std::mt19937 random(23);
@@ -270,6 +271,7 @@ TEST(HanningKernel, DirectionErrorBoundHolds)
       p[r] = std::cos(turn) * a[r] + std::sin(turn) * axis[r] / std::sqrt(ln);
     }
     confocal::filters::HanningWindow(n, radius, p, m, wp.data());
+    double worst = 0.0;
     for (const double sign : { 1.0, -1.0 })
     {
       double su = 0.0, sp = 0.0, fu = 0.0, fp = 0.0;
@@ -281,7 +283,15 @@ TEST(HanningKernel, DirectionErrorBoundHolds)
         fu += wu[o] * f;
         fp += wp[o] * f;
       }
-      EXPECT_LE(std::abs(fu / su - fp / sp), bound + 1e-12) << "trial " << trial;
+      const double error = std::abs(fu / su - fp / sp);
+      EXPECT_LE(error, bound + 1e-12) << "trial " << trial;
+      worst = std::max(worst, error);
+    }
+    // Tight: turned by the whole angle, the worst data come within a factor 8 of the bound
+    // (measured: bound / error 2.1 to 6.4 over these trials).
+    if (turn == angle)
+    {
+      EXPECT_LE(bound, 8.0 * worst) << "trial " << trial << ": the bound is loose";
     }
   }
 }

@@ -72,10 +72,13 @@ struct Image
     return this->Rgba[static_cast<std::size_t>(4 * (j * this->Width + i) + 3)];
   }
   float D(int i, int j) const { return this->Depth[static_cast<std::size_t>(j * this->Width + i)]; }
+  /// Two renderings are equal when both succeeded with the same size and arrays: a failed
+  /// rendering equals nothing, not even another failure.
   bool operator==(const Image& o) const
   {
-    return this->Ok == o.Ok && this->Intensity == o.Intensity && this->Rgba == o.Rgba &&
-      this->Depth == o.Depth;
+    return this->Ok && o.Ok && !this->Intensity.empty() && this->Width == o.Width &&
+      this->Height == o.Height && this->Channels == o.Channels && this->Intensity == o.Intensity &&
+      this->Rgba == o.Rgba && this->Depth == o.Depth;
   }
 };
 
@@ -153,8 +156,14 @@ private:
   vtkSmartPointer<vtkCallbackCommand> Command = vtkSmartPointer<vtkCallbackCommand>::New();
 };
 
+/// True if `v` has values and all of them are finite: an empty array (a failed rendering, a
+/// missing array) is not "all finite".
 inline bool AllFinite(const std::vector<float>& v)
 {
+  if (v.empty())
+  {
+    return false;
+  }
   for (float x : v)
   {
     if (!std::isfinite(x))

@@ -738,6 +738,9 @@ TEST(ConfocalRayCastRobustness, CameraObjectsAndModificationTimes)
   camera->SetViewAngle(filter->GetViewAngle());
   filter->SetCamera(camera);
   const Image withCamera = Render(filter, volume);
+  ASSERT_TRUE(plain.Ok && withCamera.Ok);
+  ASSERT_FALSE(plain.Intensity.empty());
+  EXPECT_GT(*std::max_element(plain.Intensity.begin(), plain.Intensity.end()), 0.1f);
   EXPECT_TRUE(plain == withCamera);
   filter->Update();
   const vtkMTimeType before = filter->GetOutput()->GetMTime();

@@ -517,8 +517,20 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
         const double bound = filter->GetFastErrorBound();
         EXPECT_LT(bound, 1.0);
         approximated += bound > 0.0;
-        EXPECT_LE(MaxAbsDifference(fast.Intensity, exact.Intensity), bound + 1e-5)
+        const double error = MaxAbsDifference(fast.Intensity, exact.Intensity);
+        EXPECT_LE(error, bound + 1e-5)
           << "distance " << distance << " mode " << mode << " traversal " << traversal;
+        // The bound is a worst case over all data in [0, 1] (HanningDirectionErrorBound, tight
+        // within 8x on the worst data: HanningKernel.DirectionErrorBoundHolds). On these noisy
+        // cells the error is far below it (measured: bound / error 80-120 for MIP, 110-840 for
+        // AIP): the test holds it to 1500x, so that a bound grown vacuous, or an approximation
+        // that no longer errs at all, fails.
+        if (bound > 0.0)
+        {
+          EXPECT_GT(error, 0.0) << "approximated bricks, yet the exact image";
+          EXPECT_LE(bound, 1500.0 * error)
+            << "distance " << distance << " mode " << mode << " traversal " << traversal;
+        }
         if (distance == 0.0)
         {
           EXPECT_TRUE(fast == exact);
@@ -573,12 +585,14 @@ TEST(ConfocalRayCastHanning, ZeroRadiusIsUnfiltered)
     Camera(filter, volume, 0.4, -0.3, 1.0, config.Traversal != 1);
     Apply(filter, config);
     const Image plain = Render(filter, volume);
+    ASSERT_TRUE(plain.Ok);
     filter->SetNeighbourhoodSize(3);
     filter->SetActivityRadius(0.0);
     for (const int method : { 0, 1 })
     {
       filter->SetFilterMethod(method);
       const Image filtered = Render(filter, volume);
+      ASSERT_TRUE(filtered.Ok);
       EXPECT_TRUE(AllFinite(filtered.Intensity) && AllFinite(filtered.Rgba));
       EXPECT_TRUE(filtered == plain);
     }
