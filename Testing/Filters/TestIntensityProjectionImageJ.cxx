@@ -1,5 +1,6 @@
 // vtkIntensityProjectionFilter against ImageJ 1.53t's Z Project (max, average, sum) on the same
-// TIFF, run headless under xvfb-run.
+// TIFF, run headless under xvfb-run (the tools found by Testing/CMakeLists.txt; the test is Not
+// Run without them).
 #include "vtkIntensityProjectionFilter.h"
 
 #include "ProjectionTestVolumes.h"
@@ -73,9 +74,9 @@ TEST(IntensityProjection, AgreesWithImageJZProject)
   {
     std::remove((dir + "/zproject_" + p[1] + ".txt").c_str());
   }
-  const std::string command =
-    "xvfb-run -a java -Djava.awt.headless=false -jar /usr/share/java/ij.jar -batch " + macro +
-    " > " + dir + "/zproject_imagej.log 2>&1";
+  const std::string command = std::string(CONFOCAL_XVFB_RUN) + " -a " + CONFOCAL_JAVA +
+    " -Djava.awt.headless=false -jar " + CONFOCAL_IMAGEJ_JAR + " -batch " + macro + " > " + dir +
+    "/zproject_imagej.log 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
 
   const int modes[3] = { vtkIntensityProjectionFilter::MAXIMUM,
