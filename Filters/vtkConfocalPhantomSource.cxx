@@ -27,6 +27,17 @@ struct vtkConfocalPhantomSource::vtkInternals
   vtkMTimeType ModelTime = 0;
 };
 
+// The VTK enums are the kernel's, value for value (Scene and CellArrangement are cast).
+using PhantomKernelParameters = confocal::filters::PhantomParameters;
+static_assert(vtkConfocalPhantomSource::CELLS == static_cast<int>(PhantomKernelParameters::Cells) &&
+    vtkConfocalPhantomSource::SPHERE == static_cast<int>(PhantomKernelParameters::Sphere) &&
+    vtkConfocalPhantomSource::CUBE == static_cast<int>(PhantomKernelParameters::Cube),
+  "vtkConfocalPhantomSource::SceneKind and PhantomParameters::SceneKind differ");
+static_assert(
+  vtkConfocalPhantomSource::RANDOM == static_cast<int>(PhantomKernelParameters::Random) &&
+    vtkConfocalPhantomSource::PAIR == static_cast<int>(PhantomKernelParameters::Pair),
+  "vtkConfocalPhantomSource::ArrangementKind and PhantomParameters::ArrangementKind differ");
+
 namespace
 {
 int ToVTKType(confocal::filters::PhantomParameters::SampleKind kind)

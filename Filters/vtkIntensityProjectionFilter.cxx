@@ -89,6 +89,9 @@ vtkIntensityProjectionFilter::vtkIntensityProjectionFilter()
 {
   this->SlabRange[0] = VTK_INT_MIN;
   this->SlabRange[1] = VTK_INT_MAX;
+  // The array to project: the active point scalars unless SetInputArrayToProcess chooses.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
 const char* vtkIntensityProjectionFilter::GetModeAsString(int mode)
@@ -121,6 +124,11 @@ int vtkIntensityProjectionFilter::RequestInformation(
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
 
+  if (!inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    vtkErrorMacro("the input has no extent (did the algorithm before this one fail?)");
+    return 0;
+  }
   int extent[6];
   double origin[3];
   double spacing[3];
@@ -144,8 +152,7 @@ int vtkIntensityProjectionFilter::RequestInformation(
 
   int inputType = VTK_DOUBLE;
   int components = 1;
-  if (vtkInformation* scalarInfo = vtkDataObject::GetActiveFieldInformation(
-        inInfo, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS))
+  if (vtkInformation* scalarInfo = this->GetInputArrayFieldInformation(0, inputVector))
   {
     inputType = scalarInfo->Get(vtkDataObject::FIELD_ARRAY_TYPE());
     if (scalarInfo->Has(vtkDataObject::FIELD_NUMBER_OF_COMPONENTS()))
@@ -186,10 +193,11 @@ int vtkIntensityProjectionFilter::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
 
-  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  vtkDataArray* scalars = input ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
   if (!scalars)
   {
-    vtkErrorMacro("the input has no point scalars to project");
+    vtkErrorMacro("the input has no point array to project (the active point scalars, or the "
+                  "array chosen with SetInputArrayToProcess)");
     return 0;
   }
   if (!scalars->HasStandardMemoryLayout())

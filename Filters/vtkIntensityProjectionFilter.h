@@ -2,7 +2,8 @@
  * @class vtkIntensityProjectionFilter
  * @brief FIP, MIP, SIP or AIP of a confocal stack along x, y or z (the paper's Fig. 6).
  *
- * Each output pixel reduces one column of voxels over a slab of the input:
+ * Each output pixel reduces one column of voxels of the array to process (by default the active
+ * point scalars; another point array with SetInputArrayToProcess) over a slab of the input:
  * - First (FIP): the first value strictly above Threshold met walking the column from the
  *   slab's low end (or its high end with FromHighEnd), 0 where there is none; with Threshold
  *   0 this is the paper's "first non-zero intensity";

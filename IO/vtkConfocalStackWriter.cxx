@@ -5,6 +5,7 @@
 #include "vtkConfocalStackMetadata.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -48,6 +49,9 @@ vtkConfocalStackWriter::vtkConfocalStackWriter()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(0);
+  // The array to write: the active point scalars unless SetInputArrayToProcess chooses.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
 }
 
 vtkConfocalStackWriter::~vtkConfocalStackWriter()
@@ -101,10 +105,12 @@ int vtkConfocalStackWriter::RequestData(
     return fail("no file name to write to (SetFileName)", vtkErrorCode::NoFileNameError);
   }
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
-  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  vtkDataArray* scalars = input ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
   if (!scalars || input->GetNumberOfPoints() < 1)
   {
-    return fail("the input has no point scalars to write", vtkErrorCode::UnknownError);
+    return fail("the input has no point array to write (the active point scalars, or the array "
+                "chosen with SetInputArrayToProcess)",
+      vtkErrorCode::UnknownError);
   }
   const int type = scalars->GetDataType();
   if (!TypeWords(type))

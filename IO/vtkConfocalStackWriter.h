@@ -4,7 +4,9 @@
  * ImageJ hyperstack TIFF that ImageJ and vtkConfocalStackReader open with the same voxel size
  * and channels.
  *
- * The file has one grey page per (channel, slice) in ImageJ's XYCZT order (channel fastest),
+ * It writes the array to process (by default the active point scalars, "Intensity" in that
+ * layout; another point array with SetInputArrayToProcess). The file has one grey page per
+ * (channel, slice) in ImageJ's XYCZT order (channel fastest),
  * each of the input's scalar type (uint8, uint16 or float32; other types are an error),
  * uncompressed, little-endian. The first page's ImageDescription is ImageJ's:
  *

@@ -3,6 +3,7 @@
 #include "confocalPseudocolor.h"
 
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -14,6 +15,13 @@
 #include <algorithm>
 
 vtkStandardNewMacro(vtkConfocalPseudocolorFilter);
+
+vtkConfocalPseudocolorFilter::vtkConfocalPseudocolorFilter()
+{
+  // The array to colour: the active point scalars unless SetInputArrayToProcess chooses.
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
 
 vtkConfocalPseudocolorFilter::ChannelStyle& vtkConfocalPseudocolorFilter::Style(int channel)
 {
@@ -106,10 +114,11 @@ int vtkConfocalPseudocolorFilter::RequestData(
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
-  vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+  vtkDataArray* scalars = input ? this->GetInputArrayToProcess(0, inputVector) : nullptr;
   if (!scalars)
   {
-    vtkErrorMacro("the input has no point scalars to colour");
+    vtkErrorMacro("the input has no point array to colour (the active point scalars, or the "
+                  "array chosen with SetInputArrayToProcess)");
     return 0;
   }
   const int channels = scalars->GetNumberOfComponents();

@@ -68,7 +68,7 @@ public:
   std::array<double, 2> GetUsedWindow(int channel) const;
 
 protected:
-  vtkConfocalPseudocolorFilter() = default;
+  vtkConfocalPseudocolorFilter();
   ~vtkConfocalPseudocolorFilter() override = default;
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;

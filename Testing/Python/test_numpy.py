@@ -15,7 +15,9 @@ from vtkmodules.vtkCommonCore import vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import confocaldvr
-from confocaldvr import vtkConfocalStackReader, vtkConfocalStackWriter, vtkIntensityProjectionFilter
+from confocaldvr import (vtkConfocalPseudocolorFilter, vtkConfocalRayCastFilter,
+                         vtkConfocalStackReader, vtkConfocalStackWriter, vtkHanningLineFilter,
+                         vtkIntensityProjectionFilter)
 
 TEMP = sys.argv[1]
 os.makedirs(TEMP, exist_ok=True)
@@ -100,6 +102,50 @@ stack = confocaldvr.update(reader)
 check("reader: the same voxels", np.array_equal(to_numpy(stack), voxels))
 check("reader: the same spacing", np.allclose(stack.GetSpacing(), spacing, rtol=1e-6),
       f"{stack.GetSpacing()}")
+
+# One rule for the array every algorithm works on: the active point scalars by default,
+# another point array with SetInputArrayToProcess. Oracle: the same algorithm on a copy of the
+# image where that array is the active scalars.
+other = numpy_to_vtk((4095 - voxels).reshape(-1, channels), deep=True)
+other.SetName("Other")
+image.GetPointData().AddArray(other)
+swapped = vtkImageData()
+swapped.DeepCopy(image)
+swapped.GetPointData().SetActiveScalars("Other")
+
+
+def outputs(make, configure, source):
+    algorithm = make()
+    configure(algorithm)
+    algorithm.SetInputData(source)
+    if isinstance(algorithm, vtkConfocalStackWriter):
+        algorithm.SetFileName(os.path.join(TEMP, f"select-{id(source)}.tif"))
+        algorithm.Write()
+        with open(algorithm.GetFileName(), "rb") as f:
+            return f.read()
+    data = confocaldvr.update(algorithm).GetPointData()
+    return [vtk_to_numpy(data.GetArray(i)).copy() for i in range(data.GetNumberOfArrays())]
+
+
+def same(a, b):
+    return a == b if isinstance(a, bytes) else (
+        len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b)))
+
+
+camera = lambda f: (f.AutomaticCameraOn(), f.SetOutputSize(16, 12))  # noqa: E731
+for make, configure in ((vtkIntensityProjectionFilter, lambda f: f.SetModeToSum()),
+                        (vtkConfocalPseudocolorFilter, lambda f: None),
+                        (vtkConfocalStackWriter, lambda f: None),
+                        (vtkConfocalRayCastFilter, camera),
+                        (vtkHanningLineFilter, lambda f: None)):
+    def choose(f, configure=configure):
+        configure(f)
+        f.SetInputArrayToProcess(0, 0, 0, 0, "Other")  # points, by name
+    chosen = outputs(make, choose, image)
+    active = outputs(make, configure, swapped)
+    default = outputs(make, configure, image)
+    check(f"{make.__name__}: SetInputArrayToProcess chooses the array, the active scalars by "
+          "default", same(chosen, active) and not same(chosen, default))
 
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)
