@@ -7,7 +7,8 @@ set(classes
 
 # The VTK-free kernels the reader and writer use (namespace confocal::io): the TIFF directory
 # walker, ImageJ and OME-XML metadata, units, file series, page placement, memory checks before
-# large allocations. The stack layout they write is Common's vtkConfocalStackMetadata.
+# large allocations, UTF-8 (confocalUtf8.h). The stack layout they write is Common's
+# vtkConfocalStackMetadata.
 set(kernels
   confocalFileSeries
   confocalImageJ
@@ -17,8 +18,12 @@ set(kernels
   confocalTiffStructure
   confocalUnits)
 
+set(kernel_headers
+  confocalUtf8.h)
+
 vtk_module_add_module(ConfocalDVR::IO
   CLASSES        ${classes}
-  PRIVATE_CLASSES ${kernels})
+  PRIVATE_CLASSES ${kernels}
+  PRIVATE_HEADERS ${kernel_headers})
 vtk_module_link(ConfocalDVR::IO PRIVATE OpenImageIO::OpenImageIO)
 vtk_module_compile_options(ConfocalDVR::IO PRIVATE ${CONFOCAL_WARNING_FLAGS})

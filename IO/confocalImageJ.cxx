@@ -1,5 +1,7 @@
 #include "confocalImageJ.h"
 
+#include "confocalUtf8.h"
+
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -83,28 +85,7 @@ std::string Utf16ToUtf8(const std::uint8_t* p, std::size_t bytes, bool bigEndian
       c = 0x10000 + ((c - 0xD800) << 10) + (low - 0xDC00);
       i += 2;
     }
-    if (c < 0x80)
-    {
-      out += static_cast<char>(c);
-    }
-    else if (c < 0x800)
-    {
-      out += static_cast<char>(0xC0 | (c >> 6));
-      out += static_cast<char>(0x80 | (c & 0x3F));
-    }
-    else if (c < 0x10000)
-    {
-      out += static_cast<char>(0xE0 | (c >> 12));
-      out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (c & 0x3F));
-    }
-    else
-    {
-      out += static_cast<char>(0xF0 | (c >> 18));
-      out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-      out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-      out += static_cast<char>(0x80 | (c & 0x3F));
-    }
+    AppendUtf8(out, c);
   }
   return out;
 }

@@ -1,5 +1,7 @@
 #include "confocalOmeXml.h"
 
+#include "confocalUtf8.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -15,32 +17,6 @@ std::string LocalName(const std::string& qname)
 {
   const auto colon = qname.find(':');
   return colon == std::string::npos ? qname : qname.substr(colon + 1);
-}
-
-void AppendUtf8(std::string& out, unsigned long c)
-{
-  if (c < 0x80)
-  {
-    out += static_cast<char>(c);
-  }
-  else if (c < 0x800)
-  {
-    out += static_cast<char>(0xC0 | (c >> 6));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
-  else if (c < 0x10000)
-  {
-    out += static_cast<char>(0xE0 | (c >> 12));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
-  else
-  {
-    out += static_cast<char>(0xF0 | (c >> 18));
-    out += static_cast<char>(0x80 | ((c >> 12) & 0x3F));
-    out += static_cast<char>(0x80 | ((c >> 6) & 0x3F));
-    out += static_cast<char>(0x80 | (c & 0x3F));
-  }
 }
 
 std::string DecodeEntities(const std::string& s)
@@ -73,7 +49,9 @@ std::string DecodeEntities(const std::string& s)
     else if (name.size() > 1 && name[0] == '#')
     {
       const bool hex = name[1] == 'x' || name[1] == 'X';
-      AppendUtf8(out, std::strtoul(name.c_str() + (hex ? 2 : 1), nullptr, hex ? 16 : 10));
+      AppendUtf8(out,
+        static_cast<std::uint32_t>(std::min(
+          std::strtoul(name.c_str() + (hex ? 2 : 1), nullptr, hex ? 16 : 10), 0x110000UL)));
     }
     else
     {

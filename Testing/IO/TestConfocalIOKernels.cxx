@@ -9,6 +9,7 @@
 #include "confocalStackLayout.h"
 #include "confocalTiffStructure.h"
 #include "confocalUnits.h"
+#include "confocalUtf8.h"
 
 #include <gtest/gtest.h>
 
@@ -40,6 +41,24 @@ TEST(ConfocalUnits, MicrometresPerUnit)
   EXPECT_EQ(MicrometresPerResolutionUnit(2), 25400.0);
   EXPECT_EQ(MicrometresPerResolutionUnit(3), 10000.0);
   EXPECT_EQ(MicrometresPerResolutionUnit(1), 0.0);
+}
+
+// The one UTF-8 encoder of the ImageJ and OME-XML decoders against Python's str.encode("utf-8")
+// of the same code points (the byte strings below).
+TEST(ConfocalUtf8, EncodesCodePoints)
+{
+  const std::pair<std::uint32_t, const char*> cases[] = { { 0x41, "A" }, { 0x7F, "\x7f" },
+    { 0xB5, "\xc2\xb5" }, { 0x3BC, "\xce\xbc" }, { 0x7FF, "\xdf\xbf" }, { 0x800, "\xe0\xa0\x80" },
+    { 0x20AC, "\xe2\x82\xac" }, { 0xFFFF, "\xef\xbf\xbf" }, { 0x10000, "\xf0\x90\x80\x80" },
+    { 0x1F52C, "\xf0\x9f\x94\xac" }, { 0x10FFFF, "\xf4\x8f\xbf\xbf" },
+    // No Unicode scalars: a lone surrogate, beyond U+10FFFF -> U+FFFD.
+    { 0xD800, "\xef\xbf\xbd" }, { 0xDFFF, "\xef\xbf\xbd" }, { 0x110000, "\xef\xbf\xbd" } };
+  for (const auto& [code, expected] : cases)
+  {
+    std::string out;
+    confocal::io::AppendUtf8(out, code);
+    EXPECT_EQ(out, expected) << "U+" << std::hex << code;
+  }
 }
 
 TEST(ConfocalImageJ, ParsesADescription)
