@@ -1,5 +1,6 @@
 #include "BenchmarkRayCastScenes.h"
 
+#include "confocalSyntheticCell.h"
 #include "vtkConfocalPhantomSource.h"
 
 #include "vtkCamera.h"
@@ -8,7 +9,6 @@
 #include "vtkImageExtractComponents.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -67,45 +67,14 @@ void Measure(Volume& volume)
 
 Volume MakeSyntheticCell(int n)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0, 1.0, 1.0);
-  vtkNew<vtkUnsignedCharArray> scalars;
-  scalars->SetName("Intensity");
-  scalars->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
-  unsigned char* p = scalars->GetPointer(0);
-  // The formula of RayCastTiming.cxx, voxel for voxel.
-  const double c = 0.5 * (n - 1), r = 0.42 * n;
-  unsigned state = 12345u;
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = (i - c) / r, y = (j - c) / (0.8 * r), z = (k - c) / (0.6 * r);
-        const double d = std::sqrt(x * x + y * y + z * z);
-        double v = 0.0;
-        v += 180.0 * std::exp(-std::pow((d - 1.0) / 0.04, 2)); // membrane
-        const double xn = x - 0.2, yn = y + 0.1;
-        const double dn = std::sqrt(xn * xn + yn * yn + z * z);
-        v += dn < 0.35 ? 220.0 * (1.0 - dn / 0.35 * 0.3) : 0.0; // nucleus
-        const double xv = std::sin(9.0 * x) * std::sin(7.0 * y) * std::sin(8.0 * z);
-        v += d < 0.95 && xv > 0.7 ? 120.0 : 0.0; // vesicles
-        state = state * 1664525u + 1013904223u;
-        v += d < 1.05 ? static_cast<double>(state >> 28) : 0.0; // noise inside the cell
-        *p++ = static_cast<unsigned char>(std::min(255.0, v));
-      }
-    }
-  }
-  image->GetPointData()->SetScalars(scalars);
+  auto image = confocal::testing::SyntheticCell(n);
 
   Volume volume;
   std::ostringstream name;
   name << "cell-" << n;
   volume.Name = name.str();
   std::ostringstream description;
-  description << n << "^3 uint8, spacing 1 um: the synthetic cell of RayCastTiming (membrane, "
+  description << n << "^3 uint8, spacing 1 um: the synthetic cell (membrane, "
               << "nucleus, vesicles, noise), v = raw / 255";
   volume.Description = description.str();
   volume.Image = image;

@@ -17,6 +17,7 @@ set_tests_properties(benchmark.projection.smoke PROPERTIES LABELS benchmark)
 # no display and the test is skipped (exit code 77).
 add_executable(BenchmarkRayCast BenchmarkRayCast.cxx BenchmarkRayCastScenes.cxx
   BenchmarkRayCastRenderers.cxx)
+target_include_directories(BenchmarkRayCast PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common")
 target_link_libraries(BenchmarkRayCast PRIVATE benchmark::benchmark confocal_warnings
   ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore
   VTK::CommonDataModel VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2

@@ -24,5 +24,6 @@ confocal_add_gtest(TestConfocalRayCastHanning
 
 # Not a test: wall-clock timings of the ray caster (see docs/rendering.md).
 add_executable(RayCastTiming RayCastTiming.cxx)
+target_include_directories(RayCastTiming PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common")
 target_link_libraries(RayCastTiming PRIVATE confocal_warnings ConfocalDVR::Rendering ConfocalDVR::IO VTK::CommonCore
   VTK::CommonDataModel VTK::CommonExecutionModel)

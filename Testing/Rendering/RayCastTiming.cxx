@@ -11,12 +11,13 @@
 #include "vtkConfocalRayCastFilter.h"
 #include "vtkConfocalThreads.h"
 
+#include "confocalSyntheticCell.h"
+
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <chrono>
@@ -28,42 +29,6 @@
 
 namespace
 {
-vtkSmartPointer<vtkImageData> SyntheticCell(int n)
-{
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(n, n, n);
-  image->SetSpacing(1.0, 1.0, 1.0);
-  vtkNew<vtkUnsignedCharArray> scalars;
-  scalars->SetName("Intensity");
-  scalars->SetNumberOfTuples(static_cast<vtkIdType>(n) * n * n);
-  unsigned char* p = scalars->GetPointer(0);
-  const double c = 0.5 * (n - 1), r = 0.42 * n;
-  unsigned state = 12345u;
-  for (int k = 0; k < n; ++k)
-  {
-    for (int j = 0; j < n; ++j)
-    {
-      for (int i = 0; i < n; ++i)
-      {
-        const double x = (i - c) / r, y = (j - c) / (0.8 * r), z = (k - c) / (0.6 * r);
-        const double d = std::sqrt(x * x + y * y + z * z);
-        double v = 0.0;
-        v += 180.0 * std::exp(-std::pow((d - 1.0) / 0.04, 2)); // membrane
-        const double xn = x - 0.2, yn = y + 0.1;
-        const double dn = std::sqrt(xn * xn + yn * yn + z * z);
-        v += dn < 0.35 ? 220.0 * (1.0 - dn / 0.35 * 0.3) : 0.0; // nucleus
-        const double xv = std::sin(9.0 * x) * std::sin(7.0 * y) * std::sin(8.0 * z);
-        v += d < 0.95 && xv > 0.7 ? 120.0 : 0.0; // vesicles
-        state = state * 1664525u + 1013904223u;
-        v += d < 1.05 ? static_cast<double>(state >> 28) : 0.0; // noise inside the cell
-        *p++ = static_cast<unsigned char>(std::min(255.0, v));
-      }
-    }
-  }
-  image->GetPointData()->SetScalars(scalars);
-  return image;
-}
-
 double Seconds(vtkConfocalRayCastFilter* filter)
 {
   filter->Modified();
@@ -87,7 +52,7 @@ int main(int argc, char* argv[])
   const std::string only = argc > 4 ? argv[4] : "";
   vtkConfocalThreads::UseParallelBackend(); // the ParaView SDK's VTK defaults to one thread
   auto t0 = std::chrono::steady_clock::now();
-  auto volume = SyntheticCell(size);
+  auto volume = confocal::testing::SyntheticCell(size);
   std::printf("volume %d^3 uint8 (%.1f s to make), image %d x %d, %d threads (%s)\n", size,
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), pixels, pixels,
     vtkSMPTools::GetEstimatedNumberOfThreads(), vtkSMPTools::GetBackend());
