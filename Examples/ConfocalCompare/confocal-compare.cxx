@@ -624,26 +624,28 @@ int Run(const confocal::CompareOptions& o)
   canvas.Paste(dvrPicture, w, h);
   canvas.PasteFitted(projections[0], aspect, 0, 0, w, h);
   canvas.PasteFitted(projections[1], aspect, w, 0, w, h);
+  // Labels wrapped to their panel (w - 8 pixels), so that none runs into the next panel.
   const int font = std::max(10, std::min(w, h) / 24);
-  canvas.DrawLabel("Surface: Marching Cubes, iso " + Fixed(iso, 1) + (o.Iso ? "" : " (Otsu)") +
-      (o.Smooth ? ", smoothed " + std::to_string(o.Smooth) : ""),
-    4, 2 * h - 2, font);
-  canvas.DrawLabel(std::to_string(triangles) + " triangles, " + Fixed(cubesTime + smoothTime, 2) +
-      " s + " + Fixed(frame, 3) + " s/frame",
-    4, 2 * h - 4 - 2 * font, font);
+  const int labelWidth = w - 8;
+  int top = canvas.DrawWrappedLabel("Surface: Marching Cubes, iso " + Fixed(iso, 1) +
+      (o.Iso ? "" : " (Otsu)") + (o.Smooth ? ", smoothed " + std::to_string(o.Smooth) : ""),
+    4, 2 * h - 2, font, labelWidth);
+  canvas.DrawWrappedLabel(std::to_string(triangles) + " triangles, " +
+      Fixed(cubesTime + smoothTime, 2) + " s + " + Fixed(frame, 3) + " s/frame",
+    4, top - 2, font, labelWidth);
   const std::string mode = o.Mode == "btf" ? "BtF"
     : o.Mode == "ftb"                      ? "FtB"
                       : std::string(1, static_cast<char>(std::toupper(o.Mode[0]))) +
       static_cast<char>(std::toupper(o.Mode[1])) + static_cast<char>(std::toupper(o.Mode[2]));
-  canvas.DrawLabel("Volume: " + mode + ", t " + Fixed(o.Transparency, 2) + ", I0 " +
+  top = canvas.DrawWrappedLabel("Volume: " + mode + ", t " + Fixed(o.Transparency, 2) + ", I0 " +
       Fixed(o.Background, 2) + (o.Shade ? ", Phong" : ""),
-    w + 4, 2 * h - 2, font);
-  canvas.DrawLabel("threshold " + Fixed(threshold, 1) +
+    w + 4, 2 * h - 2, font, labelWidth);
+  canvas.DrawWrappedLabel("threshold " + Fixed(threshold, 1) +
       (o.Neighbourhood > 0
           ? ", Hanning n " + std::to_string(o.Neighbourhood) + ", r " + Fixed(o.ActivityRadius, 1)
           : std::string()) +
       ", " + Fixed(dvrTime, 2) + " s",
-    w + 4, 2 * h - 4 - 2 * font, font);
+    w + 4, top - 2, font, labelWidth);
   canvas.DrawLabel("AIP along z", 4, h - 2, font);
   canvas.DrawLabel("MIP along z", w + 4, h - 2, font);
   confocal::WritePicture(canvas.ToImage(), o.Output);

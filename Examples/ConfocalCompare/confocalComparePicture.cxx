@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace confocal
 {
@@ -123,19 +125,81 @@ void Canvas::PasteFitted(vtkImageData* image, double aspect, int x, int y, int w
   }
 }
 
-void Canvas::DrawLabel(const std::string& text, int x, int top, int fontSize)
+namespace
+{
+vtkTextRenderer* TextRenderer()
 {
   vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
   if (!renderer)
   {
     throw RunError("VTK's text rendering is not available (RenderingFreeType)");
   }
-  vtkNew<vtkTextProperty> property;
+  return renderer;
+}
+
+vtkSmartPointer<vtkTextProperty> LabelProperty(int fontSize)
+{
+  auto property = vtkSmartPointer<vtkTextProperty>::New();
   property->SetFontFamilyToArial();
   property->SetFontSize(fontSize);
   property->SetColor(1.0, 1.0, 1.0);
   property->SetJustificationToLeft();
   property->SetVerticalJustificationToBottom();
+  return property;
+}
+
+// The width in pixels of `text` at 72 dpi, as RenderString draws it.
+int TextWidth(const std::string& text, int fontSize)
+{
+  int box[4] = { 0, 0, 0, 0 };
+  if (!TextRenderer()->GetBoundingBox(LabelProperty(fontSize), text, box, 72))
+  {
+    throw RunError("cannot measure the label '" + text + "'");
+  }
+  return box[1] - box[0] + 1;
+}
+} // namespace
+
+int Canvas::DrawWrappedLabel(const std::string& text, int x, int top, int fontSize, int maxWidth)
+{
+  // The parts after each ", " (the separator stays with the part before it).
+  std::vector<std::string> parts;
+  for (std::size_t begin = 0; begin < text.size();)
+  {
+    const std::size_t comma = text.find(", ", begin);
+    const std::size_t end = comma == std::string::npos ? text.size() : comma + 2;
+    parts.push_back(text.substr(begin, end - begin));
+    begin = end;
+  }
+  std::string line;
+  for (const std::string& part : parts)
+  {
+    std::string longer = line + part;
+    while (!longer.empty() && longer.back() == ' ')
+    {
+      longer.pop_back();
+    }
+    if (!line.empty() && TextWidth(longer, fontSize) > maxWidth)
+    {
+      while (!line.empty() && (line.back() == ' ' || line.back() == ','))
+      {
+        line.pop_back(); // the line ends where the list breaks
+      }
+      top = this->DrawLabel(line, x, top, fontSize);
+      line = part;
+    }
+    else
+    {
+      line += part;
+    }
+  }
+  return line.empty() ? top : this->DrawLabel(line, x, top, fontSize);
+}
+
+int Canvas::DrawLabel(const std::string& text, int x, int top, int fontSize)
+{
+  vtkTextRenderer* renderer = TextRenderer();
+  vtkSmartPointer<vtkTextProperty> property = LabelProperty(fontSize);
   vtkNew<vtkImageData> rendered;
   int textDims[2] = { 0, 0 };
   if (!renderer->RenderString(property, text, rendered, textDims, 72))
@@ -181,6 +245,7 @@ void Canvas::DrawLabel(const std::string& text, int x, int top, int fontSize)
       }
     }
   }
+  return y0 - pad - 1;
 }
 
 vtkSmartPointer<vtkImageData> Canvas::ToImage() const

@@ -33,7 +33,12 @@ public:
   /// averaging (shrinking) or nearest pixels (enlarging).
   void PasteFitted(vtkImageData* image, double aspect, int x, int y, int width, int height);
   /// Draws `text` with its top-left corner at (x, top), white on a translucent black band.
-  void DrawLabel(const std::string& text, int x, int top, int fontSize);
+  /// Returns the top of the next line below it.
+  int DrawLabel(const std::string& text, int x, int top, int fontSize);
+  /// Draws `text` in lines no wider than `maxWidth` pixels, broken after ", " (a part that is
+  /// wider on its own gets a line of its own, cut at the edge), from (x, top) down. Returns the
+  /// top of the next line below the last.
+  int DrawWrappedLabel(const std::string& text, int x, int top, int fontSize, int maxWidth);
 
   /// The picture as a vtkImageData with a 3-component float array "RGB".
   vtkSmartPointer<vtkImageData> ToImage() const;
