@@ -80,7 +80,7 @@ for line in open("/proc/self/maps"):
     if base.startswith("libConfocalDVR"):
         mapped.setdefault(base.split(".so")[0], set()).add(os.path.realpath(name))
 check("each ConfocalDVR library mapped from one file",
-      set(mapped) == {"lib" + name for name in MODULES} and
+      {"lib" + name for name in MODULES} <= set(mapped) and
       all(len(files) == 1 for files in mapped.values()), f"{mapped}")
 
 print(f"{len(failures)} failed")

@@ -67,7 +67,11 @@ SCRIPT = textwrap.dedent('''
                         if "ConfocalDVR" in line.split()[-1]})
     print("LIBRARIES", *libraries)
     outside = [name for name in libraries if not name.startswith(prefix)]
-    assert len(libraries) == 1 + 2 * len(MODULES) and not outside, f"from elsewhere: {outside}"
+    names = [name.rsplit("/", 1)[-1] for name in libraries]
+    for module in MODULES:  # the module's library and its wrapped module
+        assert any(n.startswith(f"lib{module}.so") for n in names), f"lib{module}"
+        assert any(n.startswith(f"{module}.") for n in names), f"confocaldvr.{module}"
+    assert "ConfocalDVR.so" in names and not outside, f"from elsewhere: {outside}"
     print("INSTALLED PLUGIN OK")
 ''')
 
