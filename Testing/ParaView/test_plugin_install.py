@@ -12,8 +12,10 @@ against the prefix, as an application would, and every installed header (the pub
 no kernel header is installed) is compiled in one file.
 
 Each run renders the sphere phantom (MIP along z: 1 inside the disc of radius 24 voxels, 0
-outside), imports the embedded confocaldvr module, and checks in /proc/self/maps that every
-ConfocalDVR library it mapped comes from the prefix (the plugin's RUNPATH), none from the build.
+outside), imports the package confocaldvr embedded in the plugin, which finds the installed
+wrapped modules beside the installed plugin, and checks in /proc/self/maps that every
+ConfocalDVR library it mapped (the modules, the plugin, the wrapped modules) comes from the
+prefix (RUNPATHs), none from the build.
 
 Run by CTest as: python3 test_plugin_install.py CMAKE PVBATCH BUILD_DIR TEMP_DIR
 """
@@ -37,7 +39,6 @@ def check(what, ok, detail=""):
 
 # The pvbatch side: how to load is the first argument ("path", "name" or "auto").
 SCRIPT = textwrap.dedent('''
-    import glob
     import os
     import sys
     import numpy as np
@@ -58,14 +59,20 @@ SCRIPT = textwrap.dedent('''
     i = np.arange(64) - 31.5
     disc = (i[:, None] ** 2 + i[None, :] ** 2) <= 24 ** 2
     assert np.array_equal(image, disc.astype(np.float32)), "MIP of the sphere"
-    # Every module library installed and the plugin, all from the installed prefix.
-    installed = glob.glob(os.path.join(prefix, "lib", "libConfocalDVR*.so.*.*.*"))
+    # The embedded package found the installed wrapped modules beside the installed plugin.
+    from confocaldvr import vtkConfocalRayCastFilter
+    from confocaldvr._wrapped import MODULES
+    assert [p.startswith(prefix) for p in confocaldvr.__path__] == [True], confocaldvr.__path__
+    # The modules, the plugin and the wrapped modules, all from the installed prefix.
     libraries = sorted({line.split()[-1] for line in open("/proc/self/maps")
                         if "ConfocalDVR" in line.split()[-1]})
     print("LIBRARIES", *libraries)
     outside = [name for name in libraries if not name.startswith(prefix)]
-    assert len(libraries) == len(installed) + 1 and not outside, \
-        f"{len(libraries)} libraries mapped, {len(installed)} modules installed; from elsewhere: {outside}"
+    names = [name.rsplit("/", 1)[-1] for name in libraries]
+    for module in MODULES:  # the module's library and its wrapped module
+        assert any(n.startswith(f"lib{module}.so") for n in names), f"lib{module}"
+        assert any(n.startswith(f"{module}.") for n in names), f"confocaldvr.{module}"
+    assert "ConfocalDVR.so" in names and not outside, f"from elsewhere: {outside}"
     print("INSTALLED PLUGIN OK")
 ''')
 
