@@ -19,6 +19,7 @@ scikit-image) get their oracle too, prefixed "data_". Bad inputs get no oracle: 
 check the error message.
 """
 import argparse
+import logging
 import os
 import shutil
 import struct
@@ -50,8 +51,10 @@ def rand(shape, dtype, high=None):
                         dtype=dtype)
 
 
-def expect(name, tczyx, spacing, unit, channels, bits, kind):
-    """Writes NAME.raw and NAME.expect for an array with axes (T, Z, C, Y, X)."""
+def expect(name, tczyx, spacing, unit, channels, bits, kind, colors=None, interval=0.0):
+    """Writes NAME.raw and NAME.expect for an array with axes (T, Z, C, Y, X). `colors`: one
+    (r, g, b) in [0, 1] or None per channel (None: no colour in the file); `interval`: seconds
+    between time points (0: the file does not say)."""
     a = np.ascontiguousarray(tczyx)
     assert a.ndim == 5, a.shape
     assert len(channels) == a.shape[2], (channels, a.shape)
@@ -65,6 +68,10 @@ def expect(name, tczyx, spacing, unit, channels, bits, kind):
         f.write(f'kind {kind}\n')
         for c in channels:
             f.write(f'channel {c}\n')
+        for rgb in colors or [None] * len(channels):
+            f.write('color none\n' if rgb is None else
+                    'color ' + ' '.join(repr(float(v)) for v in rgb) + '\n')
+        f.write(f'interval {float(interval)!r}\n')
 
 
 def check_tifffile(name, tczyx, axes_of_file, by_pages=False):
@@ -84,7 +91,7 @@ def check_tifffile(name, tczyx, axes_of_file, by_pages=False):
             axes = ax + axes
     data = np.transpose(data, [axes.index(ax) for ax in target])
     assert data.shape == tczyx.shape, (name, data.shape, tczyx.shape)
-    assert np.array_equal(data, tczyx), name
+    assert np.array_equal(data, tczyx, equal_nan=data.dtype.kind == 'f'), name
     return data
 
 
@@ -325,6 +332,305 @@ def packed_12bit_tiff(filename, zyx):
         f.write(out)
 
 
+# --- palette (colour lookup table) stacks -------------------------------------------------
+
+def palette_color(colormap):
+    """The channel colour the reader must give a TIFF ColorMap (3, N): None for a grey one
+    (r = g = b everywhere), else its brightest entry (largest r + g + b, the last of equals)
+    divided by the largest value of the map."""
+    cm = np.asarray(colormap, dtype=np.float64)
+    if np.array_equal(cm[0], cm[1]) and np.array_equal(cm[1], cm[2]):
+        return None
+    total = cm.sum(axis=0)
+    k = len(total) - 1 - int(np.argmax(total[::-1]))
+    return tuple(cm[:, k] / cm.max())
+
+
+def palette_fixtures():
+    # An 8-bit ImageJ stack with a grey LUT, calibrated with ImageJ's escaped micro sign: the
+    # stored indices are the intensities (ImageJ, tifffile and napari read them so).
+    a = rand((1, 5, 1, 12, 16), np.uint8)
+    grey = np.tile((np.arange(256) * 257).astype(np.uint16), (3, 1))
+    tifffile.imwrite(path('pal_grey_ij.tif'), a[0, :, 0], imagej=True, photometric='palette',
+                     colormap=grey, resolution=(1 / 0.0225, 1 / 0.0225),
+                     metadata={'axes': 'ZYX', 'spacing': 0.125, 'unit': '\\u00B5m'})
+    a = check_tifffile('pal_grey_ij', a, 'ZYX')
+    expect('pal_grey_ij', a, (0.0225, 0.0225, 0.125), 'um', ['channel 0'], 8,
+           'ImageJ hyperstack', colors=[None])
+
+    # A 16-bit plain TIFF whose LUT is a green ramp: the channel's colour is green.
+    a = rand((1, 3, 1, 9, 7), np.uint16)
+    green = np.zeros((3, 65536), np.uint16)
+    green[1] = np.arange(65536)
+    tifffile.imwrite(path('pal_green16.tif'), a[0, :, 0], photometric='palette',
+                     colormap=green)
+    a = check_tifffile('pal_green16', a, 'ZYX')
+    expect('pal_green16', a, (1, 1, 1), 'pixel', ['channel 0'], 16, 'TIFF',
+           colors=[palette_color(green)])
+
+    # A LUT that is neither monotonic nor grey (a scrambled "fire"): the values are still the
+    # stored indices, the colour the brightest entry (not the last one).
+    a = rand((1, 2, 1, 6, 5), np.uint8)
+    lut = np.stack([np.arange(256) * 256, (255 - np.arange(256)) * 256,
+                    (np.arange(256) * 37 % 256) * 256]).astype(np.uint16)
+    tifffile.imwrite(path('pal_scrambled.tif'), a[0, :, 0], photometric='palette', colormap=lut,
+                     compression='zlib')
+    a = check_tifffile('pal_scrambled', a, 'ZYX')
+    expect('pal_scrambled', a, (1, 1, 1), 'pixel', ['channel 0'], 8, 'TIFF',
+           colors=[palette_color(lut)])
+
+    # A grey 16-bit page that carries a ColorMap anyway (ImageJ writes its LUT so for 16-bit
+    # images): a display LUT, the colour of the channel.
+    a = rand((1, 2, 1, 5, 6), np.uint16)
+    cyan = np.zeros((3, 256), np.uint16)
+    cyan[1] = cyan[2] = np.arange(256) * 256
+    tifffile.imwrite(path('pal_lut_on_grey16.tif'), a[0, :, 0], photometric='minisblack',
+                     extratags=[(320, 'H', cyan.size, cyan.ravel().tolist(), True)])
+    a = check_tifffile('pal_lut_on_grey16', a, 'ZYX')
+    expect('pal_lut_on_grey16', a, (1, 1, 1), 'pixel', ['channel 0'], 16, 'TIFF',
+           colors=[palette_color(cyan)])
+
+
+def patch_tag_count(filename, page, tag, count):
+    """Rewrites the count of one tag of one page in place (little-endian classic TIFF)."""
+    with tifffile.TiffFile(filename) as t:
+        entry = t.pages[page].tags[tag].offset  # the 12-byte directory entry
+    with open(filename, 'r+b') as f:
+        f.seek(entry + 4)
+        f.write(struct.pack('<I', count))
+
+
+# --- Zeiss LSM -------------------------------------------------------------------------------
+
+LSM_MAGIC = 67127628  # CZ_LSMINFO MagicNumber of LSM 3.0 and later (50350412: 1.3)
+
+
+def lsm_record(**fields):
+    """CZ_LSMINFO (tag 34412) as tifffile describes it (TIFF.CZ_LSMINFO), little-endian."""
+    record = np.zeros((), np.dtype(tifffile.TIFF.CZ_LSMINFO))
+    record['MagicNumber'] = LSM_MAGIC
+    record['StructureSize'] = record.dtype.itemsize
+    for key, value in fields.items():
+        record[key] = value
+    return record
+
+
+def lsm_channel_colors(colors, names):
+    """The ChannelColors block of an LSM file (as tifffile's read_lsm_channelcolors reads it):
+    six uint32 (size, colours, names, colour offset, name offset, mono), the colours as RGBA
+    bytes, the names as (uint32 length with the NUL, text, NUL)."""
+    colour_bytes = b''.join(bytes([r, g, b, 0]) for r, g, b in colors)
+    name_bytes = b''.join(struct.pack('<I', len(n) + 1) + n.encode() + b'\0' for n in names)
+    head = 24
+    size = head + len(colour_bytes) + len(name_bytes)
+    return struct.pack('<6I', size, len(colors), len(names), head, head + len(colour_bytes),
+                       0) + colour_bytes + name_bytes
+
+
+def write_lsm(filename, tzcyx, scan_type=0, voxel=(0.2e-6, 0.2e-6, 1e-6), interval=0.0,
+              data_type=1, colors=None, names=None, record=None, thumbnail=(8, 6)):
+    """An LSM file laid out as Zeiss writes them, assembled by hand (tifffile's TiffWriter
+    cannot write a two-sample RGB page without ExtraSamples): for every (t, z), in the order of
+    `scan_type`, a full-resolution page holding the channels as planar samples (Photometric RGB
+    when there are several, as Zeiss's software writes them, with 2 samples too), each followed
+    by an 8-bit RGB thumbnail (NewSubfileType 1); CZ_LSMINFO (tifffile's TIFF.CZ_LSMINFO
+    layout) on the first page; a ChannelColors block when `colors` are given. Two-channel pages
+    get the BitsPerSample of old LSM writers: the two values stored apart, their offset in the
+    entry's value field (tifffile's _fix_lsm_bitspersample reads them so). `record` overrides
+    fields of CZ_LSMINFO (for files whose record disagrees with the pages)."""
+    nt, nz, nc, ny, nx = tzcyx.shape
+    order = tifffile.TIFF.CZ_LSMINFO_SCANTYPE[scan_type].replace('C', '')[2:]  # 'ZT' or 'TZ'
+    planes = [(t, z) for t in range(nt) for z in range(nz)] if order == 'ZT' else \
+        [(t, z) for z in range(nz) for t in range(nt)]
+    fields = dict(DimensionX=nx, DimensionY=ny, DimensionZ=nz, DimensionChannels=nc,
+                  DimensionTime=nt, DataType=data_type, ThumbnailX=thumbnail[0],
+                  ThumbnailY=thumbnail[1], VoxelSizeX=voxel[0], VoxelSizeY=voxel[1],
+                  VoxelSizeZ=voxel[2], ScanType=scan_type, TimeIntervall=interval)
+    fields.update(record or {})
+    info = lsm_record(**fields)
+    item = tzcyx.dtype.itemsize
+    out = bytearray(b'II*\0\0\0\0\0')
+
+    def align():
+        out.extend(b'\0' * (len(out) % 2))
+
+    def put(data):
+        align()
+        at = len(out)
+        out.extend(data)
+        return at
+
+    colors_at = put(lsm_channel_colors(colors, names or [])) if colors is not None else 0
+    info['OffsetChannelColors'] = colors_at
+    info_at = put(info.tobytes())
+    previous_next = 4  # where the offset of the next directory goes
+
+    def directory(width, height, samples, bits, photometric, reduced, strips, extra=()):
+        # The directory and its arrays first, then the strips (as Zeiss's software does): a
+        # file cut inside the last strips keeps every directory.
+        nonlocal previous_next
+        bits_value = (struct.pack('<H', bits) + b'\0\0' if samples == 1 else
+                      struct.pack('<I', put(struct.pack(f'<{samples}H', *[bits] * samples))))
+        counts = [len(strip) for strip in strips]
+        offsets_at = put(b'\0' * 4 * samples) if samples > 1 else None
+        counts_value = struct.pack('<I', counts[0] if samples == 1 else
+                                   put(struct.pack(f'<{samples}I', *counts)))
+        entries = [(254, 4, 1, struct.pack('<I', 1 if reduced else 0)),
+                   (256, 4, 1, struct.pack('<I', width)), (257, 4, 1, struct.pack('<I', height)),
+                   (258, 3, samples, bits_value), (259, 3, 1, struct.pack('<HH', 1, 0)),
+                   (262, 3, 1, struct.pack('<HH', photometric, 0)),
+                   (273, 4, samples, struct.pack('<I', offsets_at or 0)),
+                   (277, 3, 1, struct.pack('<HH', samples, 0)),
+                   (278, 4, 1, struct.pack('<I', height)), (279, 4, samples, counts_value),
+                   (284, 3, 1, struct.pack('<HH', 2, 0))] + list(extra)
+        at = put(struct.pack('<H', len(entries)) + b''.join(
+            struct.pack('<HHI', tag, typ, count) + value for tag, typ, count, value in entries) +
+            b'\0\0\0\0')
+        struct.pack_into('<I', out, previous_next, at)
+        previous_next = at + 2 + 12 * len(entries)
+        offsets = [put(strip) for strip in strips]
+        if offsets_at is None:
+            struct.pack_into('<I', out, at + 2 + 12 * 6 + 8, offsets[0])  # entry 273's value
+        else:
+            struct.pack_into(f'<{samples}I', out, offsets_at, *offsets)
+
+    for k, (t, z) in enumerate(planes):
+        plane = tzcyx[t, z].astype(tzcyx.dtype.newbyteorder('<'))
+        extra = [(34412, 1, info.nbytes, struct.pack('<I', info_at))] if k == 0 else []
+        directory(nx, ny, nc, 8 * item, 2 if nc > 1 else 1, False,
+                  [plane[c].tobytes() for c in range(nc)], extra)
+        # A thumbnail as Zeiss's: RGB, planar, 8-bit (its contents do not matter here).
+        thumb = (plane.astype(np.float64).mean(axis=0) % 256).astype(np.uint8)
+        thumb = np.resize(thumb, (thumbnail[1], thumbnail[0]))
+        directory(thumbnail[0], thumbnail[1], 3, 8, 2, True, [thumb.tobytes()] * 3)
+    with open(filename, 'wb') as f:
+        f.write(out)
+
+
+def check_lsm(name, tzcyx):
+    """Asserts that tifffile's LSM parser reads the file as an LSM series of these voxels
+    (its axes, e.g. TZCYX, ZCYX, TCYX), and returns its CZ_LSMINFO as tifffile parses it."""
+    # (tifffile logs a warning for every BitsPerSample it corrects: expected here)
+    logging.getLogger('tifffile').setLevel(logging.ERROR)
+    with tifffile.TiffFile(path(name + '.lsm')) as t:
+        assert t.is_lsm, name
+        series = t.series[0]
+        data, axes = series.asarray(), series.axes
+        meta = t.lsm_metadata
+    for ax in 'TZCYX':
+        if ax not in axes:
+            data, axes = data[np.newaxis], ax + axes
+    data = np.transpose(data, [axes.index(ax) for ax in 'TZCYX'])
+    assert data.shape == tzcyx.shape, (name, data.shape, tzcyx.shape, axes)
+    assert np.array_equal(data, tzcyx), name
+    return meta
+
+
+def lsm_fixtures():
+    um = 1e-6
+    # Two 8-bit channels (the BitsPerSample of old writers), 5 slices, colours and names.
+    a = rand((1, 5, 2, 24, 20), np.uint8)
+    write_lsm(path('lsm_2ch.lsm'), a, voxel=(0.0225 * um, 0.0225 * um, 0.125 * um),
+              colors=[(0, 255, 0), (255, 0, 255)], names=['Ch1-T1', 'Ch2-T2'])
+    meta = check_lsm('lsm_2ch', a)
+    colors = [tuple(v / 255 for v in c[:3]) for c in meta['ChannelColors']['Colors']]
+    expect('lsm_2ch', a, [meta[f'VoxelSize{x}'] / um for x in 'XYZ'], 'um',
+           meta['ChannelColors']['ColorNames'], 8, 'LSM', colors=colors)
+
+    # 12-bit data (DataType 2) in 16-bit samples, one channel, a time series of stacks
+    # (ScanType 6: pages z fastest), 2.5 s between stacks, no ChannelColors block.
+    a = rand((3, 2, 1, 10, 12), np.uint16, high=4095)
+    write_lsm(path('lsm_time.lsm'), a, scan_type=6, data_type=2, interval=2.5,
+              voxel=(0.1 * um, 0.1 * um, 0.5 * um))
+    meta = check_lsm('lsm_time', a)
+    expect('lsm_time', a, [meta[f'VoxelSize{x}'] / um for x in 'XYZ'], 'um', ['channel 0'], 12,
+           'LSM', interval=meta['TimeIntervall'])
+
+    # Three channels (RGB-photometric pages, as all multi-channel LSM pages): the samples are the
+    # detector channels, not red, green and blue; a plane time series (ScanType 3, pages t
+    # fastest) of two slices.
+    a = rand((3, 2, 3, 8, 9), np.uint8)
+    write_lsm(path('lsm_rgb_tz.lsm'), a, scan_type=3, interval=0.75,
+              colors=[(255, 0, 0), (0, 255, 0), (0, 0, 255)], names=['A', 'B', 'C'])
+    meta = check_lsm('lsm_rgb_tz', a)
+    colors = [tuple(v / 255 for v in c[:3]) for c in meta['ChannelColors']['Colors']]
+    expect('lsm_rgb_tz', a, [meta[f'VoxelSize{x}'] / um for x in 'XYZ'], 'um', ['A', 'B', 'C'],
+           8, 'LSM', colors=colors, interval=meta['TimeIntervall'])
+
+    # Bad LSM files: records that disagree with the pages, a truncated thumbnail.
+    a = rand((1, 4, 2, 12, 10), np.uint8)
+    write_lsm(path('bad_lsm_slices.lsm'), a, record={'DimensionZ': 5})
+    write_lsm(path('bad_lsm_size.lsm'), a, record={'DimensionX': 11})
+    write_lsm(path('bad_lsm_channels.lsm'), a, record={'DimensionChannels': 3})
+    write_lsm(path('_whole.lsm'), a)
+    with tifffile.TiffFile(path('_whole.lsm')) as t:
+        last = t.pages[-1]
+        assert last.is_reduced
+        end = last.dataoffsets[-1] + last.databytecounts[-1] // 2
+    with open(path('_whole.lsm'), 'rb') as f:
+        data = f.read()
+    with open(path('bad_lsm_thumbnail.lsm'), 'wb') as f:
+        f.write(data[:end])
+    os.remove(path('_whole.lsm'))
+
+
+# --- time series and honest metadata ------------------------------------------------------
+
+def time_and_metadata_fixtures():
+    # OME-TIFF time series with TimeIncrement in milliseconds: 0.25 s between frames.
+    a = rand((3, 2, 1, 6, 5), np.uint16)
+    tifffile.imwrite(path('ome_time_ms.ome.tif'), a[:, :, 0], metadata={
+        'axes': 'TZYX', 'TimeIncrement': 250.0, 'TimeIncrementUnit': 'ms',
+        'PhysicalSizeX': 0.5, 'PhysicalSizeY': 0.5, 'PhysicalSizeZ': 1.0})
+    a = check_tifffile('ome_time_ms.ome', a, 'TZYX')
+    expect('ome_time_ms.ome', a, (0.5, 0.5, 1.0), 'um', ['channel 0'], 16, 'OME-TIFF',
+           interval=0.25)
+
+    # ImageJ hyperstack with a frame interval in minutes (finterval=, tunit=).
+    a = rand((4, 2, 1, 5, 4), np.uint8)
+    tifffile.imwrite(path('ij_time_min.tif'), a[:, :, 0], imagej=True,
+                     metadata={'axes': 'TZYX', 'finterval': 1.5, 'tunit': 'min'})
+    a = check_tifffile('ij_time_min', a, 'TZYX')
+    expect('ij_time_min', a, (1, 1, 1), 'pixel', ['channel 0'], 8, 'ImageJ hyperstack',
+           interval=90.0)
+
+    # ImageJ channel LUTs (IJMetadata "luts", as ImageJ stores a composite's colours).
+    a = rand((1, 3, 2, 6, 7), np.uint16)
+    ramp = np.arange(256, dtype=np.uint8)
+    zero = np.zeros(256, np.uint8)
+    luts = [np.stack([zero, ramp, zero]), np.stack([ramp, zero, ramp])]
+    tifffile.imwrite(path('ij_luts.tif'), a[0], imagej=True,
+                     metadata={'axes': 'ZCYX', 'LUTs': luts, 'mode': 'composite'})
+    a = check_tifffile('ij_luts', a, 'ZCYX')
+    with tifffile.TiffFile(path('ij_luts.tif')) as t:
+        stored = t.imagej_metadata['LUTs']  # tifffile's reading of the luts entries
+    expect('ij_luts', a, (1, 1, 1), 'pixel', ['channel 0', 'channel 1'], 16,
+           'ImageJ hyperstack', colors=[palette_color(lut) for lut in stored])
+
+    # Float channels without a finite value: channel 1 all NaN, channel 0 with NaN and
+    # infinities among finite values.
+    a = rand((1, 3, 2, 4, 5), np.float32)
+    a[:, :, 1] = np.nan
+    a[0, 0, 0, 0, :2] = np.nan
+    a[0, 1, 0, 1, 1] = np.inf
+    a[0, 2, 0, 2, 2] = -np.inf
+    tifffile.imwrite(path('ij_nan.tif'), a[0], imagej=True, metadata={'axes': 'ZCYX'})
+    a = check_tifffile('ij_nan', a, 'ZCYX')
+    expect('ij_nan', a, (1, 1, 1), 'pixel', ['channel 0', 'channel 1'], 0, 'ImageJ hyperstack')
+
+    # A single-page 48-bit RGB page described as an ImageJ composite of 3 channels (no images=
+    # line), as ImageJ opens a 48-bit RGB TIFF: the samples are the 3 channels.
+    a = rand((1, 1, 3, 6, 8), np.uint16)
+    desc = 'ImageJ=1.53t\nchannels=3\nmode=composite\nunit=micron\nloop=false\n'
+    tifffile.imwrite(path('ij_rgb48_composite.tif'), np.moveaxis(a[0, 0], 0, -1),
+                     photometric='rgb', description=desc, metadata=None, resolution=(4.0, 4.0))
+    with tifffile.TiffFile(path('ij_rgb48_composite.tif')) as t:
+        assert t.pages[0].description == desc.strip() and len(t.pages) == 1
+        assert np.array_equal(np.moveaxis(t.pages[0].asarray(), -1, 0), a[0, 0])
+    expect('ij_rgb48_composite', a, (0.25, 0.25, 1.0), 'um', ['red', 'green', 'blue'], 16,
+           'ImageJ hyperstack')
+
+
 # --- file series ---------------------------------------------------------------------------
 
 def series_fixtures():
@@ -389,10 +695,12 @@ def bad_fixtures():
     with open(path('bad_text.tif'), 'w') as f:
         f.write('these are not the pixels you are looking for\n')
     open(path('bad_empty.tif'), 'wb').close()
-    # Unsupported samples: 1-bit, palette, complex.
+    # Unsupported samples: 1-bit, complex.
     tifffile.imwrite(path('bad_1bit.tif'), a[0] > 30000)
-    tifffile.imwrite(path('bad_palette.tif'), (a[0] >> 8).astype(np.uint8),
+    # A palette whose ColorMap has 16 entries where 8-bit samples need 256.
+    tifffile.imwrite(path('bad_palette_short.tif'), (a[0] >> 8).astype(np.uint8),
                      photometric='palette', colormap=np.zeros((3, 256), np.uint16))
+    patch_tag_count(path('bad_palette_short.tif'), 0, 320, 3 * 16)
     tifffile.imwrite(path('bad_complex.tif'), a[:2].astype(np.complex64),
                      photometric='minisblack')
     # OME-XML with more planes than pages (SizeZ=8, 6 pages).
@@ -463,6 +771,9 @@ def main():
     imagej_fixtures()
     ome_fixtures()
     plain_fixtures()
+    palette_fixtures()
+    lsm_fixtures()
+    time_and_metadata_fixtures()
     series_fixtures()
     bad_fixtures()
     data_fixtures()
