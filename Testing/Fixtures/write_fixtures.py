@@ -777,8 +777,8 @@ def main():
     series_fixtures()
     bad_fixtures()
     data_fixtures()
-    count = sum(1 for _, _, files in os.walk(OUT) for f in files if f.endswith('.tif'))
-    print(f'write_fixtures.py: {count} TIFF fixtures in {OUT}')
+    count = sum(1 for _, _, files in os.walk(OUT) for f in files if f.endswith(('.tif', '.lsm')))
+    print(f'write_fixtures.py: {count} TIFF and LSM fixtures in {OUT}')
     return 0
 
 
