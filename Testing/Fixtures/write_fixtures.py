@@ -618,6 +618,26 @@ def time_and_metadata_fixtures():
     a = check_tifffile('ij_nan', a, 'ZCYX')
     expect('ij_nan', a, (1, 1, 1), 'pixel', ['channel 0', 'channel 1'], 0, 'ImageJ hyperstack')
 
+    # OME Channel Color (a signed 32-bit RGBA integer): red, green; the third channel has none.
+    a = rand((1, 2, 3, 4, 6), np.uint8)
+    rgba = [(255, 0, 0, 255), (0, 255, 0, 255)]
+    signed = [int.from_bytes(bytes(c), 'big', signed=True) for c in rgba]  # -16776961, 16711935
+    xml = ('<?xml version="1.0" encoding="UTF-8"?>'
+           '<OME xmlns="http://www.openmicroscopy.org/Schemas/OME/2016-06">'
+           '<Image ID="Image:0"><Pixels ID="Pixels:0" DimensionOrder="XYCZT" Type="uint8" '
+           'SizeX="6" SizeY="4" SizeZ="2" SizeC="3" SizeT="1">'
+           f'<Channel ID="Channel:0:0" Name="mCherry" Color="{signed[0]}"/>'
+           f'<Channel ID="Channel:0:1" Name="GFP" Color="{signed[1]}"/>'
+           '<Channel ID="Channel:0:2" Name="DIC"/>'
+           '<TiffData IFD="0" PlaneCount="6"/></Pixels></Image></OME>')
+    with tifffile.TiffWriter(path('ome_colors.ome.tif')) as w:
+        for z in range(2):
+            for c in range(3):
+                w.write(a[0, z, c], description=xml if (z, c) == (0, 0) else None,
+                        metadata=None, contiguous=False)
+    expect('ome_colors.ome', a, (1, 1, 1), 'pixel', ['mCherry', 'GFP', 'DIC'], 8, 'OME-TIFF',
+           colors=[(1.0, 0.0, 0.0), (0.0, 1.0, 0.0), None])
+
     # A single-page 48-bit RGB page described as an ImageJ composite of 3 channels (no images=
     # line), as ImageJ opens a 48-bit RGB TIFF: the samples are the 3 channels.
     a = rand((1, 1, 3, 6, 8), np.uint16)

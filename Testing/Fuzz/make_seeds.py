@@ -3,7 +3,8 @@
 
     make_seeds.py --fixtures DIR --out DIR
 
-Writes OUT/tiff/ (every TIFF of Testing/Data and of the fixtures directory, as they are) and
+Writes OUT/tiff/ (every TIFF and LSM file of Testing/Data and of the fixtures directory, as they
+are: palette stacks and Zeiss LSM files among them) and
 OUT/description/ (for every fixture with an ImageDescription: the configuration byte of
 FuzzStackDescription.cxx that gives a TIFF of the same number of pages (at most 8), type and
 byte order, then the description with its OME SizeX/SizeY made the target's 5 x 3; plus hand-written OME-XML and ImageJ descriptions that
@@ -11,6 +12,7 @@ exercise TiffData, DimensionOrder, units and IJMetadata).
 """
 import argparse
 import hashlib
+import logging
 import os
 import re
 import struct
@@ -72,10 +74,12 @@ def main():
     parser.add_argument('--fixtures', required=True)
     parser.add_argument('--out', required=True)
     args = parser.parse_args()
+    logging.getLogger('tifffile').setLevel(logging.CRITICAL)  # (the bad fixtures' complaints)
     tiffs = []
     for d in (DATA, args.fixtures):
         for root, _, files in os.walk(d):
-            tiffs += [os.path.join(root, f) for f in sorted(files) if f.endswith(('.tif', '.tiff'))]
+            tiffs += [os.path.join(root, f) for f in sorted(files)
+                      if f.endswith(('.tif', '.tiff', '.lsm'))]
     kinds = {('uint8', 1): 0, ('uint16', 1): 1, ('float32', 1): 2, ('uint8', 3): 3}
     for path in tiffs:
         with open(path, 'rb') as f:
