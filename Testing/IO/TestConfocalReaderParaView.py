@@ -3,8 +3,8 @@
     pvbatch TestConfocalReaderParaView.py PLUGIN FIXTURES_DIR
 
 Loads the plugin, reads fixtures written by write_fixtures.py through the proxy and checks the
-extent, spacing, channels and voxels against the oracles (NAME.raw / NAME.expect, tifffile's
-reading). Prints one line per check and exits 1 if any failed.
+extent, spacing, channels, time steps and voxels against the oracles (NAME.raw / NAME.expect,
+tifffile's reading). Prints one line per check and exits 1 if any failed.
 """
 import os
 import sys
@@ -73,11 +73,12 @@ check('spacing unit', r.GetProperty('SpacingUnit').GetElement(0) == 'um')
 check('time point range', list(r.GetProperty('TimePointRangeInfo')) == [0, 1])
 check('channel range', list(r.GetProperty('ChannelRangeInfo')) == [-1, 1])
 
-r.TimePoint = 1
+# Its two frames are ParaView time steps 0 and 1 (no interval in the file: the frame index).
+check('time steps', list(r.TimestepValues) == [0.0, 1.0], list(r.TimestepValues))
 r.Channel = 1
-r.UpdatePipeline()
+r.UpdatePipeline(time=1.0)
 image = servermanager.Fetch(r)
-check('Channel and TimePoint', np.array_equal(voxels(image)[:, 0], data[1, :, 1]))
+check('Channel and the time step', np.array_equal(voxels(image)[:, 0], data[1, :, 1]))
 
 r.OverrideSpacing = 1
 r.DataSpacing = [0.1, 0.1, 0.5]
@@ -107,10 +108,47 @@ check('file list voxels', np.array_equal(voxels(image), data[0]))
 check('file list spacing', np.allclose(image.GetSpacing(), spacing), image.GetSpacing())
 Delete(s)
 
+# A Zeiss LSM time series: 3 stacks 2.5 s apart; the time requested selects the stack (the last
+# one that starts at or before it), thumbnails are skipped, 12-bit data in 16-bit samples.
+data, spacing, names = oracle('lsm_time')
+lsm = ConfocalStackReader(FileName=os.path.join(FIXTURES, 'lsm_time.lsm'))
+lsm.UpdatePipelineInformation()
+check('LSM time steps', list(lsm.TimestepValues) == [0.0, 2.5, 5.0], list(lsm.TimestepValues))
+for time, frame in ((0.0, 0), (2.5, 1), (5.0, 2), (3.0, 1)):
+    lsm.UpdatePipeline(time=time)
+    image = servermanager.Fetch(lsm)
+    check(f'LSM stack at t = {time} s', np.array_equal(voxels(image), data[frame]))
+check('LSM spacing', np.allclose(image.GetSpacing(), spacing, rtol=1e-9), image.GetSpacing())
+check('LSM kind', lsm.GetProperty('StackKind').GetElement(0) == 'LSM')
+Delete(lsm)
+
+# Palette stacks: the stored indices are the values.
+for name in ('pal_green16', 'pal_grey_ij'):
+    data, spacing, names = oracle(name)
+    pal = ConfocalStackReader(FileName=os.path.join(FIXTURES, name + '.tif'))
+    pal.UpdatePipeline()
+    image = servermanager.Fetch(pal)
+    check(f'{name} voxels', np.array_equal(voxels(image), data[0]))
+    check(f'{name} spacing', np.allclose(image.GetSpacing(), spacing, rtol=1e-9))
+    Delete(pal)
+
+# A channel without a finite value says so in the reader's information.
+data, spacing, names = oracle('ij_nan')
+nan = ConfocalStackReader(FileName=os.path.join(FIXTURES, 'ij_nan.tif'))
+nan.UpdatePipeline()
+nan.UpdatePropertyInformation()
+ranges = list(nan.GetProperty('ChannelValueRanges'))
+finite = data[0, :, 0][np.isfinite(data[0, :, 0])]
+check('value range of a finite channel', ranges[0] == f'{finite.min():.9g} .. {finite.max():.9g}',
+      ranges)
+check('value range of a channel without finite values', ranges[1] == 'no finite values', ranges)
+Delete(nan)
+
 # The reader factory knows the extensions.
 factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
-check('reader factory', factory.CanReadFile(os.path.join(FIXTURES, 'ome_xyczt_um.ome.tif'),
-                                            servermanager.ActiveConnection.Session))
+for name in ('ome_xyczt_um.ome.tif', 'lsm_2ch.lsm'):
+    check(f'reader factory: {name}',
+          factory.CanReadFile(os.path.join(FIXTURES, name), servermanager.ActiveConnection.Session))
 
 print(f'{passed} passed, {len(failures)} failed')
 sys.exit(1 if failures else 0)
