@@ -6,13 +6,16 @@ set(classes
   vtkConfocalStackWriter)
 
 # The VTK-free kernels the reader and writer use (namespace confocal::io): the TIFF directory
-# walker, ImageJ and OME-XML metadata, units, file series, page placement, memory checks before
-# large allocations. The stack layout they write is Common's vtkConfocalStackMetadata.
+# walker, ImageJ, OME-XML and Zeiss LSM metadata, lookup-table colours, units, file series, page
+# placement, memory checks before large allocations. The stack layout they write is Common's
+# vtkConfocalStackMetadata.
 set(kernels
   confocalFileSeries
   confocalImageJ
+  confocalLsm
   confocalMemory
   confocalOmeXml
+  confocalPalette
   confocalStackLayout
   confocalTiffStructure
   confocalUnits)

@@ -183,6 +183,17 @@ ImageJDescription ParseImageJDescription(const std::string& text)
     {
       haveMin = ToDouble(value, d.Min);
     }
+    else if (key == "finterval")
+    {
+      if (!ToDouble(value, d.FrameInterval) || !(d.FrameInterval > 0.0))
+      {
+        d.FrameInterval = 0.0;
+      }
+    }
+    else if (key == "tunit")
+    {
+      d.TimeUnit = value;
+    }
     else if (key == "max")
     {
       haveMax = ToDouble(value, d.Max);
@@ -243,6 +254,10 @@ bool ParseImageJMetadata(const std::vector<std::uint8_t>& data,
       if (std::strcmp(code, "labl") == 0)
       {
         metadata.Labels.push_back(Utf16ToUtf8(block, size, bigEndian));
+      }
+      else if (std::strcmp(code, "luts") == 0 && size == 768)
+      {
+        metadata.Luts.emplace_back(block, block + size);
       }
       else if (std::strcmp(code, "rang") == 0)
       {

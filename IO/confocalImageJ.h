@@ -1,13 +1,14 @@
 /**
  * @file confocalImageJ.h
  * @brief ImageJ's TIFF conventions: the `ImageDescription` of a hyperstack and the private
- * IJMetadata tag (slice labels, display ranges).
+ * IJMetadata tag (slice labels, display ranges, channel LUTs).
  *
  * ImageJ stores a C x Z x T hyperstack as C*Z*T grey pages in XYCZT order (channel fastest) and
  * describes it in the first page's ImageDescription, one `key=value` per line:
  * `ImageJ=1.53t images=6 channels=2 slices=3 frames=1 hyperstack=true mode=composite
  * unit=micron spacing=0.5 loop=false`. Pixel width and height are 1/XResolution and 1/YResolution
- * in `unit`; `spacing` is the z step in the same unit.
+ * in `unit`; `spacing` is the z step in the same unit; `finterval` the time between frames in
+ * `tunit` (seconds by default).
  */
 #ifndef confocalImageJ_h
 #define confocalImageJ_h
@@ -37,6 +38,8 @@ struct ImageJDescription
   bool HasRange = false;
   double Min = 0.0; ///< display range
   double Max = 0.0;
+  double FrameInterval = 0.0; ///< `finterval=` (time between frames) in TimeUnit, 0 if absent
+  std::string TimeUnit;       ///< `tunit=`, "" when absent (ImageJ's default is seconds)
 };
 
 /// Parses an ImageDescription. Returns IsImageJ false (and nothing else set) for other text.
@@ -47,6 +50,8 @@ struct ImageJMetadata
 {
   std::vector<std::string> Labels; ///< one per page (UTF-8), may be empty strings
   std::vector<double> Ranges;      ///< min0, max0, min1, max1, ... per channel
+  /// Channel LUTs ("luts" entries): 256 red, 256 green, 256 blue bytes each, one per channel.
+  std::vector<std::vector<std::uint8_t>> Luts;
 };
 
 /// Decodes IJMetadata (tag 50839) given its byte counts (tag 50838). Returns false when the

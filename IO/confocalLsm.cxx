@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-namespace confocal
-{
-namespace io
+namespace confocal::io
 {
 namespace
 {
@@ -154,5 +152,4 @@ bool LsmTimeFirst(int scanType, bool& known)
   return scanType == 3 || scanType == 5 || scanType == 7 || scanType == 9;
 }
 
-} // namespace io
-} // namespace confocal
+} // namespace confocal::io

@@ -21,9 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace confocal
-{
-namespace io
+namespace confocal::io
 {
 
 struct LsmInfo
@@ -62,7 +60,6 @@ std::string ParseLsmChannelColors(const std::vector<std::uint8_t>& block, LsmInf
 /// for a scan type this reader does not know (then z first, as in a plain stack).
 bool LsmTimeFirst(int scanType, bool& known);
 
-} // namespace io
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

@@ -219,6 +219,29 @@ bool GetInt(const Element& e, const char* name, int& value, std::string& error)
   return true;
 }
 
+// Color: a signed 32-bit integer holding red, green, blue, alpha from the high byte down
+// (OME's Color type; -16776961 is opaque red, 16711935 opaque green).
+void GetColor(const Element& e, OmeChannel& channel)
+{
+  const auto it = e.Attributes.find("Color");
+  if (it == e.Attributes.end())
+  {
+    return;
+  }
+  char* end = nullptr;
+  const long long v = std::strtoll(it->second.c_str(), &end, 10);
+  if (end == it->second.c_str() || *end != '\0' || v < -2147483648LL || v > 4294967295LL)
+  {
+    return; // not a colour: the channel has none
+  }
+  const auto rgba = static_cast<std::uint32_t>(v);
+  for (int k = 0; k < 4; ++k)
+  {
+    channel.Color[k] = static_cast<std::uint8_t>(rgba >> (24 - 8 * k));
+  }
+  channel.HasColor = true;
+}
+
 void GetDouble(const Element& e, const char* name, double& value)
 {
   const auto it = e.Attributes.find(name);
@@ -317,6 +340,8 @@ std::string ParseOmeXml(const std::string& xml, OmeMetadata& ome)
       GetString(e, "PhysicalSizeXUnit", p.PhysicalSizeXUnit);
       GetString(e, "PhysicalSizeYUnit", p.PhysicalSizeYUnit);
       GetString(e, "PhysicalSizeZUnit", p.PhysicalSizeZUnit);
+      GetDouble(e, "TimeIncrement", p.TimeIncrement);
+      GetString(e, "TimeIncrementUnit", p.TimeIncrementUnit);
       if (!error.empty())
       {
         return error;
@@ -327,6 +352,7 @@ std::string ParseOmeXml(const std::string& xml, OmeMetadata& ome)
       OmeChannel c;
       GetString(e, "Name", c.Name);
       GetInt(e, "SamplesPerPixel", c.SamplesPerPixel, error);
+      GetColor(e, c);
       ome.Pixels.Channels.push_back(c);
     }
     else if (pixelsDepth != 0 && depth == pixelsDepth + 1 && e.Name == "TiffData")

@@ -4,14 +4,16 @@
  * C x Z x T stack and gives its physical voxel size.
  *
  * Reads the first `Image` of the document: its `Pixels` (SizeX/Y/Z/C/T, DimensionOrder,
- * PhysicalSizeX/Y/Z and their units, default "µm"), its `Channel` elements (Name,
- * SamplesPerPixel) and its `TiffData` elements (IFD, FirstC/Z/T, PlaneCount, UUID FileName).
- * A small tolerant scanner, not a validating XML parser: namespaces prefixes are ignored,
- * entities and character references are decoded, comments/CDATA/processing instructions skipped.
+ * PhysicalSizeX/Y/Z and their units, default "µm", TimeIncrement and its unit, default "s"),
+ * its `Channel` elements (Name, SamplesPerPixel, Color) and its `TiffData` elements (IFD,
+ * FirstC/Z/T, PlaneCount, UUID FileName). A small tolerant scanner, not a validating XML parser:
+ * namespaces prefixes are ignored, entities and character references are decoded,
+ * comments/CDATA/processing instructions skipped.
  */
 #ifndef confocalOmeXml_h
 #define confocalOmeXml_h
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,8 @@ struct OmeChannel
 {
   std::string Name;
   int SamplesPerPixel = 0; ///< 0 when absent
+  bool HasColor = false;
+  std::uint8_t Color[4] = { 0, 0, 0, 0 }; ///< RGBA, from the signed 32-bit RGBA integer Color
 };
 
 struct OmeTiffData
@@ -50,6 +54,8 @@ struct OmePixels
   std::string PhysicalSizeXUnit = "\xc2\xb5m";
   std::string PhysicalSizeYUnit = "\xc2\xb5m";
   std::string PhysicalSizeZUnit = "\xc2\xb5m";
+  double TimeIncrement = 0.0; ///< time between time points in TimeIncrementUnit, 0 when absent
+  std::string TimeIncrementUnit = "s";
   std::vector<OmeChannel> Channels;
   std::vector<OmeTiffData> TiffData;
 };

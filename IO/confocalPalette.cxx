@@ -2,9 +2,7 @@
 
 #include <algorithm>
 
-namespace confocal
-{
-namespace io
+namespace confocal::io
 {
 
 bool LookupTableColor(const std::vector<std::uint16_t>& red,
@@ -40,5 +38,4 @@ bool LookupTableColor(const std::vector<std::uint16_t>& red,
   return true;
 }
 
-} // namespace io
-} // namespace confocal
+} // namespace confocal::io

@@ -17,9 +17,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace confocal
-{
-namespace io
+namespace confocal::io
 {
 
 /// The channel colour of a table of `red.size()` entries (the three sizes must be equal and
@@ -28,7 +26,6 @@ bool LookupTableColor(const std::vector<std::uint16_t>& red,
   const std::vector<std::uint16_t>& green, const std::vector<std::uint16_t>& blue,
   std::array<double, 3>& colour);
 
-} // namespace io
-} // namespace confocal
+} // namespace confocal::io
 
 #endif

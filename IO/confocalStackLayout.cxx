@@ -1,11 +1,14 @@
 #include "confocalStackLayout.h"
 
 #include "confocalImageJ.h"
+#include "confocalLsm.h"
 #include "confocalOmeXml.h"
+#include "confocalPalette.h"
 #include "confocalUnits.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace confocal::io
@@ -84,6 +87,32 @@ std::string PageType(const TiffPage& page, SampleType& type)
   return "its samples are " + what + ", which is not supported" + supported;
 }
 
+// Why a palette page cannot be read as its stored indices, or "".
+std::string PaletteProblem(const TiffPage& page, SampleType type)
+{
+  if (page.SamplesPerPixel != 1)
+  {
+    return "it is a palette page with " + std::to_string(page.SamplesPerPixel) +
+      " samples per pixel (a palette indexes one)";
+  }
+  if (type != SampleType::UInt8 && type != SampleType::UInt16)
+  {
+    return "it is a palette page of " + DescribeSampleType(page) +
+      " samples (a palette is indexed by 8 or 16-bit unsigned samples)";
+  }
+  if (page.ColorMapEntries == 0)
+  {
+    return "it is a palette page without a palette (no ColorMap tag)";
+  }
+  const std::uint64_t needed = 1ULL << page.BitsPerSample;
+  if (page.ColorMapEntries < needed)
+  {
+    return "its palette (ColorMap) has " + std::to_string(page.ColorMapEntries) + " entries, but " +
+      std::to_string(page.BitsPerSample) + "-bit samples need " + std::to_string(needed);
+  }
+  return std::string();
+}
+
 std::string PageProblem(const TiffPage& page)
 {
   SampleType type;
@@ -99,9 +128,11 @@ std::string PageProblem(const TiffPage& page)
     case 2:
     case 0xFFFF:
       return std::string();
+    case 3: // palette: the stored index is the intensity (as ImageJ, tifffile, napari read it)
+      return PaletteProblem(page, type);
     default:
       return "its photometric interpretation is " + DescribePhotometric(page.Photometric) +
-        ", which is not supported (grey or RGB only)";
+        ", which is not supported (grey, RGB or palette only)";
   }
 }
 
@@ -133,7 +164,56 @@ std::string Mismatch(
     return thisPage + " is " + DescribePhotometric(p.Photometric) + ", " + refPage + " is " +
       DescribePhotometric(ref.Photometric);
   }
+  if (p.Photometric == 3)
+  {
+    SampleType type;
+    PageType(p, type);
+    if (const std::string problem = PaletteProblem(p, type); !problem.empty())
+    {
+      return thisPage + ": " + problem;
+    }
+  }
   return std::string();
+}
+
+// The pages of a file that are images of the stack: all but the reduced-resolution ones
+// (thumbnails) after the first page.
+std::vector<int> FullResolutionPages(const TiffStructure& file, int firstGlobalPage)
+{
+  std::vector<int> pages;
+  for (std::size_t p = 0; p < file.Pages.size(); ++p)
+  {
+    if (p == 0 || !file.Pages[p].Reduced)
+    {
+      pages.push_back(firstGlobalPage + static_cast<int>(p));
+    }
+  }
+  return pages;
+}
+
+constexpr double NoColor = std::numeric_limits<double>::quiet_NaN();
+
+std::array<double, 3> ByteColor(const std::uint8_t rgb[3])
+{
+  if (rgb[0] == 0 && rgb[1] == 0 && rgb[2] == 0)
+  {
+    return { NoColor, NoColor, NoColor }; // black shows nothing: no colour
+  }
+  return { rgb[0] / 255.0, rgb[1] / 255.0, rgb[2] / 255.0 };
+}
+
+// The colour of a table of n entries per component stored one component after the other.
+template <typename T>
+std::array<double, 3> TableColor(const T* table, std::size_t n)
+{
+  std::vector<std::uint16_t> r(table, table + n), g(table + n, table + 2 * n),
+    b(table + 2 * n, table + 3 * n);
+  std::array<double, 3> colour;
+  if (!LookupTableColor(r, g, b, colour))
+  {
+    return { NoColor, NoColor, NoColor };
+  }
+  return colour;
 }
 
 struct Calibration
@@ -331,9 +411,13 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
   layout.BitsPerSample = page0.BitsPerSample;
   layout.Photometric = page0.Photometric == 2;
   layout.MinIsWhite = page0.Photometric == 0;
+  layout.Palette = page0.Photometric == 3;
   layout.FirstPageOfFile.push_back(0);
+  std::vector<int> images; // the full-resolution pages of all files, in order
   for (const TiffStructure& f : files)
   {
+    const std::vector<int> full = FullResolutionPages(f, layout.FirstPageOfFile.back());
+    images.insert(images.end(), full.begin(), full.end());
     layout.FirstPageOfFile.push_back(
       layout.FirstPageOfFile.back() + static_cast<int>(f.Pages.size()));
     for (const TiffPage& p : f.Pages)
@@ -341,7 +425,12 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
       layout.PageCompression.push_back(p.Compression);
     }
   }
-  const int totalPages = layout.FirstPageOfFile.back();
+  const int totalImages = static_cast<int>(images.size());
+  const auto everyImageASlice = [&]()
+  {
+    layout.Slices = totalImages;
+    layout.PageOfPlane = images;
+  };
 
   const ImageJDescription ij = ParseImageJDescription(page0.ImageDescription);
   ImageJMetadata ijm;
@@ -355,21 +444,22 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
     return name0 + ": " + problem;
   }
   const bool series = files.size() > 1;
+  const bool lsm = !series && !ome.IsOme && files[0].IsLsm();
+  LsmInfo lsmi;
   const int S = layout.SamplesPerPage;
 
   if (series)
   {
     layout.Kind = "file series";
-    layout.Slices = totalPages;
-    layout.PageOfPlane.resize(static_cast<std::size_t>(totalPages));
-    for (int p = 0; p < totalPages; ++p)
-    {
-      layout.PageOfPlane[static_cast<std::size_t>(p)] = p;
-    }
+    everyImageASlice();
     for (std::size_t f = 0; f < files.size(); ++f)
     {
       for (std::size_t p = 0; p < files[f].Pages.size(); ++p)
       {
+        if (p > 0 && files[f].Pages[p].Reduced)
+        {
+          continue;
+        }
         const std::string problem = Mismatch(files[f].Pages[p], page0,
           files[f].Pages.size() > 1 ? "page " + std::to_string(p) : std::string("it"),
           name0 + (files[0].Pages.size() > 1 ? " page 0" : ""));
@@ -409,14 +499,89 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
         " OME images; only the first is read");
     }
   }
+  else if (lsm)
+  {
+    layout.Kind = "LSM";
+    if (const std::string problem = ParseLsmInfo(page0.LsmInfo, lsmi); !problem.empty())
+    {
+      return name0 + ": " + problem;
+    }
+    const std::string record = name0 + ": its CZ_LSMINFO record (tag 34412) ";
+    if (lsmi.DimensionX != layout.Width || lsmi.DimensionY != layout.Height)
+    {
+      return record + "says the images are " + std::to_string(lsmi.DimensionX) + "x" +
+        std::to_string(lsmi.DimensionY) + ", page 0 is " + Size(page0);
+    }
+    if (lsmi.DimensionChannels != S)
+    {
+      return record + "says DimensionChannels=" + std::to_string(lsmi.DimensionChannels) +
+        " but page 0 has " + std::to_string(S) + (S == 1 ? " sample" : " samples") +
+        " per pixel (an LSM page holds every channel as a sample)";
+    }
+    if (lsmi.DimensionP > 1 || lsmi.DimensionM > 1)
+    {
+      return record + "describes " + std::to_string(std::max(lsmi.DimensionP, 1)) +
+        " positions (DimensionP) and " + std::to_string(std::max(lsmi.DimensionM, 1)) +
+        " mosaic tiles (DimensionM): multi-position LSM files are not supported";
+    }
+    const long long planes = static_cast<long long>(lsmi.DimensionZ) * lsmi.DimensionTime;
+    if (lsmi.DimensionZ < 1 || lsmi.DimensionTime < 1 || planes != totalImages)
+    {
+      return record + "describes " + std::to_string(lsmi.DimensionZ) + " x " +
+        std::to_string(lsmi.DimensionTime) +
+        " images (DimensionZ x DimensionTime) but the file has " + std::to_string(totalImages) +
+        " full-resolution pages";
+    }
+    if (page0.Compression != 1)
+    {
+      // (LSM writers store the uncompressed size in the StripByteCounts of compressed pages)
+      return name0 + ": its pages are compressed (" + DescribeCompression(page0.Compression) +
+        "): compressed LSM files are not supported";
+    }
+    if (files[0].FileSize >= (1ULL << 32))
+    {
+      return name0 + ": it is larger than 4 GiB: LSM files store 32-bit offsets that wrap " +
+        "around there, which is not supported";
+    }
+    bool known = true;
+    const bool timeFirst = LsmTimeFirst(lsmi.ScanType, known);
+    if (!known)
+    {
+      layout.Warnings.push_back("its CZ_LSMINFO ScanType " + std::to_string(lsmi.ScanType) +
+        " is unknown; the pages are read as those of a stack (z first, then time)");
+    }
+    layout.Slices = lsmi.DimensionZ;
+    layout.TimePoints = lsmi.DimensionTime;
+    layout.PageOfPlane.resize(static_cast<std::size_t>(totalImages));
+    for (int t = 0; t < layout.TimePoints; ++t)
+    {
+      for (int z = 0; z < layout.Slices; ++z)
+      {
+        const int image = timeFirst ? t + layout.TimePoints * z : z + layout.Slices * t;
+        layout.PageOfPlane[static_cast<std::size_t>(z + layout.Slices * t)] =
+          images[static_cast<std::size_t>(image)];
+      }
+    }
+    layout.Photometric = false; // the samples are detector channels, RGB or not
+    if (!files[0].LsmChannelColors.empty())
+    {
+      if (const std::string problem = ParseLsmChannelColors(files[0].LsmChannelColors, lsmi);
+          !problem.empty())
+      {
+        layout.Warnings.push_back(problem + "; the channels get no names or colours from it");
+        lsmi.Colors.clear();
+        lsmi.Names.clear();
+      }
+    }
+  }
   else if (ij.IsImageJ)
   {
     layout.Kind = "ImageJ hyperstack";
-    const int pages = static_cast<int>(files[0].Pages.size());
-    const int images = ij.Images > 0 ? ij.Images : pages;
-    if (images != pages)
+    const int pages = totalImages;
+    const int declared = ij.Images > 0 ? ij.Images : pages;
+    if (declared != pages)
     {
-      std::string msg = name0 + ": the ImageJ description says images=" + std::to_string(images) +
+      std::string msg = name0 + ": the ImageJ description says images=" + std::to_string(declared) +
         " but the file has " + std::to_string(pages) + (pages == 1 ? " page" : " pages");
       if (pages == 1)
       {
@@ -424,12 +589,15 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
       }
       return msg;
     }
-    const int C = ij.Channels > 0 ? ij.Channels : 1;
+    // ImageJ opens an RGB page of S samples as S channels and may describe it so (channels=3
+    // for a 48-bit RGB composite): those channels are the samples, not pages.
+    const int described = ij.Channels > 0 ? ij.Channels : 1;
+    const int C = S > 1 && described == S ? 1 : described;
     const int T = ij.Frames > 0 ? ij.Frames : 1;
     // C and T are at most 10^8 each: their product needs 64 bits.
     const long long CT = static_cast<long long>(C) * T;
-    const int Z = ij.Slices > 0 ? ij.Slices : static_cast<int>(images / CT);
-    if (CT * Z == images)
+    const int Z = ij.Slices > 0 ? ij.Slices : static_cast<int>(declared / CT);
+    if (Z > 0 && CT * Z == declared)
     {
       layout.PageChannels = C;
       layout.Slices = Z;
@@ -438,26 +606,17 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
     else
     {
       // ImageJ does the same: a description that does not add up is a plain stack.
-      layout.Warnings.push_back("the ImageJ description's channels=" + std::to_string(C) +
+      layout.Warnings.push_back("the ImageJ description's channels=" + std::to_string(described) +
         " slices=" + std::to_string(Z) + " frames=" + std::to_string(T) + " do not make images=" +
-        std::to_string(images) + "; read as " + std::to_string(images) + " slices");
-      layout.Slices = images;
+        std::to_string(declared) + "; read as " + std::to_string(declared) + " slices");
+      layout.Slices = declared;
     }
-    layout.PageOfPlane.resize(static_cast<std::size_t>(images));
-    for (int p = 0; p < images; ++p)
-    {
-      layout.PageOfPlane[static_cast<std::size_t>(p)] = p;
-    }
+    layout.PageOfPlane = images;
   }
   else
   {
     layout.Kind = "TIFF";
-    layout.Slices = totalPages;
-    layout.PageOfPlane.resize(static_cast<std::size_t>(totalPages));
-    for (int p = 0; p < totalPages; ++p)
-    {
-      layout.PageOfPlane[static_cast<std::size_t>(p)] = p;
-    }
+    everyImageASlice();
   }
 
   if (!series)
@@ -500,6 +659,13 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
       }
     }
   }
+  else if (lsm)
+  {
+    if (static_cast<int>(lsmi.Names.size()) == NC)
+    {
+      given = lsmi.Names;
+    }
+  }
   else if (!series && ij.IsImageJ && !ijm.Labels.empty() && S == 1)
   {
     if (static_cast<int>(ijm.Labels.size()) == NC && NC > 1)
@@ -523,8 +689,100 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
     }
   }
 
+  // Channel colours: the first source that has one per channel.
+  layout.ChannelColors.assign(static_cast<std::size_t>(NC), { NoColor, NoColor, NoColor });
+  if (!series && ome.IsOme && static_cast<int>(ome.Pixels.Channels.size()) == NC)
+  {
+    for (int c = 0; c < NC; ++c)
+    {
+      const OmeChannel& channel = ome.Pixels.Channels[static_cast<std::size_t>(c)];
+      if (channel.HasColor)
+      {
+        layout.ChannelColors[static_cast<std::size_t>(c)] = ByteColor(channel.Color);
+      }
+    }
+  }
+  else if (lsm && static_cast<int>(lsmi.Colors.size()) == NC)
+  {
+    for (int c = 0; c < NC; ++c)
+    {
+      layout.ChannelColors[static_cast<std::size_t>(c)] =
+        ByteColor(lsmi.Colors[static_cast<std::size_t>(c)].data());
+    }
+  }
+  else if (!series && ij.IsImageJ && static_cast<int>(ijm.Luts.size()) == NC && S == 1)
+  {
+    for (int c = 0; c < NC; ++c)
+    {
+      layout.ChannelColors[static_cast<std::size_t>(c)] =
+        TableColor(ijm.Luts[static_cast<std::size_t>(c)].data(), 256);
+    }
+  }
+  else if (NC == 1 && !page0.ColorMap.empty())
+  {
+    // A palette's, or the display LUT ImageJ stores with 16-bit grey pages.
+    layout.ChannelColors[0] = TableColor(page0.ColorMap.data(), page0.ColorMap.size() / 3);
+  }
+
+  // Time between time points, in seconds.
+  if (!series && ome.IsOme && ome.Pixels.TimeIncrement > 0.0)
+  {
+    const double f = SecondsPerUnit(ome.Pixels.TimeIncrementUnit);
+    if (f > 0.0)
+    {
+      layout.TimeInterval = ome.Pixels.TimeIncrement * f;
+    }
+    else
+    {
+      layout.Warnings.push_back("OME-XML TimeIncrementUnit \"" + ome.Pixels.TimeIncrementUnit +
+        "\" is not a time unit; the time points are numbered 0, 1, 2, ... instead");
+    }
+  }
+  else if (lsm && std::isfinite(lsmi.TimeInterval) && lsmi.TimeInterval > 0.0)
+  {
+    layout.TimeInterval = lsmi.TimeInterval;
+  }
+  else if (!series && ij.IsImageJ && ij.FrameInterval > 0.0)
+  {
+    const double f = ij.TimeUnit.empty() ? 1.0 : SecondsPerUnit(ij.TimeUnit);
+    if (f > 0.0)
+    {
+      layout.TimeInterval = ij.FrameInterval * f;
+    }
+    else
+    {
+      layout.Warnings.push_back("the ImageJ description's tunit=" + ij.TimeUnit +
+        " is not a time unit; the time points are numbered 0, 1, 2, ... instead");
+    }
+  }
+  if (!(layout.TimeInterval < 1e12))
+  {
+    layout.TimeInterval = 0.0; // (a day is 86400 s: 10^12 s is no frame interval)
+  }
+
   // Voxel size and significant bits.
-  Calibration cal = Calibrate(page0, ij, ome, true);
+  Calibration cal;
+  if (lsm)
+  {
+    if (std::all_of(lsmi.VoxelSize, lsmi.VoxelSize + 3, [](double d) { return d > 0.0; }))
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        cal.Spacing[i] = lsmi.VoxelSize[i] * 1e6; // metres to micrometres
+      }
+      cal.Unit = "um";
+      cal.Source = "LSM";
+    }
+    else
+    {
+      layout.Warnings.push_back("its CZ_LSMINFO voxel size is not given (VoxelSizeX/Y/Z are not "
+                                "all positive); the stack is read uncalibrated");
+    }
+  }
+  else
+  {
+    cal = Calibrate(page0, ij, ome, true);
+  }
   // A resolution of 1e-300 pixels per unit, or spacing=1e308 in metres, is no voxel size: say
   // so and read the stack uncalibrated rather than pass infinities on.
   const bool usable = std::all_of(cal.Spacing, cal.Spacing + 3,
@@ -545,6 +803,10 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
   layout.SpacingUnit = cal.Unit;
   layout.SpacingSource = cal.Source;
   layout.SignificantBits = SignificantBitsOf(layout.Type, layout.BitsPerSample, ij, ijm, NC);
+  if (lsm && lsmi.DataType == 2 && layout.Type == SampleType::UInt16)
+  {
+    layout.SignificantBits = 12; // CZ_LSMINFO DataType 2: 12-bit data
+  }
   return std::string();
 }
 

@@ -1,5 +1,6 @@
 #include "confocalTiffStructure.h"
 
+#include "confocalLsm.h"
 #include "confocalMemory.h"
 
 #include <algorithm>
@@ -17,9 +18,11 @@ namespace confocal::io
 namespace
 {
 
-// Tags this walker looks at (TIFF 6.0 and the two private ImageJ tags).
+// Tags this walker looks at (TIFF 6.0, the two private ImageJ tags, Zeiss's CZ_LSMINFO).
 enum Tag : std::uint16_t
 {
+  NewSubfileTypeTag = 254,
+  SubfileTypeTag = 255,
   ImageWidth = 256,
   ImageLength = 257,
   BitsPerSampleTag = 258,
@@ -39,8 +42,10 @@ enum Tag : std::uint16_t
   TileLengthTag = 323,
   TileOffsets = 324,
   TileByteCounts = 325,
+  ColorMapTag = 320,
   ExtraSamplesTag = 338,
   SampleFormatTag = 339,
+  LsmInfoTag = 34412,
   IJMetadataByteCountsTag = 50838,
   IJMetadataTag = 50839
 };
@@ -51,6 +56,9 @@ constexpr std::uint64_t MaximumEntries = 100000;
 constexpr std::uint32_t MaximumSide = 2147483647u;
 // A decoded tile larger than this is refused (OpenImageIO and libtiff allocate one whole).
 constexpr std::uint64_t MaximumTileBytes = 1ULL << 28;
+// A ColorMap of 16-bit samples has 3 x 65536 values; CZ_LSMINFO and ChannelColors are small.
+constexpr std::uint64_t MaximumColorMapValues = 3u << 16;
+constexpr std::uint64_t MaximumLsmBlock = 1u << 20;
 
 std::size_t TypeSize(std::uint16_t type)
 {
@@ -253,6 +261,43 @@ std::string Ordinal(std::size_t page)
   return "page " + std::to_string(page);
 }
 
+// Old LSM writers stored the two BitsPerSample values of two-channel pages apart and wrote their
+// offset where the values belong (tifffile's _fix_lsm_bitspersample). The strips decide which
+// reading is right: uncompressed LSM strips hold exactly width x height x samples values.
+// When the stored offset is, the page gets those values and the decoder sees them in place.
+void FixLsmBitsPerSample(FileReader& f, const Entry& bits, const std::vector<std::uint64_t>& counts,
+  TiffPage& page, std::vector<TiffPatch>& patches)
+{
+  std::uint64_t offset = 0;
+  std::uint8_t stored[4];
+  if (!f.ReadUInt(bits.ValueOffset, 4, offset) || offset > f.Size || f.Size - offset < 4 ||
+    !f.Read(offset, stored, 4))
+  {
+    return; // the values are where they belong, or nowhere
+  }
+  const auto apart0 = static_cast<std::uint16_t>(f.Decode(stored, 2));
+  const auto apart1 = static_cast<std::uint16_t>(f.Decode(stored + 2, 2));
+  std::uint64_t bytes = 0;
+  for (const std::uint64_t c : counts)
+  {
+    bytes += c;
+  }
+  const std::uint64_t values = std::uint64_t(page.Width) * page.Height * page.SamplesPerPixel;
+  const auto fits = [&](std::uint16_t b0, std::uint16_t b1)
+  {
+    const bool usual = b0 == b1 && (b0 == 8 || b0 == 16 || b0 == 32);
+    return usual && (page.Compression != 1 || bytes == values * b0 / 8);
+  };
+  if (fits(page.BitsPerSample, page.MixedBitsPerSample ? 0 : page.BitsPerSample) ||
+    !fits(apart0, apart1))
+  {
+    return;
+  }
+  page.BitsPerSample = apart0;
+  page.MixedBitsPerSample = false;
+  patches.push_back({ bits.ValueOffset, std::vector<std::uint8_t>(stored, stored + 4) });
+}
+
 } // namespace
 
 bool HasTiffSignature(const std::string& path)
@@ -402,7 +447,7 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
     const bool first = index == 0;
     std::vector<std::uint64_t> offsets, counts;
     std::uint64_t tileWidth = 0, tileLength = 0, rowsPerStrip = 0;
-    Entry ijCounts, ijData;
+    Entry ijCounts, ijData, bitsEntry, photometricEntry;
     bool haveIJCounts = false, haveIJData = false;
     bool bad = false;
     std::string badTag;
@@ -435,7 +480,16 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
           bad = !f.First(e, v);
           page.Height = static_cast<std::uint32_t>(v);
           break;
+        case NewSubfileTypeTag:
+          bad = !f.First(e, v);
+          page.Reduced = page.Reduced || (v & 1) != 0;
+          break;
+        case SubfileTypeTag: // (the old tag: 2 is a reduced-resolution image)
+          bad = !f.First(e, v);
+          page.Reduced = page.Reduced || v == 2;
+          break;
         case BitsPerSampleTag:
+          bitsEntry = e;
           bad = !f.Values(e, values); // (no values: SamplesPerPixel 0, reported below)
           if (!bad && !values.empty())
           {
@@ -449,6 +503,7 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
           page.Compression = static_cast<std::uint16_t>(v);
           break;
         case PhotometricTag:
+          photometricEntry = e;
           bad = !f.First(e, v);
           page.Photometric = static_cast<std::uint16_t>(v);
           break;
@@ -502,6 +557,22 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
         case TileLengthTag:
           bad = !f.First(e, tileLength);
           break;
+        case ColorMapTag:
+          page.ColorMapEntries = e.Count / 3;
+          if (first && e.Count <= MaximumColorMapValues && e.Count % 3 == 0)
+          {
+            bad = !f.Values(e, values);
+            page.ColorMap.assign(values.begin(), values.end());
+          }
+          break;
+        case LsmInfoTag:
+          if (first && TypeSize(e.Type) != 0 && e.Count <= MaximumLsmBlock)
+          {
+            std::string bytes;
+            bad = !f.Bytes(Entry{ e.Tag, 7, e.Count * TypeSize(e.Type), e.ValueOffset }, bytes);
+            page.LsmInfo.assign(bytes.begin(), bytes.end());
+          }
+          break;
         case ImageDescriptionTag:
           if (first)
           {
@@ -544,6 +615,34 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
     if (page.HasResolution && page.YResolution == 0.0)
     {
       page.YResolution = page.XResolution;
+    }
+    const bool lsm = first ? !page.LsmInfo.empty() : structure.IsLsm();
+    if (lsm && bitsEntry.Count == 2 && bitsEntry.Type == 3)
+    {
+      FixLsmBitsPerSample(f, bitsEntry, counts, page, structure.Patches);
+    }
+    if (page.Photometric == 3 && (photometricEntry.Type == 3 || photometricEntry.Type == 4))
+    {
+      // A palette page: the decoder is to see min-is-black and return the stored indices.
+      const std::size_t size = TypeSize(photometricEntry.Type);
+      TiffPatch patch{ photometricEntry.ValueOffset, std::vector<std::uint8_t>(size, 0) };
+      patch.Bytes[f.BigEndian ? size - 1 : 0] = 1;
+      structure.Patches.push_back(std::move(patch));
+    }
+    if (first && !page.LsmInfo.empty())
+    {
+      // The ChannelColors block: its first uint32 is its size (little-endian, as LSM files).
+      const std::uint64_t at = LsmChannelColorsOffset(page.LsmInfo);
+      std::uint64_t size = 0;
+      if (at >= 8 && f.ReadUInt(at, 4, size))
+      {
+        size = std::min({ size, f.Size - at, MaximumLsmBlock });
+        structure.LsmChannelColors.resize(static_cast<std::size_t>(size));
+        if (!f.Read(at, structure.LsmChannelColors.data(), size))
+        {
+          structure.LsmChannelColors.clear();
+        }
+      }
     }
     if (haveIJCounts && haveIJData)
     {
@@ -626,7 +725,8 @@ std::string ReadTiffStructure(const std::string& path, TiffStructure& structure)
     if (wraps || page.DataEnd > f.Size)
     {
       std::ostringstream msg;
-      msg << Ordinal(index) << "'s pixel data ends ";
+      msg << Ordinal(index) << "'s pixel data " << (page.Reduced ? "(a thumbnail) " : "")
+          << "ends ";
       if (wraps)
       {
         msg << "beyond byte 2^64";

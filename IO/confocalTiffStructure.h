@@ -6,9 +6,16 @@
  * OpenImageIO decodes the pixels; this walker answers the questions it does not: how many pages
  * the file really has (a truncated chain of directories is an error here, not a shorter stack),
  * whether each page's strips or tiles lie inside the file, the exact BitsPerSample and
- * SampleFormat (OIIO silently widens 1/2/4-bit samples and expands palettes), and the private
- * ImageJ tags (IJMetadata, 50838/50839) that carry slice labels and display ranges.
- * Classic TIFF and BigTIFF, both byte orders.
+ * SampleFormat (OIIO silently widens 1/2/4-bit samples and expands palettes), which pages are
+ * reduced-resolution thumbnails, the ColorMap, the private ImageJ tags (IJMetadata,
+ * 50838/50839) that carry slice labels, display ranges and LUTs, and Zeiss's CZ_LSMINFO (34412)
+ * with the ChannelColors block it points to. Classic TIFF and BigTIFF, both byte orders.
+ *
+ * Two kinds of page are decoded through a corrected view of the file (TiffStructure::Patches):
+ * palette pages are shown to the decoder as min-is-black, so that it returns the stored indices
+ * (OpenImageIO would expand them to 8-bit RGB through the palette); and the BitsPerSample of
+ * two-channel pages of old LSM writers, who stored the two values apart and put their offset
+ * where the values belong (tifffile's _fix_lsm_bitspersample), is shown as the two values.
  */
 #ifndef confocalTiffStructure_h
 #define confocalTiffStructure_h
@@ -34,6 +41,8 @@ struct TiffPage
   std::uint16_t PlanarConfiguration = 1;
   std::uint16_t Compression = 1;
   std::uint16_t ExtraSamples = 0; ///< number of extra (alpha) samples
+  bool Reduced = false; ///< a reduced-resolution image (NewSubfileType bit 0): a thumbnail
+  std::uint64_t ColorMapEntries = 0; ///< entries of the ColorMap (its values / 3), 0 without
   bool Tiled = false;
   bool HasResolution = false;
   double XResolution = 0.0; ///< pixels per ResolutionUnit
@@ -46,11 +55,20 @@ struct TiffPage
   std::uint64_t ResolutionUnitOffset = 0;
   std::uint64_t DataEnd = 0;    ///< one past the last byte of strip/tile data
   std::uint64_t DataBlocks = 0; ///< number of strips or tiles
-  /// The strings and private tags below are kept for the first page only.
+  /// The strings, tables and private tags below are kept for the first page only.
   std::string ImageDescription;
   std::string Software;
   std::vector<std::uint8_t> IJMetadata;
   std::vector<std::uint32_t> IJMetadataByteCounts;
+  std::vector<std::uint16_t> ColorMap; ///< red entries, then green, then blue
+  std::vector<std::uint8_t> LsmInfo;   ///< the CZ_LSMINFO record (tag 34412), as stored
+};
+
+/// Bytes of the file that a decoder must see replaced (see the file's description).
+struct TiffPatch
+{
+  std::uint64_t Offset = 0;
+  std::vector<std::uint8_t> Bytes;
 };
 
 struct TiffStructure
@@ -59,6 +77,11 @@ struct TiffStructure
   bool BigTiff = false;
   std::uint64_t FileSize = 0;
   std::vector<TiffPage> Pages;
+  /// The ChannelColors block that page 0's CZ_LSMINFO points to, empty without one.
+  std::vector<std::uint8_t> LsmChannelColors;
+  std::vector<TiffPatch> Patches;
+
+  bool IsLsm() const { return !this->Pages.empty() && !this->Pages[0].LsmInfo.empty(); }
 };
 
 /// Reads the directory chain of `path`. Returns an empty string on success, else the problem in
