@@ -2,12 +2,21 @@
 
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkStringArray.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
+
+bool vtkConfocalStackMetadata::HasChannelColor(int c) const
+{
+  return c >= 0 && c < static_cast<int>(this->ChannelColors.size()) &&
+    !std::isnan(this->ChannelColors[static_cast<std::size_t>(c)][0]);
+}
 
 void vtkConfocalStackMetadata::WriteTo(vtkDataObject* data, vtkDataArray* scalars) const
 {
@@ -30,6 +39,27 @@ void vtkConfocalStackMetadata::WriteTo(vtkDataObject* data, vtkDataArray* scalar
   bits->SetName(SignificantBitsArrayName);
   bits->InsertNextValue(this->SignificantBits);
   fieldData->AddArray(bits);
+
+  bool coloured = false;
+  for (int c = 0; c < static_cast<int>(this->ChannelColors.size()); ++c)
+  {
+    coloured = coloured || this->HasChannelColor(c);
+  }
+  if (coloured)
+  {
+    vtkNew<vtkDoubleArray> colors;
+    colors->SetName(ChannelColorsArrayName);
+    colors->SetNumberOfComponents(3);
+    for (const auto& rgb : this->ChannelColors)
+    {
+      colors->InsertNextTuple(rgb.data());
+    }
+    fieldData->AddArray(colors);
+  }
+  else
+  {
+    fieldData->RemoveArray(ChannelColorsArrayName);
+  }
 
   if (scalars)
   {
@@ -77,6 +107,19 @@ vtkConfocalStackMetadata vtkConfocalStackMetadata::ReadFrom(
     if (bits->GetNumberOfTuples() > 0)
     {
       metadata.SignificantBits = bits->GetValue(0);
+    }
+  }
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  metadata.ChannelColors.assign(static_cast<std::size_t>(std::max(0, numberOfChannels)),
+    std::array<double, 3>{ none, none, none });
+  auto* colors = fieldData
+    ? vtkDoubleArray::SafeDownCast(fieldData->GetAbstractArray(ChannelColorsArrayName))
+    : nullptr;
+  if (colors && colors->GetNumberOfComponents() == 3)
+  {
+    for (int c = 0; c < numberOfChannels && c < colors->GetNumberOfTuples(); ++c)
+    {
+      colors->GetTypedTuple(c, metadata.ChannelColors[static_cast<std::size_t>(c)].data());
     }
   }
   return metadata;

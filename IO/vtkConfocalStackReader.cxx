@@ -8,8 +8,10 @@
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPThreadLocal.h"
@@ -18,10 +20,13 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <functional>
 #include <limits>
@@ -177,6 +182,56 @@ bool ReadPage(OIIO::ImageInput& input, int page, const OIIO::ImageSpec& spec, bo
   return true;
 }
 
+// The file as the decoder is to see it: a few bytes of its directories replaced (palette pages
+// shown as min-is-black, the BitsPerSample of old LSM writers put in place; see
+// confocalTiffStructure.h). The patches are sorted by offset and at most 8 bytes long.
+class PatchedFile : public OIIO::Filesystem::IOFile
+{
+public:
+  PatchedFile(const std::string& name, const std::vector<confocal::io::TiffPatch>& patches)
+    : IOFile(name, IOProxy::Read)
+    , Patches(patches)
+  {
+  }
+  size_t read(void* buffer, size_t size) override
+  {
+    const int64_t at = this->tell();
+    const size_t n = IOFile::read(buffer, size);
+    this->Apply(buffer, n, at);
+    return n;
+  }
+  size_t pread(void* buffer, size_t size, int64_t offset) override
+  {
+    const size_t n = IOFile::pread(buffer, size, offset);
+    this->Apply(buffer, n, offset);
+    return n;
+  }
+
+private:
+  // (IOFile::read may call pread: patching twice writes the same bytes.)
+  void Apply(void* buffer, size_t n, int64_t at) const
+  {
+    const auto begin = static_cast<std::uint64_t>(std::max<int64_t>(at, 0));
+    const std::uint64_t end = begin + n;
+    auto patch =
+      std::lower_bound(this->Patches.begin(), this->Patches.end(), begin < 8 ? 0 : begin - 8,
+        [](const confocal::io::TiffPatch& p, std::uint64_t offset) { return p.Offset < offset; });
+    for (; patch != this->Patches.end() && patch->Offset < end; ++patch)
+    {
+      for (std::size_t k = 0; k < patch->Bytes.size(); ++k)
+      {
+        const std::uint64_t byte = patch->Offset + k;
+        if (byte >= begin && byte < end)
+        {
+          static_cast<unsigned char*>(buffer)[byte - begin] = patch->Bytes[k];
+        }
+      }
+    }
+  }
+
+  const std::vector<confocal::io::TiffPatch>& Patches;
+};
+
 // Decodes pages (z, page channel) into the output array; one job per page, run by
 // vtkSMPTools. Each thread keeps its own open file. Errors go to Errors[job] (one line).
 struct PageReader
@@ -190,6 +245,7 @@ struct PageReader
   struct ThreadState
   {
     int File = -1;
+    std::shared_ptr<PatchedFile> Proxy; // (declared first: destroyed after Input)
     std::shared_ptr<OIIO::ImageInput> Input;
     std::vector<char> Page; // one page, for a sub-rectangle request
     std::vector<char> Rows; // rows as the file stores them (ReadRows)
@@ -197,6 +253,7 @@ struct PageReader
 
   const confocal::io::StackLayout* Layout = nullptr;
   const std::vector<std::string>* Files = nullptr;
+  const std::vector<std::vector<confocal::io::TiffPatch>>* Patches = nullptr; // per file
   OIIO::TypeDesc Format;
   int ChBegin = 0;
   int ChCount = 1;
@@ -241,9 +298,22 @@ struct PageReader
     if (file != state.File)
     {
       state.File = -1;
+      state.Input.reset();
+      state.Proxy.reset();
       state.Input.reset(OIIO::ImageInput::create("tiff").release());
       OIIO::ImageSpec config, spec;
       config.attribute("oiio:UnassociatedAlpha", 1); // keep alpha samples as stored
+      const auto& patches = (*this->Patches)[static_cast<std::size_t>(file)];
+      if (!patches.empty())
+      {
+        state.Proxy = std::make_shared<PatchedFile>(name, patches);
+        if (!state.Proxy->opened())
+        {
+          return name + ": cannot open (" + state.Proxy->error() + ")";
+        }
+        OIIO::Filesystem::IOProxy* proxy = state.Proxy.get();
+        config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
+      }
       if (!state.Input || !state.Input->open(name, spec, config))
       {
         return name + ": cannot open (" +
@@ -306,16 +376,62 @@ struct PageReader
   }
 };
 
+// Replaces a string that vtkImageReader2 owns (and frees with delete[]); true if it changed.
+bool ReplaceString(char*& target, const char* value)
+{
+  if ((!target && !value) || (target && value && std::strcmp(target, value) == 0))
+  {
+    return false;
+  }
+  delete[] target;
+  target = nullptr;
+  if (value)
+  {
+    target = new char[std::strlen(value) + 1];
+    std::strcpy(target, value);
+  }
+  return true;
+}
+
+// The frame of the time steps `steps` (increasing) for a requested time: the last one that
+// starts at or before it (to a millionth of a step), the first one before them all.
+int FrameAt(const std::vector<double>& steps, double time)
+{
+  const double step = steps.size() > 1 ? steps[1] - steps[0] : 1.0;
+  int frame = 0;
+  for (std::size_t k = 1; k < steps.size(); ++k)
+  {
+    if (steps[k] <= time + 1e-6 * step)
+    {
+      frame = static_cast<int>(k);
+    }
+  }
+  return frame;
+}
+
+// Registers the reader with vtkImageReader2Factory when the library is loaded, so that VTK
+// applications that ask the factory (by extension: .lsm) get it.
+struct FactoryRegistration
+{
+  FactoryRegistration()
+  {
+    vtkNew<vtkConfocalStackReader> prototype;
+    vtkImageReader2Factory::RegisterReader(prototype);
+  }
+} const Registration;
+
 } // namespace
 
 struct vtkConfocalStackReader::Internals
 {
   bool Valid = false;
   std::vector<std::string> Files;
+  std::vector<std::vector<confocal::io::TiffPatch>> Patches; // per file, sorted by offset
   confocal::io::StackLayout Layout;
   int ScalarType = VTK_VOID;
   double FileSpacing[3] = { 1.0, 1.0, 1.0 };
   std::string SpacingUnit;
+  std::vector<double> TimeSteps; ///< seconds (or frame numbers), one per time point
 };
 
 vtkConfocalStackReader::vtkConfocalStackReader()
@@ -323,23 +439,46 @@ vtkConfocalStackReader::vtkConfocalStackReader()
 {
   this->SetNumberOfInputPorts(0);
   this->SetNumberOfOutputPorts(1);
+  ReplaceString(this->FilePattern, nullptr); // vtkImageReader2's "%s.%d"
   this->FileNames = vtkStringArray::New();
   this->ChannelNames = vtkStringArray::New();
+  this->ChannelValueRanges = vtkStringArray::New();
+  this->DataScalarType = VTK_VOID;
+  this->FileDimensionality = 3;
+}
+
+void vtkConfocalStackReader::SetFileName(const char* name)
+{
+  if (ReplaceString(this->FileName, name))
+  {
+    this->Modified();
+  }
+}
+
+void vtkConfocalStackReader::SetFilePattern(const char* pattern)
+{
+  if (ReplaceString(this->FilePattern, pattern))
+  {
+    this->Modified();
+  }
 }
 
 vtkConfocalStackReader::~vtkConfocalStackReader()
 {
-  this->SetFileName(nullptr);
-  this->SetFilePattern(nullptr);
-  this->FileNames->Delete();
+  // (vtkImageReader2 frees FileName, FileNames and FilePattern)
   this->ChannelNames->Delete();
+  this->ChannelValueRanges->Delete();
 }
 
 void vtkConfocalStackReader::SetFileNames(vtkStringArray* names)
 {
-  if (names == this->FileNames)
+  if (names && names == this->FileNames)
   {
     return;
+  }
+  if (!this->FileNames) // (vtkImageReader2::SetFilePrefix deletes it)
+  {
+    this->FileNames = vtkStringArray::New();
   }
   this->FileNames->Initialize();
   if (names)
@@ -353,6 +492,10 @@ void vtkConfocalStackReader::AddFileName(const char* name)
 {
   if (name)
   {
+    if (!this->FileNames)
+    {
+      this->FileNames = vtkStringArray::New();
+    }
     this->FileNames->InsertNextValue(name);
     this->Modified();
   }
@@ -360,7 +503,7 @@ void vtkConfocalStackReader::AddFileName(const char* name)
 
 void vtkConfocalStackReader::RemoveAllFileNames()
 {
-  if (this->FileNames->GetNumberOfValues() > 0)
+  if (this->FileNames && this->FileNames->GetNumberOfValues() > 0)
   {
     this->FileNames->Initialize();
     this->Modified();
@@ -369,12 +512,21 @@ void vtkConfocalStackReader::RemoveAllFileNames()
 
 vtkMTimeType vtkConfocalStackReader::GetMTime()
 {
-  return std::max(this->Superclass::GetMTime(), this->FileNames->GetMTime());
+  const vtkMTimeType mtime = this->Superclass::GetMTime();
+  return this->FileNames ? std::max(mtime, this->FileNames->GetMTime()) : mtime;
 }
 
 int vtkConfocalStackReader::CanReadFile(const char* name)
 {
-  return name && confocal::io::HasTiffSignature(name) ? 3 : 0;
+  if (!name || !confocal::io::HasTiffSignature(name))
+  {
+    return 0;
+  }
+  std::vector<confocal::io::TiffStructure> structure(1);
+  confocal::io::StackLayout layout;
+  const bool whole = confocal::io::ReadTiffStructure(name, structure[0]).empty() &&
+    confocal::io::BuildStackLayout(structure, { name }, layout).empty();
+  return whole ? 3 : 0;
 }
 
 int vtkConfocalStackReader::GetNumberOfChannels() const
@@ -390,6 +542,23 @@ const char* vtkConfocalStackReader::GetChannelName(int channel) const
     return nullptr;
   }
   return names[static_cast<std::size_t>(channel)].c_str();
+}
+
+bool vtkConfocalStackReader::GetChannelColor(int channel, double rgb[3]) const
+{
+  const confocal::io::StackLayout& layout = this->Internal->Layout;
+  if (!this->Internal->Valid || channel < 0 || channel >= layout.NumberOfChannels() ||
+    !layout.HasChannelColor(channel))
+  {
+    return false;
+  }
+  std::copy_n(layout.ChannelColors[static_cast<std::size_t>(channel)].data(), 3, rgb);
+  return true;
+}
+
+double vtkConfocalStackReader::GetTimeInterval() const
+{
+  return this->Internal->Valid ? this->Internal->Layout.TimeInterval : 0.0;
 }
 
 int vtkConfocalStackReader::GetNumberOfSlices() const
@@ -421,11 +590,6 @@ const char* vtkConfocalStackReader::GetStackKind() const
   return this->Internal->Valid ? this->Internal->Layout.Kind.c_str() : "";
 }
 
-int vtkConfocalStackReader::GetDataScalarType() const
-{
-  return this->Internal->Valid ? this->Internal->ScalarType : VTK_VOID;
-}
-
 int vtkConfocalStackReader::GetSignificantBits() const
 {
   return this->Internal->Valid ? this->Internal->Layout.SignificantBits : 0;
@@ -445,10 +609,14 @@ int vtkConfocalStackReader::RequestInformation(
   Internals& in = *this->Internal;
   in = Internals();
   this->ChannelNames->Initialize();
+  this->ChannelValueRanges->Initialize();
   this->ChannelRange[0] = this->ChannelRange[1] = -1;
   this->TimePointRange[0] = 0;
   this->TimePointRange[1] = -1;
+  this->DataScalarType = VTK_VOID;
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
   // Whatever an earlier update left in the output must not pass for this file's data.
   if (vtkImageData* output = vtkImageData::GetData(outInfo))
   {
@@ -465,7 +633,7 @@ int vtkConfocalStackReader::RequestInformation(
 
   // 1. The files, by the priority documented in the header.
   std::vector<std::string> files;
-  if (this->FileNames->GetNumberOfValues() > 0)
+  if (this->FileNames && this->FileNames->GetNumberOfValues() > 0)
   {
     for (vtkIdType i = 0; i < this->FileNames->GetNumberOfValues(); ++i)
     {
@@ -559,6 +727,12 @@ int vtkConfocalStackReader::RequestInformation(
   }
 
   in.Files = files;
+  for (confocal::io::TiffStructure& structure : structures)
+  {
+    std::sort(structure.Patches.begin(), structure.Patches.end(),
+      [](const auto& a, const auto& b) { return a.Offset < b.Offset; });
+    in.Patches.push_back(std::move(structure.Patches));
+  }
   in.Layout = layout;
   in.ScalarType = scalarType;
   std::copy(layout.Spacing, layout.Spacing + 3, in.FileSpacing);
@@ -570,16 +744,31 @@ int vtkConfocalStackReader::RequestInformation(
   }
   this->ChannelRange[1] = channels - 1;
   this->TimePointRange[1] = layout.TimePoints - 1;
+  const int components = this->Channel >= 0 ? 1 : channels;
+  this->DataScalarType = scalarType;
+  this->NumberOfScalarComponents = components;
 
   const int extent[6] = { 0, layout.Width - 1, 0, layout.Height - 1, 0, layout.Slices - 1 };
-  const double origin[3] = { 0.0, 0.0, 0.0 };
+  std::copy(extent, extent + 6, this->DataExtent);
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   outInfo->Set(
     vtkDataObject::SPACING(), this->OverrideSpacing ? this->DataSpacing : in.FileSpacing, 3);
-  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), this->DataOrigin, 3);
   outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
-  vtkDataObject::SetPointDataActiveScalarInfo(
-    outInfo, in.ScalarType, this->Channel >= 0 ? 1 : channels);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, in.ScalarType, components);
+
+  // The time points: in seconds when the file gives the interval, else numbered.
+  for (int t = 0; t < layout.TimePoints; ++t)
+  {
+    in.TimeSteps.push_back(layout.TimeInterval > 0.0 ? t * layout.TimeInterval : t);
+  }
+  if (layout.TimePoints > 1)
+  {
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_STEPS(), in.TimeSteps.data(),
+      static_cast<int>(in.TimeSteps.size()));
+    const double range[2] = { in.TimeSteps.front(), in.TimeSteps.back() };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  }
   return 1;
 }
 
@@ -610,6 +799,14 @@ int vtkConfocalStackReader::RequestData(
     return 1; // nothing requested: an empty image
   }
   const int nx = ext[1] - ext[0] + 1, ny = ext[3] - ext[2] + 1, nz = ext[5] - ext[4] + 1;
+
+  // The time point: the one a time request names (ParaView's time controls), else TimePoint.
+  int frame = this->TimePoint;
+  if (layout.TimePoints > 1 && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    frame =
+      FrameAt(in.TimeSteps, outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()));
+  }
 
   const int S = layout.SamplesPerPage;
   const int components = this->Channel >= 0 ? 1 : layout.NumberOfChannels();
@@ -668,6 +865,7 @@ int vtkConfocalStackReader::RequestData(
   reader.Algorithm = this;
   reader.Layout = &layout;
   reader.Files = &in.Files;
+  reader.Patches = &in.Patches;
   reader.Format = format;
   reader.ChBegin = chBegin;
   reader.ChCount = chCount;
@@ -690,7 +888,7 @@ int vtkConfocalStackReader::RequestData(
     {
       for (int pc = pcFirst; pc <= pcLast; ++pc)
       {
-        reader.Jobs.push_back({ z, pc, layout.Page(pc, z, this->TimePoint) });
+        reader.Jobs.push_back({ z, pc, layout.Page(pc, z, frame) });
       }
     }
     reader.Errors.assign(reader.Jobs.size(), std::string());
@@ -743,35 +941,58 @@ int vtkConfocalStackReader::RequestData(
   vtkConfocalStackMetadata metadata;
   if (this->Channel >= 0)
   {
-    metadata.ChannelNames.push_back(layout.ChannelNames[static_cast<std::size_t>(this->Channel)]);
+    const auto c = static_cast<std::size_t>(this->Channel);
+    metadata.ChannelNames.push_back(layout.ChannelNames[c]);
+    metadata.ChannelColors.push_back(layout.ChannelColors[c]);
   }
   else
   {
     metadata.ChannelNames = layout.ChannelNames;
+    metadata.ChannelColors = layout.ChannelColors;
   }
   metadata.SpacingUnit = in.SpacingUnit;
   metadata.SignificantBits = layout.SignificantBits;
   metadata.WriteTo(output, scalars);
+  output->GetInformation()->Set(
+    vtkDataObject::DATA_TIME_STEP(), in.TimeSteps[static_cast<std::size_t>(frame)]);
+
+  // What the channels read hold, for ParaView's information: an all-NaN float channel has no
+  // range (VTK's would be a placeholder from FLT_MAX down to -FLT_MAX).
+  this->ChannelValueRanges->Initialize();
+  for (int c = 0; c < components; ++c)
+  {
+    double range[2];
+    scalars->GetFiniteRange(range, c);
+    char text[64];
+    std::snprintf(text, sizeof text, "%.9g .. %.9g", range[0], range[1]);
+    this->ChannelValueRanges->InsertNextValue(range[0] <= range[1] ? text : "no finite values");
+  }
   return 1;
 }
 
 void vtkConfocalStackReader::PrintSelf(ostream& os, vtkIndent indent)
 {
+  // (vtkImageReader2 prints FileName, FilePattern, DataSpacing, DataOrigin, FileLowerLeft, ...)
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
-  os << indent << "FileNames: " << this->FileNames->GetNumberOfValues() << "\n";
-  for (vtkIdType i = 0; i < this->FileNames->GetNumberOfValues(); ++i)
+  const vtkIdType names = this->FileNames ? this->FileNames->GetNumberOfValues() : 0;
+  os << indent << "FileNames (" << names << "):\n";
+  for (vtkIdType i = 0; i < names; ++i)
   {
     os << indent.GetNextIndent() << this->FileNames->GetValue(i) << "\n";
   }
-  os << indent << "FilePattern: " << (this->FilePattern ? this->FilePattern : "(none)") << "\n";
   os << indent << "FileRange: " << this->FileRange[0] << " " << this->FileRange[1] << "\n";
   os << indent << "Channel: " << this->Channel << "\n";
   os << indent << "TimePoint: " << this->TimePoint << "\n";
-  os << indent << "DataSpacing: " << this->DataSpacing[0] << " " << this->DataSpacing[1] << " "
-     << this->DataSpacing[2] << "\n";
   os << indent << "OverrideSpacing: " << (this->OverrideSpacing ? "On" : "Off") << "\n";
-  os << indent << "FileLowerLeft: " << (this->FileLowerLeft ? "On" : "Off") << "\n";
+  os << indent << "ChannelRange: " << this->ChannelRange[0] << " " << this->ChannelRange[1] << "\n";
+  os << indent << "TimePointRange: " << this->TimePointRange[0] << " " << this->TimePointRange[1]
+     << "\n";
+  os << indent << "ChannelValueRanges:";
+  for (vtkIdType c = 0; c < this->ChannelValueRanges->GetNumberOfValues(); ++c)
+  {
+    os << (c ? ", " : " ") << this->ChannelValueRanges->GetValue(c);
+  }
+  os << "\n";
   const Internals& in = *this->Internal;
   if (in.Valid)
   {
@@ -779,12 +1000,20 @@ void vtkConfocalStackReader::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << "StackKind: " << l.Kind << "\n";
     os << indent << "Dimensions: " << l.Width << " x " << l.Height << " x " << l.Slices << "\n";
     os << indent << "NumberOfChannels: " << l.NumberOfChannels() << "\n";
-    for (const std::string& name : l.ChannelNames)
+    for (int c = 0; c < l.NumberOfChannels(); ++c)
     {
-      os << indent.GetNextIndent() << name << "\n";
+      const auto& rgb = l.ChannelColors[static_cast<std::size_t>(c)];
+      os << indent.GetNextIndent() << l.ChannelNames[static_cast<std::size_t>(c)];
+      if (l.HasChannelColor(c))
+      {
+        os << " (colour " << rgb[0] << " " << rgb[1] << " " << rgb[2] << ")";
+      }
+      os << "\n";
     }
     os << indent << "NumberOfTimePoints: " << l.TimePoints << "\n";
-    os << indent << "ScalarType: " << confocal::io::SampleTypeName(l.Type) << "\n";
+    os << indent << "TimeInterval: " << l.TimeInterval << " s\n";
+    os << indent << "ScalarType: " << confocal::io::SampleTypeName(l.Type)
+       << (l.Palette ? " (palette indices)" : "") << "\n";
     os << indent << "SignificantBits: " << l.SignificantBits << "\n";
     os << indent << "FileSpacing: " << in.FileSpacing[0] << " " << in.FileSpacing[1] << " "
        << in.FileSpacing[2] << " (" << l.SpacingUnit << ", from " << l.SpacingSource << ")\n";

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -46,6 +48,9 @@ struct Expected
   int Bits = -1;
   std::string Kind;
   std::vector<std::string> Channels;
+  /// One per channel: RGB in [0, 1], or NaN where the file gives none.
+  std::vector<std::array<double, 3>> Colors;
+  double Interval = 0.0; ///< seconds between time points, 0 when unknown
   std::vector<char> Raw;
 
   std::size_t ItemSize() const
@@ -111,6 +116,28 @@ inline bool LoadExpected(const std::string& base, Expected& e)
       e.Kind = line.substr(5);
     else if (key == "channel")
       e.Channels.push_back(line.substr(8));
+    else if (key == "color")
+    {
+      std::array<double, 3> rgb;
+      std::string first;
+      in >> first;
+      if (first == "none")
+      {
+        rgb.fill(std::nan(""));
+      }
+      else
+      {
+        rgb[0] = std::stod(first);
+        in >> rgb[1] >> rgb[2];
+      }
+      e.Colors.push_back(rgb);
+    }
+    else if (key == "interval")
+      in >> e.Interval;
+  }
+  if (e.Colors.empty())
+  {
+    e.Colors.assign(e.Channels.size(), { std::nan(""), std::nan(""), std::nan("") });
   }
   std::ifstream raw(Fixture(base + ".raw"), std::ios::binary | std::ios::ate);
   e.Raw.resize(raw ? static_cast<std::size_t>(raw.tellg()) : 0);

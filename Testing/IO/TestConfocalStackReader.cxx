@@ -1,6 +1,8 @@
 // vtkConfocalStackReader against the oracles of write_fixtures.py: files written by tifffile
-// and oiiotool (and scikit-image's files in Testing/Data), voxel by voxel, with the spacing,
-// channels and bit depth each writer stored; bad input must fail with one clear line.
+// and oiiotool, Zeiss LSM files checked with tifffile's LSM parser (and scikit-image's files in
+// Testing/Data), voxel by voxel, with the spacing, channels, colours, bit depth and time
+// interval each writer stored; time steps; the vtkImageReader2 interface and the reader
+// factory; bad input must fail with one clear line.
 #include "ConfocalIOTestUtilities.h"
 
 #include "vtkConfocalStackMetadata.h"
@@ -9,6 +11,8 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2Collection.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
@@ -59,6 +63,27 @@ void ExpectSpacing(const double* got, const double* want)
   }
 }
 
+void ExpectColors(const std::vector<std::array<double, 3>>& got,
+  const std::vector<std::array<double, 3>>& want, int firstChannel = 0)
+{
+  ASSERT_LE(got.size() + static_cast<std::size_t>(firstChannel), want.size());
+  for (std::size_t c = 0; c < got.size(); ++c)
+  {
+    const auto& w = want[c + static_cast<std::size_t>(firstChannel)];
+    for (int k = 0; k < 3; ++k)
+    {
+      if (std::isnan(w[k]))
+      {
+        EXPECT_TRUE(std::isnan(got[c][k])) << "channel " << c << " has a colour";
+      }
+      else
+      {
+        EXPECT_NEAR(got[c][k], w[k], 1e-12) << "channel " << c << " component " << k;
+      }
+    }
+  }
+}
+
 // Reads `file` (all channels, time point t) and checks everything against oracle `base`.
 void CheckFile(const std::string& file, const std::string& base, int t = 0)
 {
@@ -80,6 +105,14 @@ void CheckFile(const std::string& file, const std::string& base, int t = 0)
   EXPECT_EQ(reader->GetSpacingUnit(), e.Unit);
   EXPECT_EQ(reader->GetSignificantBits(), e.Bits);
   EXPECT_EQ(reader->GetStackKind(), e.Kind);
+  EXPECT_EQ(reader->GetTimeInterval(), e.Interval);
+  for (int c = 0; c < e.C; ++c)
+  {
+    double rgb[3];
+    EXPECT_EQ(
+      reader->GetChannelColor(c, rgb), !std::isnan(e.Colors[static_cast<std::size_t>(c)][0]))
+      << "channel " << c;
+  }
 
   vtkImageData* image = reader->GetOutput();
   int dims[3];
@@ -101,6 +134,7 @@ void CheckFile(const std::string& file, const std::string& base, int t = 0)
 
   const vtkConfocalStackMetadata md = vtkConfocalStackMetadata::ReadFrom(image, e.C);
   EXPECT_EQ(md.ChannelNames, e.Channels);
+  ExpectColors(md.ChannelColors, e.Colors);
   EXPECT_EQ(md.SpacingUnit, e.Unit);
   EXPECT_EQ(md.SignificantBits, e.Bits);
   for (int c = 0; c < e.C; ++c)
@@ -138,11 +172,11 @@ std::string ReadError(const std::string& file)
 // ---- files that must read exactly as tifffile reads them ---------------------------------
 
 // Groups of fixtures (one CTest test per group: each test process costs ~0.25 s to start).
-void CheckFixtures(std::initializer_list<const char*> bases)
+void CheckFixtures(std::initializer_list<const char*> bases, const char* extension = ".tif")
 {
   for (const char* base : bases)
   {
-    CheckFile(Fixture(std::string(base) + ".tif"), base);
+    CheckFile(Fixture(std::string(base) + extension), base);
   }
 }
 
@@ -167,6 +201,32 @@ TEST(ConfocalStackReaderFixtures, LayoutAndByteOrder)
 {
   CheckFixtures({ "plain_tiles_be_float", "plain_rgb_planar_cm", "plain_rgb_contig_inch",
     "plain_bigtiff", "plain_miniswhite", "oiio_stack" });
+}
+
+TEST(ConfocalStackReaderFixtures, Palettes)
+{
+  // The stored indices are the values; a non-grey palette (or a LUT on grey pages) gives the
+  // channel its brightest entry as its colour.
+  CheckFixtures({ "pal_grey_ij", "pal_green16", "pal_scrambled", "pal_lut_on_grey16" });
+}
+
+TEST(ConfocalStackReaderFixtures, ZeissLsm)
+{
+  // Thumbnails skipped; CZ_LSMINFO's voxel size, names, colours, time interval; the
+  // BitsPerSample of old writers (lsm_2ch); pages z first (lsm_time) and time first
+  // (lsm_rgb_tz, RGB-photometric pages whose samples are detector channels).
+  CheckFixtures({ "lsm_2ch", "lsm_time", "lsm_rgb_tz" }, ".lsm");
+  CheckFile(Fixture("lsm_time.lsm"), "lsm_time", 2);
+  CheckFile(Fixture("lsm_rgb_tz.lsm"), "lsm_rgb_tz", 1);
+}
+
+TEST(ConfocalStackReaderFixtures, TimeColoursAndHonestMetadata)
+{
+  // OME TimeIncrement in ms, ImageJ finterval in min, ImageJ channel LUTs, OME Channel Color
+  // (the third channel has none), NaN channels, a single RGB page that ImageJ describes as 3
+  // channels (read without a warning: CheckFile fails on any).
+  CheckFixtures({ "ome_time_ms.ome", "ij_time_min", "ij_luts", "ome_colors.ome", "ij_nan",
+    "ij_rgb48_composite" });
 }
 
 TEST(ConfocalStackReaderFixtures, SampleTypes)
@@ -212,6 +272,109 @@ TEST(ConfocalStackReader, TimePointSelectsAFrame)
 {
   CheckFile(Fixture("ij_hyperstack.tif"), "ij_hyperstack", 1);
   CheckFile(Fixture("ome_xyzct_nm.ome.tif"), "ome_xyzct_nm.ome", 1);
+}
+
+namespace
+{
+std::vector<double> TimeSteps(vtkConfocalStackReader* reader)
+{
+  vtkInformation* info = reader->GetOutputInformation(0);
+  auto* key = vtkStreamingDemandDrivenPipeline::TIME_STEPS();
+  if (!info->Has(key))
+  {
+    return {};
+  }
+  const double* steps = info->Get(key);
+  return std::vector<double>(steps, steps + info->Length(key));
+}
+} // namespace
+
+TEST(ConfocalStackReader, TimeStepsAndTheTimeRequested)
+{
+  // Seconds when the file gives the interval (LSM TimeIntervall 2.5 s, OME 250 ms, ImageJ
+  // 1.5 min), frame numbers when it does not, none for a single time point.
+  const std::pair<const char*, std::vector<double>> cases[] = {
+    { "lsm_time.lsm", { 0.0, 2.5, 5.0 } }, { "ome_time_ms.ome.tif", { 0.0, 0.25, 0.5 } },
+    { "ij_time_min.tif", { 0.0, 90.0, 180.0, 270.0 } }, { "ij_hyperstack.tif", { 0.0, 1.0 } },
+    { "plain_none.tif", {} }
+  };
+  for (const auto& c : cases)
+  {
+    SCOPED_TRACE(c.first);
+    vtkNew<vtkConfocalStackReader> reader;
+    reader->SetFileName(Fixture(c.first).c_str());
+    reader->UpdateInformation();
+    EXPECT_EQ(TimeSteps(reader), c.second);
+    vtkInformation* info = reader->GetOutputInformation(0);
+    auto* range = vtkStreamingDemandDrivenPipeline::TIME_RANGE();
+    ASSERT_EQ(info->Has(range), !c.second.empty());
+    if (!c.second.empty())
+    {
+      EXPECT_EQ(info->Get(range)[0], c.second.front());
+      EXPECT_EQ(info->Get(range)[1], c.second.back());
+    }
+  }
+
+  // A requested time reads the last time point that starts at or before it (TimePoint is then
+  // not used); the output's DATA_TIME_STEP is that time point's.
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("lsm_time", e));
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("lsm_time.lsm").c_str());
+  reader->SetTimePoint(2);
+  for (const auto& [time, frame] : std::vector<std::pair<double, int>>{
+         { 0.0, 0 }, { 2.5, 1 }, { 4.99, 1 }, { 5.0, 2 }, { -3.0, 0 }, { 60.0, 2 } })
+  {
+    SCOPED_TRACE(time);
+    ASSERT_EQ(reader->UpdateTimeStep(time), 1);
+    vtkImageData* image = reader->GetOutput();
+    EXPECT_EQ(image->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 2.5 * frame);
+    EXPECT_EQ(CompareVoxels(image, e, frame), static_cast<std::size_t>(e.X) * e.Y * e.Z);
+  }
+}
+
+TEST(ConfocalStackReader, ChannelsWithoutFiniteValuesSaySo)
+{
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("ij_nan", e));
+  double low = INFINITY, high = -INFINITY;
+  for (int z = 0; z < e.Z; ++z)
+    for (int y = 0; y < e.Y; ++y)
+      for (int x = 0; x < e.X; ++x)
+      {
+        const double v = e.Value(0, z, 0, y, x);
+        if (std::isfinite(v))
+        {
+          low = std::min(low, v);
+          high = std::max(high, v);
+        }
+      }
+  char text[64];
+  std::snprintf(text, sizeof text, "%.9g .. %.9g", low, high);
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("ij_nan.tif").c_str());
+  reader->Update();
+  vtkStringArray* ranges = reader->GetChannelValueRanges();
+  ASSERT_EQ(ranges->GetNumberOfValues(), 2);
+  EXPECT_EQ(ranges->GetValue(0), text);
+  EXPECT_EQ(ranges->GetValue(1), "no finite values");
+  reader->SetChannel(1);
+  reader->Update();
+  ASSERT_EQ(ranges->GetNumberOfValues(), 1);
+  EXPECT_EQ(ranges->GetValue(0), "no finite values");
+}
+
+TEST(ConfocalStackReader, ChannelColourOfOneChannelRead)
+{
+  Expected e;
+  ASSERT_TRUE(confocal_test::LoadExpected("lsm_2ch", e));
+  vtkNew<vtkConfocalStackReader> reader;
+  reader->SetFileName(Fixture("lsm_2ch.lsm").c_str());
+  reader->SetChannel(1);
+  reader->Update();
+  const auto md = vtkConfocalStackMetadata::ReadFrom(reader->GetOutput(), 1);
+  ExpectColors(md.ChannelColors, e.Colors, 1);
+  EXPECT_EQ(md.ChannelNames[0], e.Channels[1]);
 }
 
 TEST(ConfocalStackReader, ChannelSelectsOneComponent)
@@ -434,15 +597,60 @@ TEST(ConfocalStackReader, FileLowerLeftKeepsTheFileRowOrder)
 TEST(ConfocalStackReader, CanReadFileAndNames)
 {
   vtkNew<vtkConfocalStackReader> reader;
-  EXPECT_EQ(reader->CanReadFile(Fixture("ij_hyperstack.tif").c_str()), 3);
-  EXPECT_EQ(reader->CanReadFile(Fixture("plain_bigtiff.tif").c_str()), 3);
+  // 3 for the stacks it reads whole...
+  for (const char* name : { "ij_hyperstack.tif", "plain_bigtiff.tif", "pal_green16.tif",
+         "lsm_2ch.lsm", "ome_xyzct_nm.ome.tif", "corrupt_page4.tif" })
+  {
+    EXPECT_EQ(reader->CanReadFile(Fixture(name).c_str()), 3) << name;
+  }
   EXPECT_EQ(reader->CanReadFile(Data("chessboard_GRAY_U16B.tif").c_str()), 3);
-  EXPECT_EQ(reader->CanReadFile(Fixture("bad_png.tif").c_str()), 0);
-  EXPECT_EQ(reader->CanReadFile(Fixture("bad_text.tif").c_str()), 0);
-  EXPECT_EQ(reader->CanReadFile(Fixture("no_such_file.tif").c_str()), 0);
+  // ... 0 for what it refuses, TIFF or not.
+  for (const char* name : { "bad_png.tif", "bad_text.tif", "no_such_file.tif", "bad_1bit.tif",
+         "bad_complex.tif", "bad_page_sizes.tif", "bad_truncated.tif", "bad_palette_short.tif",
+         "bad_ome_pages.ome.tif", "bad_lsm_slices.lsm", "bad_lsm_thumbnail.lsm" })
+  {
+    EXPECT_EQ(reader->CanReadFile(Fixture(name).c_str()), 0) << name;
+  }
   EXPECT_EQ(reader->CanReadFile(nullptr), 0);
-  EXPECT_STREQ(reader->GetFileExtensions(), ".tif .tiff .ome.tif .ome.tiff");
-  EXPECT_NE(std::string(reader->GetDescriptiveName()).find("TIFF"), std::string::npos);
+  EXPECT_STREQ(reader->GetFileExtensions(), ".tif .tiff .ome.tif .ome.tiff .lsm");
+  EXPECT_NE(std::string(reader->GetDescriptiveName()).find("LSM"), std::string::npos);
+}
+
+TEST(ConfocalStackReader, IsAnImageReader2InVtksFactory)
+{
+  vtkNew<vtkConfocalStackReader> reader;
+  ASSERT_NE(vtkImageReader2::SafeDownCast(reader), nullptr);
+  EXPECT_EQ(reader->GetDataScalarType(), VTK_VOID); // nothing read yet
+  // The factory knows it (registered when the library was loaded): by extension for .lsm...
+  vtkSmartPointer<vtkImageReader2> byExtension =
+    vtk::TakeSmartPointer(vtkImageReader2Factory::CreateImageReader2FromExtension(".lsm"));
+  ASSERT_NE(byExtension, nullptr);
+  EXPECT_STREQ(byExtension->GetClassName(), "vtkConfocalStackReader");
+  // ... and among its readers, after VTK's own (which answer first for a .tif path).
+  vtkNew<vtkImageReader2Collection> readers;
+  vtkImageReader2Factory::GetRegisteredReaders(readers);
+  int ours = 0;
+  readers->InitTraversal();
+  while (vtkImageReader2* r = readers->GetNextItem())
+  {
+    ours += vtkConfocalStackReader::SafeDownCast(r) ? 1 : 0;
+  }
+  EXPECT_EQ(ours, 1);
+  // Through the vtkImageReader2 interface: a file name, the scalar type and components of
+  // the stack, DataOrigin as the output's origin.
+  vtkImageReader2* generic = byExtension;
+  generic->SetFileName(Fixture("lsm_2ch.lsm").c_str());
+  generic->SetDataOrigin(1.0, 2.0, 3.0);
+  generic->Update();
+  EXPECT_EQ(generic->GetDataScalarType(), VTK_UNSIGNED_CHAR);
+  EXPECT_EQ(generic->GetNumberOfScalarComponents(), 2);
+  const double* origin = generic->GetOutput()->GetOrigin();
+  EXPECT_EQ(origin[0], 1.0);
+  EXPECT_EQ(origin[1], 2.0);
+  EXPECT_EQ(origin[2], 3.0);
+  const int* extent = generic->GetDataExtent();
+  EXPECT_EQ(extent[1], 19);
+  EXPECT_EQ(extent[5], 4);
 }
 
 TEST(ConfocalStackReader, PrintSelfPrintsEveryParameter)
@@ -453,9 +661,10 @@ TEST(ConfocalStackReader, PrintSelfPrintsEveryParameter)
   std::ostringstream os;
   reader->Print(os);
   for (const char* key :
-    { "FileName:", "FileNames:", "FilePattern:", "FileRange:", "Channel:", "TimePoint:",
-      "DataSpacing:", "OverrideSpacing:", "FileLowerLeft:", "StackKind:", "NumberOfChannels:",
-      "NumberOfTimePoints:", "ScalarType:", "SignificantBits:", "FileSpacing:" })
+    { "FileName:", "FileNames (", "FilePattern:", "FileRange:", "Channel:", "TimePoint:",
+      "DataSpacing:", "DataOrigin:", "OverrideSpacing:", "File Lower Left:", "ChannelRange:",
+      "TimePointRange:", "ChannelValueRanges:", "StackKind:", "NumberOfChannels:",
+      "NumberOfTimePoints:", "TimeInterval:", "ScalarType:", "SignificantBits:", "FileSpacing:" })
   {
     EXPECT_NE(os.str().find(key), std::string::npos) << key;
   }
@@ -489,8 +698,22 @@ TEST(ConfocalStackReaderErrors, PagesThatDifferOrAreUnsupported)
   CheckBadFiles({ { "bad_page_sizes.tif", "page 4 is 12x15, page 0 is 12x16" },
     { "bad_page_types.tif", "page 2 is uint8, page 0 is uint16" },
     { "bad_1bit.tif", "1-bit, which is not supported" },
-    { "bad_palette.tif", "palette, which is not supported" },
+    { "bad_palette_short.tif",
+      "page 0: its palette (ColorMap) has 16 entries, but 8-bit samples need 256" },
     { "bad_complex.tif", "complex float32, which is not supported" } });
+}
+
+TEST(ConfocalStackReaderErrors, LsmFilesThatDisagreeWithThemselves)
+{
+  CheckBadFiles({ { "bad_lsm_slices.lsm",
+                    "its CZ_LSMINFO record (tag 34412) describes 5 x 1 images (DimensionZ x "
+                    "DimensionTime) but the file has 4 full-resolution pages" },
+    { "bad_lsm_size.lsm",
+      "its CZ_LSMINFO record (tag 34412) says the images are 11x12, page 0 is 10x12" },
+    { "bad_lsm_channels.lsm",
+      "its CZ_LSMINFO record (tag 34412) says DimensionChannels=3 but page 0 has 2 samples per "
+      "pixel" },
+    { "bad_lsm_thumbnail.lsm", "'s pixel data (a thumbnail) ends at byte" } });
 }
 
 TEST(ConfocalStackReaderErrors, MetadataThatDisagreesWithThePages)

@@ -3,16 +3,20 @@
     <SourceProxy name="ConfocalStackReader" class="vtkConfocalStackReader"
                  label="Confocal Stack Reader">
       <Documentation
-          long_help="Reads a confocal z-stack: multi-page TIFF, ImageJ hyperstack, OME-TIFF or a series of single-page TIFF files."
-          short_help="Confocal z-stack (TIFF, ImageJ, OME-TIFF) with its voxel size and channels.">
+          long_help="Reads a confocal z-stack: multi-page TIFF, ImageJ hyperstack, OME-TIFF, Zeiss LSM or a series of single-page TIFF files."
+          short_help="Confocal z-stack (TIFF, ImageJ, OME-TIFF, Zeiss LSM) with its voxel size, channels and time points.">
         Reads a confocal-microscope z-stack into image data. Channels become the components of
-        one point array "Intensity" (names from OME-XML or ImageJ labels, else red/green/blue
-        or "channel N"); the spacing is the voxel size in micrometres from OME PhysicalSizeX/Y/Z,
-        the ImageJ description (unit, spacing, 1/XResolution) or the TIFF resolution tags, in
-        that order (field data "SpacingUnit" is "um", or "pixel" for an uncalibrated file).
-        Only the slices ParaView asks for are read. Several files given as FileName form a
-        series (natural order, every page a slice); with no FileName, FilePattern and FileRange
-        name the series.
+        one point array "Intensity" (names from OME-XML, LSM or ImageJ labels, else
+        red/green/blue or "channel N"; colours, where the file has them, in field data
+        "ChannelColors"); the spacing is the voxel size in micrometres from OME
+        PhysicalSizeX/Y/Z, LSM CZ_LSMINFO, the ImageJ description (unit, spacing,
+        1/XResolution) or the TIFF resolution tags, in that order (field data "SpacingUnit" is
+        "um", or "pixel" for an uncalibrated file). Palette (LUT) stacks read as their stored
+        values; LSM thumbnails are skipped. The time points of a time series are ParaView's
+        time steps (in seconds when the file gives the interval, else numbered): the time
+        controls step through them. Only the slices ParaView asks for are read. Several files
+        given as FileName form a series (natural order, every page a slice); with no FileName,
+        FilePattern and FileRange name the series.
       </Documentation>
       <StringVectorProperty name="FileName" command="AddFileName"
                             clean_command="RemoveAllFileNames" animateable="0"
@@ -55,18 +59,17 @@
       <IntVectorProperty name="TimePointRangeInfo" command="GetTimePointRange"
                          information_only="1" number_of_elements="2" default_values="0 0">
         <SimpleIntInformationHelper/>
+        <Documentation>The first and last time point (0 and time points - 1).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="TimePoint" command="SetTimePoint" number_of_elements="1"
-                         default_values="0">
-        <IntRangeDomain name="range" default_mode="min">
-          <RequiredProperties>
-            <Property name="TimePointRangeInfo" function="Range"/>
-          </RequiredProperties>
-        </IntRangeDomain>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
         <Documentation>
-          The time point (frame) of a time-lapse hyperstack to read, 0-based.
+          The times of the time points (seconds from the first when the file gives the
+          interval: OME TimeIncrement, LSM TimeIntervall, ImageJ finterval; else 0, 1, 2, ...).
+          ParaView's time controls select the time point to read; a stack of one time point has
+          none.
         </Documentation>
-      </IntVectorProperty>
+      </DoubleVectorProperty>
       <IntVectorProperty name="OverrideSpacing" command="SetOverrideSpacing"
                          number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
@@ -97,6 +100,14 @@
         <StringArrayHelper/>
         <Documentation>The names of the file's channels.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="ChannelValueRanges" command="GetChannelValueRanges"
+                            information_only="1">
+        <StringArrayHelper/>
+        <Documentation>
+          For each channel read, "min .. max" of its finite values, or "no finite values" (a
+          float channel of NaN and infinities, whose range VTK cannot give).
+        </Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="SpacingUnit" command="GetSpacingUnit" information_only="1"
                             number_of_elements="1" default_values="">
         <SimpleStringInformationHelper/>
@@ -105,18 +116,18 @@
       <StringVectorProperty name="StackKind" command="GetStackKind" information_only="1"
                             number_of_elements="1" default_values="">
         <SimpleStringInformationHelper/>
-        <Documentation>What the file is: "OME-TIFF", "ImageJ hyperstack", "TIFF", ...</Documentation>
+        <Documentation>What the file is: "OME-TIFF", "LSM", "ImageJ hyperstack", "TIFF", ...</Documentation>
       </StringVectorProperty>
       <StringVectorProperty name="SpacingSource" command="GetSpacingSource"
                             information_only="1" number_of_elements="1" default_values="">
         <SimpleStringInformationHelper/>
         <Documentation>
-          Where the voxel size came from: "OME-XML", "ImageJ", "TIFF resolution tags", ...
+          Where the voxel size came from: "OME-XML", "LSM", "ImageJ", "TIFF resolution tags", ...
         </Documentation>
       </StringVectorProperty>
       <Hints>
-        <ReaderFactory extensions="tif tiff ome.tif ome.tiff"
-                       file_description="Confocal stack (TIFF, ImageJ, OME-TIFF)"/>
+        <ReaderFactory extensions="tif tiff ome.tif ome.tiff lsm"
+                       file_description="Confocal stack (TIFF, ImageJ, OME-TIFF, Zeiss LSM)"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>
