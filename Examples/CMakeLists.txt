@@ -12,6 +12,7 @@ target_link_libraries(confocal_program_support
 # confocal-render: the command line users live in.
 add_executable(confocal-render
   ConfocalRender/confocal-render.cxx
+  ConfocalRender/confocalPictureAspect.cxx
   ConfocalRender/confocalRenderOptions.cxx)
 target_compile_definitions(confocal-render PRIVATE "CONFOCALDVR_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(confocal-render PRIVATE

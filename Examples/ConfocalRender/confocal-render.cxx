@@ -2,6 +2,7 @@
 // See `confocal-render --help` and README.md.
 #include "confocalFileSeries.h"
 #include "confocalMemory.h"
+#include "confocalPictureAspect.h"
 #include "confocalProgramSupport.h"
 #include "confocalPseudocolor.h"
 #include "confocalRenderOptions.h"
@@ -17,6 +18,8 @@
 
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
@@ -142,7 +145,8 @@ std::string ScalarTypeName(int type)
   }
 }
 
-std::string InfoJson(vtkImageData* volume, const std::string& input)
+// The input's metadata. `source` gives the time points (a reader; the phantom has one).
+std::string InfoJson(vtkImageData* volume, vtkAlgorithm* source, const std::string& input)
 {
   vtkDataArray* scalars = volume->GetPointData()->GetScalars();
   const int channels = scalars->GetNumberOfComponents();
@@ -150,24 +154,39 @@ std::string InfoJson(vtkImageData* volume, const std::string& input)
   int dims[3];
   volume->GetDimensions(dims);
   const double* spacing = volume->GetSpacing();
-  std::vector<std::string> names, ranges;
+  std::vector<std::string> names, colors, ranges;
   for (int c = 0; c < channels; ++c)
   {
     names.push_back(Json::String(metadata.ChannelNames[static_cast<size_t>(c)]));
+    const auto& rgb = metadata.ChannelColors[static_cast<size_t>(c)];
+    colors.push_back(metadata.HasChannelColor(c)
+        ? Json::Array({ Json::Number(rgb[0]), Json::Number(rgb[1]), Json::Number(rgb[2]) })
+        : "null");
+    // The finite values' range; none (null) for a channel of NaN and infinities only.
     double range[2];
-    scalars->GetRange(range, c);
-    ranges.push_back(Json::Array({ Json::Number(range[0]), Json::Number(range[1]) }));
+    scalars->GetFiniteRange(range, c);
+    ranges.push_back(range[0] <= range[1]
+        ? Json::Array({ Json::Number(range[0]), Json::Number(range[1]) })
+        : "null");
   }
-  return Json::Object({ { "input", Json::String(input) },
+  auto* reader = vtkConfocalStackReader::SafeDownCast(source);
+  std::vector<Member> members = { { "input", Json::String(input) },
     { "dimensions",
       Json::Array({ Json::Number(dims[0]), Json::Number(dims[1]), Json::Number(dims[2]) }) },
     { "spacing",
       Json::Array(
         { Json::Number(spacing[0]), Json::Number(spacing[1]), Json::Number(spacing[2]) }) },
     { "unit", Json::String(metadata.SpacingUnit) }, { "channels", Json::Array(names) },
+    { "colors", Json::Array(colors) },
     { "scalar_type", Json::String(ScalarTypeName(scalars->GetDataType())) },
     { "significant_bits", Json::Number(metadata.SignificantBits) },
-    { "range", Json::Array(ranges) } });
+    { "time_points", Json::Number(reader ? reader->GetNumberOfTimePoints() : 1) } };
+  if (reader && reader->GetTimeInterval() > 0.0)
+  {
+    members.emplace_back("time_interval_s", Json::Number(reader->GetTimeInterval()));
+  }
+  members.emplace_back("range", Json::Array(ranges));
+  return Json::Object(members);
 }
 
 // The component indices of the channels the user asked for (by index or name), in order.
@@ -273,6 +292,55 @@ vtkSmartPointer<vtkImageData> Project(const confocal::RenderOptions& o, vtkImage
   errors->Check();
   report.emplace_back("axis", Json::String(std::string(1, "xyz"[*o.Axis])));
   return projection->GetOutput();
+}
+
+// A projection as a picture with the specimen's proportions: its rows resampled so that they
+// are as far apart as its columns (confocalPictureAspect.h), e.g. the 5 slices of 0.125 um of a
+// stack with 0.0225 um pixels become 28 rows. The projection itself (its VTK output) keeps the
+// voxels and the spacing; with --raw-voxels (or no difference in pitch) it is the picture.
+vtkSmartPointer<vtkImageData> PhysicalAspect(
+  const confocal::RenderOptions& o, vtkImageData* projection, std::vector<Member>& report)
+{
+  int dims[3];
+  projection->GetDimensions(dims);
+  // The picture's axes, as WritePicture takes them: (x, y), (x, z) or (y, z).
+  const int u = dims[2] == 1 ? 0 : (dims[1] == 1 ? 0 : 1);
+  const int v = dims[2] == 1 ? 1 : 2;
+  const double* spacing = projection->GetSpacing();
+  const int rows =
+    o.RawVoxels ? dims[v] : confocal::PhysicalRowCount(dims[v], spacing[v], spacing[u]);
+  report.emplace_back("picture_size", Json::Array({ Json::Number(dims[u]), Json::Number(rows) }));
+  if (rows == dims[v])
+  {
+    return projection;
+  }
+  vtkDataArray* in = projection->GetPointData()->GetScalars();
+  const int components = in->GetNumberOfComponents();
+  std::vector<float> values(static_cast<std::size_t>(in->GetNumberOfValues()));
+  for (vtkIdType i = 0; i < in->GetNumberOfValues(); ++i)
+  {
+    values[static_cast<std::size_t>(i)] =
+      static_cast<float>(in->GetComponent(i / components, static_cast<int>(i % components)));
+  }
+  std::vector<float> resampled;
+  confocal::ResampleRows(values, dims[u], dims[v], components, rows, resampled);
+  auto picture = vtkSmartPointer<vtkImageData>::New();
+  int extent[6];
+  projection->GetExtent(extent);
+  extent[2 * v + 1] = extent[2 * v] + rows - 1;
+  picture->SetExtent(extent);
+  double pitch[3] = { spacing[0], spacing[1], spacing[2] };
+  pitch[v] = spacing[v] * dims[v] / rows;
+  picture->SetSpacing(pitch);
+  picture->SetOrigin(projection->GetOrigin());
+  vtkNew<vtkFloatArray> out;
+  out->SetName(in->GetName());
+  out->SetNumberOfComponents(components);
+  out->SetNumberOfTuples(static_cast<vtkIdType>(resampled.size() / components));
+  std::copy(resampled.begin(), resampled.end(), out->GetPointer(0));
+  picture->GetPointData()->SetScalars(out);
+  picture->GetFieldData()->ShallowCopy(projection->GetFieldData());
+  return picture;
 }
 
 // The ray caster set up from the options: values, compositing, shading, and its camera in the
@@ -464,35 +532,64 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderTurntable(const confocal::Rende
   return frames;
 }
 
+// The colours of the shown channels: --colors, where an item (or the whole list) "auto" is the
+// channel's colour in the stack's metadata (a palette, ImageJ LUT, LSM or OME colour), else the
+// default colour of its place among the shown channels.
+std::vector<confocal::rendering::Rgb> ShownColors(const confocal::RenderOptions& o,
+  const std::vector<int>& channels, const vtkConfocalStackMetadata& stack)
+{
+  const std::vector<confocal::rendering::Rgb> defaults =
+    confocal::rendering::DefaultChannelColors(static_cast<int>(channels.size()));
+  std::vector<std::string> items = o.Colors;
+  if (items.empty() || (items.size() == 1 && items[0] == "auto"))
+  {
+    items.assign(channels.size(), "auto");
+  }
+  if (items.size() != channels.size())
+  {
+    throw confocal::UsageError("--colors: " + std::to_string(items.size()) + " colours for " +
+      std::to_string(channels.size()) + " shown channels");
+  }
+  std::vector<confocal::rendering::Rgb> colours;
+  for (std::size_t k = 0; k < channels.size(); ++k)
+  {
+    confocal::rendering::Rgb rgb = defaults[k];
+    if (items[k] == "auto")
+    {
+      if (stack.HasChannelColor(channels[k]))
+      {
+        const auto& c = stack.ChannelColors[static_cast<std::size_t>(channels[k])];
+        rgb = { static_cast<float>(c[0]), static_cast<float>(c[1]), static_cast<float>(c[2]) };
+      }
+    }
+    else if (!confocal::rendering::ParseColor(items[k], rgb))
+    {
+      throw confocal::UsageError("--colors: unknown colour '" + items[k] + "'");
+    }
+    colours.push_back(rgb);
+  }
+  return colours;
+}
+
 // Windows the selected channels and mixes them in their colours: an "RGB" picture. `windows`
 // (data units of the image, one per selected channel) replace the automatic windows if given.
 vtkSmartPointer<vtkImageData> Colour(const confocal::RenderOptions& o, vtkImageData* image,
-  const std::vector<int>& channels, const std::vector<std::array<double, 2>>& windows,
-  confocal::ErrorCollector* errors, std::vector<std::string>* usedWindows)
+  const std::vector<int>& channels, const std::vector<confocal::rendering::Rgb>& colours,
+  const std::vector<std::array<double, 2>>& windows, confocal::ErrorCollector* errors,
+  std::vector<std::string>* usedWindows)
 {
   vtkNew<vtkConfocalPseudocolorFilter> colour;
   const confocal::AbortOnInterrupt abortable(colour);
   errors->Watch(colour);
   colour->SetInputData(image);
   const int components = image->GetPointData()->GetScalars()->GetNumberOfComponents();
-  const std::vector<confocal::rendering::Rgb> defaults =
-    confocal::rendering::DefaultChannelColors(static_cast<int>(channels.size()));
-  if (!o.Colors.empty() && o.Colors.size() != channels.size())
-  {
-    throw confocal::UsageError("--colors: " + std::to_string(o.Colors.size()) + " colours for " +
-      std::to_string(channels.size()) + " shown channels");
-  }
   for (int c = 0; c < components; ++c)
   {
     colour->SetChannelVisibility(c, false);
   }
   for (size_t k = 0; k < channels.size(); ++k)
   {
-    confocal::rendering::Rgb rgb = defaults[k];
-    if (!o.Colors.empty() && !confocal::rendering::ParseColor(o.Colors[k], rgb))
-    {
-      throw confocal::UsageError("--colors: unknown colour '" + o.Colors[k] + "'");
-    }
+    const confocal::rendering::Rgb& rgb = colours[k];
     colour->SetChannelVisibility(channels[k], true);
     colour->SetChannelColor(channels[k], rgb[0], rgb[1], rgb[2]);
     if (!windows.empty())
@@ -713,7 +810,7 @@ int Run(const confocal::RenderOptions& o)
 
   if (o.Info)
   {
-    std::cout << InfoJson(volume, input) << "\n";
+    std::cout << InfoJson(volume, source, input) << "\n";
     return 0;
   }
   if (!o.WriteVolume.empty())
@@ -732,6 +829,9 @@ int Run(const confocal::RenderOptions& o)
     return 0;
   }
   const std::vector<int> channels = SelectChannels(o.Channels, volume);
+  const std::vector<confocal::rendering::Rgb> colours = ShownColors(o, channels,
+    vtkConfocalStackMetadata::ReadFrom(
+      volume, volume->GetPointData()->GetScalars()->GetNumberOfComponents()));
 
   std::vector<std::string> windows;
   if (o.Turntable > 0)
@@ -742,7 +842,7 @@ int Run(const confocal::RenderOptions& o)
     std::vector<vtkSmartPointer<vtkImageData>> pictures;
     for (const auto& frame : frames)
     {
-      pictures.push_back(Colour(o, frame, channels, film, errors, &windows));
+      pictures.push_back(Colour(o, frame, channels, colours, film, errors, &windows));
     }
     if (confocal::LowerCaseExtension(o.Output) == "gif")
     {
@@ -773,7 +873,12 @@ int Run(const confocal::RenderOptions& o)
       const std::vector<std::array<double, 2>> fixed = o.Window
         ? std::vector<std::array<double, 2>>(channels.size(), *o.Window)
         : std::vector<std::array<double, 2>>();
-      confocal::WritePicture(Colour(o, image, channels, fixed, errors, &windows), o.Output);
+      if (o.Axis)
+      {
+        image = PhysicalAspect(o, image, report);
+      }
+      confocal::WritePicture(
+        Colour(o, image, channels, colours, fixed, errors, &windows), o.Output);
     }
   }
   timings.emplace_back("colour_and_write", Json::Number(stopwatch.Lap()));

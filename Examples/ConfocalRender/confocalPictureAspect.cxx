@@ -46,7 +46,7 @@ void ResampleRows(const std::vector<float>& in, int width, int rows, int compone
       const float* row = in.data() + rowValues * static_cast<std::size_t>(i);
       for (std::size_t k = 0; k < rowValues; ++k)
       {
-        sum[k] += w * row[k];
+        sum[k] += w * static_cast<double>(row[k]);
       }
     }
     float* target = out.data() + rowValues * static_cast<std::size_t>(j);

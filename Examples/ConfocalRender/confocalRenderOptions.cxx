@@ -155,7 +155,9 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
     });
   cli.AddOption("--axis", "", "x|y|z",
     "project along an axis of the stack (the paper's Fig. 6) instead of\n"
-    "rendering the volume along the camera's rays",
+    "rendering the volume along the camera's rays. The picture has the\n"
+    "specimen's aspect ratio: its rows are resampled (linearly) to the pixel\n"
+    "size of its columns, e.g. the slices of a side view to the x/y pixel size",
     [&](const std::string& v) {
       o.Axis = ParseChoice(v, { "x", "y", "z" }, "--axis");
     });
@@ -179,6 +181,10 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
     });
   cli.AddFlag("--from-end", "", "--axis fip: walk the columns from the last slice",
     [&] { o.FromHighEnd = true; });
+  cli.AddFlag("--raw-voxels", "",
+    "--axis: one picture pixel per voxel (no resampling to the physical\n"
+    "aspect ratio; --float output is never resampled)",
+    [&] { o.RawVoxels = true; });
 
   cli.AddSection("Volume rendering (when --axis is not given)");
   cli.AddOption("--traversal", "", "NAME",
@@ -401,9 +407,11 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
   cli.AddOption("--channel", "", "LIST",
     "channels to show, by index or name, comma-separated (default all)",
     [&](const std::string& v) { o.Channels = SplitList(v); });
-  cli.AddOption("--colors", "", "LIST",
+  cli.AddOption("--colors", "", "auto|LIST",
     "pseudocolour of each shown channel: red, green, blue, cyan, magenta,\n"
-    "yellow, grey (default grey for one channel, red,green for two, r,g,b for three)",
+    "yellow, grey, or auto: the channel's colour in the file (an ImageJ LUT,\n"
+    "a palette, LSM or OME colour), else grey for one channel, red,green for\n"
+    "two, r,g,b for three. Default auto",
     [&](const std::string& v) { o.Colors = SplitList(v); });
   cli.AddOption("--window", "", "auto|LOW,HIGH",
     "intensity window in the output's units: data units for --axis, normalised\n"

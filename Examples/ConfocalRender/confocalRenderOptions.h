@@ -63,7 +63,8 @@ struct RenderOptions
 
   // How to show it.
   std::vector<std::string> Channels;           // names or indices; empty = all
-  std::vector<std::string> Colors;             // per shown channel
+  std::vector<std::string> Colors;             // per shown channel; "auto" or empty: the file's
+  bool RawVoxels = false;                      // --axis pictures: one pixel per voxel
   std::optional<std::array<double, 2>> Window; // output units; unset = automatic
   std::array<double, 2> Percentiles{ { 0.1, 99.9 } };
 

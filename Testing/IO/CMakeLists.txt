@@ -1,5 +1,7 @@
 # Tests of IO: the VTK-free kernels, the stack reader against files written by tifffile,
-# oiiotool and ImageJ (Testing/Data), the writer against tifffile and ImageJ, the ParaView proxy.
+# oiiotool and ImageJ (Testing/Data, and palette stacks ImageJ saves at test time), LSM files
+# checked with tifffile, the writer against tifffile and ImageJ, the CLI on these formats, the
+# ParaView proxy.
 set(io_libraries ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel
   VTK::CommonExecutionModel VTK::CommonMisc)
 
@@ -23,6 +25,29 @@ if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
     "CONFOCAL_JAVA=\"${CONFOCAL_JAVA}\""
     "CONFOCAL_IMAGEJ_JAR=\"${CONFOCAL_IMAGEJ_JAR}\"")
 endif ()
+
+# Palette (LUT) stacks that ImageJ itself saves, written at test time by ImageJ 1.53t under Xvfb
+# into the fixtures' imagej/ folder (after the other fixtures, which begin by clearing it).
+if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
+  add_test(NAME fixtures.imagej
+    COMMAND "${CONFOCAL_PYTHON3}" "${PROJECT_SOURCE_DIR}/Testing/Fixtures/write_imagej_fixtures.py"
+      --out "${CONFOCAL_FIXTURES_DIR}/imagej" --xvfb-run "${CONFOCAL_XVFB_RUN}"
+      --java "${CONFOCAL_JAVA}" --ij-jar "${CONFOCAL_IMAGEJ_JAR}")
+  set_tests_properties(fixtures.imagej PROPERTIES FIXTURES_SETUP imagej_fixtures
+    FIXTURES_REQUIRED tiff_fixtures LABELS imagej)
+  confocal_add_gtest(TestConfocalStackReaderImageJ
+    SOURCES   TestConfocalStackReaderImageJ.cxx
+    LIBRARIES ${io_libraries}
+    FIXTURES  imagej_fixtures
+    LABELS    imagej)
+endif ()
+
+# The formats through confocal-render: --info (time points, colours, null ranges), --colors auto,
+# side projections with the physical aspect ratio; checked with tifffile, numpy and PIL.
+add_test(NAME confocal-render.stacks
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_reader_cli.py"
+    "$<TARGET_FILE:confocal-render>" "${CONFOCAL_FIXTURES_DIR}" "${CONFOCAL_TEST_TEMP_DIR}/stacks")
+set_tests_properties(confocal-render.stacks PROPERTIES FIXTURES_REQUIRED tiff_fixtures)
 
 confocal_add_gtest(TestConfocalStackMetadata
   SOURCES   TestConfocalStackMetadata.cxx

@@ -1,11 +1,13 @@
-// The VTK-free kernels of the IO module: units, ImageJ and OME-XML metadata, file series,
-// the TIFF directory walker and page placement. Expected values are written out by hand (from
-// the ImageJ/OME/TIFF specifications) or come from files tifffile wrote.
+// The VTK-free kernels of the IO module: units, ImageJ, OME-XML and LSM metadata, lookup-table
+// colours, file series, the TIFF directory walker and page placement. Expected values are written
+// out by hand (from the ImageJ/OME/TIFF specifications) or come from files tifffile wrote.
 #include "ConfocalIOTestUtilities.h"
 
 #include "confocalFileSeries.h"
 #include "confocalImageJ.h"
+#include "confocalLsm.h"
 #include "confocalOmeXml.h"
+#include "confocalPalette.h"
 #include "confocalStackLayout.h"
 #include "confocalTiffStructure.h"
 #include "confocalUnits.h"
@@ -381,4 +383,200 @@ TEST(ConfocalStackLayout, SignificantBitsFromImageJRange)
   t.Pages[0].ImageDescription = "ImageJ=1.53t\nmin=0.0\nmax=3000.0\n"; // a display choice
   ASSERT_EQ(BuildStackLayout({ t }, { "a.tif" }, layout), "");
   EXPECT_EQ(layout.SignificantBits, 16);
+}
+
+TEST(ConfocalUnits, SecondsPerUnit)
+{
+  EXPECT_EQ(SecondsPerUnit("s"), 1.0);
+  EXPECT_EQ(SecondsPerUnit(" sec "), 1.0);
+  EXPECT_EQ(SecondsPerUnit("ms"), 1e-3);
+  EXPECT_EQ(SecondsPerUnit("\xc2\xb5s"), 1e-6);
+  EXPECT_EQ(SecondsPerUnit("min"), 60.0);
+  EXPECT_EQ(SecondsPerUnit("hr"), 3600.0);
+  EXPECT_EQ(SecondsPerUnit("pixel"), 0.0);
+  EXPECT_EQ(SecondsPerUnit("um"), 0.0);
+}
+
+TEST(ConfocalImageJ, FrameIntervalAndChannelLuts)
+{
+  const ImageJDescription d =
+    ParseImageJDescription("ImageJ=1.53t\nframes=3\nfinterval=2.5\ntunit=min\n");
+  EXPECT_EQ(d.FrameInterval, 2.5);
+  EXPECT_EQ(d.TimeUnit, "min");
+  EXPECT_EQ(ParseImageJDescription("ImageJ=1.53t\nfinterval=-1\n").FrameInterval, 0.0);
+  // tifffile stored a green and a magenta ramp as the "luts" of ij_luts.tif.
+  TiffStructure t;
+  ASSERT_EQ(ReadTiffStructure(Fixture("ij_luts.tif"), t), "");
+  ImageJMetadata m;
+  ASSERT_TRUE(ParseImageJMetadata(t.Pages[0].IJMetadata, t.Pages[0].IJMetadataByteCounts, m));
+  ASSERT_EQ(m.Luts.size(), 2u);
+  EXPECT_EQ(m.Luts[0][255], 0);             // red of the green LUT
+  EXPECT_EQ(m.Luts[0][256 + 255], 255);     // its green
+  EXPECT_EQ(m.Luts[1][2 * 256 + 200], 200); // blue of the magenta LUT
+}
+
+TEST(ConfocalOmeXml, ChannelColorAndTimeIncrement)
+{
+  OmeMetadata ome;
+  ASSERT_EQ(ParseOmeXml("<OME><Image><Pixels SizeX='2' SizeY='2' TimeIncrement='250' "
+                        "TimeIncrementUnit='ms' DimensionOrder='XYZCT'>"
+                        "<Channel Color='-16776961'/><Channel Color='16711935'/>"
+                        "<Channel Color='-1'/><Channel Color='blue'/><Channel/>"
+                        "</Pixels></Image></OME>",
+              ome),
+    "");
+  EXPECT_EQ(ome.Pixels.TimeIncrement, 250.0);
+  EXPECT_EQ(ome.Pixels.TimeIncrementUnit, "ms");
+  const auto& c = ome.Pixels.Channels;
+  ASSERT_EQ(c.size(), 5u);
+  const std::uint8_t red[4] = { 255, 0, 0, 255 }, green[4] = { 0, 255, 0, 255 },
+                     white[4] = { 255, 255, 255, 255 };
+  EXPECT_TRUE(c[0].HasColor && std::equal(red, red + 4, c[0].Color));
+  EXPECT_TRUE(c[1].HasColor && std::equal(green, green + 4, c[1].Color));
+  EXPECT_TRUE(c[2].HasColor && std::equal(white, white + 4, c[2].Color));
+  EXPECT_FALSE(c[3].HasColor); // not an integer
+  EXPECT_FALSE(c[4].HasColor);
+}
+
+TEST(ConfocalPalette, ColourOfALookupTable)
+{
+  std::vector<std::uint16_t> ramp(256), zero(256, 0), inverted(256);
+  for (int i = 0; i < 256; ++i)
+  {
+    ramp[static_cast<std::size_t>(i)] = static_cast<std::uint16_t>(i * 256); // ImageJ's scale
+    inverted[static_cast<std::size_t>(i)] = static_cast<std::uint16_t>((255 - i) * 257);
+  }
+  std::array<double, 3> colour;
+  EXPECT_FALSE(LookupTableColor(ramp, ramp, ramp, colour));             // grey
+  EXPECT_FALSE(LookupTableColor(inverted, inverted, inverted, colour)); // inverted grey
+  EXPECT_FALSE(LookupTableColor(zero, zero, zero, colour));             // black
+  ASSERT_TRUE(LookupTableColor(zero, ramp, zero, colour));
+  EXPECT_EQ(colour, (std::array<double, 3>{ 0.0, 1.0, 0.0 })); // 65280 / 65280
+  ASSERT_TRUE(LookupTableColor(ramp, zero, ramp, colour));
+  EXPECT_EQ(colour, (std::array<double, 3>{ 1.0, 0.0, 1.0 }));
+  // The brightest entry, not the last: a table that falls back to dark red at its top.
+  std::vector<std::uint16_t> r(4), g(4), b(4, 0);
+  r = { 0, 100, 200, 50 };
+  g = { 0, 100, 200, 0 };
+  ASSERT_TRUE(LookupTableColor(r, g, b, colour));
+  EXPECT_EQ(colour, (std::array<double, 3>{ 1.0, 1.0, 0.0 }));
+  EXPECT_FALSE(LookupTableColor({}, {}, {}, colour));
+}
+
+TEST(ConfocalLsm, RecordOfAFileLaidOutAsZeissWrites)
+{
+  TiffStructure t;
+  ASSERT_EQ(ReadTiffStructure(Fixture("lsm_2ch.lsm"), t), "");
+  ASSERT_TRUE(t.IsLsm());
+  ASSERT_EQ(t.Pages.size(), 10u); // 5 images, each followed by its thumbnail
+  for (std::size_t p = 0; p < t.Pages.size(); ++p)
+  {
+    EXPECT_EQ(t.Pages[p].Reduced, p % 2 == 1) << p;
+  }
+  // The two BitsPerSample values stored apart: read where the offset points, and patched in.
+  EXPECT_EQ(t.Pages[0].BitsPerSample, 8);
+  EXPECT_FALSE(t.Pages[0].MixedBitsPerSample);
+  EXPECT_EQ(t.Patches.size(), 5u);
+  LsmInfo info;
+  ASSERT_EQ(ParseLsmInfo(t.Pages[0].LsmInfo, info), "");
+  EXPECT_EQ(info.DimensionX, 20);
+  EXPECT_EQ(info.DimensionY, 24);
+  EXPECT_EQ(info.DimensionZ, 5);
+  EXPECT_EQ(info.DimensionChannels, 2);
+  EXPECT_EQ(info.DimensionTime, 1);
+  EXPECT_EQ(info.DataType, 1);
+  EXPECT_EQ(info.VoxelSize[0], 0.0225e-6);
+  EXPECT_EQ(info.VoxelSize[2], 0.125e-6);
+  ASSERT_EQ(ParseLsmChannelColors(t.LsmChannelColors, info), "");
+  EXPECT_EQ(info.Names, (std::vector<std::string>{ "Ch1-T1", "Ch2-T2" }));
+  ASSERT_EQ(info.Colors.size(), 2u);
+  EXPECT_EQ(info.Colors[1], (std::array<std::uint8_t, 3>{ 255, 0, 255 }));
+
+  // Records that are none.
+  std::vector<std::uint8_t> record = t.Pages[0].LsmInfo;
+  record[0] ^= 1;
+  EXPECT_NE(ParseLsmInfo(record, info).find("magic number"), std::string::npos);
+  record = t.Pages[0].LsmInfo;
+  record.resize(60);
+  EXPECT_NE(ParseLsmInfo(record, info).find("too short"), std::string::npos);
+  std::vector<std::uint8_t> block = t.LsmChannelColors;
+  block[12] = 250; // the colours' offset past the block
+  EXPECT_NE(ParseLsmChannelColors(block, info).find("corrupt"), std::string::npos);
+  block.resize(10);
+  EXPECT_NE(ParseLsmChannelColors(block, info).find("cut short"), std::string::npos);
+}
+
+TEST(ConfocalLsm, ScanTypesThatRunThroughTimeFirst)
+{
+  bool known = false;
+  for (int scan : { 0, 1, 2, 4, 6, 8, 10 })
+  {
+    EXPECT_FALSE(LsmTimeFirst(scan, known)) << scan;
+    EXPECT_TRUE(known);
+  }
+  for (int scan : { 3, 5, 7, 9 })
+  {
+    EXPECT_TRUE(LsmTimeFirst(scan, known)) << scan;
+  }
+  EXPECT_FALSE(LsmTimeFirst(11, known));
+  EXPECT_FALSE(known);
+}
+
+TEST(ConfocalStackLayout, PalettePages)
+{
+  TiffStructure t;
+  t.Pages.push_back(GreyPage(4, 3, 8));
+  t.Pages[0].Photometric = 3;
+  t.Pages[0].ColorMapEntries = 256;
+  t.Pages.push_back(t.Pages[0]);
+  StackLayout layout;
+  ASSERT_EQ(BuildStackLayout({ t }, { "p.tif" }, layout), "");
+  EXPECT_TRUE(layout.Palette);
+  EXPECT_EQ(layout.Slices, 2);
+  EXPECT_FALSE(layout.HasChannelColor(0)); // (no ColorMap values kept here)
+  t.Pages[1].ColorMapEntries = 16;
+  EXPECT_EQ(BuildStackLayout({ t }, { "p.tif" }, layout),
+    "p.tif: page 1: its palette (ColorMap) has 16 entries, but 8-bit samples need 256");
+  t.Pages[1].ColorMapEntries = 0;
+  EXPECT_EQ(BuildStackLayout({ t }, { "p.tif" }, layout),
+    "p.tif: page 1: it is a palette page without a palette (no ColorMap tag)");
+  t.Pages.resize(1);
+  t.Pages[0].SamplesPerPixel = 3;
+  EXPECT_NE(BuildStackLayout({ t }, { "p.tif" }, layout).find("palette page with 3 samples"),
+    std::string::npos);
+  t.Pages[0].SamplesPerPixel = 1;
+  t.Pages[0].SampleFormat = 3;
+  t.Pages[0].BitsPerSample = 32;
+  EXPECT_NE(BuildStackLayout({ t }, { "p.tif" }, layout).find("palette page of float32"),
+    std::string::npos);
+}
+
+TEST(ConfocalStackLayout, ThumbnailsAreNoSlices)
+{
+  TiffStructure t;
+  for (int k = 0; k < 3; ++k)
+  {
+    t.Pages.push_back(GreyPage(8, 6));
+    t.Pages.push_back(GreyPage(4, 3)); // a thumbnail of another size
+    t.Pages.back().Reduced = true;
+  }
+  StackLayout layout;
+  ASSERT_EQ(BuildStackLayout({ t }, { "t.tif" }, layout), "");
+  EXPECT_EQ(layout.Slices, 3);
+  EXPECT_EQ(layout.PageOfPlane, (std::vector<int>{ 0, 2, 4 }));
+}
+
+TEST(ConfocalStackLayout, SingleRgbPageThatImageJCallsThreeChannels)
+{
+  TiffStructure t;
+  t.Pages.push_back(GreyPage(4, 3));
+  t.Pages[0].Photometric = 2;
+  t.Pages[0].SamplesPerPixel = 3;
+  t.Pages[0].ImageDescription = "ImageJ=1.53t\nchannels=3\nmode=composite\n";
+  StackLayout layout;
+  ASSERT_EQ(BuildStackLayout({ t }, { "rgb.tif" }, layout), "");
+  EXPECT_TRUE(layout.Warnings.empty());
+  EXPECT_EQ(layout.PageChannels, 1);
+  EXPECT_EQ(layout.NumberOfChannels(), 3);
+  EXPECT_EQ(layout.Slices, 1);
 }

@@ -77,7 +77,10 @@ class Info(unittest.TestCase):
         data, _, _ = tczyx('ij_nan')
         info = json.loads(run(fixture('ij_nan.tif'), '--info').stdout)
         finite = data[0, :, 0][np.isfinite(data[0, :, 0])]
-        self.assertEqual(info['range'], [[float(finite.min()), float(finite.max())], None])
+        self.assertIsNone(info['range'][1])
+        # (JSON numbers with 10 significant digits: the same float32)
+        np.testing.assert_array_equal(np.float32(info['range'][0]),
+                                      [finite.min(), finite.max()])
 
     def test_single_page_rgb_composite_reads_without_a_warning(self):
         result = run(fixture('ij_rgb48_composite.tif'), '--info')
