@@ -14,7 +14,7 @@
  *   (or the ResolutionUnit inch/cm when the description has none) with 1/XResolution,
  *   1/YResolution and spacing= > TIFF resolution tags in inch or cm (z taken equal to x) >
  *   uncalibrated (1, 1, 1) "pixel".
- * - channel colours: OME Channel Color > ImageJ channel LUTs (IJMetadata) > LSM ChannelColors >
+ * - channel colours: OME Channel Color > LSM ChannelColors > ImageJ channel LUTs (IJMetadata) >
  *   the ColorMap of a one-channel stack (palette pages, or a display LUT on grey pages); a grey
  *   or black one is no colour.
  * - time between time points: OME TimeIncrement > LSM TimeIntervall > ImageJ finterval.
