@@ -665,6 +665,12 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
     {
       given = lsmi.Names;
     }
+    else if (!lsmi.Names.empty())
+    {
+      layout.Warnings.push_back("its LSM ChannelColors block has " +
+        std::to_string(lsmi.Names.size()) + " names for " + std::to_string(NC) +
+        " channels; the channels are named channel 0, channel 1, ...");
+    }
   }
   else if (!series && ij.IsImageJ && !ijm.Labels.empty() && S == 1)
   {
@@ -702,6 +708,12 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
       }
     }
   }
+  else if (lsm && !lsmi.Colors.empty() && static_cast<int>(lsmi.Colors.size()) != NC)
+  {
+    layout.Warnings.push_back("its LSM ChannelColors block has " +
+      std::to_string(lsmi.Colors.size()) + " colours for " + std::to_string(NC) +
+      " channels; the channels get no colours from it");
+  }
   else if (lsm && static_cast<int>(lsmi.Colors.size()) == NC)
   {
     for (int c = 0; c < NC; ++c)
@@ -709,6 +721,13 @@ std::string BuildStackLayout(const std::vector<TiffStructure>& files,
       layout.ChannelColors[static_cast<std::size_t>(c)] =
         ByteColor(lsmi.Colors[static_cast<std::size_t>(c)].data());
     }
+  }
+  else if (!series && ij.IsImageJ && !ijm.Luts.empty() &&
+    (static_cast<int>(ijm.Luts.size()) != NC || S != 1))
+  {
+    layout.Warnings.push_back("the IJMetadata holds " + std::to_string(ijm.Luts.size()) +
+      " channel LUTs for " + std::to_string(NC) +
+      " channels; the channels get no colours from them");
   }
   else if (!series && ij.IsImageJ && static_cast<int>(ijm.Luts.size()) == NC && S == 1)
   {
