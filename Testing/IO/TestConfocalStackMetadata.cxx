@@ -2,6 +2,7 @@
 #include "vtkConfocalStackMetadata.h"
 #include "vtkConfocalThreads.h"
 
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -11,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 
@@ -40,6 +43,37 @@ TEST(ConfocalStackMetadata, RoundTripThroughFieldDataAndComponentNames)
   EXPECT_EQ(back.SignificantBits, 12);
 }
 
+TEST(ConfocalStackMetadata, ChannelColors)
+{
+  const double none = std::nan("");
+  vtkConfocalStackMetadata metadata;
+  metadata.ChannelNames = { "mCherry", "DIC" };
+  metadata.ChannelColors = { { 1.0, 0.0, 0.5 }, { none, none, none } };
+  vtkNew<vtkImageData> image;
+  metadata.WriteTo(image);
+  auto* colors = vtkDoubleArray::SafeDownCast(
+    image->GetFieldData()->GetAbstractArray(vtkConfocalStackMetadata::ChannelColorsArrayName));
+  ASSERT_NE(colors, nullptr);
+  EXPECT_EQ(colors->GetNumberOfComponents(), 3);
+  EXPECT_EQ(colors->GetNumberOfTuples(), 2);
+
+  const vtkConfocalStackMetadata back = vtkConfocalStackMetadata::ReadFrom(image, 3);
+  ASSERT_EQ(back.ChannelColors.size(), 3u);
+  EXPECT_TRUE(back.HasChannelColor(0));
+  EXPECT_EQ(back.ChannelColors[0], (std::array<double, 3>{ 1.0, 0.0, 0.5 }));
+  EXPECT_FALSE(back.HasChannelColor(1));
+  EXPECT_FALSE(back.HasChannelColor(2)); // more channels than stored colours
+  EXPECT_FALSE(back.HasChannelColor(-1));
+
+  // Written again without colours: the earlier ones do not linger.
+  metadata.ChannelColors.clear();
+  metadata.WriteTo(image);
+  EXPECT_EQ(
+    image->GetFieldData()->GetAbstractArray(vtkConfocalStackMetadata::ChannelColorsArrayName),
+    nullptr);
+  EXPECT_FALSE(vtkConfocalStackMetadata::ReadFrom(image, 2).HasChannelColor(0));
+}
+
 TEST(ConfocalStackMetadata, DefaultsWithoutFieldData)
 {
   vtkNew<vtkImageData> image;
@@ -47,6 +81,7 @@ TEST(ConfocalStackMetadata, DefaultsWithoutFieldData)
   EXPECT_EQ(metadata.ChannelNames.front(), "channel 0");
   EXPECT_EQ(metadata.SpacingUnit, "pixel");
   EXPECT_EQ(metadata.SignificantBits, 0);
+  EXPECT_FALSE(metadata.HasChannelColor(0));
   EXPECT_EQ(vtkConfocalStackMetadata::ReadFrom(nullptr, 2).ChannelNames.size(), 2u);
 }
 
