@@ -32,10 +32,10 @@ GOAL = 0.100  # seconds: the latency issue 6 asks for
 CASES = [
     ("phantom-sigint", signal.SIGINT,
      ["--phantom", "paramecium-56", "--mode", "mip", "-o", "{dir}/out.png"],
-     ("after", 1.0), "phantom generation (paramecium-56, 1600x1600x56x3)"),
+     ("stderr", "phantom "), "phantom generation (paramecium-56, 1600x1600x56x3)"),
     ("phantom-sigterm", signal.SIGTERM,
      ["--phantom", "paramecium-56", "--mode", "mip", "-o", "{dir}/out.png"],
-     ("after", 1.0), "phantom generation (paramecium-56, 1600x1600x56x3)"),
+     ("stderr", "phantom "), "phantom generation (paramecium-56, 1600x1600x56x3)"),
     ("render-sigint", signal.SIGINT,
      ["--phantom", "paramecium-18", "--size", "1024x1024", "--hanning", "3", "--filter", "exact",
       "-o", "{dir}/out.png"],
