@@ -38,3 +38,20 @@ add_test(NAME minimal-confocal-dvr
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_minimal_vtk.py"
     "$<TARGET_FILE:minimal-confocal-dvr>" "$<TARGET_FILE:confocal-render>"
     "${CONFOCAL_TEST_TEMP_DIR}/minimal")
+
+# confocal-view as its user runs it: a window on an Xvfb of its own, keys typed with xdotool.
+find_program(CONFOCAL_XVFB NAMES Xvfb)
+find_program(CONFOCAL_XDOTOOL NAMES xdotool)
+if (CONFOCAL_XVFB AND CONFOCAL_XDOTOOL)
+  add_test(NAME confocal-view.keys
+    COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_confocal_view.py"
+      "$<TARGET_FILE:confocal-view>" "${CONFOCAL_TEST_TEMP_DIR}/confocal-view")
+  set_tests_properties(confocal-view.keys PROPERTIES LABELS xvfb)
+  if (CONFOCAL_SANITIZE)
+    set_tests_properties(confocal-view.keys PROPERTIES
+      ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif ()
+else ()
+  add_test(NAME confocal-view.keys COMMAND "${CMAKE_COMMAND}" -E echo "needs Xvfb and xdotool")
+  set_tests_properties(confocal-view.keys PROPERTIES DISABLED TRUE)
+endif ()

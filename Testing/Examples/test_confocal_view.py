@@ -1,0 +1,128 @@
+"""confocal-view as its user runs it: a window on an Xvfb this script starts, keys typed with
+xdotool. 'p' saves a screenshot, 'm' switches the mode (BtF to FtB: the same picture to
+rounding), 'm' again... 'h' the Hanning filter, 'q' quits. Checks: the keys are printed at start;
+each 'p' writes confocal-view-NNN.png of the window's size showing the cell (lit middle, black
+corners); a mode change changes the picture (BtF -> FtB -> FIP); --screenshot renders one still
+frame without a window; bad options exit 2 with a message.
+
+Run by CTest as: python3 test_confocal_view.py CONFOCAL_VIEW TEMP_DIR
+"""
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+from PIL import Image
+
+program, temp = sys.argv[1], sys.argv[2]
+shutil.rmtree(temp, ignore_errors=True)
+os.makedirs(temp)
+failures = []
+
+
+def check(what, ok, detail=""):
+    print(("ok   " if ok else "FAIL ") + what + ("" if ok else f" {detail}"))
+    if not ok:
+        failures.append(what)
+
+
+def free_display():
+    for number in range(200, 260):
+        if not os.path.exists(f"/tmp/.X11-unix/X{number}") and not os.path.exists(f"/tmp/.X{number}-lock"):
+            return number
+    raise RuntimeError("no free X display number")
+
+
+def picture(path):
+    return np.asarray(Image.open(path).convert("RGB")).astype(np.int32)
+
+
+def looks_like_the_cell(what, pixels, size):
+    h, w = pixels.shape[:2]
+    check(f"{what}: {w} x {h}", (w, h) == size)
+    corners = max(pixels[:4, :4].max(), pixels[-4:, -4:].max())
+    middle = (pixels[h // 3:2 * h // 3, w // 3:2 * w // 3].max(axis=2) > 20).mean()
+    check(f"{what}: black corners, the cell in the middle ({middle:.0%} lit)",
+          corners == 0 and middle > 0.3, f"corners {corners}")
+
+
+display = free_display()
+xvfb = subprocess.Popen(["Xvfb", f":{display}", "-screen", "0", "800x600x24", "-nolisten", "tcp",
+                         "-noreset"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+env = {**os.environ, "DISPLAY": f":{display}"}
+try:
+    for _ in range(50):
+        if os.path.exists(f"/tmp/.X11-unix/X{display}"):
+            break
+        time.sleep(0.1)
+    size = (320, 240)
+    view = subprocess.Popen([program, "--phantom", "sphere", "--size", f"{size[0]}x{size[1]}"],
+                            cwd=temp, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                            text=True)
+
+    def xdotool(*args):
+        return subprocess.run(["xdotool", *args], env=env, capture_output=True, text=True)
+
+    window = ""
+    for _ in range(200):
+        window = xdotool("search", "--name", "confocal-view").stdout.split()
+        if window:
+            window = window[0]
+            break
+        time.sleep(0.1)
+    check("the window opens", bool(window))
+
+    def key(name, expect=None):
+        xdotool("key", "--window", window, name)
+        if expect:
+            for _ in range(300):
+                if os.path.exists(os.path.join(temp, expect)):
+                    time.sleep(0.3)  # (written whole: PNG writer then rename)
+                    return True
+                time.sleep(0.1)
+            return False
+        time.sleep(1.5)
+        return True
+
+    if window:
+        time.sleep(2.0)  # the first frame
+        check("'p' saves a screenshot", key("p", "confocal-view-001.png"))
+        key("m")  # BtF -> FtB
+        check("'p' again", key("p", "confocal-view-002.png"))
+        key("m")  # FtB -> FIP
+        check("and again", key("p", "confocal-view-003.png"))
+        xdotool("key", "--window", window, "q")
+    try:
+        output, _ = view.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        view.kill()
+        output, _ = view.communicate()
+    check("'q' quits with status 0", view.returncode == 0, f"status {view.returncode}")
+    check("the keys are printed at start", "m  next mode" in output and "q  quit" in output)
+    check("each key says what it did", "mode FtB" in output and "mode FIP" in output, output[-500:])
+    shots = [os.path.join(temp, f"confocal-view-00{k}.png") for k in (1, 2, 3)]
+    if all(os.path.exists(s) for s in shots):
+        btf, ftb, fip = (picture(s) for s in shots)
+        looks_like_the_cell("the BtF screenshot", btf, size)
+        d = np.abs(btf - ftb).max()
+        check(f"BtF and FtB give the same picture to rounding (largest difference {d})", d <= 2)
+        check("FIP gives another picture", np.abs(btf - fip).max() > 30)
+
+    still = os.path.join(temp, "still.png")
+    run = subprocess.run([program, "--phantom", "sphere", "--size", "200x160", "--mode", "mip",
+                          "--screenshot", still], env=env, capture_output=True, text=True)
+    check("--screenshot renders one frame and exits", run.returncode == 0 and os.path.exists(still),
+          run.stdout + run.stderr)
+    if os.path.exists(still):
+        looks_like_the_cell("--screenshot", picture(still), (200, 160))
+    bad = subprocess.run([program, "--mode", "xyz"], env=env, capture_output=True, text=True)
+    check("a bad option: status 2 and a message", bad.returncode == 2 and "--mode" in bad.stderr,
+          bad.stderr)
+finally:
+    xvfb.terminate()
+    xvfb.wait()
+
+print(f"{len(failures)} failed")
+sys.exit(1 if failures else 0)
