@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <unistd.h>
 #include <vector>
 
@@ -163,6 +164,17 @@ int vtkConfocalStackWriter::RequestData(
   page.attribute("compression", "none");
   page.attribute("ResolutionUnit", "none");
   page.attribute("Software", "ConfocalDVR vtkConfocalStackWriter");
+  {
+    // One time for the whole stack (OpenImageIO would stamp each page when it opens it).
+    const std::time_t now = std::time(nullptr);
+    std::tm local{};
+    char stamp[20] = "";
+    if (localtime_r(&now, &local) &&
+      std::strftime(stamp, sizeof(stamp), "%Y:%m:%d %H:%M:%S", &local))
+    {
+      page.attribute("DateTime", stamp);
+    }
+  }
   // OpenImageIO stores no resolution below 1 and forces YResolution = XResolution * aspect:
   // write placeholders, then the exact values (RewriteTiffResolution below).
   page.attribute("XResolution", 1.0f);

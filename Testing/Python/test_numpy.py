@@ -121,15 +121,16 @@ def outputs(make, configure, source):
     if isinstance(algorithm, vtkConfocalStackWriter):
         algorithm.SetFileName(os.path.join(TEMP, f"select-{id(source)}.tif"))
         algorithm.Write()
-        with open(algorithm.GetFileName(), "rb") as f:
-            return f.read()
+        # What was written, read back (not the bytes: each page carries the time of writing).
+        back = vtkConfocalStackReader()
+        back.SetFileName(algorithm.GetFileName())
+        return [to_numpy(confocaldvr.update(back))]
     data = confocaldvr.update(algorithm).GetPointData()
     return [vtk_to_numpy(data.GetArray(i)).copy() for i in range(data.GetNumberOfArrays())]
 
 
 def same(a, b):
-    return a == b if isinstance(a, bytes) else (
-        len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b)))
+    return len(a) == len(b) and all(np.array_equal(x, y) for x, y in zip(a, b))
 
 
 camera = lambda f: (f.AutomaticCameraOn(), f.SetOutputSize(16, 12))  # noqa: E731
