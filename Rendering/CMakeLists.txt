@@ -10,6 +10,7 @@ set(colour_kernel_headers
 set(raycast_classes
   vtkConfocalRayCastFilter)
 set(raycast_kernels
+  confocalPieceCompositing
   confocalRayCamera
   confocalVolumeGeometry)
 # The core under the VTK adapters (the filter, the volume mapper): caches, threads, abort.

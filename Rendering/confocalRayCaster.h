@@ -67,6 +67,7 @@ public:
     , Settings(settings)
     , Skip(settings.SkipEmptySpace ? skip : nullptr)
     , Hanning(settings.Hanning.Active() ? hanning : nullptr)
+    , Piece(geometry.IsPiece())
   {
     this->Composite.Prepare(settings);
   }
@@ -120,16 +121,37 @@ public:
         d[a] = 0.0; // a ray parallel to an axis up to rounding is parallel to it
       }
     }
+    // The whole volume's part of the ray, and (for a piece of a volume) the part this data's
+    // own voxels traverse.
+    const VolumeGeometry& g = this->Geometry;
     double lo[3], hi[3];
     for (int a = 0; a < 3; ++a)
     {
-      lo[a] = -0.5;
-      hi[a] = this->Geometry.Dims[a] - 0.5;
+      lo[a] = g.Whole[2 * a];
+      hi[a] = g.Whole[2 * a + 1];
     }
     double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
     if (!ClipRayToBox(p.V, d.V, lo, hi, t0, t1))
     {
       return false;
+    }
+    ray.Piece = this->Piece;
+    ray.Origin = p;
+    ray.WholeT0 = t0;
+    ray.WholeT1 = t1;
+    if (this->Piece)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        lo[a] = g.Traverse[2 * a];
+        hi[a] = g.Traverse[2 * a + 1];
+      }
+      t0 = 0.0;
+      t1 = std::numeric_limits<double>::infinity();
+      if (!ClipRayToBox(p.V, d.V, lo, hi, t0, t1))
+      {
+        return false;
+      }
     }
     ray.Entry = p + t0 * d;
     ray.Direction = d;
@@ -208,6 +230,10 @@ private:
         PixelValue pixel;
         IndexRay ray;
         bool hit = this->PixelRay(i, j, context.Origin, context.Direction, ray);
+        // The light from behind enters where the ray leaves the whole volume: a piece of it
+        // sees that light only if its part of the ray reaches that far, and never where its
+        // own voxels are missed (the piece that has them, or whoever composites, adds it).
+        const bool farSide = hit ? !this->Piece || ray.T1 >= ray.WholeT1 : !this->Piece;
         bool blocked = false; // by opaque geometry in front of the far side of the volume
         if (hit && target.MaxDistance)
         {
@@ -216,7 +242,7 @@ private:
           hit = stop > ray.T0;
           ray.T1 = std::min(ray.T1, stop);
         }
-        const bool lit = !blocked || this->Settings.BackgroundEverywhere;
+        const bool lit = (!blocked || this->Settings.BackgroundEverywhere) && farSide;
         context.Background = lit ? background : 0.0f;
         if (hit)
         {
@@ -234,8 +260,8 @@ private:
         }
         else
         {
-          this->Miss(
-            pixel, composite, blocked || !this->Settings.BackgroundEverywhere ? 0.0f : background);
+          this->Miss(pixel, composite,
+            blocked || !farSide || !this->Settings.BackgroundEverywhere ? 0.0f : background);
         }
         std::copy(pixel.Intensity, pixel.Intensity + nc, target.Intensity + index * nc);
         float* rgba = target.Rgba + 4 * index;
@@ -247,13 +273,40 @@ private:
         {
           target.Depth[index] = pixel.Depth;
         }
+        if (target.Transmittance)
+        {
+          float* t = target.Transmittance + index * nc;
+          float* light = target.ChannelRgb ? target.ChannelRgb + 3 * index * nc : nullptr;
+          for (int c = 0; c < nc; ++c)
+          {
+            const bool traced = hit && composite;
+            t[c] = traced ? pixel.Transmittance[c] : 1.0f; // (a miss lets all light through)
+            for (int k = 0; k < 3 && light; ++k)
+            {
+              light[3 * c + k] = traced ? pixel.ChannelRgb[c][k] : 0.0f;
+            }
+          }
+        }
       }
     }
   }
 
   void SetupTraversal(BresenhamTraversal& t, const IndexRay& ray, RayContext& context) const
   {
-    t.Setup(ray, this->Geometry.Dims);
+    if (ray.Piece)
+    {
+      // The whole ray's walk, restricted to this piece's voxels.
+      IndexRay whole = ray;
+      whole.Entry = ray.Origin + ray.WholeT0 * ray.Direction;
+      whole.T0 = ray.WholeT0;
+      whole.T1 = ray.WholeT1;
+      t.SetPiece(this->Geometry.Whole, this->Geometry.Traverse);
+      t.Setup(whole, this->Geometry.Dims);
+    }
+    else
+    {
+      t.Setup(ray, this->Geometry.Dims);
+    }
     context.NominalLength = t.GetSampleLength();
   }
   void SetupTraversal(ExactTraversal& t, const IndexRay& ray, RayContext& context) const
@@ -293,6 +346,7 @@ private:
   const RenderSettings& Settings;
   const SkipGrid* Skip;
   const HanningContext* Hanning;
+  const bool Piece; ///< the data is a piece of a larger volume (Geometry.Traverse, Whole)
   CompositeConstants Composite;
 };
 

@@ -398,11 +398,14 @@ public:
       for (int c = 0; c < nc; ++c)
       {
         p.Intensity[c] = static_cast<float>(I[c]);
+        p.Transmittance[c] = static_cast<float>(T[c]);
         transmittance *= T[c];
         for (int k = 0; k < 3; ++k)
         {
-          rgb[k] +=
+          const double light =
             this->K.Colored[c] ? C[c][k] : I[c] * static_cast<double>(settings.ChannelColors[c][k]);
+          p.ChannelRgb[c][k] = static_cast<float>(light);
+          rgb[k] += light;
         }
       }
     }
@@ -412,12 +415,15 @@ public:
       {
         const double I = this->Acc[c].Result(i0);
         p.Intensity[c] = static_cast<float>(I);
+        p.Transmittance[c] = static_cast<float>(this->Acc[c].T);
         transmittance *= this->Acc[c].T;
         for (int k = 0; k < 3; ++k)
         {
           const double colour = static_cast<double>(settings.ChannelColors[c][k]);
-          rgb[k] +=
+          const double light =
             this->K.Colored[c] ? this->RgbI[c][k] + this->Acc[c].T * i0 * colour : I * colour;
+          p.ChannelRgb[c][k] = static_cast<float>(light);
+          rgb[k] += light;
         }
       }
     }

@@ -111,6 +111,8 @@ struct RenderSettings
 /// Where the pixels go: W x H row-major (j = 0 the bottom row), Intensity with one value per
 /// channel, RGBA four, Depth one (may be null). MaxDistance (may be null) stops each ray at that
 /// world distance from its start: opaque geometry drawn before the volume (the depth buffer).
+/// For composing the images of a volume's pieces, compositing can also give per channel the
+/// transmittance (one value) and the channel's own light (three, RGB); each may be null.
 struct RenderTarget
 {
   int Width = 0;
@@ -119,6 +121,8 @@ struct RenderTarget
   float* Rgba = nullptr;
   float* Depth = nullptr;
   const float* MaxDistance = nullptr;
+  float* Transmittance = nullptr;
+  float* ChannelRgb = nullptr;
 };
 
 } // namespace confocal::rendering

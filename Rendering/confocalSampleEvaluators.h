@@ -29,6 +29,10 @@ struct PixelValue
   float Rgb[3];
   float Alpha = 1.0f;
   float Depth = NoDepth;
+  /// Compositing, per channel: the transmittance of the ray and the channel's own light (RGB),
+  /// for composing the images of a volume's pieces (confocalPieceCompositing.h).
+  float Transmittance[MaxChannels];
+  float ChannelRgb[MaxChannels][3];
 };
 
 class SkipGrid;

@@ -37,6 +37,11 @@ std::string VolumeGeometry::Make(const int dims[3], const double firstPoint[3],
     voxelUnit = std::min(voxelUnit, std::abs(spacing[a]));
   }
   g.VoxelUnit = voxelUnit;
+  for (int a = 0; a < 3; ++a)
+  {
+    g.Traverse[2 * a] = g.Whole[2 * a] = -0.5;
+    g.Traverse[2 * a + 1] = g.Whole[2 * a + 1] = dims[a] - 0.5;
+  }
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 3; ++c)
@@ -72,7 +77,32 @@ std::string VolumeGeometry::Make(const int dims[3], const double firstPoint[3],
   return std::string();
 }
 
-void VolumeGeometry::Bounds(double bounds[6]) const
+std::string VolumeGeometry::SetPiece(
+  const int ownLo[3], const int ownHi[3], const int wholeLo[3], const int wholeHi[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(0 <= ownLo[a] && ownLo[a] <= ownHi[a] && ownHi[a] < this->Dims[a] &&
+          wholeLo[a] <= ownLo[a] && ownHi[a] <= wholeHi[a]))
+    {
+      std::ostringstream error;
+      error << "the own voxels [" << ownLo[a] << ", " << ownHi[a] << "] of axis " << a
+            << " are not inside the data [0, " << this->Dims[a] - 1 << "] and the whole volume ["
+            << wholeLo[a] << ", " << wholeHi[a] << "]";
+      return error.str();
+    }
+    this->Traverse[2 * a] = ownLo[a] - 0.5;
+    this->Traverse[2 * a + 1] = ownHi[a] + 0.5;
+    this->Whole[2 * a] = wholeLo[a] - 0.5;
+    this->Whole[2 * a + 1] = wholeHi[a] + 0.5;
+  }
+  return std::string();
+}
+
+namespace
+{
+/// World bounds of the index box (lo, hi per axis) of a geometry.
+void BoxBounds(const VolumeGeometry& g, const double box[6], double bounds[6])
 {
   for (int a = 0; a < 3; ++a)
   {
@@ -84,15 +114,28 @@ void VolumeGeometry::Bounds(double bounds[6]) const
     Vec3 index;
     for (int a = 0; a < 3; ++a)
     {
-      index[a] = (corner >> a) & 1 ? this->Dims[a] - 0.5 : -0.5;
+      index[a] = (corner >> a) & 1 ? box[2 * a + 1] : box[2 * a];
     }
-    const Vec3 x = this->IndexToPoint(index);
+    const Vec3 x = g.IndexToPoint(index);
     for (int a = 0; a < 3; ++a)
     {
       bounds[2 * a] = std::min(bounds[2 * a], x[a]);
       bounds[2 * a + 1] = std::max(bounds[2 * a + 1], x[a]);
     }
   }
+}
+}
+
+void VolumeGeometry::Bounds(double bounds[6]) const
+{
+  const double box[6] = { -0.5, this->Dims[0] - 0.5, -0.5, this->Dims[1] - 0.5, -0.5,
+    this->Dims[2] - 0.5 };
+  BoxBounds(*this, box, bounds);
+}
+
+void VolumeGeometry::TraverseBounds(double bounds[6]) const
+{
+  BoxBounds(*this, this->Traverse, bounds);
 }
 
 } // namespace confocal::rendering

@@ -27,6 +27,12 @@ struct VolumeGeometry
   double IndexToWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }; ///< D * diag(spacing)
   double WorldToIndex[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }; ///< its inverse
   double VoxelUnit = 1.0; ///< the smallest |spacing|: the unit of SampleDistance
+  /// A piece of a larger volume (one MPI rank's, with ghost voxels around it for the
+  /// neighbourhood filter and gradients): the index box its rays traverse (its own voxels) and
+  /// the whole volume's box, in this geometry's index space (lo, hi per axis). Make() sets both
+  /// to the data's box [-1/2, dim - 1/2]; SetPiece() narrows them.
+  double Traverse[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
+  double Whole[6] = { -0.5, 0.5, -0.5, 0.5, -0.5, 0.5 };
 
   /**
    * Builds the geometry; `direction` (row-major 3 x 3) may be null for the identity. Returns
@@ -35,6 +41,28 @@ struct VolumeGeometry
    */
   static std::string Make(const int dims[3], const double firstPoint[3], const double spacing[3],
     const double* direction, VolumeGeometry& geometry);
+
+  /**
+   * This data is the point box [ownLo, ownHi] of its own voxels (indices relative to its first
+   * point) with ghost voxels around it, in a whole volume whose points are [wholeLo, wholeHi] in
+   * the same indices: rays traverse the own voxels' box and the whole box is kept for what spans
+   * pieces (aligned trilinear samples, the light from behind). Returns an empty string, or what
+   * is wrong (an own box outside the data or the whole box).
+   */
+  std::string SetPiece(
+    const int ownLo[3], const int ownHi[3], const int wholeLo[3], const int wholeHi[3]);
+  /// Whether rays traverse less than the whole volume (a piece of it).
+  bool IsPiece() const
+  {
+    for (int k = 0; k < 6; ++k)
+    {
+      if (this->Traverse[k] != this->Whole[k])
+      {
+        return true;
+      }
+    }
+    return false;
+  }
 
   Vec3 PointToIndex(const Vec3& x) const { return Apply(this->WorldToIndex, x - this->Origin); }
   Vec3 VectorToIndex(const Vec3& d) const { return Apply(this->WorldToIndex, d); }
@@ -55,6 +83,8 @@ struct VolumeGeometry
 
   /// World bounds (xmin, xmax, ymin, ymax, zmin, zmax) of the voxel box [-1/2, dim - 1/2].
   void Bounds(double bounds[6]) const;
+  /// World bounds of the box the rays traverse (the own voxels of a piece; Bounds() otherwise).
+  void TraverseBounds(double bounds[6]) const;
 
   static Vec3 Apply(const double m[3][3], const Vec3& v)
   {

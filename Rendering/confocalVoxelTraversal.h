@@ -39,6 +39,12 @@ struct IndexRay
   Vec3 Direction; ///< index change per unit of world length along the ray
   double T0 = 0.0;
   double T1 = 0.0;
+  /// When the data is a piece of a larger volume (Piece): where the ray starts (index space,
+  /// t = 0) and the part [WholeT0, WholeT1] of it inside the whole volume.
+  bool Piece = false;
+  Vec3 Origin;
+  double WholeT0 = 0.0;
+  double WholeT1 = 0.0;
 };
 
 /// A sample that is one voxel (Bresenham and exact traversals).
@@ -87,6 +93,24 @@ class BresenhamTraversal
 public:
   static constexpr int FractionBits = 40;
 
+  /**
+   * A piece of a larger volume (VolumeGeometry::SetPiece): the whole volume's box and this
+   * piece's own box (index space, lo and hi per axis, points +/- 1/2). Setup() then takes the
+   * whole ray and Walk() visits the whole ray's voxels that are this piece's own: the voxels
+   * and sample lengths of the whole volume's walk, wherever the piece is cut. Call before Setup.
+   */
+  void SetPiece(const double whole[6], const double own[6])
+  {
+    this->Piece = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->ClampLo[a] = static_cast<int>(std::lround(whole[2 * a] + 0.5));
+      this->ClampHi[a] = static_cast<int>(std::lround(whole[2 * a + 1] - 0.5));
+      this->OwnLo[a] = static_cast<int>(std::lround(own[2 * a] + 0.5));
+      this->OwnHi[a] = static_cast<int>(std::lround(own[2 * a + 1] - 0.5));
+    }
+  }
+
   void Setup(const IndexRay& ray, const int dims[3])
   {
     const Vec3& d = ray.Direction;
@@ -104,6 +128,11 @@ public:
     for (int axis = 0; axis < 3; ++axis)
     {
       this->Dims[axis] = dims[axis];
+      if (!this->Piece)
+      {
+        this->ClampLo[axis] = 0;
+        this->ClampHi[axis] = dims[axis] - 1;
+      }
     }
     this->SA = d[a] > 0.0 ? 1 : -1;
     const double exitA = ray.Entry[a] + (ray.T1 - ray.T0) * d[a];
@@ -113,8 +142,8 @@ public:
                              : static_cast<int>(std::ceil(ray.Entry[a] - 0.5));
     int last = this->SA > 0 ? static_cast<int>(std::ceil(exitA - 0.5))
                             : static_cast<int>(std::floor(exitA + 0.5));
-    first = std::min(std::max(first, 0), dims[a] - 1);
-    last = std::min(std::max(last, 0), dims[a] - 1);
+    first = std::min(std::max(first, this->ClampLo[a]), this->ClampHi[a]);
+    last = std::min(std::max(last, this->ClampLo[a]), this->ClampHi[a]);
     this->First = first;
     this->Steps = std::max<std::int64_t>(1, this->SA * (last - first) + 1);
     constexpr double one = static_cast<double>(std::int64_t(1) << FractionBits);
@@ -184,6 +213,13 @@ public:
           }
         }
       }
+      if (this->Piece && !this->Own(ijk))
+      {
+        ++k; // (another piece's voxel)
+        y[0] += this->M[0];
+        y[1] += this->M[1];
+        continue;
+      }
       sample.Distance = this->Distance(k);
       if (!visitor.Visit(sample))
       {
@@ -200,8 +236,15 @@ private:
   {
     // Arithmetic shift: floor division by 2^F, also for negative values.
     const std::int64_t v = fixedPoint >> FractionBits;
-    const int n = this->Dims[this->Minor[m]];
-    return static_cast<int>(std::min<std::int64_t>(std::max<std::int64_t>(v, 0), n - 1));
+    const int axis = this->Minor[m];
+    return static_cast<int>(
+      std::min<std::int64_t>(std::max<std::int64_t>(v, this->ClampLo[axis]), this->ClampHi[axis]));
+  }
+
+  bool Own(const int ijk[3]) const
+  {
+    return ijk[0] >= this->OwnLo[0] && ijk[0] <= this->OwnHi[0] && ijk[1] >= this->OwnLo[1] &&
+      ijk[1] <= this->OwnHi[1] && ijk[2] >= this->OwnLo[2] && ijk[2] <= this->OwnHi[2];
   }
 
   bool InBlock(std::int64_t k, const int b[3], int shift) const
@@ -270,6 +313,9 @@ private:
   int SA = 1;
   int First = 0;
   int Dims[3] = { 1, 1, 1 };
+  bool Piece = false;
+  int ClampLo[3] = { 0, 0, 0 }, ClampHi[3] = { 0, 0, 0 }; ///< the whole volume's voxels
+  int OwnLo[3] = { 0, 0, 0 }, OwnHi[3] = { 0, 0, 0 };     ///< a piece's own voxels
   std::int64_t Steps = 1;
   std::int64_t Y0[2] = { 0, 0 }; ///< minor coordinates at step 0, fixed point, + 1/2
   std::int64_t M[2] = { 0, 0 };  ///< their increments per step, fixed point
@@ -467,6 +513,9 @@ private:
 class UniformTraversal
 {
 public:
+  /// Samples every `step` from the ray's entry into the whole volume (WholeT0), so that the
+  /// pieces of a volume sample where the whole would; a piece takes the samples whose midpoints
+  /// lie in its part [T0, T1) of the ray (the last one of the whole ray is the shorter rest).
   void Setup(const IndexRay& ray, double step, const int dims[3])
   {
     this->Ray = ray;
@@ -475,7 +524,15 @@ public:
     {
       this->Dims[a] = dims[a];
     }
-    const double length = ray.T1 - ray.T0;
+    const bool piece = ray.Piece && (ray.WholeT0 != ray.T0 || ray.WholeT1 != ray.T1);
+    if (piece)
+    {
+      // The whole ray's samples, from its entry into the whole volume.
+      this->Ray.T0 = ray.WholeT0;
+      this->Ray.T1 = ray.WholeT1;
+      this->Ray.Entry = ray.Origin + ray.WholeT0 * ray.Direction;
+    }
+    const double length = this->Ray.T1 - this->Ray.T0;
     double n = std::ceil(length / step);
     n = std::max(n, 1.0);
     if ((n - 1.0) * step >= length && n > 1.0)
@@ -483,9 +540,31 @@ public:
       n -= 1.0;
     }
     this->Count = static_cast<std::int64_t>(n);
+    this->First = 0;
+    if (piece)
+    {
+      // The samples whose midpoints are in [T0, T1).
+      auto firstAtOrAfter = [this](double t)
+      {
+        std::int64_t k = static_cast<std::int64_t>(
+          std::max(0.0, std::floor((t - this->Ray.T0) / this->Step - 0.5)));
+        double sampleLength;
+        while (k < this->Count && this->Ray.T0 + this->Midpoint(k, sampleLength) < t)
+        {
+          ++k;
+        }
+        return k;
+      };
+      this->First = firstAtOrAfter(ray.T0);
+      this->End = ray.T1 >= ray.WholeT1 ? this->Count : firstAtOrAfter(ray.T1);
+    }
+    else
+    {
+      this->End = this->Count;
+    }
   }
 
-  std::int64_t GetCount() const { return this->Count; }
+  std::int64_t GetCount() const { return this->End - this->First; }
   double GetStep() const { return this->Step; }
 
   /// Sample k: whole steps have Length == Step exactly (the transparency model relies on it).
@@ -505,7 +584,7 @@ public:
   {
     PointSample sample;
     int lastBlock = -1;
-    for (std::int64_t k = 0; k < this->Count;)
+    for (std::int64_t k = this->First; k < this->End;)
     {
       this->Sample(k, sample);
       if (blocks)
@@ -589,13 +668,13 @@ private:
     }
     double estimate = std::ceil((exitTime - this->Ray.T0) / this->Step - 0.5);
     estimate =
-      std::min(std::max(estimate, static_cast<double>(k + 1)), static_cast<double>(this->Count));
+      std::min(std::max(estimate, static_cast<double>(k + 1)), static_cast<double>(this->End));
     std::int64_t exit = static_cast<std::int64_t>(estimate);
     while (exit - 1 > k && !this->InBlock(exit - 1, b, shift))
     {
       --exit;
     }
-    while (exit < this->Count && this->InBlock(exit, b, shift))
+    while (exit < this->End && this->InBlock(exit, b, shift))
     {
       ++exit;
     }
@@ -605,7 +684,9 @@ private:
   IndexRay Ray;
   double Step = 1.0;
   int Dims[3] = { 1, 1, 1 };
-  std::int64_t Count = 1;
+  std::int64_t Count = 1; ///< samples of the whole ray
+  std::int64_t First = 0; ///< this piece's samples: [First, End)
+  std::int64_t End = 1;
 };
 
 } // namespace confocal::rendering

@@ -372,6 +372,28 @@ std::string vtkConfocalRayCastEngine::DescribeVolume(
   return ImageGeometry(image, volume.Geometry);
 }
 
+int vtkConfocalRayCastEngine::GhostLevels(const cr::RenderSettings& s)
+{
+  return (s.Traversal == cr::TraversalMethod::Trilinear ? 1 : 0) +
+    (s.Hanning.Active() ? s.Hanning.N : 0) + (s.Shade && s.IsCompositing() ? 1 : 0);
+}
+
+std::string vtkConfocalRayCastEngine::SetPiece(
+  Volume& volume, const int ownExtent[6], const int wholeExtent[6])
+{
+  int extent[6];
+  volume.Image->GetExtent(extent);
+  int ownLo[3], ownHi[3], wholeLo[3], wholeHi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    ownLo[a] = ownExtent[2 * a] - extent[2 * a];
+    ownHi[a] = ownExtent[2 * a + 1] - extent[2 * a];
+    wholeLo[a] = wholeExtent[2 * a] - extent[2 * a];
+    wholeHi[a] = wholeExtent[2 * a + 1] - extent[2 * a];
+  }
+  return volume.Geometry.SetPiece(ownLo, ownHi, wholeLo, wholeHi);
+}
+
 void vtkConfocalRayCastEngine::AutomaticRange(vtkDataArray* scalars, int c, double range[2])
 {
   scalars->GetFiniteRange(range, c);

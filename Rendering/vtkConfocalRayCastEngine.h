@@ -60,6 +60,21 @@ public:
    */
   static std::string DescribeVolume(vtkImageData* image, vtkDataArray* scalars, Volume& volume);
 
+  /**
+   * Makes `volume` (described) a piece of a larger one: its rays traverse the points of
+   * `ownExtent` only (the image's other points are ghost voxels, read for neighbourhoods), in a
+   * whole volume of `wholeExtent` (both in the image's extent coordinates). Returns an empty
+   * string, or what is wrong (an own extent outside the image or the whole).
+   */
+  static std::string SetPiece(Volume& volume, const int ownExtent[6], const int wholeExtent[6]);
+
+  /**
+   * The ghost voxels a piece needs around its own for `settings`: a trilinear sample reads the
+   * cell's corners (1), the Hanning filter n voxels around each (n), shading a central difference
+   * (1), these add up.
+   */
+  static int GhostLevels(const confocal::rendering::RenderSettings& settings);
+
   /// The world geometry of an image's point extent (see confocalVolumeGeometry.h); an empty
   /// string or what is wrong with it.
   static std::string ImageGeometry(vtkImageData* image, confocal::rendering::VolumeGeometry& g);

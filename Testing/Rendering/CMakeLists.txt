@@ -22,6 +22,11 @@ confocal_add_gtest(TestConfocalRayCastHanning
   LIBRARIES ConfocalDVR::Rendering ConfocalDVR::Filters VTK::CommonCore VTK::CommonDataModel
             VTK::CommonExecutionModel VTK::RenderingCore)
 
+# A volume rendered in pieces (the MPI ranks') and composed, against the whole rendering.
+confocal_add_gtest(TestRayCastPieces
+  SOURCES   TestRayCastPieces.cxx
+  LIBRARIES ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel VTK::ImagingCore)
+
 # Not a test: wall-clock timings of the ray caster (see docs/rendering.md).
 add_executable(RayCastTiming RayCastTiming.cxx)
 target_include_directories(RayCastTiming PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common")

@@ -1,0 +1,273 @@
+// A volume rendered in pieces (the MPI ranks' boxes of voxels, with ghost voxels around them)
+// and composed (confocalPieceCompositing.h) against the volume rendered whole: every mode, the
+// three traversals, parallel and central cameras and one inside the volume, z slabs and blocks,
+// the Hanning filter (exact and fast) and shading, whose neighbourhoods reach across the cuts.
+#include "confocalPieceCompositing.h"
+#include "vtkConfocalRayCastEngine.h"
+
+#include "vtkExtractVOI.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkUnsignedShortArray.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace cr = confocal::rendering;
+
+namespace
+{
+constexpr int W = 40, H = 36;
+
+/// Two smooth channels in 48 x 40 x 30 points, spacing 0.5 x 0.5 x 1.2.
+vtkSmartPointer<vtkImageData> Cell()
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(0, 47, 0, 39, 0, 29);
+  image->SetSpacing(0.5, 0.5, 1.2);
+  image->SetOrigin(3.0, -2.0, 1.0);
+  vtkNew<vtkUnsignedShortArray> s;
+  s->SetName("Intensity");
+  s->SetNumberOfComponents(2);
+  s->SetNumberOfTuples(48 * 40 * 30);
+  unsigned short* p = s->GetPointer(0);
+  for (int k = 0; k < 30; ++k)
+  {
+    for (int j = 0; j < 40; ++j)
+    {
+      for (int i = 0; i < 48; ++i)
+      {
+        const double x = i * 0.5, y = j * 0.5, z = k * 1.2;
+        const double r2 =
+          (x - 12) * (x - 12) / 64 + (y - 10) * (y - 10) / 49 + (z - 17) * (z - 17) / 144;
+        *p++ = static_cast<unsigned short>(3000 * std::exp(-3 * r2) +
+          500 * std::exp(-40 * (std::sqrt(r2) - 1) * (std::sqrt(r2) - 1)));
+        *p++ = static_cast<unsigned short>(
+          2000 * std::exp(-((x - 8) * (x - 8) + (y - 13) * (y - 13) + (z - 20) * (z - 20)) / 9));
+      }
+    }
+  }
+  image->GetPointData()->SetScalars(s);
+  return image;
+}
+
+struct Result
+{
+  std::vector<float> Intensity, Rgba, Depth, Transmittance, ChannelRgb;
+};
+
+/// Renders `volume` (a piece if `own` is given) into a W x H image.
+Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettings settings,
+  const cr::ValueScale* scales, const int* own = nullptr, const int* whole = nullptr)
+{
+  vtkConfocalRayCastEngine engine;
+  vtkConfocalRayCastEngine::Volume volume;
+  EXPECT_EQ(
+    vtkConfocalRayCastEngine::DescribeVolume(image, image->GetPointData()->GetScalars(), volume),
+    "");
+  if (own)
+  {
+    EXPECT_EQ(vtkConfocalRayCastEngine::SetPiece(volume, own, whole), "");
+  }
+  settings.Hanning.Fast = settings.Hanning.Fast &&
+    !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
+  const int nc = volume.Channels;
+  Result r;
+  r.Intensity.assign(static_cast<std::size_t>(W) * H * nc, -1.0f);
+  r.Rgba.assign(static_cast<std::size_t>(W) * H * 4, -1.0f);
+  r.Depth.assign(static_cast<std::size_t>(W) * H, -2.0f);
+  r.Transmittance.assign(static_cast<std::size_t>(W) * H * nc, -1.0f);
+  r.ChannelRgb.assign(static_cast<std::size_t>(W) * H * nc * 3, -1.0f);
+  cr::RenderTarget target;
+  target.Width = W;
+  target.Height = H;
+  target.Intensity = r.Intensity.data();
+  target.Rgba = r.Rgba.data();
+  target.Depth = r.Depth.data();
+  target.Transmittance = r.Transmittance.data();
+  target.ChannelRgb = r.ChannelRgb.data();
+  EXPECT_TRUE(engine.Render(volume, camera, settings, scales, 0.0175, target, {}));
+  return r;
+}
+
+struct Case
+{
+  std::string Name;
+  cr::ProjectionMode Mode;
+  cr::TraversalMethod Traversal;
+  bool Parallel;
+  double Eye[3];
+  bool Shade;
+  int Hanning;
+  bool Fast;
+  float Background;
+};
+
+/// The largest difference relative to the largest value of the whole rendering (or to `scale`
+/// if that is larger: depths are all 0 with the eye inside).
+double Relative(const std::vector<float>& a, const std::vector<float>& b, double scale = 1e-30)
+{
+  double largest = scale, d = 0.0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+  {
+    largest = std::max(largest, static_cast<double>(std::abs(a[k])));
+    d = std::max(d, static_cast<double>(std::abs(a[k] - b[k])));
+  }
+  return d / largest;
+}
+} // namespace
+
+TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
+{
+  vtkSmartPointer<vtkImageData> image = Cell();
+  int whole[6];
+  image->GetExtent(whole);
+  cr::VolumeGeometry geometry;
+  ASSERT_EQ(vtkConfocalRayCastEngine::ImageGeometry(image, geometry), "");
+  double c[3];
+  image->GetCenter(c);
+  cr::ValueScale scales[cr::MaxChannels];
+  for (int k = 0; k < 2; ++k)
+  {
+    double range[2];
+    vtkConfocalRayCastEngine::AutomaticRange(image->GetPointData()->GetScalars(), k, range);
+    scales[k] = cr::ValueScale::FromRange(range[0], range[1]);
+  }
+  using M = cr::ProjectionMode;
+  using T = cr::TraversalMethod;
+  const Case cases[] = {
+    { "BtF Bresenham parallel", M::BackToFront, T::Bresenham, true, { 40, 30, 90 }, false, 0, false,
+      0.2f },
+    { "FtB exact central", M::FrontToBack, T::Exact, false, { -20, 35, 70 }, true, 0, false, 0.3f },
+    { "BtF trilinear central shaded", M::BackToFront, T::Trilinear, false, { 30, -25, 60 }, true, 0,
+      false, 0.0f },
+    { "FtB Bresenham inside", M::FrontToBack, T::Bresenham, false, { 14, 8, 19 }, true, 0, false,
+      0.1f },
+    { "MIP trilinear central", M::MaximumIntensity, T::Trilinear, false, { 50, 20, -40 }, false, 0,
+      false, 0.0f },
+    { "MIP exact inside", M::MaximumIntensity, T::Exact, false, { 13, 9, 17 }, false, 0, false,
+      0.0f },
+    { "SIP exact parallel", M::SumIntensity, T::Exact, true, { 35, 40, 80 }, false, 0, false,
+      0.0f },
+    { "AIP trilinear central", M::AverageIntensity, T::Trilinear, false, { -30, 10, 50 }, false, 0,
+      false, 0.0f },
+    { "FIP Bresenham central", M::FirstIntensity, T::Bresenham, false, { 45, 35, 75 }, false, 0,
+      false, 0.0f },
+    { "BtF Hanning n=2 exact central", M::BackToFront, T::Bresenham, false, { 30, 30, 70 }, true, 2,
+      false, 0.2f },
+    { "BtF Hanning n=2 fast parallel", M::BackToFront, T::Bresenham, true, { 30, 30, 70 }, true, 2,
+      true, 0.2f },
+    { "FtB Hanning n=1 fast trilinear parallel", M::FrontToBack, T::Trilinear, true,
+      { -25, 20, 65 }, false, 1, true, 0.0f },
+  };
+  // Cuts: three z slabs; blocks split along x and z.
+  const std::vector<std::vector<std::array<int, 6>>> cuts = {
+    { { 0, 47, 0, 39, 0, 9 }, { 0, 47, 0, 39, 10, 19 }, { 0, 47, 0, 39, 20, 29 } },
+    { { 0, 23, 0, 39, 0, 14 }, { 24, 47, 0, 39, 0, 14 }, { 0, 47, 0, 39, 15, 29 } },
+  };
+  for (const Case& k : cases)
+  {
+    cr::ViewParameters view;
+    view.Position = confocal::Vec3(k.Eye);
+    view.FocalPoint = confocal::Vec3(c);
+    view.ParallelProjection = k.Parallel;
+    view.ParallelScale = 14.0;
+    view.ViewAngle = k.Name.find("inside") != std::string::npos ? 80.0 : 35.0;
+    ASSERT_EQ(cr::RayCamera::Validate(view, W, H), "") << k.Name;
+    const cr::RayCamera camera(view, W, H);
+    cr::RenderSettings s;
+    s.Mode = k.Mode;
+    s.Traversal = k.Traversal;
+    s.SampleDistance = 0.35;
+    s.Threshold = 0.12f;
+    s.Transparency = 0.9f;
+    s.BackgroundIntensity = k.Background;
+    s.Shade = k.Shade;
+    cr::PhongLight light;
+    light.Vector = -camera.GetForward();
+    s.Lights.push_back(light);
+    s.Channels = 2;
+    s.ChannelColors[0] = cr::Rgb{ 1.0f, 0.0f, 0.0f };
+    s.ChannelColors[1] = cr::Rgb{ 0.0f, 1.0f, 0.0f };
+    s.Hanning.N = k.Hanning;
+    s.Hanning.Radius = 1.5 * geometry.VoxelUnit;
+    s.Hanning.Fast = k.Fast;
+    const Result reference = Render(image, camera, s, scales);
+    // The pieces render without I0, AIP as SIP.
+    cr::RenderSettings piecewise = s;
+    piecewise.BackgroundIntensity = 0.0f;
+    if (s.Mode == M::AverageIntensity)
+    {
+      piecewise.Mode = M::SumIntensity;
+    }
+    const int ghost = vtkConfocalRayCastEngine::GhostLevels(s);
+    for (std::size_t cut = 0; cut < cuts.size(); ++cut)
+    {
+      std::vector<Result> results;
+      std::vector<cr::PieceImage> pieces;
+      for (const auto& own : cuts[cut])
+      {
+        int extent[6];
+        for (int a = 0; a < 3; ++a)
+        {
+          extent[2 * a] = std::max(whole[2 * a], own[2 * a] - ghost);
+          extent[2 * a + 1] = std::min(whole[2 * a + 1], own[2 * a + 1] + ghost);
+        }
+        vtkNew<vtkExtractVOI> voi;
+        voi->SetInputData(image);
+        voi->SetVOI(extent);
+        voi->Update();
+        results.push_back(Render(voi->GetOutput(), camera, piecewise, scales, own.data(), whole));
+      }
+      for (std::size_t p = 0; p < results.size(); ++p)
+      {
+        cr::PieceImage piece;
+        piece.Intensity = results[p].Intensity.data();
+        piece.Transmittance = results[p].Transmittance.data();
+        piece.ChannelRgb = results[p].ChannelRgb.data();
+        piece.Depth = results[p].Depth.data();
+        for (int a = 0; a < 3; ++a)
+        {
+          piece.Box[2 * a] = cuts[cut][p][2 * a] - 0.5;
+          piece.Box[2 * a + 1] = cuts[cut][p][2 * a + 1] + 0.5;
+        }
+        pieces.push_back(piece);
+      }
+      Result composed;
+      composed.Intensity.assign(reference.Intensity.size(), -1.0f);
+      composed.Rgba.assign(reference.Rgba.size(), -1.0f);
+      composed.Depth.assign(reference.Depth.size(), -2.0f);
+      cr::RenderTarget target;
+      target.Width = W;
+      target.Height = H;
+      target.Intensity = composed.Intensity.data();
+      target.Rgba = composed.Rgba.data();
+      target.Depth = composed.Depth.data();
+      cr::ComposePieces(geometry, camera, s, pieces, target);
+      const std::string what = k.Name + (cut == 0 ? ", z slabs" : ", blocks");
+      // Float sums in another order, and Bresenham samples whose lengths depend on the piece
+      // (the transparency model is independent of them).
+      const double tolerance =
+        s.Mode == M::SumIntensity || s.Mode == M::AverageIntensity ? 2e-3 : 1e-4;
+      EXPECT_LE(Relative(reference.Intensity, composed.Intensity), tolerance) << what;
+      EXPECT_LE(Relative(reference.Rgba, composed.Rgba), tolerance) << what;
+      if (s.Mode != M::MaximumIntensity)
+      {
+        EXPECT_LE(Relative(reference.Depth, composed.Depth, 1.0), 1e-6) << what;
+      }
+      int lit = 0;
+      for (float v : reference.Intensity)
+      {
+        lit += v > 0.05f ? 1 : 0;
+      }
+      EXPECT_GT(lit, 200) << what << ": a picture to compare";
+    }
+  }
+}
