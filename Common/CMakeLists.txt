@@ -1,8 +1,9 @@
 # What the other modules share and none of them owns: the stack layout every producer writes
 # into a vtkImageData (vtkConfocalStackMetadata), the choice of a parallel vtkSMPTools backend
-# (vtkConfocalThreads), and the geometric vector of the kernels (confocalVec3.h, namespace
+# (vtkConfocalThreads), the z slabs of a distributed stack (vtkConfocalPieces), and the geometric vector of the kernels (confocalVec3.h, namespace
 # confocal). None of it is a VTK algorithm, so nothing is wrapped for ParaView.
 set(nowrap_classes
+  vtkConfocalPieces
   vtkConfocalStackMetadata
   vtkConfocalThreads)
 set(kernel_headers

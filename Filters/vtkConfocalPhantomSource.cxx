@@ -1,6 +1,7 @@
 #include "vtkConfocalPhantomSource.h"
 
 #include "confocalPhantomModel.h"
+#include "vtkConfocalPieces.h"
 #include "vtkConfocalStackMetadata.h"
 
 #include "vtkDataArray.h"
@@ -330,7 +331,8 @@ int vtkConfocalPhantomSource::RequestInformation(
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), wholeExtent, 6);
   outInfo->Set(vtkDataObject::SPACING(), this->Spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), this->Origin, 3);
-  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  // Any sub-extent, and pieces as z slabs like the stack reader's (vtkConfocalPieces).
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   vtkDataObject::SetPointDataActiveScalarInfo(
     outInfo, this->OutputScalarType, this->NumberOfChannels);
   return 1;
@@ -346,8 +348,9 @@ int vtkConfocalPhantomSource::RequestData(
   {
     return 0;
   }
+  const vtkConfocalPieces::Extents piece = vtkConfocalPieces::Requested(outInfo);
   int extent[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), extent);
+  std::copy(piece.WithGhosts, piece.WithGhosts + 6, extent);
   output->SetExtent(extent);
   output->SetSpacing(this->Spacing);
   output->SetOrigin(this->Origin);
@@ -397,6 +400,7 @@ int vtkConfocalPhantomSource::RequestData(
     output->Initialize(); // no half-generated volume downstream
     return 0;
   }
+  vtkConfocalPieces::MarkGhosts(output, piece);
   return 1;
 }
 

@@ -4,6 +4,7 @@
 #include "confocalMemory.h"
 #include "confocalStackLayout.h"
 #include "confocalTiffStructure.h"
+#include "vtkConfocalPieces.h"
 #include "vtkConfocalStackMetadata.h"
 
 #include "vtkDataArray.h"
@@ -754,7 +755,8 @@ int vtkConfocalStackReader::RequestInformation(
   outInfo->Set(
     vtkDataObject::SPACING(), this->OverrideSpacing ? this->DataSpacing : in.FileSpacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), this->DataOrigin, 3);
-  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  // Any sub-extent, and pieces: z slabs that read only their pages (vtkConfocalPieces).
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, in.ScalarType, components);
 
   // The time points: in seconds when the file gives the interval, else numbered.
@@ -785,9 +787,11 @@ int vtkConfocalStackReader::RequestData(
   }
   const confocal::io::StackLayout& layout = in.Layout;
 
-  // The requested extent, clipped to the stack.
+  // The requested extent (a piece's slab and its ghost slices), clipped to the stack.
+  const vtkConfocalPieces::Extents piece = vtkConfocalPieces::Requested(outInfo);
   int ext[6];
-  outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), ext);
+  std::copy(piece.WithGhosts, piece.WithGhosts + 6, ext);
+  this->PagesRead = 0;
   const int whole[6] = { 0, layout.Width - 1, 0, layout.Height - 1, 0, layout.Slices - 1 };
   for (int i = 0; i < 3; ++i)
   {
@@ -893,6 +897,7 @@ int vtkConfocalStackReader::RequestData(
     }
     reader.Errors.assign(reader.Jobs.size(), std::string());
     vtkSMPTools::For(0, static_cast<vtkIdType>(reader.Jobs.size()), 1, reader);
+    this->PagesRead += static_cast<vtkIdType>(reader.Jobs.size());
     for (const std::string& error : reader.Errors)
     {
       if (!error.empty())
@@ -938,6 +943,7 @@ int vtkConfocalStackReader::RequestData(
 
   output->SetExtent(ext);
   output->GetPointData()->SetScalars(scalars);
+  vtkConfocalPieces::MarkGhosts(output, piece);
   vtkConfocalStackMetadata metadata;
   if (this->Channel >= 0)
   {
@@ -987,6 +993,7 @@ void vtkConfocalStackReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ChannelRange: " << this->ChannelRange[0] << " " << this->ChannelRange[1] << "\n";
   os << indent << "TimePointRange: " << this->TimePointRange[0] << " " << this->TimePointRange[1]
      << "\n";
+  os << indent << "PagesRead: " << this->PagesRead << "\n";
   os << indent << "ChannelValueRanges:";
   for (vtkIdType c = 0; c < this->ChannelValueRanges->GetNumberOfValues(); ++c)
   {

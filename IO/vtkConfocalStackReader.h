@@ -160,6 +160,10 @@ public:
   /// Includes the modification time of the FileNames array.
   vtkMTimeType GetMTime() override;
 
+  /// The pages (one channel of one slice) the last update decoded: under N MPI ranks each rank
+  /// reads only the pages of its z slab and ghost slices (vtkConfocalPieces).
+  vtkGetMacro(PagesRead, vtkIdType);
+
 protected:
   vtkConfocalStackReader();
   ~vtkConfocalStackReader() override;
@@ -177,6 +181,7 @@ protected:
   vtkStringArray* ChannelValueRanges = nullptr;
   int ChannelRange[2] = { -1, -1 };
   int TimePointRange[2] = { 0, -1 };
+  vtkIdType PagesRead = 0;
 
 private:
   vtkConfocalStackReader(const vtkConfocalStackReader&) = delete;

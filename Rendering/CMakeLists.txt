@@ -15,6 +15,7 @@ set(raycast_kernels
   confocalVolumeGeometry)
 # The core under the VTK adapters (the filter, the volume mapper): caches, threads, abort.
 set(raycast_private_classes
+  vtkConfocalDistributedRendering
   vtkConfocalRayCastEngine)
 set(raycast_kernel_headers
   confocalBlockGrid.h

@@ -128,9 +128,7 @@ void BoxBounds(const VolumeGeometry& g, const double box[6], double bounds[6])
 
 void VolumeGeometry::Bounds(double bounds[6]) const
 {
-  const double box[6] = { -0.5, this->Dims[0] - 0.5, -0.5, this->Dims[1] - 0.5, -0.5,
-    this->Dims[2] - 0.5 };
-  BoxBounds(*this, box, bounds);
+  BoxBounds(*this, this->Whole, bounds);
 }
 
 void VolumeGeometry::TraverseBounds(double bounds[6]) const

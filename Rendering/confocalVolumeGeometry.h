@@ -81,7 +81,8 @@ struct VolumeGeometry
     return w;
   }
 
-  /// World bounds (xmin, xmax, ymin, ymax, zmin, zmax) of the voxel box [-1/2, dim - 1/2].
+  /// World bounds (xmin, xmax, ymin, ymax, zmin, zmax) of the whole volume's voxel box (the
+  /// data's, [-1/2, dim - 1/2], unless this is a piece).
   void Bounds(double bounds[6]) const;
   /// World bounds of the box the rays traverse (the own voxels of a piece; Bounds() otherwise).
   void TraverseBounds(double bounds[6]) const;

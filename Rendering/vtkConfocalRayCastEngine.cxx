@@ -457,8 +457,9 @@ bool vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(
   bool near = true;
   for (int a = 0; a < 3; ++a)
   {
-    near =
-      near && eye[a] > -HanningBrickMargin && eye[a] < geometry.Dims[a] - 1 + HanningBrickMargin;
+    // (The whole volume's box: every piece of a distributed volume decides alike.)
+    near = near && eye[a] > geometry.Whole[2 * a] + 0.5 - HanningBrickMargin &&
+      eye[a] < geometry.Whole[2 * a + 1] - 0.5 + HanningBrickMargin;
   }
   return near;
 }

@@ -2,6 +2,8 @@
 
 #include "confocalRayCamera.h"
 #include "confocalRenderSettings.h"
+#include "vtkConfocalDistributedRendering.h"
+#include "vtkConfocalPieces.h"
 #include "vtkConfocalRayCastEngine.h"
 #include "vtkConfocalStackMetadata.h"
 
@@ -13,6 +15,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -22,6 +25,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -349,12 +353,34 @@ int vtkConfocalRayCastFilter::RequestInformation(
 }
 
 int vtkConfocalRayCastFilter::RequestUpdateExtent(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  // Any ray may cross any voxel: the whole volume is needed.
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  // Any ray may cross any voxel: the whole volume is needed, in one piece, or under N MPI
+  // ranks this rank's piece with the ghost voxels its neighbourhoods reach
+  // (vtkConfocalDistributedRendering).
   vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  inInfo->Set(SDDP::UPDATE_EXTENT(), inInfo->Get(SDDP::WHOLE_EXTENT()), 6);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (vtkMultiProcessController* controller =
+        vtkConfocalDistributedRendering::ControllerFor(outInfo))
+  {
+    cr::RenderSettings s;
+    s.Mode = static_cast<cr::ProjectionMode>(this->Mode);
+    s.Traversal = static_cast<cr::TraversalMethod>(this->Traversal);
+    s.Shade = this->Shade != 0;
+    s.Hanning.N = this->NeighbourhoodSize;
+    s.Hanning.Radius = this->ActivityRadius;
+    inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), controller->GetLocalProcessId());
+    inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), controller->GetNumberOfProcesses());
+    inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), vtkConfocalRayCastEngine::GhostLevels(s));
+  }
+  else
+  {
+    inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+    inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+    inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  }
   return 1;
 }
 //------------------------------------------------------------------------------
@@ -452,16 +478,28 @@ cr::RenderSettings MakeSettings(vtkConfocalRayCastFilter* f,
   return s;
 }
 
-/// Per channel the raw values that [0, 1] stands for: ValueRange, or the channel's data range.
+/// Per channel the raw values that [0, 1] stands for: ValueRange, or the channel's data range
+/// (over every rank's piece when distributed).
 void MakeValueScales(vtkConfocalRayCastFilter* f, const vtkConfocalRayCastEngine::Volume& volume,
-  cr::ValueScale scales[])
+  vtkMultiProcessController* controller, int& channels, cr::ValueScale scales[])
 {
-  for (int c = 0; c < volume.Channels; ++c)
+  double ranges[2 * MaxChannels];
+  channels = volume.Channels;
+  for (int c = 0; c < channels; ++c)
+  {
+    vtkConfocalRayCastEngine::AutomaticRange(volume.Scalars, c, ranges + 2 * c);
+  }
+  if (controller)
+  {
+    vtkConfocalDistributedRendering::Unite(controller, channels, ranges);
+  }
+  for (int c = 0; c < channels; ++c)
   {
     double range[2] = { f->GetValueRange()[0], f->GetValueRange()[1] };
     if (!(range[1] > range[0]))
     {
-      vtkConfocalRayCastEngine::AutomaticRange(volume.Scalars, c, range);
+      range[0] = ranges[2 * c];
+      range[1] = ranges[2 * c + 1];
     }
     scales[c] = cr::ValueScale::FromRange(range[0], range[1]);
   }
@@ -529,19 +567,40 @@ int vtkConfocalRayCastFilter::RequestData(
     output->Initialize();
     return 0;
   };
+  // Under N MPI ranks: this rank's own voxels of the whole volume (none for an empty piece).
+  vtkMultiProcessController* controller =
+    vtkConfocalDistributedRendering::ControllerFor(outputVector->GetInformationObject(0));
+  const bool root = !controller || controller->GetLocalProcessId() == 0;
+  int whole[6], own[6];
+  inputVector[0]->GetInformationObject(0)->Get(
+    vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const bool holdsVoxels = !controller || vtkConfocalPieces::OwnVoxels(input, whole, own);
 
   std::string error = CheckParameters(this);
   vtkConfocalRayCastEngine::Volume volume;
-  if (error.empty())
+  if (error.empty() && holdsVoxels)
   {
     error = vtkConfocalRayCastEngine::DescribeVolume(
       input, this->GetInputArrayToProcess(0, inputVector), volume);
+    if (error.empty() && controller)
+    {
+      error = vtkConfocalRayCastEngine::SetPiece(volume, own, whole);
+    }
+  }
+  else if (error.empty() && root)
+  {
+    error = "MPI rank 0 holds none of the volume";
   }
   const int width = this->OutputSize[0], height = this->OutputSize[1];
   const cr::ViewParameters view = MakeView(this, volume.Geometry);
-  if (error.empty())
+  if (error.empty() && holdsVoxels)
   {
     error = cr::RayCamera::Validate(view, width, height);
+  }
+  if (controller && !vtkConfocalDistributedRendering::AllOk(controller, error.empty()))
+  {
+    return fail(
+      error.empty() ? "another MPI rank cannot render its piece (see its message)" : error);
   }
   if (!error.empty())
   {
@@ -550,17 +609,16 @@ int vtkConfocalRayCastFilter::RequestData(
   const cr::RayCamera camera(view, width, height);
 
   cr::RenderSettings settings = MakeSettings(this, internals.Lights, volume, camera);
-  const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(volume.Channels);
-  for (int c = 0; c < volume.Channels; ++c)
+  cr::ValueScale scales[MaxChannels];
+  MakeValueScales(this, volume, controller, settings.Channels, scales);
+  const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(settings.Channels);
+  for (int c = 0; c < settings.Channels; ++c)
   {
     settings.ChannelColors[c] =
       internals.ColorSet[c] ? internals.Colors[c] : defaults[static_cast<std::size_t>(c)];
   }
-  cr::ValueScale scales[MaxChannels];
-  MakeValueScales(this, volume, scales);
   internals.MakeTransferTables(settings);
 
-  Output image(width, height, volume.Channels, this->ComputeDepth != 0);
   vtkConfocalRayCastEngine::RenderControl control;
   control.PollAbort = [this] { return this->GetAbortExecute() != 0; };
   control.BandDone = [this](double done)
@@ -568,27 +626,98 @@ int vtkConfocalRayCastFilter::RequestData(
     this->UpdateProgress(done);
     return false;
   };
-  if (!internals.Engine.Render(volume, camera, settings, scales,
-        vtkMath::RadiansFromDegrees(this->FastAngularTolerance), image.Target, control))
+  const double fastTolerance = vtkMath::RadiansFromDegrees(this->FastAngularTolerance);
+  std::unique_ptr<Output> image;
+  if (root)
   {
-    output->Initialize(); // aborted: no partial image
-    return 0;
+    image.reset(new Output(width, height, settings.Channels, this->ComputeDepth != 0));
+  }
+  if (!controller)
+  {
+    if (!internals.Engine.Render(
+          volume, camera, settings, scales, fastTolerance, image->Target, control))
+    {
+      output->Initialize(); // aborted: no partial image
+      return 0;
+    }
+  }
+  else
+  {
+    // This rank's part of the rays: no light from behind (added once, composed), AIP's sums
+    // divided by the whole ray's length when composed.
+    cr::RenderSettings piecewise = settings;
+    piecewise.BackgroundIntensity = 0.0f;
+    if (piecewise.Mode == cr::ProjectionMode::AverageIntensity)
+    {
+      piecewise.Mode = cr::ProjectionMode::SumIntensity;
+    }
+    vtkConfocalDistributedRendering::Partial partial;
+    partial.Allocate(width, height, settings.Channels);
+    bool rendered = true;
+    if (holdsVoxels)
+    {
+      std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
+      cr::RenderTarget target;
+      target.Width = width;
+      target.Height = height;
+      target.Intensity = partial.Intensity.data();
+      target.Rgba = rgba.data();
+      target.Depth = partial.Depth.data();
+      target.Transmittance = partial.Transmittance.data();
+      target.ChannelRgb = partial.ChannelRgb.data();
+      rendered =
+        internals.Engine.Render(volume, camera, piecewise, scales, fastTolerance, target, control);
+      for (int a = 0; a < 3; ++a)
+      {
+        partial.Box[2 * a] = own[2 * a] - whole[2 * a] - 0.5;
+        partial.Box[2 * a + 1] = own[2 * a + 1] - whole[2 * a] + 0.5;
+      }
+    }
+    if (!vtkConfocalDistributedRendering::AllOk(controller, rendered))
+    {
+      output->Initialize(); // aborted on some rank: no partial image
+      return 0;
+    }
+    // The whole volume's geometry: this piece's, its index origin moved to the whole's first
+    // voxel (rank 0 composes, and holds voxels).
+    cr::VolumeGeometry wholeGeometry = volume.Geometry;
+    if (root)
+    {
+      int first[6];
+      input->GetExtent(first);
+      wholeGeometry.Origin = volume.Geometry.IndexToPoint(
+        confocal::Vec3(whole[0] - first[0], whole[2] - first[2], whole[4] - first[4]));
+      for (int a = 0; a < 3; ++a)
+      {
+        wholeGeometry.Dims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
+        wholeGeometry.Whole[2 * a] = wholeGeometry.Traverse[2 * a] = -0.5;
+        wholeGeometry.Whole[2 * a + 1] = wholeGeometry.Traverse[2 * a + 1] =
+          wholeGeometry.Dims[a] - 0.5;
+      }
+    }
+    vtkConfocalDistributedRendering::Compose(controller, wholeGeometry, camera, settings, partial,
+      root ? image->Target : cr::RenderTarget());
   }
 
+  if (!root)
+  {
+    output->Initialize(); // the picture is rank 0's
+    return 1;
+  }
   output->SetExtent(0, width - 1, 0, height - 1, 0, 0);
   output->SetSpacing(1.0, 1.0, 1.0);
   output->SetOrigin(0.0, 0.0, 0.0);
   vtkPointData* pointData = output->GetPointData();
   pointData->Initialize();
-  pointData->SetScalars(image.Intensity);
-  pointData->AddArray(image.Rgba);
+  pointData->SetScalars(image->Intensity);
+  pointData->AddArray(image->Rgba);
   if (this->ComputeDepth)
   {
-    pointData->AddArray(image.Depth);
+    pointData->AddArray(image->Depth);
   }
-  vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(input, volume.Channels);
+  vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(input, settings.Channels);
   metadata.SpacingUnit = "pixel";
-  metadata.WriteTo(output, image.Intensity);
+  metadata.WriteTo(output, image->Intensity);
   return 1;
 }
 

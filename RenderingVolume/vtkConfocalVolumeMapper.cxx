@@ -3,6 +3,7 @@
 #include "confocalRayCamera.h"
 #include "confocalRenderSettings.h"
 #include "vtkConfocalImageDisplay.h"
+#include "vtkConfocalPieces.h"
 #include "vtkConfocalRayCastEngine.h"
 
 #include "vtkCamera.h"
@@ -158,6 +159,9 @@ public:
   cr::TransferTable Tables[MaxChannels];
   /// Seconds per ray of the last frames (for the interactive image size); 0 before any.
   double SecondsPerRay = 0.0;
+  /// SetWholeValueRange's ranges, per channel, if set.
+  bool WholeRangeSet[MaxChannels] = {};
+  double WholeRanges[MaxChannels][2] = {};
   /// The automatic exposure of the last still frame (0: none yet).
   double AutomaticExposure = 0.0;
   std::string LastError; ///< so that a broken input is reported once, not every frame
@@ -307,6 +311,42 @@ std::vector<cr::PhongLight> SceneLights(
 } // namespace
 
 //------------------------------------------------------------------------------
+void vtkConfocalVolumeMapper::SetWholeValueRange(int c, double low, double high)
+{
+  if (c < 0 || c >= MaxChannels)
+  {
+    vtkErrorMacro("SetWholeValueRange: channel " << c << " outside [0, " << MaxChannels - 1 << "]");
+    return;
+  }
+  vtkInternals& internals = *this->Internals;
+  if (!internals.WholeRangeSet[c] || internals.WholeRanges[c][0] != low ||
+    internals.WholeRanges[c][1] != high)
+  {
+    internals.WholeRangeSet[c] = true;
+    internals.WholeRanges[c][0] = low;
+    internals.WholeRanges[c][1] = high;
+    this->Modified();
+  }
+}
+
+void vtkConfocalVolumeMapper::RemoveWholeValueRanges()
+{
+  std::fill(this->Internals->WholeRangeSet, this->Internals->WholeRangeSet + MaxChannels, false);
+}
+
+//------------------------------------------------------------------------------
+int vtkConfocalVolumeMapper::GetRequiredGhostLevels(bool shade) const
+{
+  cr::RenderSettings s;
+  s.Mode = static_cast<cr::ProjectionMode>(this->Mode);
+  s.Traversal = static_cast<cr::TraversalMethod>(this->Traversal);
+  s.Shade = shade;
+  s.Hanning.N = this->NeighbourhoodSize;
+  s.Hanning.Radius = this->ActivityRadius;
+  return vtkConfocalRayCastEngine::GhostLevels(s);
+}
+
+//------------------------------------------------------------------------------
 void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   vtkInternals& internals = *this->Internals;
@@ -330,6 +370,27 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkConfocalRayCastEngine::Volume volume;
   std::string error = cellFlag ? std::string("cell scalars are not supported (point data only)")
                                : vtkConfocalRayCastEngine::DescribeVolume(input, scalars, volume);
+  // A piece of a distributed volume: only its own voxels (none: nothing to draw).
+  const int* whole = this->WholeExtent;
+  const bool piece = whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5] &&
+    !std::equal(whole, whole + 6, input->GetExtent());
+  if (error.empty() && piece)
+  {
+    int own[6];
+    if (!vtkConfocalPieces::OwnVoxels(input, whole, own))
+    {
+      return;
+    }
+    error = vtkConfocalRayCastEngine::SetPiece(volume, own, whole);
+    if (error.empty() && this->Mode != BACK_TO_FRONT && this->Mode != FRONT_TO_BACK)
+    {
+      error = std::string(this->GetModeAsString()) +
+        " cannot be drawn in pieces: IceT's ordered \"over\" compositing of the ranks' images "
+        "composes BtF and FtB (eq. 5-6), not maxima, sums or first values drawn with their "
+        "value as opacity (under MPI render FIP, MIP, SIP and AIP with the Confocal Volume "
+        "Rendering filter, which composes every mode)";
+    }
+  }
   vtkRenderWindow* window = ren->GetRenderWindow();
   vtkCamera* vtkcamera = ren->GetActiveCamera();
   if (error.empty() && (!window || !vtkcamera))
@@ -371,7 +432,7 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkMatrix4x4::Invert(dataToNdc, ndcToData);
   vtkMatrix4x4::Invert(vol->GetMatrix(), dataFromWorld);
   double bounds[6];
-  volume.Geometry.Bounds(bounds);
+  volume.Geometry.TraverseBounds(bounds); // (a piece's own voxels)
   const ImageFootprint footprint = Footprint(dataToNdc->GetData(), bounds, imageWidth, imageHeight);
   this->LastImageSize[0] = footprint.Size[0];
   this->LastImageSize[1] = footprint.Size[1];
@@ -441,6 +502,11 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     double* range = ranges[c];
     range[0] = this->ValueRange[0];
     range[1] = this->ValueRange[1];
+    if (!(range[1] > range[0]) && piece && internals.WholeRangeSet[c])
+    {
+      range[0] = internals.WholeRanges[c][0];
+      range[1] = internals.WholeRanges[c][1];
+    }
     if (!(range[1] > range[0]))
     {
       vtkConfocalRayCastEngine::AutomaticRange(scalars, c, range);
@@ -575,7 +641,8 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!(this->Exposure > 0.0) && (!interactive || !(internals.AutomaticExposure > 0.0)))
   {
-    internals.AutomaticExposure = AutomaticExposure(light, rays);
+    // (A piece sees only its part of the picture, whose exposure would differ between ranks.)
+    internals.AutomaticExposure = piece ? 1.0 : AutomaticExposure(light, rays);
   }
   const float exposure = static_cast<float>(this->GetEffectiveExposure());
   internals.Image.resize(rays * 4);
@@ -595,6 +662,12 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       out[q] = byte(drawn[q]);
     }
     out[3] = byte(compositing ? rgba[3] : std::max({ drawn[0], drawn[1], drawn[2] }));
+    if (piece && out[3] == 0 && (out[0] | out[1] | out[2]))
+    {
+      // Light without opacity (I0 through clear voxels): IceT skips pixels of alpha 0 as empty;
+      // 1/255 keeps them at a cost of at most 1/255 to what lies behind.
+      out[3] = 1;
+    }
   }
 
   // The image quad at the depth of the volume's nearest corner (in front of the eye), so that
@@ -634,6 +707,9 @@ void vtkConfocalVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Threshold: " << this->Threshold << "\n";
   os << indent << "Transparency: " << this->Transparency << "\n";
   os << indent << "BackgroundIntensity: " << this->BackgroundIntensity << "\n";
+  os << indent << "WholeExtent: " << this->WholeExtent[0] << " " << this->WholeExtent[1] << " "
+     << this->WholeExtent[2] << " " << this->WholeExtent[3] << " " << this->WholeExtent[4] << " "
+     << this->WholeExtent[5] << "\n";
   os << indent << "Exposure: " << this->Exposure << (this->Exposure > 0.0 ? "\n" : " (automatic: ")
      << this->GetEffectiveExposure() << (this->Exposure > 0.0 ? "" : ")\n");
   for (int c = 0; c < MaxChannels; ++c)

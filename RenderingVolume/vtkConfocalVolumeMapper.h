@@ -233,6 +233,30 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Distributed rendering (docs/distributed.md): the point extent of the whole volume when the
+   * input is one piece of it, with ghost voxels around the voxels it owns (under MPI the
+   * "Confocal Volume" representation sets it on every rank). The mapper then casts only the
+   * owned voxels (vtkConfocalPieces::OwnVoxels), with samples aligned to the whole volume's, the
+   * light from behind only where a ray leaves the whole volume, and draws premultiplied RGBA
+   * whose alpha is the accumulated opacity, for IceT's ordered "over" compositing; FIP, MIP,
+   * SIP and AIP, which "over" cannot compose, are refused with an error (the ray-cast filter
+   * composes them). The automatic exposure, which depends on the whole picture, is 1 for a
+   * piece: set Exposure. Default empty (0, -1, ...): the input is the whole volume.
+   */
+  vtkSetVector6Macro(WholeExtent, int);
+  vtkGetVector6Macro(WholeExtent, int);
+  /// The whole volume's value range of channel `c`, which a piece cannot know from its own
+  /// voxels: a piece uses it instead of its data's range when ValueRange is empty (the
+  /// representation sets it from every rank's range). RemoveWholeValueRanges forgets them.
+  void SetWholeValueRange(int c, double low, double high);
+  void RemoveWholeValueRanges();
+  /// The ghost voxels a piece needs around its own for these settings (`shade`: the volume
+  /// property's): 1 for trilinear samples, n for the Hanning filter, 1 for shading gradients.
+  int GetRequiredGhostLevels(bool shade) const;
+  ///@}
+
+  ///@{
   /// Bytes of the Hanning fast path's filtered volume kept for the next frame; Release frees it.
   vtkIdType GetFilteredVolumeBytes();
   void ReleaseFilteredVolume();
@@ -263,6 +287,7 @@ protected:
   vtkTypeBool AutoAdjustSampleDistances = 1;
   vtkTypeBool IntermixIntersectingGeometry = 1;
   vtkTypeBool UseColorTransferFunction = 1;
+  int WholeExtent[6] = { 0, -1, 0, -1, 0, -1 };
 
   int LastImageSize[2] = { 0, 0 };
   double LastImageSampleDistance = 1.0;

@@ -1,10 +1,22 @@
 #include "vtkConfocalVolumeRepresentation.h"
 
+#include "vtkCommunicator.h"
+#include "vtkConfocalPieces.h"
 #include "vtkConfocalVolumeMapper.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
 
 vtkStandardNewMacro(vtkConfocalVolumeRepresentation);
 
@@ -30,6 +42,101 @@ void vtkConfocalVolumeRepresentation::UpdateMapperParameters()
     this->VolumeMapper->SetScalarModeToUsePointData();
     this->Actor->SetVisibility(this->GetVisibility());
   }
+}
+
+int vtkConfocalVolumeRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Superclass::RequestUpdateExtent(request, inputVector, outputVector);
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    const int ghosts =
+      this->GetConfocalMapper()->GetRequiredGhostLevels(this->Property->GetShade(0) != 0);
+    for (int k = 0; k < inputVector[0]->GetNumberOfInformationObjects(); ++k)
+    {
+      inputVector[0]->GetInformationObject(k)->Set(
+        vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), ghosts);
+    }
+  }
+  return 1;
+}
+
+int vtkConfocalVolumeRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const int result = this->Superclass::RequestData(request, inputVector, outputVector);
+  vtkConfocalVolumeMapper* mapper = this->GetConfocalMapper();
+  const int none[6] = { 0, -1, 0, -1, 0, -1 };
+  mapper->SetWholeExtent(none);
+  mapper->RemoveWholeValueRanges();
+  vtkImageData* input = inputVector[0]->GetNumberOfInformationObjects() == 1
+    ? vtkImageData::GetData(inputVector[0], 0)
+    : nullptr;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    // Every rank (this runs on all of them): the channels' ranges over the whole volume, for
+    // the mapper's automatic value range (one -low, high MAX reduction).
+    constexpr int N = vtkConfocalVolumeMapper::MaximumNumberOfChannels;
+    double mine[2 * N], all[2 * N];
+    std::fill(mine, mine + 2 * N, -1e300);
+    vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
+    vtkInformation* chosen = this->GetInputArrayInformation(0);
+    if (input && chosen && chosen->Has(vtkDataObject::FIELD_NAME()))
+    {
+      scalars = input->GetPointData()->GetArray(chosen->Get(vtkDataObject::FIELD_NAME()));
+    }
+    const int channels = scalars ? std::min(N, scalars->GetNumberOfComponents()) : 0;
+    for (int c = 0; c < channels && scalars->GetNumberOfTuples() > 0; ++c)
+    {
+      double range[2];
+      scalars->GetFiniteRange(range, c);
+      if (range[0] <= range[1])
+      {
+        mine[2 * c] = -range[0];
+        mine[2 * c + 1] = range[1];
+      }
+    }
+    controller->AllReduce(mine, all, 2 * N, vtkCommunicator::MAX_OP);
+    for (int c = 0; c < N; ++c)
+    {
+      if (-all[2 * c] <= all[2 * c + 1])
+      {
+        mapper->SetWholeValueRange(c, -all[2 * c], all[2 * c + 1]);
+      }
+    }
+  }
+  if (!input || std::equal(this->WholeExtent, this->WholeExtent + 6, input->GetExtent()))
+  {
+    return result; // the whole volume (or no data here)
+  }
+  // A piece: with its ghost voxels, and the box of its own voxels for the ordered compositing.
+  vtkNew<vtkImageData> piece;
+  piece->ShallowCopy(input);
+  this->Cache = piece.GetPointer();
+  this->VolumeMapper->SetInputData(piece);
+  mapper->SetWholeExtent(this->WholeExtent);
+  int own[6];
+  vtkMath::UninitializeBounds(this->DataBounds);
+  if (vtkConfocalPieces::OwnVoxels(piece, this->WholeExtent, own))
+  {
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      double xyz[3];
+      piece->TransformContinuousIndexToPhysicalPoint(
+        own[(corner & 1) ? 1 : 0] + ((corner & 1) ? 0.5 : -0.5),
+        own[(corner & 2) ? 3 : 2] + ((corner & 2) ? 0.5 : -0.5),
+        own[(corner & 4) ? 5 : 4] + ((corner & 4) ? 0.5 : -0.5), xyz);
+      for (int a = 0; a < 3; ++a)
+      {
+        this->DataBounds[2 * a] = corner ? std::min(this->DataBounds[2 * a], xyz[a]) : xyz[a];
+        this->DataBounds[2 * a + 1] =
+          corner ? std::max(this->DataBounds[2 * a + 1], xyz[a]) : xyz[a];
+      }
+    }
+  }
+  return result;
 }
 
 vtkConfocalVolumeMapper* vtkConfocalVolumeRepresentation::GetConfocalMapper()

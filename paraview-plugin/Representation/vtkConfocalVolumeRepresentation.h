@@ -5,7 +5,8 @@
  *
  * Everything ParaView's own "Volume" representation does (the colour map and opacity of the
  * Color Map Editor, Shade, Ambient, Diffuse, Specular, SpecularPower, ScalarOpacityUnitDistance,
- * ordered compositing of the ranks' images under MPI) with the mapper swapped, as ParaView's
+ * ordered compositing of the ranks' images under MPI, docs/distributed.md) with the mapper
+ * swapped, as ParaView's
  * NVIDIA IndeX plugin does. The paper's settings are the Confocal* properties, passed to the
  * mapper (see vtkConfocalVolumeMapper for their meaning and ranges). ParaView's BlendMode does
  * not apply (ConfocalMode chooses the mode). Unlike ParaView's Volume, it draws the stack
@@ -56,6 +57,17 @@ protected:
 
   /// The superclass's, then the active point scalars when no colour array is chosen.
   void UpdateMapperParameters() override;
+
+  /// Under MPI, the ghost voxels the mapper's neighbourhoods reach
+  /// (vtkConfocalVolumeMapper::GetRequiredGhostLevels).
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  /// The superclass's, except for a piece of a distributed volume: the mapper gets it with its
+  /// ghost voxels (the superclass crops them) and the whole extent, and the bounds given to the
+  /// view's ordered compositing are those of the voxels this rank owns.
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
 private:
   vtkConfocalVolumeRepresentation(const vtkConfocalVolumeRepresentation&) = delete;

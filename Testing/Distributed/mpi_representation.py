@@ -1,0 +1,56 @@
+"""Run by every rank of `mpirun -np N pvbatch --symmetric mpi_representation.py PLUGIN OUT`: for
+each case of OUT/views.json its stack shown as "Confocal Volume" in a render view (IceT
+composites the ranks' images in the order of their bounds), the screenshot saved by rank 0 as
+OUT/np<N>-<k>.png; then MIP, which the representation refuses under MPI (see the log).
+As a client of a pvserver: `pvpython mpi_representation.py PLUGIN OUT HOST:PORT` connects
+first, loads the plugin on both sides and saves OUT/client-<k>.png for the first case."""
+import json
+import sys
+
+from paraview.simple import *  # noqa: F401,F403 (pvbatch's usual namespace)
+from vtkmodules.vtkParallelCore import vtkMultiProcessController
+
+plugin, out = sys.argv[1], sys.argv[2]
+with open(f"{out}/views.json") as f:
+    views = json.load(f)
+if len(sys.argv) > 3:
+    host, port = sys.argv[3].rsplit(":", 1)
+    Connect(host, int(port))
+    LoadPlugin(plugin, remote=True, ns=globals())
+    prefix, views = "client", views[:1]
+else:
+    prefix = f"np{vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()}"
+LoadPlugin(plugin, remote=False, ns=globals())
+
+SIZE = [160, 128]
+reader = ConfocalStackReader(FileName=views[0]["stack"])
+view = CreateView("RenderView")
+view.ViewSize = SIZE
+view.OrientationAxesVisibility = 0
+view.UseColorPaletteForBackground = 0
+view.Background = [0.0, 0.0, 0.0]
+view.UseLight = 0
+view.EnableRenderOnInteraction = 0
+display = Show(reader, view)
+display.SetRepresentationType("Confocal Volume")
+ColorBy(display, ("POINTS", "Intensity"))
+display.ConfocalExposure = 0.5  # (the automatic exposure depends on the whole picture)
+display.ConfocalThreshold = 0.1
+display.ConfocalTransparency = 0.85
+for k, case in enumerate(views):
+    reader.FileName = case["stack"]
+    display.ConfocalMode = case["mode"]
+    display.ConfocalTraversal = case["traversal"]
+    display.ConfocalNeighbourhoodSize = case["hanning"]
+    display.ConfocalFilterMethod = case["fast"]
+    display.ConfocalBackgroundIntensity = case["background"]
+    display.Shade = case["shade"]
+    view.CameraPosition = case["eye"]
+    view.CameraFocalPoint = case["focus"]
+    view.CameraViewUp = case["up"]
+    view.CameraParallelProjection = 1  # (the fast Hanning path is cheapest for parallel rays)
+    view.CameraParallelScale = 16
+    SaveScreenshot(f"{out}/{prefix}-{k}.png", view, ImageResolution=SIZE)
+display.ConfocalMode = 1  # MIP
+Render(view)
+print("MIP rendered", flush=True)
