@@ -275,86 +275,9 @@ public:
 
   bool Visit(const typename Evaluator::Sample& s)
   {
-    const RenderSettings& settings = *this->Ray.Settings;
-    const int nc = settings.Channels;
     float v[MaxChannels];
     this->Eval.Values(s, v);
-    SlabSample slab[MaxChannels];
-    float rgb[MaxChannels][3];
-    bool any = false;
-    for (int c = 0; c < nc; ++c)
-    {
-      if (!(this->Active >> c & 1u) || !this->Classify(c, v[c], s.Length, slab[c]))
-      {
-        slab[c] = SlabSample();
-        rgb[c][0] = rgb[c][1] = rgb[c][2] = 0.0f;
-        continue;
-      }
-      any = true;
-      float factor = 1.0f;
-      if (settings.Shade)
-      {
-        factor = static_cast<float>(this->Shade(s, c));
-        slab[c].Emission *= factor;
-      }
-      if (this->K.Colored[c])
-      {
-        settings.Tables[c]->GetColor(v[c], rgb[c]);
-        const float weight = (1.0f - slab[c].Transparency) * factor;
-        for (float& x : rgb[c])
-        {
-          x *= weight;
-        }
-      }
-      else
-      {
-        rgb[c][0] = rgb[c][1] = rgb[c][2] = 0.0f;
-      }
-    }
-    if (!any)
-    {
-      return true;
-    }
-    if (this->Depth < 0.0)
-    {
-      this->Depth = s.Distance;
-    }
-    if (this->BackToFrontMode)
-    {
-      for (int c = 0; c < nc; ++c)
-      {
-        this->Record->push_back(slab[c].Emission);
-        this->Record->push_back(slab[c].Transparency);
-        if (this->K.AnyColored)
-        {
-          this->Record->insert(this->Record->end(), rgb[c], rgb[c] + 3);
-        }
-      }
-      return true;
-    }
-    for (int c = 0; c < nc; ++c)
-    {
-      const double T = this->Acc[c].T;
-      for (int k = 0; k < 3; ++k)
-      {
-        this->RgbI[c][k] += T * static_cast<double>(rgb[c][k]);
-      }
-      this->Acc[c].Add(
-        static_cast<double>(slab[c].Emission), static_cast<double>(slab[c].Transparency));
-    }
-    if (settings.EarlyTermination && settings.TerminationTolerance > 0.0)
-    {
-      for (int c = 0; c < nc; ++c)
-      {
-        if ((this->Active >> c & 1u) &&
-          this->Acc[c].T * this->K.Bound[c] < settings.TerminationTolerance)
-        {
-          this->Active = static_cast<std::uint8_t>(this->Active & ~(1u << c));
-        }
-      }
-      return this->Active != 0;
-    }
-    return true;
+    return this->BackToFrontMode ? this->Remember(s, v) : this->Accumulate(s, v);
   }
 
   void Finish(PixelValue& p)
@@ -436,6 +359,105 @@ public:
   }
 
 private:
+  /// Front to back: each channel's slab is added as it is classified (channels are independent),
+  /// and a channel stops when what its remaining samples can add is below the tolerance.
+  bool Accumulate(const typename Evaluator::Sample& s, const float* v)
+  {
+    const RenderSettings& settings = *this->Ray.Settings;
+    const bool terminate = settings.EarlyTermination && settings.TerminationTolerance > 0.0;
+    bool any = false;
+    for (int c = 0; c < settings.Channels; ++c)
+    {
+      SlabSample slab;
+      if (!(this->Active >> c & 1u) || !this->Classify(c, v[c], s.Length, slab))
+      {
+        continue;
+      }
+      any = true;
+      float factor = 1.0f;
+      if (settings.Shade)
+      {
+        factor = static_cast<float>(this->Shade(s, c));
+        slab.Emission *= factor;
+      }
+      const double T = this->Acc[c].T;
+      if (this->K.Colored[c])
+      {
+        float rgb[3];
+        settings.Tables[c]->GetColor(v[c], rgb);
+        const float weight = (1.0f - slab.Transparency) * factor;
+        for (int k = 0; k < 3; ++k)
+        {
+          this->RgbI[c][k] += T * static_cast<double>(rgb[k] * weight);
+        }
+      }
+      this->Acc[c].Add(static_cast<double>(slab.Emission), static_cast<double>(slab.Transparency));
+      if (terminate && this->Acc[c].T * this->K.Bound[c] < settings.TerminationTolerance)
+      {
+        this->Active = static_cast<std::uint8_t>(this->Active & ~(1u << c));
+      }
+    }
+    if (any && this->Depth < 0.0)
+    {
+      this->Depth = s.Distance;
+    }
+    return !terminate || this->Active != 0;
+  }
+
+  /// Back to front: the slabs of every channel of a sample that contributes somewhere are
+  /// recorded, for Finish() to run eq. 5's recursion from the far end.
+  bool Remember(const typename Evaluator::Sample& s, const float* v)
+  {
+    const RenderSettings& settings = *this->Ray.Settings;
+    const int nc = settings.Channels;
+    SlabSample slab[MaxChannels];
+    float rgb[MaxChannels][3];
+    bool any = false;
+    for (int c = 0; c < nc; ++c)
+    {
+      rgb[c][0] = rgb[c][1] = rgb[c][2] = 0.0f;
+      if (!this->Classify(c, v[c], s.Length, slab[c]))
+      {
+        slab[c] = SlabSample();
+        continue;
+      }
+      any = true;
+      float factor = 1.0f;
+      if (settings.Shade)
+      {
+        factor = static_cast<float>(this->Shade(s, c));
+        slab[c].Emission *= factor;
+      }
+      if (this->K.Colored[c])
+      {
+        settings.Tables[c]->GetColor(v[c], rgb[c]);
+        const float weight = (1.0f - slab[c].Transparency) * factor;
+        for (float& x : rgb[c])
+        {
+          x *= weight;
+        }
+      }
+    }
+    if (!any)
+    {
+      return true;
+    }
+    if (this->Depth < 0.0)
+    {
+      this->Depth = s.Distance;
+    }
+    for (int c = 0; c < nc; ++c)
+    {
+      this->Record->push_back(slab[c].Emission);
+      this->Record->push_back(slab[c].Transparency);
+      if (this->K.AnyColored)
+      {
+        this->Record->insert(this->Record->end(), rgb[c], rgb[c] + 3);
+      }
+    }
+    return true;
+  }
+
   /// The sample's slab in channel c; false when it adds nothing (below the threshold, zero
   /// opacity).
   bool Classify(int c, float v, double length, SlabSample& slab) const

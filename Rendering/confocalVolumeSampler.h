@@ -19,6 +19,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
 namespace confocal::rendering
 {
@@ -50,7 +51,32 @@ struct ValueScale
   }
 };
 
+/// Whether voxels of type T are normalised through a table of their 256 values (NormalTable).
+template <typename T>
+constexpr bool HasNormalTable = sizeof(T) == 1 && std::is_integral<T>::value;
+
+/// The normalised value of every 8-bit raw value, channel by channel (256 floats per channel):
+/// Scales[c](float(raw)) computed once, so a voxel read is one table load (the same floats).
+struct NormalTable
+{
+  float Values[MaxChannels][256];
+
+  template <typename T>
+  void Fill(const ValueScale* scales, int channels)
+  {
+    for (int c = 0; c < channels; ++c)
+    {
+      for (int v = 0; v < 256; ++v)
+      {
+        this->Values[c][v] = scales[c](static_cast<float>(static_cast<T>(v)));
+      }
+    }
+  }
+};
+
 /// The voxels of a volume in place. Inc are element strides: Inc[0] = number of channels.
+/// Table (optional, 8-bit types only) holds the normalised value of every raw value; without it
+/// voxels are normalised one by one (the same floats).
 template <typename T>
 struct VolumeView
 {
@@ -59,14 +85,27 @@ struct VolumeView
   std::ptrdiff_t Inc[3] = { 0, 0, 0 };
   int Channels = 1;
   ValueScale Scales[MaxChannels];
+  const NormalTable* Table = nullptr;
 
   std::ptrdiff_t Offset(int i, int j, int k) const
   {
     return i * this->Inc[0] + j * this->Inc[1] + k * this->Inc[2];
   }
+  /// The normalised value of channel c of the voxel at element offset `at` (Offset() + c).
+  float Normalised(std::ptrdiff_t at, int c) const
+  {
+    if constexpr (HasNormalTable<T>)
+    {
+      if (this->Table)
+      {
+        return this->Table->Values[c][static_cast<unsigned char>(this->Data[at])];
+      }
+    }
+    return this->Scales[c](static_cast<float>(this->Data[at]));
+  }
   float Value(int i, int j, int k, int c) const
   {
-    return this->Scales[c](static_cast<float>(this->Data[this->Offset(i, j, k) + c]));
+    return this->Normalised(this->Offset(i, j, k) + c, c);
   }
 };
 
@@ -74,10 +113,10 @@ struct VolumeView
 template <typename T>
 inline void VoxelValues(const VolumeView<T>& view, const int ijk[3], float* values)
 {
-  const T* voxel = view.Data + view.Offset(ijk[0], ijk[1], ijk[2]);
+  const std::ptrdiff_t at = view.Offset(ijk[0], ijk[1], ijk[2]);
   for (int c = 0; c < view.Channels; ++c)
   {
-    values[c] = view.Scales[c](static_cast<float>(voxel[c]));
+    values[c] = view.Normalised(at + c, c);
   }
 }
 
@@ -164,7 +203,7 @@ inline void TrilinearValues(const VolumeView<T>& view, const TrilinearCell& cell
 
 /// The gradient (value per index step) at a trilinear sample: the trilinear interpolation of
 /// the eq. 13 gradients (VoxelGradient) at the cell's eight corners, with the neighbours' offsets
-/// and spans computed once per axis.
+/// and spans computed once per axis; corners of zero weight are left out.
 template <typename T>
 inline Vec3 TrilinearGradient(const VolumeView<T>& view, const TrilinearCell& cell, int c)
 {
@@ -185,22 +224,28 @@ inline Vec3 TrilinearGradient(const VolumeView<T>& view, const TrilinearCell& ce
       inverseSpan[a][side] = h > l ? 1.0f / static_cast<float>(h - l) : 0.0f;
     }
   }
-  const T* p = view.Data + c;
-  const ValueScale scale = view.Scales[c];
-  auto value = [p, scale](std::ptrdiff_t offset) { return scale(static_cast<float>(p[offset])); };
+  auto value = [&view, c](std::ptrdiff_t offset) { return view.Normalised(offset + c, c); };
   float g[3] = { 0.0f, 0.0f, 0.0f };
-  for (int corner = 0; corner < 8; ++corner)
+  for (int z = 0; z < 2; ++z)
   {
-    const int x = corner & 1, y = (corner >> 1) & 1, z = (corner >> 2) & 1;
-    const float weight = w[0][x] * w[1][y] * w[2][z];
-    if (weight == 0.0f)
+    for (int y = 0; y < 2; ++y)
     {
-      continue;
+      for (int x = 0; x < 2; ++x)
+      {
+        const float weight = w[0][x] * w[1][y] * w[2][z];
+        if (weight == 0.0f)
+        {
+          continue;
+        }
+        const std::ptrdiff_t ox = at[0][x], oy = at[1][y], oz = at[2][z];
+        g[0] +=
+          weight * (value(hi[0][x] + oy + oz) - value(lo[0][x] + oy + oz)) * inverseSpan[0][x];
+        g[1] +=
+          weight * (value(ox + hi[1][y] + oz) - value(ox + lo[1][y] + oz)) * inverseSpan[1][y];
+        g[2] +=
+          weight * (value(ox + oy + hi[2][z]) - value(ox + oy + lo[2][z])) * inverseSpan[2][z];
+      }
     }
-    const std::ptrdiff_t ox = at[0][x], oy = at[1][y], oz = at[2][z];
-    g[0] += weight * (value(hi[0][x] + oy + oz) - value(lo[0][x] + oy + oz)) * inverseSpan[0][x];
-    g[1] += weight * (value(ox + hi[1][y] + oz) - value(ox + lo[1][y] + oz)) * inverseSpan[1][y];
-    g[2] += weight * (value(ox + oy + hi[2][z]) - value(ox + oy + lo[2][z])) * inverseSpan[2][z];
   }
   return Vec3(static_cast<double>(g[0]), static_cast<double>(g[1]), static_cast<double>(g[2]));
 }

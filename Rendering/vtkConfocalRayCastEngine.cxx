@@ -242,6 +242,12 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
   std::copy(volume.Geometry.Dims, volume.Geometry.Dims + 3, view.Dims);
   view.Channels = nc;
   std::copy(scales, scales + MaxChannels, view.Scales);
+  cr::NormalTable table; // 8-bit voxels: one table load per normalised read
+  if constexpr (cr::HasNormalTable<T>)
+  {
+    table.Fill<T>(view.Scales, nc);
+    view.Table = &table;
+  }
   auto aborted = [&control] { return control.PollAbort && control.PollAbort(); };
 
   // Empty-space skipping over the cached block grid (with an apron of n voxels for the filter).

@@ -71,3 +71,15 @@ else ()
 endif ()
 set_tests_properties(benchmark.volume-mapper.smoke PROPERTIES LABELS benchmark
   SKIP_RETURN_CODE 77)
+
+# Not a test: one scene of BenchmarkRayCast rendered by our filter alone, without an X display
+# (instruction counts under callgrind, quick timings while optimising).
+add_executable(ProfileRayCast ProfileRayCast.cxx BenchmarkRayCastScenes.cxx
+  BenchmarkRayCastRenderers.cxx)
+target_include_directories(ProfileRayCast PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Common")
+target_link_libraries(ProfileRayCast PRIVATE confocal_warnings ConfocalDVR::IO
+  ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel
+  VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
+  VTK::RenderingVolumeOpenGL2)
+vtk_module_autoinit(TARGETS ProfileRayCast
+  MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
