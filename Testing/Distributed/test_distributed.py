@@ -1,15 +1,16 @@
-"""The ray-cast filter and the "Confocal Volume" representation under MPI. The filter: `mpirun -np 2`
-and `-np 3 pvbatch` against `-np 1` on a 2-channel stack written by tifffile, cameras along +z, -z and oblique, BtF and FtB with shading
-and the Hanning filter n = 3 (fast and exact), and MIP, SIP, AIP, FIP. Asserts RMS <= 1/255 and
-largest difference <= 4/255 on the 8-bit pictures (and, tighter, on the float intensities), and
-that each rank read only the pages of its z slab and ghost slices. The representation: the
-screenshots of a one-channel stack, BtF and FtB shaded with the Hanning filter (fast and
-exact) for the three cameras (parallel projection): MIP refused with its message under MPI,
-and the differences from the 1-rank screenshots measured (printed, not yet within the issue's
-bound: docs/distributed.md), the two-channel stack's too. And client-server: `mpirun -np 2
-pvserver` with a pvpython client connected over localhost, its screenshot measured alike. Starts
-its own Xvfb on a free display (pvbatch wants one; `xvfb-run -a mpirun ...` loses the X
-connection).
+"""The ray-cast filter and the "Confocal Volume" representation under MPI.
+
+The filter: `mpirun -np 2` and `-np 3 pvbatch` against `-np 1` on a 2-channel stack written by
+tifffile, cameras along +z, -z and oblique, BtF and FtB with shading and the Hanning filter
+n = 3 (fast and exact), and MIP, SIP, AIP, FIP. Asserts RMS <= 1/255 and largest difference
+<= 4/255 on the 8-bit pictures (and, tighter, on the float intensities), and that each rank
+read only the pages of its z slab and ghost slices. The representation: the screenshots of a
+one-channel stack, BtF and FtB shaded with the Hanning filter (fast and exact) for the three
+cameras (parallel projection): MIP refused with its message under MPI, and the differences
+from the 1-rank screenshots measured (printed, not yet within the issue's bound:
+docs/distributed.md), the two-channel stack's too. And client-server: `mpirun -np 2 pvserver`
+with a pvpython client connected over localhost, its screenshot measured alike. Starts its own
+Xvfb on a free display (pvbatch wants one; `xvfb-run -a mpirun ...` loses the X connection).
 usage: test_distributed.py MPIRUN PVBATCH PACKAGE_DIR PLUGIN OUT"""
 import json
 import os
