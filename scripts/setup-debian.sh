@@ -40,7 +40,8 @@ packages=(cmake ninja-build g++ make pkg-config git
 if [ "$sdk" = paraview ]; then
   # find_package(ParaView) also needs Qt5's CMake files and xmlpatterns (see docs/building.md).
   packages+=(paraview-dev python3-paraview qtbase5-dev qttools5-dev libqt5svg5-dev
-    libqt5opengl5-dev qtxmlpatterns5-dev-tools)
+    libqt5opengl5-dev qtxmlpatterns5-dev-tools
+    mpi-default-bin) # mpirun for the MPI tests (Testing/Distributed, docs/distributed.md)
   # paraview-dev does not depend on the -dev packages its bundled VTK's CMake config looks for.
   packages+=(libhdf5-mpi-dev mpi-default-dev python3-mpi4py libnetcdf-dev libgdal-dev
     libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libtheora-dev libgl2ps-dev
