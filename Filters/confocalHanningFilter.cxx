@@ -30,6 +30,81 @@ void IndexToWorld(const double m[3][3], int i, int j, int k, double v[3])
 }
 } // namespace
 
+namespace
+{
+/// The eigenvalues of the symmetric 3 x 3 matrix a, in no order (the trigonometric solution).
+void SymmetricEigenvalues(const double a[3][3], double e[3])
+{
+  const double off = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
+  if (off == 0.0)
+  {
+    e[0] = a[0][0];
+    e[1] = a[1][1];
+    e[2] = a[2][2];
+    return;
+  }
+  const double q = (a[0][0] + a[1][1] + a[2][2]) / 3.0;
+  const double p2 = (a[0][0] - q) * (a[0][0] - q) + (a[1][1] - q) * (a[1][1] - q) +
+    (a[2][2] - q) * (a[2][2] - q) + 2.0 * off;
+  const double p = std::sqrt(p2 / 6.0);
+  double b[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      b[r][c] = (a[r][c] - (r == c ? q : 0.0)) / p;
+    }
+  }
+  const double det = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1]) -
+    b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0]) +
+    b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]);
+  const double phi = std::acos(std::min(std::max(det / 2.0, -1.0), 1.0)) / 3.0;
+  e[0] = q + 2.0 * p * std::cos(phi);
+  e[2] = q + 2.0 * p * std::cos(phi + 2.0 * Pi / 3.0);
+  e[1] = 3.0 * q - e[0] - e[2];
+}
+} // namespace
+
+HanningMetric HanningMetric::Make(
+  HanningUnits units, const double indexToWorld[3][3], const double worldToIndex[3][3])
+{
+  HanningMetric metric;
+  if (units == HanningUnits::Physical)
+  {
+    std::copy(&indexToWorld[0][0], &indexToWorld[0][0] + 9, &metric.Matrix[0][0]);
+    return metric;
+  }
+  std::copy(&worldToIndex[0][0], &worldToIndex[0][0] + 9, &metric.FromWorld[0][0]);
+  // The condition number of FromWorld: the square root of the ratio of the extreme eigenvalues
+  // of FromWorld^T FromWorld.
+  double ata[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ata[r][c] = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        ata[r][c] += worldToIndex[k][r] * worldToIndex[k][c];
+      }
+    }
+  }
+  double e[3];
+  SymmetricEigenvalues(ata, e);
+  const double largest = std::max({ e[0], e[1], e[2] }), smallest = std::min({ e[0], e[1], e[2] });
+  metric.Stretch = smallest > 0.0 ? std::max(1.0, std::sqrt(largest / smallest)) : HUGE_VAL;
+  return metric;
+}
+
+void HanningMetric::Direction(const double p[3], double q[3]) const
+{
+  for (int r = 0; r < 3; ++r)
+  {
+    q[r] =
+      this->FromWorld[r][0] * p[0] + this->FromWorld[r][1] * p[1] + this->FromWorld[r][2] * p[2];
+  }
+}
+
 double HanningWeight(double d, double r)
 {
   return d < r ? 0.5 * (1.0 + std::cos(Pi * d / r)) : 0.0;
@@ -57,6 +132,22 @@ void HanningWindow(int n, double radius, const double p[3], const double m[3][3]
       }
     }
   }
+}
+
+void HanningWindow(int n, double radius, const HanningMetric& metric, const double p[3], double* w)
+{
+  double q[3];
+  metric.Direction(p, q);
+  HanningWindow(n, radius, q, metric.Matrix, w);
+}
+
+double HanningDirectionErrorBound(
+  int n, double radius, const HanningMetric& metric, const double u[3], double angle)
+{
+  double q[3];
+  metric.Direction(u, q);
+  return HanningDirectionErrorBound(
+    n, radius, q, metric.Matrix, std::min(angle * metric.Stretch, 0.5 * Pi));
 }
 
 double HanningDirectionErrorBound(
@@ -89,6 +180,56 @@ double HanningDirectionErrorBound(
         if (nearest >= radius)
         {
           continue; // no weight for any direction
+        }
+        changes +=
+          std::max(HanningWeight(nearest, radius) - c, c - HanningWeight(farthest, radius));
+      }
+    }
+  }
+  return weights > 0.0 ? changes / weights : 0.0;
+}
+
+double HanningWindowAndBound(
+  int n, double radius, const HanningMetric& metric, const double p[3], double angle, double* w)
+{
+  double q[3];
+  metric.Direction(p, q);
+  const double(&m)[3][3] = metric.Matrix;
+  angle = std::min(angle * metric.Stretch, 0.5 * Pi);
+  const bool bound = radius > 0.0 && angle > 0.0;
+  const double sine = std::sin(angle), cosine = std::cos(angle);
+  // The arithmetic of HanningDistance and HanningWeight, with what does not change from one
+  // neighbour to the next computed once: the same weights, bit for bit.
+  const double pn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+  double changes = 0.0, weights = 0.0;
+  for (int k = -n; k <= n; ++k)
+  {
+    for (int j = -n; j <= n; ++j)
+    {
+      for (int i = -n; i <= n; ++i)
+      {
+        double v[3];
+        IndexToWorld(m, i, j, k, v);
+        const double c3[3] = { q[1] * v[2] - q[2] * v[1], q[2] * v[0] - q[0] * v[2],
+          q[0] * v[1] - q[1] * v[0] };
+        const double distance = std::sqrt(c3[0] * c3[0] + c3[1] * c3[1] + c3[2] * c3[2]) / pn;
+        const double weight = HanningWeight(distance, radius);
+        w[HanningWindowIndex(n, i, j, k)] = weight;
+        if (!bound)
+        {
+          continue;
+        }
+        // As HanningDirectionErrorBound.
+        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        const double d = std::min(distance, length);
+        const double c = d == distance ? weight : HanningWeight(d, radius);
+        weights += c;
+        const double along = std::sqrt(std::max(length * length - d * d, 0.0));
+        const double nearest = d <= length * sine ? 0.0 : d * cosine - along * sine;
+        const double farthest = along * cosine <= d * sine ? length : d * cosine + along * sine;
+        if (nearest >= radius)
+        {
+          continue;
         }
         changes +=
           std::max(HanningWeight(nearest, radius) - c, c - HanningWeight(farthest, radius));

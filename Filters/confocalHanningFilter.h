@@ -5,11 +5,13 @@
  * the weighted mean of a field over them, brick by brick.
  *
  * Definitions (docs/hanning.md):
- * - P a voxel, V = P + o a neighbour, o in [-n, n]^3 (index offsets), v = M o the world vector
- *   from P to V (M = D diag(spacing), the index-to-world matrix: distances are physical, so
- *   anisotropic spacing needs no special case), p the line direction (world):
+ * - P a voxel, V = P + o a neighbour, o in [-n, n]^3 (index offsets), v = m o the vector from P
+ *   to V in the space the distances are measured in, p the line direction in that space:
  *   d_V = |p x v| / |p| (eq. 14), c_V = 1/2 (1 + cos(pi d_V / r)) if d_V < r, else 0 (eq. 15),
- *   r the activity radius in world units.
+ *   r the activity radius in the units of that space. HanningMetric gives m and p for the two
+ *   units (HanningUnits): physical distances (m = M = D diag(spacing), the index-to-world matrix,
+ *   p the world direction, r in world units) or distances between voxel indices (m = identity,
+ *   p = M^-1 p_world, r in voxels: eq. 14 applied to the indices literally).
  * - The filtered field at P is sum_V c_V f(V) / sum_V c_V (eq. 16) over the neighbours inside
  *   the volume: the neighbourhood is clipped at the volume's faces and the weights renormalised.
  * - The centre has d = 0, so the weight sum is >= 1 whenever r > 0; with r = 0 every weight
@@ -44,6 +46,34 @@ constexpr int HanningMaximumSize = 8;
 constexpr int HanningBrick = 8;
 constexpr int HanningBrickVoxels = HanningBrick * HanningBrick * HanningBrick;
 
+/// The units of eq. 14's distances and of the activity radius r_max.
+enum class HanningUnits : int
+{
+  Physical = 0, ///< world distances (a neighbour one slice away is s_z away), r in world units
+  Voxel = 1     ///< distances between voxel indices (one slice away is 1 away), r in voxels
+};
+
+/**
+ * The space eq. 14 measures distances in: the neighbour at index offset o is at v = Matrix o,
+ * and a line of world direction p has the direction FromWorld p = Matrix M^-1 p there (M the
+ * index-to-world matrix). Physical: Matrix = M, FromWorld = identity. Voxel: Matrix = identity,
+ * FromWorld = M^-1. Stretch bounds how much FromWorld can widen angles: two world directions
+ * an angle a apart are at most Stretch * a apart in the metric space (the condition number of
+ * FromWorld, s_max / s_min for an axis-aligned anisotropic stack; 1 for Physical).
+ */
+struct HanningMetric
+{
+  double Matrix[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  double FromWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  double Stretch = 1.0;
+
+  /// The metric of `units` for the index-to-world matrix m and its inverse.
+  static HanningMetric Make(
+    HanningUnits units, const double indexToWorld[3][3], const double worldToIndex[3][3]);
+  /// A world direction in the metric space.
+  void Direction(const double p[3], double q[3]) const;
+};
+
 /// Eq. 15: the Hanning window at distance d for the activity radius r (0 for d >= r).
 double HanningWeight(double d, double r);
 
@@ -58,9 +88,13 @@ inline int HanningWindowIndex(int n, int i, int j, int k)
   return ((k + n) * s + j + n) * s + i + n;
 }
 
-/// Eq. 14-15 for every neighbour: w[HanningWindowIndex(n, i, j, k)], (2n + 1)^3 values, radius
-/// in world units. The exact path's weights (double).
+/// Eq. 14-15 for every neighbour: w[HanningWindowIndex(n, i, j, k)], (2n + 1)^3 values, for the
+/// line direction p and the offsets' vectors v = m o in one space, radius in its units. The
+/// exact path's weights (double).
 void HanningWindow(int n, double radius, const double p[3], const double m[3][3], double* w);
+
+/// The same for a world direction p in the space of `metric` (radius in the metric's units).
+void HanningWindow(int n, double radius, const HanningMetric& metric, const double p[3], double* w);
 
 /**
  * A worst-case bound on |F_u - F_p| / (value range) when a window is built for the direction u
@@ -73,6 +107,17 @@ void HanningWindow(int n, double radius, const double p[3], const double m[3][3]
  */
 double HanningDirectionErrorBound(
   int n, double radius, const double u[3], const double m[3][3], double angle);
+
+/// The same for a world direction u and a world angle, in the space of `metric` (the angle
+/// widened by its Stretch).
+double HanningDirectionErrorBound(
+  int n, double radius, const HanningMetric& metric, const double u[3], double angle);
+
+/// HanningWindow and HanningDirectionErrorBound of a world direction and angle in the space of
+/// `metric` in one pass (the fast path's kernels in central projection): fills w, returns the
+/// bound (0 when angle is 0).
+double HanningWindowAndBound(
+  int n, double radius, const HanningMetric& metric, const double p[3], double angle, double* w);
 
 /**
  * The fast path's form of a window: its non-zero weights as float taps in rows of constant

@@ -24,6 +24,11 @@
 
 vtkStandardNewMacro(vtkHanningLineFilter);
 
+static_assert(static_cast<int>(confocal::filters::HanningUnits::Physical) ==
+      vtkHanningLineFilter::PHYSICAL_UNITS &&
+    static_cast<int>(confocal::filters::HanningUnits::Voxel) == vtkHanningLineFilter::VOXEL_UNITS,
+  "Units");
+
 namespace
 {
 /// One thread's workspace, configured on first use.
@@ -180,9 +185,17 @@ int vtkHanningLineFilter::RequestData(
     }
   }
 
+  double inverse[3][3];
+  vtkMatrix3x3::Invert(&m[0][0], &inverse[0][0]);
+  const auto units = static_cast<confocal::filters::HanningUnits>(this->Units);
+  const confocal::filters::HanningMetric metric =
+    confocal::filters::HanningMetric::Make(units, m, inverse);
+  const double radius =
+    this->ActivityRadius * (units == confocal::filters::HanningUnits::Voxel ? 1.0 : unit);
+
   const int n = this->NeighbourhoodSize;
   std::vector<double> window(static_cast<std::size_t>((2 * n + 1) * (2 * n + 1) * (2 * n + 1)));
-  confocal::filters::HanningWindow(n, this->ActivityRadius * unit, p, m, window.data());
+  confocal::filters::HanningWindow(n, radius, metric, p, window.data());
   confocal::filters::HanningKernel kernel;
   kernel.Build(n, window.data());
 
@@ -245,13 +258,20 @@ int vtkHanningLineFilter::RequestData(
   return 1;
 }
 
+const char* vtkHanningLineFilter::GetUnitsAsString() const
+{
+  return this->Units == VOXEL_UNITS ? "Voxel" : "Physical";
+}
+
 void vtkHanningLineFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Direction: (" << this->Direction[0] << ", " << this->Direction[1] << ", "
      << this->Direction[2] << ")\n";
   os << indent << "NeighbourhoodSize: " << this->NeighbourhoodSize << "\n";
-  os << indent << "ActivityRadius: " << this->ActivityRadius << " voxels\n";
+  os << indent << "ActivityRadius: " << this->ActivityRadius
+     << (this->Units == VOXEL_UNITS ? " voxels\n" : " units of the smallest spacing\n");
+  os << indent << "Units: " << this->GetUnitsAsString() << "\n";
   os << indent << "ValueRange: " << this->ValueRange[0] << ", " << this->ValueRange[1]
      << (this->ValueRange[1] > this->ValueRange[0] ? "\n" : " (input units)\n");
 }

@@ -14,8 +14,11 @@
  * Units and conventions:
  * - Direction is in world (physical) coordinates, any non-zero length. Default (0, 0, 1), the
  *   microscope's optical axis.
- * - ActivityRadius is in voxels, i.e. in units of the smallest spacing; distances are physical,
- *   so with anisotropic spacing (z 5 times x) a neighbour one slice away is 5 units away.
+ * - Units (the distances of eq. 14): PHYSICAL_UNITS (the default) measures world distances and
+ *   ActivityRadius in units of the smallest spacing, so with anisotropic spacing (z 5 times x)
+ *   a neighbour one slice away is 5 units away; VOXEL_UNITS measures distances between voxel
+ *   indices (eq. 14 applied to the indices, the line's direction mapped to index space) and
+ *   ActivityRadius in voxels along every axis: a neighbour one slice away is 1 away.
  * - Border: neighbours outside the volume are left out and the weights renormalised. With
  *   ActivityRadius 0 every weight vanishes and the output is the input (converted).
  * - Values: with an empty ValueRange (the default) the output is in the input's units (NaN read
@@ -42,6 +45,12 @@
 class CONFOCALDVRFILTERS_EXPORT vtkHanningLineFilter : public vtkImageAlgorithm
 {
 public:
+  enum UnitsTypes
+  {
+    PHYSICAL_UNITS = 0,
+    VOXEL_UNITS = 1
+  };
+
   static vtkHanningLineFilter* New();
   vtkTypeMacro(vtkHanningLineFilter, vtkImageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
@@ -61,9 +70,22 @@ public:
   ///@}
 
   ///@{
-  /// r_max of eq. 15 in voxels (units of the smallest spacing), >= 0. Default 3 (the paper's).
+  /// r_max of eq. 15, >= 0: in units of the smallest spacing (PHYSICAL_UNITS) or in voxels
+  /// (VOXEL_UNITS). Default 3 (the paper's).
   vtkSetClampMacro(ActivityRadius, double, 0.0, 1e6);
   vtkGetMacro(ActivityRadius, double);
+  ///@}
+
+  ///@{
+  /// The units of eq. 14's distances and of ActivityRadius: PHYSICAL_UNITS (world distances,
+  /// the default) or VOXEL_UNITS (distances between voxel indices), as
+  /// vtkConfocalRayCastFilter's FilterUnits.
+  vtkSetClampMacro(Units, int, PHYSICAL_UNITS, VOXEL_UNITS);
+  vtkGetMacro(Units, int);
+  void SetUnitsToPhysical() { this->SetUnits(PHYSICAL_UNITS); }
+  void SetUnitsToVoxel() { this->SetUnits(VOXEL_UNITS); }
+  /// "Physical" or "Voxel".
+  const char* GetUnitsAsString() const;
   ///@}
 
   ///@{
@@ -84,6 +106,7 @@ protected:
   double Direction[3] = { 0.0, 0.0, 1.0 };
   int NeighbourhoodSize = 3;
   double ActivityRadius = 3.0;
+  int Units = PHYSICAL_UNITS;
   double ValueRange[2] = { 0.0, 0.0 };
 
 private:

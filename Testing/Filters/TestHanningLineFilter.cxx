@@ -298,7 +298,8 @@ TEST(HanningKernel, DirectionErrorBoundHolds)
 
 // Every voxel of small volumes (so every border case) against the brute force: raw and
 // normalised values, anisotropic spacing, a rotated direction matrix, separable and oblique
-// directions, n = 1, 2, 3, two channels.
+// directions, n = 1, 2, 3, two channels, both units. Voxel units: the brute force measures
+// distances between indices (M = identity) from the line of direction M_world^-1 p.
 TEST(HanningLineFilter, EveryVoxelMatchesBruteForce)
 {
   std::mt19937 random(11);
@@ -315,58 +316,120 @@ TEST(HanningLineFilter, EveryVoxelMatchesBruteForce)
   const double directions[4][3] = { { 0, 0, 1 }, { 0.3, -0.2, 1.0 }, { 1.0, 1.0, 0.2 },
     { -1, 0, 0 } };
   int count = 0;
-  for (const double* rotation : { static_cast<const double*>(nullptr), Rotation })
+  for (const int units :
+    { vtkHanningLineFilter::PHYSICAL_UNITS, vtkHanningLineFilter::VOXEL_UNITS })
   {
-    auto volume = MakeVolume<unsigned char>(dims, spacing, rotation, 2, f);
-    double m[3][3];
-    Matrix(spacing, rotation, m);
-    for (const auto& p : directions)
+    const bool voxel = units == vtkHanningLineFilter::VOXEL_UNITS;
+    for (const double* rotation : { static_cast<const double*>(nullptr), Rotation })
     {
-      for (int n = 1; n <= 3; ++n)
+      auto volume = MakeVolume<unsigned char>(dims, spacing, rotation, 2, f);
+      double m[3][3], inverse[3][3];
+      Matrix(spacing, rotation, m);
+      vtkMatrix3x3::Invert(&m[0][0], &inverse[0][0]);
+      for (const auto& world : directions)
       {
-        const bool normalise = (count++ % 2) == 1;
-        const double radius = 0.5 + 0.7 * n; // voxels
-        vtkNew<vtkHanningLineFilter> filter;
-        filter->SetDirection(p[0], p[1], p[2]);
-        filter->SetNeighbourhoodSize(n);
-        filter->SetActivityRadius(radius);
-        if (normalise)
+        // The line's direction in the space the distances are measured in.
+        double p[3];
+        for (int r = 0; r < 3; ++r)
         {
-          filter->SetValueRange(20.0, 220.0);
+          p[r] = voxel
+            ? inverse[r][0] * world[0] + inverse[r][1] * world[1] + inverse[r][2] * world[2]
+            : world[r];
         }
-        const std::vector<float> out = Output(filter, volume);
-        ASSERT_EQ(out.size(), voxels.size());
-        const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-        for (int c = 0; c < 2; ++c)
+        for (int n = 1; n <= 3; ++n)
         {
-          BruteForce brute{ { dims[0], dims[1], dims[2] }, {},
-            { p[0] / length, p[1] / length, p[2] / length }, radius * 0.5, n,
-            [&, c](int i, int j, int k)
-            {
-              const double raw = f(i, j, k, c);
-              return normalise ? std::min(std::max((raw - 20.0) / 200.0, 0.0), 1.0) : raw;
-            } };
-          std::copy(&m[0][0], &m[0][0] + 9, &brute.M[0][0]);
-          double worst = 0.0;
-          for (int k = 0; k < dims[2]; ++k)
+          const bool normalise = (count++ % 2) == 1;
+          const double radius = 0.5 + 0.7 * n; // voxels (or units of the smallest spacing)
+          vtkNew<vtkHanningLineFilter> filter;
+          filter->SetDirection(world[0], world[1], world[2]);
+          filter->SetNeighbourhoodSize(n);
+          filter->SetActivityRadius(radius);
+          filter->SetUnits(units);
+          if (normalise)
           {
-            for (int j = 0; j < dims[1]; ++j)
-            {
-              for (int i = 0; i < dims[0]; ++i)
+            filter->SetValueRange(20.0, 220.0);
+          }
+          const std::vector<float> out = Output(filter, volume);
+          ASSERT_EQ(out.size(), voxels.size());
+          const double length = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+          for (int c = 0; c < 2; ++c)
+          {
+            BruteForce brute{ { dims[0], dims[1], dims[2] }, {},
+              { p[0] / length, p[1] / length, p[2] / length }, voxel ? radius : radius * 0.5, n,
+              [&, c](int i, int j, int k)
               {
-                const double expected = brute.Value(i, j, k);
-                const double got =
-                  out[static_cast<std::size_t>(((k * dims[1] + j) * dims[0] + i) * 2 + c)];
-                worst = std::max(worst, std::abs(got - expected) / (normalise ? 1.0 : 255.0));
+                const double raw = f(i, j, k, c);
+                return normalise ? std::min(std::max((raw - 20.0) / 200.0, 0.0), 1.0) : raw;
+              } };
+            for (int r = 0; r < 3; ++r)
+            {
+              for (int q = 0; q < 3; ++q)
+              {
+                brute.M[r][q] = voxel ? (r == q ? 1.0 : 0.0) : m[r][q];
               }
             }
+            double worst = 0.0;
+            for (int k = 0; k < dims[2]; ++k)
+            {
+              for (int j = 0; j < dims[1]; ++j)
+              {
+                for (int i = 0; i < dims[0]; ++i)
+                {
+                  const double expected = brute.Value(i, j, k);
+                  const double got =
+                    out[static_cast<std::size_t>(((k * dims[1] + j) * dims[0] + i) * 2 + c)];
+                  worst = std::max(worst, std::abs(got - expected) / (normalise ? 1.0 : 255.0));
+                }
+              }
+            }
+            EXPECT_LT(worst, 2e-6)
+              << "units " << units << " n " << n << " direction " << world[0] << " " << world[1]
+              << " " << world[2] << " normalised " << normalise;
           }
-          EXPECT_LT(worst, 2e-6) << "n " << n << " direction " << p[0] << " " << p[1] << " " << p[2]
-                                 << " normalised " << normalise;
         }
       }
     }
   }
+}
+
+// The two units differ on an anisotropic stack and agree on a cubic one (spacing 1): a neighbour
+// one slice away along x is 1 voxel but 3 units of the smallest spacing away.
+TEST(HanningLineFilter, UnitsDifferOnlyForAnisotropicVoxels)
+{
+  const int dims[3] = { 9, 9, 9 };
+  auto impulse = [](int i, int j, int k, int) { return i == 4 && j == 4 && k == 4 ? 255 : 0; };
+  const double cubic[3] = { 1.0, 1.0, 1.0 }, slabs[3] = { 1.0, 1.0, 3.0 };
+  std::vector<float> out[2][2];
+  for (int s = 0; s < 2; ++s)
+  {
+    auto volume = MakeVolume<unsigned char>(dims, s ? slabs : cubic, nullptr, 1, impulse);
+    for (const int units : { 0, 1 })
+    {
+      vtkNew<vtkHanningLineFilter> filter;
+      filter->SetDirection(1.0, 0.0, 0.0);
+      filter->SetNeighbourhoodSize(2);
+      filter->SetActivityRadius(2.0);
+      filter->SetUnits(units);
+      out[s][units] = Output(filter, volume);
+    }
+  }
+  EXPECT_EQ(out[0][0], out[0][1]);
+  EXPECT_NE(out[1][0], out[1][1]);
+  // The line along x through the voxel one slice above the impulse: physical, 3 units away
+  // (outside r = 2: weight 0); voxel, 1 away (weight 1/2).
+  const auto at = [&](int i, int j, int k)
+  { return static_cast<std::size_t>((k * 9 + j) * 9 + i); };
+  EXPECT_EQ(out[1][0][at(4, 4, 5)], 0.0f);
+  EXPECT_GT(out[1][1][at(4, 4, 5)], 0.0f);
+  vtkNew<vtkHanningLineFilter> filter;
+  EXPECT_EQ(filter->GetUnits(), vtkHanningLineFilter::PHYSICAL_UNITS);
+  filter->SetUnitsToVoxel();
+  EXPECT_STREQ(filter->GetUnitsAsString(), "Voxel");
+  filter->SetUnits(7);
+  EXPECT_EQ(filter->GetUnits(), vtkHanningLineFilter::VOXEL_UNITS);
+  std::ostringstream os;
+  filter->Print(os);
+  EXPECT_NE(os.str().find("Units: Voxel"), std::string::npos);
 }
 
 TEST(HanningLineFilter, ConstantVolumeStaysConstant)
