@@ -62,7 +62,9 @@ namespace confocal::rendering
 struct FilterDirections
 {
   int N = 0;
-  double Radius = 0.0; ///< r_max, world units
+  double Radius = 0.0; ///< r_max, in the units of Metric
+  filters::HanningUnits Units = filters::HanningUnits::Physical;
+  filters::HanningMetric Metric; ///< of Units for the volume's geometry
   bool Parallel = true;
   Vec3 Direction;         ///< parallel: the view direction (unit, world)
   Vec3 Eye;               ///< central: the eye
@@ -91,8 +93,10 @@ struct FilteredBrickWorkspace
   filters::HanningKernel Kernel;
   float Sums[filters::HanningBrickVoxels];
   float Scratch[filters::HanningBrickVoxels];
-  double ErrorBound = 0.0;       ///< the largest bound of the kernels this thread built
-  int Group[4] = { 0, 0, 0, 0 }; ///< central projection: Kernel's group (size, first voxel)
+  double ErrorBound = 0.0; ///< the largest bound of the kernels this thread built
+  /// Central projection: Kernel's group of bricks (its size in bricks per axis, its first voxel;
+  /// a size 0 when the kernel is a sub-brick's).
+  int Group[6] = { 0, 0, 0, 0, 0, 0 };
 };
 
 class FilteredVolume
@@ -132,13 +136,19 @@ public:
       this->Lock[b].store(0, std::memory_order_relaxed);
     }
     this->ErrorBound = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const Vec3 column(
+        geometry.IndexToWorld[0][a], geometry.IndexToWorld[1][a], geometry.IndexToWorld[2][a]);
+      this->AxisLength[a] = Norm(column);
+    }
     this->Shared = filters::HanningKernel();
     if (directions.Parallel)
     {
       const int n = directions.N, side = 2 * n + 1;
       std::vector<double> window(static_cast<std::size_t>(side * side * side));
       filters::HanningWindow(
-        n, directions.Radius, directions.Direction.V, geometry.IndexToWorld, window.data());
+        n, directions.Radius, directions.Metric, directions.Direction.V, window.data());
       this->Shared.Build(n, window.data());
     }
   }
@@ -180,6 +190,18 @@ public:
     this->Ensure(block, ValuesReady, view, workspace);
     const float* brick = this->Values[static_cast<std::size_t>(block)].get();
     return brick ? brick + Local(i, j, k) * this->Stored : nullptr;
+  }
+  /// The stored channels of the brick of block `block` (voxel Local(i, j, k) at Local * stored
+  /// channels), computing it on first use; null when the brick is evaluated exactly.
+  template <typename T>
+  const float* Brick(int block, const VolumeView<T>& view, FilteredBrickWorkspace& workspace)
+  {
+    this->Ensure(block, ValuesReady, view, workspace);
+    return this->Values[static_cast<std::size_t>(block)].get();
+  }
+  int BlockOfBrick(int bi, int bj, int bk) const
+  {
+    return bi + this->Layout.Dims[0] * (bj + this->Layout.Dims[1] * bk);
   }
   /// The filtered eq. 13 gradient component `axis` of voxel (i, j, k) in the axis' shell,
   /// computed on first use; null when the brick is evaluated exactly.
@@ -317,8 +339,8 @@ private:
     // sub-bricks with their own, or the exact path.
     const filters::HanningKernel* whole =
       this->Directions.Parallel ? &this->Shared : this->GroupKernel(bc, ws);
-    const int level = whole ? filters::HanningBrick : this->Level(origin, extent);
-    if (level == 0)
+    int boxes[3] = { filters::HanningBrick, filters::HanningBrick, filters::HanningBrick };
+    if (!whole && !this->SubBrickSize(origin, extent, boxes))
     {
       return ExactBrick;
     }
@@ -341,15 +363,15 @@ private:
       source.Dims[a] = view.Dims[a];
       source.Inc[a] = view.Inc[a];
     }
-    for (int sz = 0; sz < extent[2]; sz += level)
+    for (int sz = 0; sz < extent[2]; sz += boxes[2])
     {
-      for (int sy = 0; sy < extent[1]; sy += level)
+      for (int sy = 0; sy < extent[1]; sy += boxes[1])
       {
-        for (int sx = 0; sx < extent[0]; sx += level)
+        for (int sx = 0; sx < extent[0]; sx += boxes[0])
         {
           const int b0[3] = { sx, sy, sz };
-          const int b1[3] = { std::min(sx + level, extent[0]), std::min(sy + level, extent[1]),
-            std::min(sz + level, extent[2]) };
+          const int b1[3] = { std::min(sx + boxes[0], extent[0]),
+            std::min(sy + boxes[1], extent[1]), std::min(sz + boxes[2], extent[2]) };
           const filters::HanningKernel& kernel =
             whole ? *whole : this->SubBrickKernel(origin, b0, b1, ws);
           this->ComputeBox(source, view, kernel, origin, b0, b1, values, shellAxes, block, ws);
@@ -429,36 +451,63 @@ private:
   }
 
   /**
-   * Central projection: the kernel of the largest group of 8^3, 4^3, 2^3 bricks or of the brick
-   * alone, aligned on multiples of its size, within the tolerance of every ray through it (the
-   * direction from the eye to the group's centre); null when even the brick is too close to the
+   * Box sizes for central projection. A box passes when every ray through it is within the
+   * tolerance of the direction from the eye to its centre. Sizes are halved one axis at a time,
+   * the axis along which the box is longest in the world first (ties: the lowest axis), so that
+   * the slabs of an anisotropic stack are cut across their long axis before their short ones:
+   * NextSize halves size[a] (down to `smallest`) for the longest such axis; false when none can
+   * be halved.
+   */
+  bool NextSize(int size[3], int smallest) const
+  {
+    int axis = -1;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (size[a] > smallest &&
+        (axis < 0 || size[a] * this->AxisLength[a] > size[axis] * this->AxisLength[axis]))
+      {
+        axis = a;
+      }
+    }
+    if (axis < 0)
+    {
+      return false;
+    }
+    size[axis] /= 2;
+    return true;
+  }
+
+  /**
+   * Central projection: the kernel of the largest group of bricks aligned on multiples of its
+   * size (8 bricks per axis, halved as NextSize does down to the brick alone) that passes, the
+   * direction from the eye to the group's centre; null when even the brick is too close to the
    * eye. The thread keeps the last group's kernel: neighbouring bricks share it.
    */
   const filters::HanningKernel* GroupKernel(const int brick[3], FilteredBrickWorkspace& ws) const
   {
-    for (int g = filters::HanningBrick; g >= 1; g /= 2)
+    int g[3] = { filters::HanningBrick, filters::HanningBrick, filters::HanningBrick };
+    do
     {
       int first[3], extent[3];
       for (int a = 0; a < 3; ++a)
       {
-        first[a] = brick[a] / g * g * filters::HanningBrick;
-        extent[a] = std::min(g * filters::HanningBrick, this->Geometry.Dims[a] - first[a]);
+        first[a] = brick[a] / g[a] * g[a] * filters::HanningBrick;
+        extent[a] = std::min(g[a] * filters::HanningBrick, this->Geometry.Dims[a] - first[a]);
       }
       const int zero[3] = { 0, 0, 0 };
       Vec3 centre;
       double angle;
-      if (!this->SubBrickAngle(first, zero, extent, centre, angle))
+      if (this->SubBrickAngle(first, zero, extent, centre, angle))
       {
-        continue;
+        const int key[6] = { g[0], g[1], g[2], first[0], first[1], first[2] };
+        if (!std::equal(key, key + 6, ws.Group))
+        {
+          this->BuildKernel(centre, angle, ws);
+          std::copy(key, key + 6, ws.Group);
+        }
+        return &ws.Kernel;
       }
-      const int key[4] = { g, first[0], first[1], first[2] };
-      if (!std::equal(key, key + 4, ws.Group))
-      {
-        this->BuildKernel(centre, angle, ws);
-        std::copy(key, key + 4, ws.Group);
-      }
-      return &ws.Kernel;
-    }
+    } while (this->NextSize(g, 1));
     return nullptr;
   }
 
@@ -468,29 +517,28 @@ private:
     const Vec3 u = Normalized(centre - this->Directions.Eye);
     const int n = this->Directions.N, side = 2 * n + 1;
     ws.Window.resize(static_cast<std::size_t>(side * side * side));
-    filters::HanningWindow(
-      n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, ws.Window.data());
+    const double bound = filters::HanningWindowAndBound(
+      n, this->Directions.Radius, this->Directions.Metric, u.V, angle, ws.Window.data());
     ws.Kernel.Build(n, ws.Window.data());
-    ws.ErrorBound = std::max(ws.ErrorBound,
-      filters::HanningDirectionErrorBound(
-        n, this->Directions.Radius, u.V, this->Geometry.IndexToWorld, angle));
+    ws.ErrorBound = std::max(ws.ErrorBound, bound);
   }
 
-  /// Central projection: the sub-brick size (8, 4 or 2) of the brick, 0 if it must be exact.
-  int Level(const int origin[3], const int extent[3]) const
+  /// Central projection: the sub-brick sizes (voxels per axis, 8 to 2, halved as NextSize does)
+  /// for which every sub-brick of the brick passes; false if even 2^3 fails (the brick is exact).
+  bool SubBrickSize(const int origin[3], const int extent[3], int size[3]) const
   {
-    for (int level = filters::HanningBrick; level >= 2; level /= 2)
+    do
     {
       bool ok = true;
-      for (int sz = 0; sz < extent[2] && ok; sz += level)
+      for (int sz = 0; sz < extent[2] && ok; sz += size[2])
       {
-        for (int sy = 0; sy < extent[1] && ok; sy += level)
+        for (int sy = 0; sy < extent[1] && ok; sy += size[1])
         {
-          for (int sx = 0; sx < extent[0] && ok; sx += level)
+          for (int sx = 0; sx < extent[0] && ok; sx += size[0])
           {
             const int b0[3] = { sx, sy, sz };
-            const int b1[3] = { std::min(sx + level, extent[0]), std::min(sy + level, extent[1]),
-              std::min(sz + level, extent[2]) };
+            const int b1[3] = { std::min(sx + size[0], extent[0]),
+              std::min(sy + size[1], extent[1]), std::min(sz + size[2], extent[2]) };
             Vec3 centre;
             double angle;
             ok = this->SubBrickAngle(origin, b0, b1, centre, angle);
@@ -499,10 +547,10 @@ private:
       }
       if (ok)
       {
-        return level;
+        return true;
       }
-    }
-    return 0;
+    } while (this->NextSize(size, 2));
+    return false;
   }
 
   const filters::HanningKernel& SubBrickKernel(
@@ -581,6 +629,7 @@ private:
   bool AllStored = true;
   int Slot[MaxChannels] = {};
   filters::HanningKernel Shared;
+  double AxisLength[3] = { 1.0, 1.0, 1.0 }; ///< the world length of a voxel step along each axis
   std::vector<std::unique_ptr<float[]>> Values;       ///< per block; written under its lock
   std::vector<std::unique_ptr<float[]>> Shells[3];    ///< per axis and block
   std::unique_ptr<std::atomic<std::uint8_t>[]> State; ///< ValuesReady | ShellReady << a | Exact

@@ -6,15 +6,15 @@
  *
  * The neighbourhood of a voxel sample P (Bresenham, exact walk) is the (2n+1)^3 voxels around
  * P; each neighbour V is weighted by the Hanning window of its distance from the line through P
- * parallel to the ray (eq. 14-15, world units, the ray's own direction, so it changes from ray to
- * ray in central projection); the sample's value is the weighted mean of the neighbours'
- * normalised values and its gradient the weighted mean of their eq. 13 gradients (eq. 16). The
- * neighbourhood is clipped at the volume's faces (neighbours outside are left out, the weights
- * renormalised). A trilinear sample blends the eight filtered corner values (and corner
- * gradients) of its cell with the weights of confocal::rendering::TrilinearValues
- * (TrilinearGradient): the filter commutes with the interpolation, which is what lets the fast path
- * pre-filter the volume and interpolate it. A zero weight sum (r = 0) gives the unfiltered sample.
- * VTK-free.
+ * parallel to the ray (eq. 14-15, physical or voxel units: filters::HanningMetric; the ray's own
+ * direction, so it changes from ray to ray in central projection); the sample's value is the
+ * weighted mean of the neighbours' normalised values and its gradient the weighted mean of their
+ * eq. 13 gradients (eq. 16). The neighbourhood is clipped at the volume's faces (neighbours outside
+ * are left out, the weights renormalised). A trilinear sample blends the eight filtered corner
+ * values (and corner gradients) of its cell with the weights of
+ * confocal::rendering::TrilinearValues (TrilinearGradient): the filter commutes with the
+ * interpolation, which is what lets the fast path pre-filter the volume and interpolate it. A zero
+ * weight sum (r = 0) gives the unfiltered sample. VTK-free.
  */
 #ifndef confocalHanningSampler_h
 #define confocalHanningSampler_h
@@ -25,6 +25,7 @@
 #include "confocalVolumeSampler.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <vector>
 
 namespace confocal::rendering
@@ -34,8 +35,11 @@ namespace confocal::rendering
 struct HanningContext
 {
   int N = 0;
-  double Radius = 0.0; ///< r_max, world units
-  double IndexToWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  double Radius = 0.0;           ///< r_max, in the units of Metric
+  filters::HanningMetric Metric; ///< where eq. 14 measures distances (physical or voxel units)
+  /// Voxel samples read the filtered field at the ray's point along these axes (bit per axis;
+  /// RayPoints), not at the voxel's centre. 0: at the centre.
+  unsigned Axes = 0;
   /// Parallel projection: the window of the view direction, shared by every ray (else null).
   const double* SharedWindow = nullptr;
   /// The fast path's pre-filtered volume (null for the exact path), its bricks computed as the
@@ -51,7 +55,7 @@ struct HanningContext
     }
     const int side = 2 * this->N + 1;
     scratch.resize(static_cast<std::size_t>(side * side * side));
-    filters::HanningWindow(this->N, this->Radius, direction.V, this->IndexToWorld, scratch.data());
+    filters::HanningWindow(this->N, this->Radius, this->Metric, direction.V, scratch.data());
     return scratch.data();
   }
 };
@@ -146,6 +150,86 @@ Vec3 HanningVoxelGradient(const VolumeView<T>& view, int n, const double* w, con
   return sum * (1.0 / weights);
 }
 
+/**
+ * Where a voxel sample reads the filtered field when the filter interpolates
+ * (HanningSettings::Interpolate): at the point of the ray nearest to the centre of the visited
+ * voxel P (index space), along the interpolated axes (HanningContext::Axes: those coarser than
+ * the finest, the slices of a confocal stack); along the others at P. The result is the cell
+ * of a trilinear sample, degenerate (I1 = I0, W = 0) along the axes not interpolated. Some point
+ * of the ray lies in P, so the nearest one is within half a voxel diagonal of P's centre: the
+ * cell's corners are P and its neighbours, within one voxel diagonal of the ray.
+ */
+class RayPoints
+{
+public:
+  /// The ray of world origin o and direction d in the volume of `geometry`.
+  RayPoints(const VolumeGeometry& geometry, const Vec3& o, const Vec3& d, unsigned axes)
+    : Dims(geometry.Dims)
+    , Axes(axes)
+    , Origin(geometry.PointToIndex(o))
+    , Direction(geometry.VectorToIndex(d))
+  {
+    const double d2 = Dot(this->Direction, this->Direction);
+    this->InverseSquare = d2 > 0.0 ? 1.0 / d2 : 0.0;
+  }
+  TrilinearCell Cell(const int P[3]) const
+  {
+    const Vec3 offset = Vec3(P[0], P[1], P[2]) - this->Origin;
+    const double t = Dot(offset, this->Direction) * this->InverseSquare;
+    TrilinearCell cell;
+    for (int a = 0; a < 3; ++a)
+    {
+      if (this->Axes >> a & 1u)
+      {
+        const double x = std::min(std::max(this->Origin[a] + t * this->Direction[a], 0.0),
+          static_cast<double>(this->Dims[a] - 1));
+        cell.I0[a] = std::min(static_cast<int>(x), this->Dims[a] - 1);
+        cell.I1[a] = std::min(cell.I0[a] + 1, this->Dims[a] - 1);
+        cell.W[a] = static_cast<float>(x - cell.I0[a]);
+      }
+      else
+      {
+        cell.I0[a] = cell.I1[a] = P[a];
+        cell.W[a] = 0.0f;
+      }
+    }
+    return cell;
+  }
+  /// The one interpolated axis, or -1 when there are none or several.
+  int SingleAxis() const
+  {
+    return this->Axes == 1u ? 0 : this->Axes == 2u ? 1 : this->Axes == 4u ? 2 : -1;
+  }
+
+private:
+  const int* Dims;
+  unsigned Axes;
+  Vec3 Origin, Direction; ///< index space
+  double InverseSquare = 0.0;
+};
+
+/// The axes along which voxel samples interpolate: those whose voxel step is longer (world) than
+/// the shortest one's (none for an isotropic volume).
+inline unsigned CoarseAxes(const VolumeGeometry& geometry)
+{
+  double length[3], shortest = HUGE_VAL;
+  for (int a = 0; a < 3; ++a)
+  {
+    length[a] = Norm(
+      Vec3(geometry.IndexToWorld[0][a], geometry.IndexToWorld[1][a], geometry.IndexToWorld[2][a]));
+    shortest = std::min(shortest, length[a]);
+  }
+  unsigned axes = 0;
+  for (int a = 0; a < 3; ++a)
+  {
+    if (length[a] > shortest * (1.0 + 1e-9) && geometry.Dims[a] > 1)
+    {
+      axes |= 1u << a;
+    }
+  }
+  return axes;
+}
+
 /// Trilinear blend of eight corner values v[x + 2 y + 4 z] in the order of TrilinearValues.
 inline float TrilinearBlend(const float v[8], const float w[3])
 {
@@ -215,6 +299,52 @@ Vec3 HanningTrilinearGradient(
   return g;
 }
 
+/// The corner of a cell along its one interpolated axis a: I0, or I0 with I1[a].
+inline void AxisCorner(const TrilinearCell& cell, int a, int high, int ijk[3])
+{
+  ijk[0] = cell.I0[0];
+  ijk[1] = cell.I0[1];
+  ijk[2] = cell.I0[2];
+  ijk[a] = high ? cell.I1[a] : cell.I0[a];
+}
+
+/// The exact path at a cell interpolated along one axis a only (the others degenerate): the
+/// blend of its two filtered corners, the same arithmetic (and bits) as HanningTrilinearValues.
+template <typename T>
+void HanningAxisValues(const VolumeView<T>& view, int n, const double* w, const TrilinearCell& cell,
+  int a, float* values)
+{
+  float v0[MaxChannels], v1[MaxChannels];
+  int ijk[3];
+  AxisCorner(cell, a, 0, ijk);
+  HanningVoxelValues(view, n, w, ijk, v0);
+  AxisCorner(cell, a, 1, ijk);
+  HanningVoxelValues(view, n, w, ijk, v1);
+  for (int c = 0; c < view.Channels; ++c)
+  {
+    values[c] = UnitClamp(v0[c] + cell.W[a] * (v1[c] - v0[c]));
+  }
+}
+
+/// The gradient at such a cell, as HanningTrilinearGradient.
+template <typename T>
+Vec3 HanningAxisGradient(
+  const VolumeView<T>& view, int n, const double* w, const TrilinearCell& cell, int a, int c)
+{
+  Vec3 g;
+  for (int high = 0; high < 2; ++high)
+  {
+    const float weight = CornerWeight(cell, high << a);
+    if (weight != 0.0f)
+    {
+      int ijk[3];
+      AxisCorner(cell, a, high, ijk);
+      g += static_cast<double>(weight) * HanningVoxelGradient(view, n, w, ijk, c);
+    }
+  }
+  return g;
+}
+
 /**
  * The fast path's reads of the pre-filtered volume, whose bricks are computed on first use
  * (with the thread's workspace). Bricks evaluated exactly (central projection next to the eye)
@@ -235,6 +365,10 @@ public:
     , Scratch(scratch)
     , Workspace(workspace)
   {
+    const std::ptrdiff_t stored = this->Store.GetStoredChannels();
+    this->Stride[0] = stored;
+    this->Stride[1] = stored * filters::HanningBrick;
+    this->Stride[2] = stored * filters::HanningBrick * filters::HanningBrick;
   }
 
   /// All channels of voxel P.
@@ -331,6 +465,141 @@ public:
   /// All channels at a trilinear sample.
   void TrilinearValues(const TrilinearCell& cell, float* values)
   {
+    if (this->Store.AreAllChannelsStored() && this->LoadCell(cell))
+    {
+      for (int c = 0; c < this->View.Channels; ++c)
+      {
+        const float* const* q = this->Corner;
+        const float v[8] = { q[0][c], q[1][c], q[2][c], q[3][c], q[4][c], q[5][c], q[6][c],
+          q[7][c] };
+        values[c] = UnitClamp(TrilinearBlend(v, cell.W));
+      }
+      return;
+    }
+    this->SlowTrilinearValues(cell, values);
+  }
+
+  /// All channels at a cell interpolated along axis a only: the blend of its two corners, the
+  /// same arithmetic as TrilinearValues.
+  void AxisValues(const TrilinearCell& cell, int a, float* values)
+  {
+    int ijk[3];
+    AxisCorner(cell, a, 0, ijk);
+    const float* t0 = this->Store.Tuple(ijk[0], ijk[1], ijk[2], this->View, *this->Workspace);
+    AxisCorner(cell, a, 1, ijk);
+    const float* t1 = t0 && (cell.I0[a] & 7) < 7 && cell.I1[a] == cell.I0[a] + 1
+      ? t0 + this->Stride[a]
+      : this->Store.Tuple(ijk[0], ijk[1], ijk[2], this->View, *this->Workspace);
+    if (!t0 || !t1)
+    {
+      this->SlowTrilinearValues(cell, values);
+      return;
+    }
+    float raw[MaxChannels];
+    if (!this->Store.AreAllChannelsStored())
+    {
+      confocal::rendering::TrilinearValues(this->View, cell, raw);
+    }
+    const float w = cell.W[a];
+    for (int c = 0; c < this->View.Channels; ++c)
+    {
+      const int slot = this->Store.GetSlot(c);
+      values[c] = slot < 0 ? raw[c] : UnitClamp(t0[slot] + w * (t1[slot] - t0[slot]));
+    }
+  }
+
+  /// The gradient at such a cell: the blend of its two corners' Gradient().
+  Vec3 AxisGradient(const TrilinearCell& cell, int a, int c)
+  {
+    if (this->Store.GetSlot(c) < 0)
+    {
+      return confocal::rendering::TrilinearGradient(this->View, cell, c);
+    }
+    Vec3 g;
+    for (int high = 0; high < 2; ++high)
+    {
+      const float weight = CornerWeight(cell, high << a);
+      if (weight != 0.0f)
+      {
+        int ijk[3];
+        AxisCorner(cell, a, high, ijk);
+        g += static_cast<double>(weight) * this->Gradient(ijk, c);
+      }
+    }
+    return g;
+  }
+
+  /// The gradient at a trilinear sample: the blend of the corners' gradients. Call after
+  /// TrilinearValues() for the same cell.
+  Vec3 TrilinearGradient(const TrilinearCell& cell, int c)
+  {
+    const int slot = this->Store.GetSlot(c);
+    if (slot < 0)
+    {
+      return confocal::rendering::TrilinearGradient(this->View, cell, c);
+    }
+    if (!this->SameCell(cell) && !this->LoadCell(cell))
+    {
+      return this->SlowTrilinearGradient(cell, c);
+    }
+    // Every corner's a-component is the central difference of F (Gradient()), unless the cell
+    // touches an a-shell: then the slow path reads the stored components.
+    bool axes[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      axes[a] = this->View.Dims[a] >= 2;
+      if (axes[a] && (this->Store.InShell(a, cell.I0[a]) || this->Store.InShell(a, cell.I1[a])))
+      {
+        return this->SlowTrilinearGradient(cell, c);
+      }
+    }
+    Vec3 g;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const float weight = CornerWeight(cell, corner);
+      if (weight == 0.0f)
+      {
+        continue;
+      }
+      int ijk[3];
+      CellCorner(cell, corner, ijk);
+      Vec3 gc;
+      for (int a = 0; a < 3; ++a)
+      {
+        if (!axes[a])
+        {
+          continue;
+        }
+        // The neighbours along a: the cell's other corner when it is one, else a read.
+        const int bit = 1 << a;
+        const bool wide = cell.I1[a] == cell.I0[a] + 1;
+        int lo[3] = { ijk[0], ijk[1], ijk[2] }, hi[3] = { ijk[0], ijk[1], ijk[2] };
+        --lo[a];
+        ++hi[a];
+        // (neighbours in the corner's brick at an offset, as Gradient() reads them)
+        const float* at = this->Corner[corner];
+        const int local = ijk[a] & 7;
+        const float* high = wide && !(corner & bit) ? this->Corner[corner | bit]
+          : local < 7                               ? at + this->Stride[a]
+                                                    : this->Get(hi);
+        const float* low = wide && (corner & bit) ? this->Corner[corner & ~bit]
+          : local > 0                             ? at - this->Stride[a]
+                                                  : this->Get(lo);
+        if (!high || !low)
+        {
+          return this->SlowTrilinearGradient(cell, c);
+        }
+        gc[a] = static_cast<double>((high[slot] - low[slot]) * 0.5f);
+      }
+      g += static_cast<double>(weight) * gc;
+    }
+    return g;
+  }
+
+  /// TrilinearValues through Values() and Tuple() corner by corner (any stored channels, exact
+  /// bricks): the reference of the fast reads above, the same arithmetic.
+  void SlowTrilinearValues(const TrilinearCell& cell, float* values)
+  {
     float corners[8][MaxChannels];
     for (int corner = 0; corner < 8; ++corner)
     {
@@ -367,8 +636,8 @@ public:
     }
   }
 
-  /// The gradient at a trilinear sample: the blend of the corners' gradients.
-  Vec3 TrilinearGradient(const TrilinearCell& cell, int c)
+  /// TrilinearGradient through Gradient() corner by corner (shells, exact bricks).
+  Vec3 SlowTrilinearGradient(const TrilinearCell& cell, int c)
   {
     if (this->Store.GetSlot(c) < 0)
     {
@@ -390,6 +659,69 @@ public:
   }
 
 private:
+  /// Reads the stored channels of the cell's corners (Corner) through the at most 2 x 2 x 2
+  /// bricks that the cell and its neighbours along the axes span; false when one of the corners'
+  /// bricks is evaluated exactly.
+  bool LoadCell(const TrilinearCell& cell)
+  {
+    this->Loaded = false;
+    this->Fetched = 0;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->B0[a] = std::max(cell.I0[a] - 1, 0) >> 3;
+      this->I0[a] = cell.I0[a];
+      this->I1[a] = cell.I1[a];
+    }
+    this->Corner[0] = this->Get(cell.I0);
+    if (!this->Corner[0])
+    {
+      return false;
+    }
+    for (int corner = 1; corner < 8; ++corner)
+    {
+      int ijk[3];
+      CellCorner(cell, corner, ijk);
+      // In corner 0's brick: an offset from it; else through its own brick.
+      const float* q = this->Corner[0];
+      for (int a = 0; a < 3 && q; ++a)
+      {
+        if (ijk[a] != cell.I0[a])
+        {
+          q = (cell.I0[a] & 7) < 7 ? q + this->Stride[a] : nullptr;
+        }
+      }
+      this->Corner[corner] = q ? q : this->Get(ijk);
+      if (!this->Corner[corner])
+      {
+        return false;
+      }
+    }
+    this->Loaded = true;
+    return true;
+  }
+  bool SameCell(const TrilinearCell& cell) const
+  {
+    return this->Loaded && std::equal(cell.I0, cell.I0 + 3, this->I0) &&
+      std::equal(cell.I1, cell.I1 + 3, this->I1);
+  }
+  /// The stored channels of voxel ijk of the loaded cell's neighbourhood (null: exact brick).
+  const float* Get(const int ijk[3])
+  {
+    const int slot = ((ijk[0] >> 3) - this->B0[0]) | ((ijk[1] >> 3) - this->B0[1]) << 1 |
+      ((ijk[2] >> 3) - this->B0[2]) << 2;
+    if (!(this->Fetched >> slot & 1))
+    {
+      this->Bricks[slot] =
+        this->Store.Brick(this->Store.BlockOfBrick(ijk[0] >> 3, ijk[1] >> 3, ijk[2] >> 3),
+          this->View, *this->Workspace);
+      this->Fetched |= 1 << slot;
+    }
+    const float* brick = this->Bricks[slot];
+    return brick
+      ? brick + FilteredVolume::Local(ijk[0], ijk[1], ijk[2]) * this->Store.GetStoredChannels()
+      : nullptr;
+  }
+
   const double* Window()
   {
     if (!this->RayWindow)
@@ -406,6 +738,14 @@ private:
   std::vector<double>* Scratch;
   FilteredBrickWorkspace* Workspace;
   const double* RayWindow = nullptr;
+  // The loaded cell (LoadCell): its corners' tuples and the bricks around it.
+  bool Loaded = false;
+  int I0[3] = { 0, 0, 0 }, I1[3] = { 0, 0, 0 };
+  int B0[3] = { 0, 0, 0 };                ///< the first brick of the cell's neighbourhood
+  unsigned Fetched = 0;                   ///< bit per brick of Bricks looked up
+  std::ptrdiff_t Stride[3] = { 0, 0, 0 }; ///< the steps along the axes within a brick
+  const float* Bricks[8] = {};
+  const float* Corner[8] = {};
 };
 
 } // namespace confocal::rendering

@@ -10,6 +10,7 @@
 #ifndef confocalRenderSettings_h
 #define confocalRenderSettings_h
 
+#include "confocalHanningFilter.h"
 #include "confocalPhong.h"
 #include "confocalPseudocolor.h"
 #include "confocalTransferTable.h"
@@ -58,8 +59,13 @@ constexpr float NoDepth = -1.0f;
 struct HanningSettings
 {
   int N = 0;           ///< the neighbourhood is (2N + 1)^3 voxels
-  double Radius = 0.0; ///< r_max, world units
+  double Radius = 0.0; ///< r_max: world units (Physical) or voxels (Voxel)
   bool Fast = true;    ///< pre-filtered volume (FilteredVolume) instead of per-sample sums
+  /// The units of eq. 14's distances and of Radius (filters::HanningMetric).
+  filters::HanningUnits Units = filters::HanningUnits::Physical;
+  /// Voxel traversals (Bresenham, exact) read the filtered field by trilinear interpolation at
+  /// the ray's point nearest each visited voxel's centre instead of at the centre.
+  bool Interpolate = true;
 
   bool Active() const { return this->N > 0 && this->Radius > 0.0; }
   /// How far rounding can take a filtered sample (float sums of up to (2N + 1)^3 terms, a

@@ -118,7 +118,9 @@ private:
 /**
  * The exact path of the Hanning filter at voxel samples: eq. 14-16 summed over the (2n+1)^3
  * neighbours, with the window of the ray's direction (shared in parallel projection, built per
- * ray in central projection). The reference: clear rather than fast.
+ * ray in central projection). Along the axes HanningContext::Axes the filtered field is read at
+ * the ray's point (RayPoints): the blend of the cell's filtered corners (two for one axis). The
+ * reference: clear rather than fast.
  */
 template <typename T>
 class HanningExactVoxelEvaluator
@@ -127,24 +129,51 @@ public:
   using Sample = VoxelSample;
   HanningExactVoxelEvaluator(const VolumeView<T>& view, const RayContext& ray)
     : View(view)
+    , Points(*ray.Geometry, ray.Origin, ray.Direction, ray.Hanning->Axes)
+    , Axes(ray.Hanning->Axes)
+    , Axis(Points.SingleAxis())
     , N(ray.Hanning->N)
     , Window(ray.Hanning->Window(ray.Direction, *ray.Window))
   {
   }
   void Values(const VoxelSample& s, float* values)
   {
-    HanningVoxelValues(this->View, this->N, this->Window, s.Index, values);
+    if (!this->Axes)
+    {
+      HanningVoxelValues(this->View, this->N, this->Window, s.Index, values);
+      return;
+    }
+    this->Cell = this->Points.Cell(s.Index);
+    if (this->Axis >= 0)
+    {
+      HanningAxisValues(this->View, this->N, this->Window, this->Cell, this->Axis, values);
+      return;
+    }
+    HanningTrilinearValues(this->View, this->N, this->Window, this->Cell, values);
   }
+  /// Call after Values() for the same sample.
   Vec3 Gradient(const VoxelSample& s, int c) const
   {
-    return HanningVoxelGradient(this->View, this->N, this->Window, s.Index, c);
+    if (!this->Axes)
+    {
+      return HanningVoxelGradient(this->View, this->N, this->Window, s.Index, c);
+    }
+    if (this->Axis >= 0)
+    {
+      return HanningAxisGradient(this->View, this->N, this->Window, this->Cell, this->Axis, c);
+    }
+    return HanningTrilinearGradient(this->View, this->N, this->Window, this->Cell, c);
   }
   static Vec3 IndexPoint(const VoxelSample& s) { return Vec3(s.Index[0], s.Index[1], s.Index[2]); }
 
 private:
   const VolumeView<T>& View;
+  RayPoints Points;
+  unsigned Axes;
+  int Axis;
   int N;
   const double* Window;
+  TrilinearCell Cell;
 };
 
 /// The exact path at trilinear samples: the blend of the cell's eight filtered corners.
@@ -175,22 +204,56 @@ private:
   const double* Window;
 };
 
-/// The fast path at voxel samples: the pre-filtered volume (FilteredVolume).
+/// The fast path at voxel samples: the pre-filtered volume (FilteredVolume), read as the exact
+/// path reads the filtered field (at the voxel, or at the ray's point along HanningContext::Axes).
 template <typename T>
 class HanningFastVoxelEvaluator
 {
 public:
   using Sample = VoxelSample;
   HanningFastVoxelEvaluator(const VolumeView<T>& view, const RayContext& ray)
-    : Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Bricks)
+    : Points(*ray.Geometry, ray.Origin, ray.Direction, ray.Hanning->Axes)
+    , Axes(ray.Hanning->Axes)
+    , Axis(Points.SingleAxis())
+    , Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Bricks)
   {
   }
-  void Values(const VoxelSample& s, float* values) { this->Reader.Values(s.Index, values); }
-  Vec3 Gradient(const VoxelSample& s, int c) const { return this->Reader.Gradient(s.Index, c); }
+  void Values(const VoxelSample& s, float* values)
+  {
+    if (!this->Axes)
+    {
+      this->Reader.Values(s.Index, values);
+      return;
+    }
+    this->Cell = this->Points.Cell(s.Index);
+    if (this->Axis >= 0)
+    {
+      this->Reader.AxisValues(this->Cell, this->Axis, values);
+      return;
+    }
+    this->Reader.TrilinearValues(this->Cell, values);
+  }
+  /// Call after Values() for the same sample.
+  Vec3 Gradient(const VoxelSample& s, int c) const
+  {
+    if (!this->Axes)
+    {
+      return this->Reader.Gradient(s.Index, c);
+    }
+    if (this->Axis >= 0)
+    {
+      return this->Reader.AxisGradient(this->Cell, this->Axis, c);
+    }
+    return this->Reader.TrilinearGradient(this->Cell, c);
+  }
   static Vec3 IndexPoint(const VoxelSample& s) { return Vec3(s.Index[0], s.Index[1], s.Index[2]); }
 
 private:
+  RayPoints Points;
+  unsigned Axes;
+  int Axis;
   mutable FastHanningReader<T> Reader; // builds the ray's window on first need
+  TrilinearCell Cell;
 };
 
 /// The fast path at trilinear samples: trilinear interpolation of the pre-filtered volume.

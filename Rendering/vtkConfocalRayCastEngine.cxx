@@ -81,7 +81,7 @@ struct FilteredVolumeKey
     auto same = [](const confocal::Vec3& a, const confocal::Vec3& b) { return a == b; };
     const cr::FilterDirections &d = this->Directions, &e = o.Directions;
     bool equal = this->Voxels == o.Voxels && same(this->Geometry.Origin, o.Geometry.Origin) &&
-      d.N == e.N && d.Radius == e.Radius && d.Parallel == e.Parallel &&
+      d.N == e.N && d.Radius == e.Radius && d.Units == e.Units && d.Parallel == e.Parallel &&
       (d.Parallel ? same(d.Direction, e.Direction)
                   : same(d.Eye, e.Eye) && d.Tolerance == e.Tolerance && d.Reach == e.Reach);
     for (int a = 0; a < 3 && equal; ++a)
@@ -181,6 +181,9 @@ void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
   cr::FilterDirections& d = key.Directions;
   d.N = s.Hanning.N;
   d.Radius = s.Hanning.Radius;
+  d.Units = s.Hanning.Units;
+  d.Metric = confocal::filters::HanningMetric::Make(
+    d.Units, volume.Geometry.IndexToWorld, volume.Geometry.WorldToIndex);
   d.Parallel = camera.IsParallel();
   if (d.Parallel)
   {
@@ -250,9 +253,14 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
   }
   auto aborted = [&control] { return control.PollAbort && control.PollAbort(); };
 
-  // Empty-space skipping over the cached block grid (with an apron of n voxels for the filter).
+  // Empty-space skipping over the cached block grid (with an apron of n voxels for the filter,
+  // n + 1 when voxel samples interpolate: they read the filtered values of a cell around them).
   const cr::HanningSettings& hanning = settings.Hanning;
-  const int apron = hanning.Active() ? hanning.N : 0;
+  const unsigned interpolated =
+    hanning.Active() && hanning.Interpolate && settings.Traversal != cr::TraversalMethod::Trilinear
+    ? cr::CoarseAxes(volume.Geometry)
+    : 0u;
+  const int apron = !hanning.Active() ? 0 : interpolated ? hanning.N + 1 : hanning.N;
   cr::SkipGrid skip;
   if (settings.SkipEmptySpace)
   {
@@ -283,14 +291,15 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
   {
     context.N = hanning.N;
     context.Radius = hanning.Radius;
-    std::copy(&volume.Geometry.IndexToWorld[0][0], &volume.Geometry.IndexToWorld[0][0] + 9,
-      &context.IndexToWorld[0][0]);
+    context.Metric = confocal::filters::HanningMetric::Make(
+      hanning.Units, volume.Geometry.IndexToWorld, volume.Geometry.WorldToIndex);
+    context.Axes = interpolated;
     if (camera.IsParallel())
     {
       const int side = 2 * hanning.N + 1;
       window.resize(static_cast<std::size_t>(side * side * side));
-      confocal::filters::HanningWindow(hanning.N, hanning.Radius, camera.GetForward().V,
-        volume.Geometry.IndexToWorld, window.data());
+      confocal::filters::HanningWindow(
+        hanning.N, hanning.Radius, context.Metric, camera.GetForward().V, window.data());
       context.SharedWindow = window.data();
     }
     if (hanning.Fast)

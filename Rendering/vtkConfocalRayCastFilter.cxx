@@ -64,6 +64,11 @@ static_assert(
   static_cast<int>(cr::EmissionModel::Value) == vtkConfocalRayCastFilter::VALUE_EMISSION &&
     static_cast<int>(cr::EmissionModel::Unit) == vtkConfocalRayCastFilter::UNIT_EMISSION,
   "EmissionModels");
+static_assert(static_cast<int>(confocal::filters::HanningUnits::Physical) ==
+      vtkConfocalRayCastFilter::PHYSICAL_UNITS &&
+    static_cast<int>(confocal::filters::HanningUnits::Voxel) ==
+      vtkConfocalRayCastFilter::VOXEL_UNITS,
+  "FilterUnits");
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -285,6 +290,11 @@ const char* vtkConfocalRayCastFilter::GetFilterMethodAsString() const
   return this->FilterMethod == EXACT_FILTER ? "Exact" : "Fast";
 }
 
+const char* vtkConfocalRayCastFilter::GetFilterUnitsAsString() const
+{
+  return this->FilterUnits == VOXEL_UNITS ? "Voxel" : "Physical";
+}
+
 vtkIdType vtkConfocalRayCastFilter::GetFilteredVolumeBytes()
 {
   return static_cast<vtkIdType>(this->Internals->Engine.GetFilteredVolumeBytes());
@@ -471,7 +481,10 @@ cr::RenderSettings MakeSettings(vtkConfocalRayCastFilter* f,
   s.TerminationTolerance = f->GetTerminationTolerance();
   s.SkipEmptySpace = f->GetEmptySpaceSkipping() != 0;
   s.Hanning.N = f->GetNeighbourhoodSize();
-  s.Hanning.Radius = f->GetActivityRadius() * unit;
+  s.Hanning.Units = static_cast<confocal::filters::HanningUnits>(f->GetFilterUnits());
+  s.Hanning.Interpolate = f->GetFilterInterpolation() != 0;
+  s.Hanning.Radius = f->GetActivityRadius() *
+    (s.Hanning.Units == confocal::filters::HanningUnits::Voxel ? 1.0 : unit);
   s.Hanning.Fast = f->GetFilterMethod() == vtkConfocalRayCastFilter::FAST_FILTER &&
     !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
   s.Channels = volume.Channels;
@@ -790,7 +803,10 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "NeighbourhoodSize: " << this->NeighbourhoodSize
      << (this->NeighbourhoodSize > 0 ? "\n" : " (filter off)\n");
-  os << indent << "ActivityRadius: " << this->ActivityRadius << " voxels\n";
+  os << indent << "ActivityRadius: " << this->ActivityRadius
+     << (this->FilterUnits == VOXEL_UNITS ? " voxels\n" : " units of the smallest spacing\n");
+  os << indent << "FilterUnits: " << this->GetFilterUnitsAsString() << "\n";
+  os << indent << "FilterInterpolation: " << this->FilterInterpolation << "\n";
   os << indent << "FilterMethod: " << this->GetFilterMethodAsString() << "\n";
   os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";
 }

@@ -55,10 +55,13 @@
  *
  * The paper's neighbourhood filter (§3.2, eq. 14-16; NeighbourhoodSize n > 0): every sample P
  * becomes the weighted mean of the (2n+1)^3 voxels around it, each weighted by the Hanning
- * window 1/2 (1 + cos(pi d / r)) of its distance d (world units) from the line through P along
- * the ray (0 for d >= r = ActivityRadius); normals are the weighted mean of the neighbours'
- * gradients. It applies to every traversal and mode. FilterMethod EXACT_FILTER sums the
- * neighbourhood at every sample (the reference); FAST_FILTER (default) filters the volume once
+ * window 1/2 (1 + cos(pi d / r)) of its distance d (world units, or voxel indices: FilterUnits)
+ * from the line through P along the ray (0 for d >= r = ActivityRadius); normals are the
+ * weighted mean of the neighbours' gradients. With a voxel traversal on an anisotropic stack the
+ * filtered field is read at the ray's point nearest each visited voxel, interpolated between
+ * slices (FilterInterpolation, the default: what makes the filter compensate for a coarse
+ * z-step, docs/hanning.md). It applies to every traversal and mode. FilterMethod EXACT_FILTER sums
+ * the neighbourhood at every sample (the reference); FAST_FILTER (default) filters the volume once
  * along the view direction and samples the result (exact to rounding in parallel projection; in
  * central projection per brick, within FastAngularTolerance of every ray's direction), cached
  * until the direction, n, r, the value range or the input change. See docs/hanning.md.
@@ -120,6 +123,11 @@ public:
   {
     EXACT_FILTER = 0,
     FAST_FILTER = 1
+  };
+  enum FilterUnitsTypes
+  {
+    PHYSICAL_UNITS = 0,
+    VOXEL_UNITS = 1
   };
 
   ///@{
@@ -337,15 +345,49 @@ public:
   /**
    * The paper's neighbourhood filter (eq. 14-16). NeighbourhoodSize n: the (2n+1)^3 voxels
    * around a sample, 0 to 8; 0 (the default) turns the filter off. ActivityRadius r_max of eq.
-   * 15 in voxels, i.e. in units of the smallest spacing (as SampleDistance); distances are
-   * physical, so with anisotropic spacing a neighbour one z-slice away is s_z / s_min units
-   * away. Default 3 (with n = 3, the paper's figures). 0 makes every weight vanish: the filter
+   * 15 in the units of FilterUnits: by default (PHYSICAL_UNITS) in units of the smallest
+   * spacing (as SampleDistance), distances physical, so with anisotropic spacing a neighbour one
+   * z-slice away is s_z / s_min units away; in voxels with VOXEL_UNITS. Default 3 (with n = 3,
+   * the paper's figures). 0 makes every weight vanish: the filter
    * is then the identity (the unfiltered image).
    */
   vtkSetClampMacro(NeighbourhoodSize, int, 0, 8);
   vtkGetMacro(NeighbourhoodSize, int);
   vtkSetClampMacro(ActivityRadius, double, 0.0, 1e6);
   vtkGetMacro(ActivityRadius, double);
+  ///@}
+
+  ///@{
+  /**
+   * The units of the filter's distances (eq. 14) and of ActivityRadius. PHYSICAL_UNITS:
+   * world distances, ActivityRadius in units of the smallest spacing (a neighbour one z-slice
+   * away is s_z / s_min units away). VOXEL_UNITS: distances between voxel indices, the paper's
+   * eq. 14 applied to the indices literally, ActivityRadius in voxels along every axis (a
+   * neighbour one slice away is 1 away, however thick the slices). Default PHYSICAL_UNITS, which
+   * the resolution study of docs/hanning.md found closer to an isotropic stack's rendering.
+   */
+  vtkSetClampMacro(FilterUnits, int, PHYSICAL_UNITS, VOXEL_UNITS);
+  vtkGetMacro(FilterUnits, int);
+  void SetFilterUnitsToPhysical() { this->SetFilterUnits(PHYSICAL_UNITS); }
+  void SetFilterUnitsToVoxel() { this->SetFilterUnits(VOXEL_UNITS); }
+  /// "Physical" or "Voxel".
+  const char* GetFilterUnitsAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * With a voxel traversal (Bresenham, exact), where a sample reads the filtered field. On (the
+   * default): at the point of the ray nearest the visited voxel's centre (index space), along
+   * the axes coarser than the finest (the z-slices of a confocal stack) linearly between the two
+   * filtered voxels around that point, along the others at the voxel; so that the neighbourhood
+   * follows the ray across a thick slice (eq. 14 measures distances from the projection line
+   * itself) and the picture varies continuously between slices instead of in terraces. An
+   * isotropic volume is read at the voxels either way. Off: at the voxel's centre. The
+   * trilinear traversal always interpolates.
+   */
+  vtkSetMacro(FilterInterpolation, vtkTypeBool);
+  vtkGetMacro(FilterInterpolation, vtkTypeBool);
+  vtkBooleanMacro(FilterInterpolation, vtkTypeBool);
   ///@}
 
   ///@{
@@ -432,6 +474,8 @@ protected:
   int NeighbourhoodSize = 0;
   double ActivityRadius = 3.0;
   int FilterMethod = FAST_FILTER;
+  int FilterUnits = PHYSICAL_UNITS;
+  vtkTypeBool FilterInterpolation = 1;
   double FastAngularTolerance = 1.0;
 
 private:

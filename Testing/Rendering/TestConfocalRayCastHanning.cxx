@@ -30,6 +30,7 @@ namespace
 constexpr double Pi = 3.14159265358979323846;
 const double Zero[3] = { 0.0, 0.0, 0.0 };
 const double Rotation[9] = { 0.8, -0.6, 0.0, 0.36, 0.48, -0.8, 0.48, 0.64, 0.6 };
+const double Identity[9] = { 1, 0, 0, 0, 1, 0, 0, 0, 1 };
 
 /// Blobs in noise, two channels, a thin anisotropic stack (so the faces matter).
 vtkSmartPointer<vtkImageData> NoisyCells(int nc = 2, const int* size = nullptr)
@@ -58,13 +59,41 @@ vtkSmartPointer<vtkImageData> NoisyCells(int nc = 2, const int* size = nullptr)
     });
 }
 
-/// Eq. 14-16 by brute force on a normalised volume.
+/// Eq. 14-16 by brute force on a normalised volume. M maps index offsets to the space the
+/// distances are measured in (the index-to-world matrix for physical units, the identity for
+/// voxel units), Line() a world direction to that space.
 struct Brute
 {
   const confocal::rendering::VolumeView<unsigned char>* View = nullptr;
   double M[3][3];
+  double FromWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
   int N = 0;
   double R = 0.0;
+
+  /// Distances in world units (m the index-to-world matrix) or between indices.
+  void Units(const double m[3][3], bool voxel)
+  {
+    double inverse[3][3];
+    vtkMatrix3x3::Invert(&m[0][0], &inverse[0][0]);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->M[r][c] = voxel ? (r == c ? 1.0 : 0.0) : m[r][c];
+        this->FromWorld[r][c] = voxel ? inverse[r][c] : (r == c ? 1.0 : 0.0);
+      }
+    }
+  }
+  confocal::Vec3 Line(const confocal::Vec3& d) const
+  {
+    confocal::Vec3 q;
+    for (int r = 0; r < 3; ++r)
+    {
+      q[r] =
+        this->FromWorld[r][0] * d[0] + this->FromWorld[r][1] * d[1] + this->FromWorld[r][2] * d[2];
+    }
+    return q;
+  }
 
   double F(int i, int j, int k, int c) const
   {
@@ -235,79 +264,86 @@ struct Collector
 } // namespace
 
 // The exact path's sample functions at single samples: every corner, face and interior voxel
-// of two volumes (axis-aligned and rotated, anisotropic), random directions, n = 1..3.
+// of two volumes (axis-aligned and rotated, anisotropic), random directions, n = 1..3, both
+// units (voxel: the brute force measures distances between indices from the line M^-1 p).
 TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
 {
   std::mt19937 random(17);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto volume = NoisyCells();
-  for (const double* rotation : { static_cast<const double*>(nullptr), Rotation })
+  for (const bool voxel : { false, true })
   {
-    if (rotation)
+    for (const double* rotation : { static_cast<const double*>(nullptr), Rotation })
     {
-      volume->SetDirectionMatrix(rotation);
-    }
-    TestVolume setup(volume, 10.0, 240.0);
-    Brute brute;
-    brute.View = &setup.View;
-    std::copy(
-      &setup.Geometry.IndexToWorld[0][0], &setup.Geometry.IndexToWorld[0][0] + 9, &brute.M[0][0]);
-    for (int trial = 0; trial < 30; ++trial)
-    {
-      const int n = 1 + trial % 3;
-      brute.N = n;
-      brute.R = (0.7 + 0.6 * n) * setup.Geometry.VoxelUnit;
-      const confocal::Vec3 p(u(random), u(random), u(random));
-      const int side = 2 * n + 1;
-      std::vector<double> w(static_cast<std::size_t>(side * side * side));
-      confocal::filters::HanningWindow(n, brute.R, p.V, setup.Geometry.IndexToWorld, w.data());
-      const int* d = setup.View.Dims;
-      const int P[3] = { trial % 3 == 0 ? 0 : static_cast<int>((u(random) + 1) * 0.5 * (d[0] - 1)),
-        trial % 4 == 0 ? d[1] - 1 : static_cast<int>((u(random) + 1) * 0.5 * (d[1] - 1)),
-        trial % 5 < 2 ? trial % 2 * (d[2] - 1)
-                      : static_cast<int>((u(random) + 1) * 0.5 * (d[2] - 1)) };
-      float values[confocal::rendering::MaxChannels];
-      confocal::rendering::HanningVoxelValues(setup.View, n, w.data(), P, values);
-      for (int c = 0; c < 2; ++c)
+      volume->SetDirectionMatrix(rotation ? rotation : Identity);
+      TestVolume setup(volume, 10.0, 240.0);
+      Brute brute;
+      brute.View = &setup.View;
+      brute.Units(setup.Geometry.IndexToWorld, voxel);
+      const confocal::filters::HanningMetric metric = confocal::filters::HanningMetric::Make(
+        voxel ? confocal::filters::HanningUnits::Voxel : confocal::filters::HanningUnits::Physical,
+        setup.Geometry.IndexToWorld, setup.Geometry.WorldToIndex);
+      for (int trial = 0; trial < 30; ++trial)
       {
-        EXPECT_NEAR(values[c], brute.Filtered(p, P, c), 1e-6);
-        const confocal::Vec3 g =
-          confocal::rendering::HanningVoxelGradient(setup.View, n, w.data(), P, c);
-        for (int a = 0; a < 3; ++a)
+        const int n = 1 + trial % 3;
+        brute.N = n;
+        brute.R = (0.7 + 0.6 * n) * (voxel ? 1.0 : setup.Geometry.VoxelUnit);
+        const confocal::Vec3 world(u(random), u(random), u(random));
+        const confocal::Vec3 p = brute.Line(world);
+        const int side = 2 * n + 1;
+        std::vector<double> w(static_cast<std::size_t>(side * side * side));
+        confocal::filters::HanningWindow(n, brute.R, metric, world.V, w.data());
+        const int* d = setup.View.Dims;
+        const int P[3] = { trial % 3 == 0 ? 0
+                                          : static_cast<int>((u(random) + 1) * 0.5 * (d[0] - 1)),
+          trial % 4 == 0 ? d[1] - 1 : static_cast<int>((u(random) + 1) * 0.5 * (d[1] - 1)),
+          trial % 5 < 2 ? trial % 2 * (d[2] - 1)
+                        : static_cast<int>((u(random) + 1) * 0.5 * (d[2] - 1)) };
+        float values[confocal::rendering::MaxChannels];
+        confocal::rendering::HanningVoxelValues(setup.View, n, w.data(), P, values);
+        for (int c = 0; c < 2; ++c)
         {
-          EXPECT_NEAR(g[a], brute.Filtered(p, P, c, a), 1e-6); // eq. 13 in float, as unfiltered
-        }
-      }
-      // A trilinear sample: the blend of the eight filtered corners.
-      const double position[3] = { P[0] * 0.9 + 0.3, P[1] * 0.8 + 0.45, P[2] * 0.7 + 0.2 };
-      const confocal::rendering::TrilinearCell cell = confocal::rendering::LocateCell(d, position);
-      confocal::rendering::HanningTrilinearValues(setup.View, n, w.data(), cell, values);
-      for (int c = 0; c < 2; ++c)
-      {
-        double expected = 0.0;
-        confocal::Vec3 gradient;
-        for (int corner = 0; corner < 8; ++corner)
-        {
-          double weight = 1.0;
-          int q[3];
+          EXPECT_NEAR(values[c], brute.Filtered(p, P, c), 1e-6);
+          const confocal::Vec3 g =
+            confocal::rendering::HanningVoxelGradient(setup.View, n, w.data(), P, c);
           for (int a = 0; a < 3; ++a)
           {
-            const bool high = corner >> a & 1;
-            q[a] = high ? cell.I1[a] : cell.I0[a];
-            weight *= high ? static_cast<double>(cell.W[a]) : 1.0 - static_cast<double>(cell.W[a]);
-          }
-          expected += weight * brute.Filtered(p, q, c);
-          for (int a = 0; a < 3; ++a)
-          {
-            gradient[a] += weight * brute.Filtered(p, q, c, a);
+            EXPECT_NEAR(g[a], brute.Filtered(p, P, c, a), 1e-6); // eq. 13 in float, as unfiltered
           }
         }
-        EXPECT_NEAR(values[c], expected, 2e-6);
-        const confocal::Vec3 g =
-          confocal::rendering::HanningTrilinearGradient(setup.View, n, w.data(), cell, c);
-        for (int a = 0; a < 3; ++a)
+        // A trilinear sample: the blend of the eight filtered corners.
+        const double position[3] = { P[0] * 0.9 + 0.3, P[1] * 0.8 + 0.45, P[2] * 0.7 + 0.2 };
+        const confocal::rendering::TrilinearCell cell =
+          confocal::rendering::LocateCell(d, position);
+        confocal::rendering::HanningTrilinearValues(setup.View, n, w.data(), cell, values);
+        for (int c = 0; c < 2; ++c)
         {
-          EXPECT_NEAR(g[a], gradient[a], 1e-6);
+          double expected = 0.0;
+          confocal::Vec3 gradient;
+          for (int corner = 0; corner < 8; ++corner)
+          {
+            double weight = 1.0;
+            int q[3];
+            for (int a = 0; a < 3; ++a)
+            {
+              const bool high = corner >> a & 1;
+              q[a] = high ? cell.I1[a] : cell.I0[a];
+              weight *=
+                high ? static_cast<double>(cell.W[a]) : 1.0 - static_cast<double>(cell.W[a]);
+            }
+            expected += weight * brute.Filtered(p, q, c);
+            for (int a = 0; a < 3; ++a)
+            {
+              gradient[a] += weight * brute.Filtered(p, q, c, a);
+            }
+          }
+          EXPECT_NEAR(values[c], expected, 2e-6);
+          const confocal::Vec3 g =
+            confocal::rendering::HanningTrilinearGradient(setup.View, n, w.data(), cell, c);
+          for (int a = 0; a < 3; ++a)
+          {
+            EXPECT_NEAR(g[a], gradient[a], 1e-6);
+          }
         }
       }
     }
@@ -315,7 +351,11 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
 }
 
 // Whole rays: SIP is the sum of the filtered samples times their lengths; each sample is eq.
-// 14-16 with the ray's own direction (different per ray in central projection).
+// 14-16 with the ray's own direction (different per ray in central projection), in both units.
+// With FilterInterpolation (the default) a voxel sample reads the filtered field at the ray's
+// point nearest the voxel's centre (index space) along the coarse axis z (the stack's slices):
+// the linear blend of the two filtered voxels around it; without, at the voxel itself. The
+// rays' index-space points come from vtkImageData's own world-to-index transform.
 TEST(ConfocalRayCastHanning, ExactRaysMatchBruteForce)
 {
   auto volume = NoisyCells();
@@ -323,79 +363,113 @@ TEST(ConfocalRayCastHanning, ExactRaysMatchBruteForce)
   TestVolume setup(volume, 0.0, 255.0);
   Brute brute;
   brute.View = &setup.View;
-  std::copy(
-    &setup.Geometry.IndexToWorld[0][0], &setup.Geometry.IndexToWorld[0][0] + 9, &brute.M[0][0]);
   brute.N = 2;
-  brute.R = 2.5 * setup.Geometry.VoxelUnit;
-  for (const bool parallel : { true, false })
+  const int nz = setup.View.Dims[2];
+  for (const bool voxel : { false, true })
   {
-    for (const int traversal : { 0, 1 })
+    brute.Units(setup.Geometry.IndexToWorld, voxel);
+    brute.R = 2.5 * (voxel ? 1.0 : setup.Geometry.VoxelUnit);
+    for (const bool interpolate : { true, false })
     {
-      vtkNew<vtkConfocalRayCastFilter> filter;
-      Camera(filter, volume, 0.3, -0.5, 1.0, parallel, 3.0, 9);
-      filter->SetModeToSumIntensity();
-      filter->SetTraversal(traversal);
-      filter->SetValueRange(0.0, 255.0);
-      filter->SetNeighbourhoodSize(2);
-      filter->SetActivityRadius(2.5);
-      filter->SetFilterMethodToExact();
-      const Image image = Render(filter, volume);
-      ASSERT_TRUE(image.Ok);
-      // The rays, as the filter makes them.
-      confocal::rendering::ViewParameters view;
-      view.Position = confocal::Vec3(filter->GetPosition());
-      view.FocalPoint = confocal::Vec3(filter->GetFocalPoint());
-      view.ViewUp = confocal::Vec3(filter->GetViewUp());
-      view.ViewAngle = filter->GetViewAngle();
-      view.ParallelScale = filter->GetParallelScale();
-      view.ParallelProjection = parallel;
-      const confocal::rendering::RayCamera camera(view, 9, 9);
-      confocal::rendering::RenderSettings settings;
-      const confocal::rendering::RayCaster<unsigned char> caster(
-        setup.View, setup.Geometry, camera, settings, nullptr);
-      int rays = 0;
-      for (int j = 0; j < 9; ++j)
+      for (const bool parallel : { true, false })
       {
-        for (int i = 0; i < 9; ++i)
+        for (const int traversal : { 0, 1 })
         {
-          confocal::Vec3 origin, direction;
-          confocal::rendering::IndexRay ray;
-          Collector samples;
-          if (caster.PixelRay(i, j, origin, direction, ray))
+          vtkNew<vtkConfocalRayCastFilter> filter;
+          Camera(filter, volume, 0.3, -0.5, 1.0, parallel, 3.0, 9);
+          filter->SetModeToSumIntensity();
+          filter->SetTraversal(traversal);
+          filter->SetValueRange(0.0, 255.0);
+          filter->SetNeighbourhoodSize(2);
+          filter->SetActivityRadius(2.5);
+          filter->SetFilterUnits(voxel ? vtkConfocalRayCastFilter::VOXEL_UNITS
+                                       : vtkConfocalRayCastFilter::PHYSICAL_UNITS);
+          filter->SetFilterInterpolation(interpolate);
+          filter->SetFilterMethodToExact();
+          const Image image = Render(filter, volume);
+          ASSERT_TRUE(image.Ok);
+          // The rays, as the filter makes them.
+          confocal::rendering::ViewParameters view;
+          view.Position = confocal::Vec3(filter->GetPosition());
+          view.FocalPoint = confocal::Vec3(filter->GetFocalPoint());
+          view.ViewUp = confocal::Vec3(filter->GetViewUp());
+          view.ViewAngle = filter->GetViewAngle();
+          view.ParallelScale = filter->GetParallelScale();
+          view.ParallelProjection = parallel;
+          const confocal::rendering::RayCamera camera(view, 9, 9);
+          confocal::rendering::RenderSettings settings;
+          const confocal::rendering::RayCaster<unsigned char> caster(
+            setup.View, setup.Geometry, camera, settings, nullptr);
+          int rays = 0;
+          for (int j = 0; j < 9; ++j)
           {
-            if (traversal == 0)
+            for (int i = 0; i < 9; ++i)
             {
-              confocal::rendering::BresenhamTraversal t;
-              t.Setup(ray, setup.View.Dims);
-              t.Walk(samples, nullptr);
-            }
-            else
-            {
-              confocal::rendering::ExactTraversal t;
-              t.Setup(ray, setup.View.Dims);
-              t.Walk(samples, nullptr);
+              confocal::Vec3 origin, direction;
+              confocal::rendering::IndexRay ray;
+              Collector samples;
+              if (caster.PixelRay(i, j, origin, direction, ray))
+              {
+                if (traversal == 0)
+                {
+                  confocal::rendering::BresenhamTraversal t;
+                  t.Setup(ray, setup.View.Dims);
+                  t.Walk(samples, nullptr);
+                }
+                else
+                {
+                  confocal::rendering::ExactTraversal t;
+                  t.Setup(ray, setup.View.Dims);
+                  t.Walk(samples, nullptr);
+                }
+              }
+              // The ray in index space.
+              double o[3], e[3],
+                x[3] = { origin[0] + direction[0], origin[1] + direction[1],
+                  origin[2] + direction[2] };
+              volume->TransformPhysicalPointToContinuousIndex(origin.V, o);
+              volume->TransformPhysicalPointToContinuousIndex(x, e);
+              const double d[3] = { e[0] - o[0], e[1] - o[1], e[2] - o[2] };
+              const confocal::Vec3 line = brute.Line(direction);
+              for (int c = 0; c < 2; ++c)
+              {
+                double expected = 0.0;
+                for (const confocal::rendering::VoxelSample& s : samples.Samples)
+                {
+                  double value = brute.Filtered(line, s.Index, c);
+                  if (interpolate)
+                  {
+                    const double t = ((s.Index[0] - o[0]) * d[0] + (s.Index[1] - o[1]) * d[1] +
+                                       (s.Index[2] - o[2]) * d[2]) /
+                      (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+                    const double z = std::min(std::max(o[2] + t * d[2], 0.0), nz - 1.0);
+                    const int k0 = std::min(static_cast<int>(std::floor(z)), nz - 1);
+                    const int k1 = std::min(k0 + 1, nz - 1);
+                    const int p0[3] = { s.Index[0], s.Index[1], k0 },
+                              p1[3] = { s.Index[0], s.Index[1], k1 };
+                    value = (1.0 - (z - k0)) * brute.Filtered(line, p0, c) +
+                      (z - k0) * brute.Filtered(line, p1, c);
+                  }
+                  expected += value * s.Length;
+                }
+                EXPECT_NEAR(image.I(i, j, c), expected, 1e-5 * std::max(1.0, expected))
+                  << "voxel " << voxel << " interpolate " << interpolate << " parallel " << parallel
+                  << " traversal " << traversal;
+              }
+              rays += !samples.Samples.empty();
             }
           }
-          for (int c = 0; c < 2; ++c)
-          {
-            double expected = 0.0;
-            for (const confocal::rendering::VoxelSample& s : samples.Samples)
-            {
-              expected += brute.Filtered(direction, s.Index, c) * s.Length;
-            }
-            EXPECT_NEAR(image.I(i, j, c), expected, 1e-5 * std::max(1.0, expected));
-          }
-          rays += !samples.Samples.empty();
+          EXPECT_GT(rays, 20);
         }
       }
-      EXPECT_GT(rays, 20);
     }
   }
 }
 
 // Parallel projection: the fast path is the exact path up to float rounding, for every
 // traversal, the modes, shading (normals: central differences of F inside, the filtered shell
-// components within n of the faces), two channels, anisotropic spacing, a rotated volume.
+// components within n of the faces), two channels, anisotropic spacing, a rotated volume, both
+// units, voxel samples read at the ray's points (the default FilterInterpolation).
 TEST(ConfocalRayCastHanning, FastEqualsExactInParallel)
 {
   auto volume = NoisyCells();
@@ -421,6 +495,8 @@ TEST(ConfocalRayCastHanning, FastEqualsExactInParallel)
         Apply(filter, config);
         filter->SetNeighbourhoodSize(n);
         filter->SetActivityRadius(n + 0.5);
+        filter->SetFilterUnits(index % 4 < 2 ? vtkConfocalRayCastFilter::PHYSICAL_UNITS
+                                             : vtkConfocalRayCastFilter::VOXEL_UNITS);
         filter->SetFilterMethodToExact();
         const Image exact = Render(filter, volume);
         filter->SetFilterMethodToFast();
@@ -429,7 +505,8 @@ TEST(ConfocalRayCastHanning, FastEqualsExactInParallel)
         const double tolerance = config.Shade ? 2e-4 : 2e-5;
         EXPECT_LT(RelativeError(fast.Intensity, exact.Intensity), tolerance)
           << "mode " << config.Mode << " traversal " << config.Traversal << " shade "
-          << config.Shade << " n " << n << " view " << v[0] << " " << v[1] << " " << v[2];
+          << config.Shade << " n " << n << " units " << filter->GetFilterUnitsAsString() << " view "
+          << v[0] << " " << v[1] << " " << v[2];
         EXPECT_LT(RelativeError(fast.Rgba, exact.Rgba), tolerance);
         EXPECT_EQ(filter->GetFastErrorBound(), 0.0);
       }
@@ -438,42 +515,52 @@ TEST(ConfocalRayCastHanning, FastEqualsExactInParallel)
 }
 
 // The fast path renders exactly vtkHanningLineFilter's volume: filtering with the standalone
-// filter along the view direction, then rendering unfiltered, gives the same bits.
+// filter along the view direction, then rendering unfiltered, gives the same bits, in both
+// units (voxel samples read at the voxels, FilterInterpolation off: what a pre-filtered volume
+// rendered unfiltered does; trilinear samples interpolate either way).
 TEST(ConfocalRayCastHanning, FastPathIsTheLineFilterVolume)
 {
   auto volume = NoisyCells();
   volume->SetDirectionMatrix(Rotation);
   const double v[3] = { 0.4, -0.3, 1.0 };
-  for (const Config& config : Configs)
+  for (const int units :
+    { vtkConfocalRayCastFilter::PHYSICAL_UNITS, vtkConfocalRayCastFilter::VOXEL_UNITS })
   {
-    if (config.Shade)
+    for (const Config& config : Configs)
     {
-      continue; // normals differ within n of the faces (by design: eq. 16 there)
-    }
-    vtkNew<vtkConfocalRayCastFilter> filter;
-    Camera(filter, volume, v[0], v[1], v[2], true);
-    Apply(filter, config);
-    filter->SetNeighbourhoodSize(3);
-    filter->SetActivityRadius(3.0);
-    const Image fast = Render(filter, volume);
+      if (config.Shade)
+      {
+        continue; // normals differ within n of the faces (by design: eq. 16 there)
+      }
+      vtkNew<vtkConfocalRayCastFilter> filter;
+      Camera(filter, volume, v[0], v[1], v[2], true);
+      Apply(filter, config);
+      filter->SetNeighbourhoodSize(3);
+      filter->SetActivityRadius(3.0);
+      filter->SetFilterUnits(units);
+      filter->FilterInterpolationOff();
+      const Image fast = Render(filter, volume);
 
-    vtkNew<vtkHanningLineFilter> line;
-    const double* eye = filter->GetPosition();
-    const double* focus = filter->GetFocalPoint();
-    line->SetDirection(focus[0] - eye[0], focus[1] - eye[1], focus[2] - eye[2]);
-    line->SetNeighbourhoodSize(3);
-    line->SetActivityRadius(3.0);
-    line->SetValueRange(0.0, 255.0);
-    line->SetInputData(volume);
-    line->Update();
-    vtkNew<vtkConfocalRayCastFilter> plain;
-    Camera(plain, volume, v[0], v[1], v[2], true);
-    Apply(plain, config);
-    plain->SetValueRange(0.0, 1.0);
-    const Image reference = Render(plain, line->GetOutput());
-    ASSERT_TRUE(fast.Ok && reference.Ok);
-    EXPECT_TRUE(fast == reference) << "mode " << config.Mode << " traversal " << config.Traversal
-                                   << ": " << MaxAbsDifference(fast.Intensity, reference.Intensity);
+      vtkNew<vtkHanningLineFilter> line;
+      const double* eye = filter->GetPosition();
+      const double* focus = filter->GetFocalPoint();
+      line->SetDirection(focus[0] - eye[0], focus[1] - eye[1], focus[2] - eye[2]);
+      line->SetNeighbourhoodSize(3);
+      line->SetActivityRadius(3.0);
+      line->SetUnits(units);
+      line->SetValueRange(0.0, 255.0);
+      line->SetInputData(volume);
+      line->Update();
+      vtkNew<vtkConfocalRayCastFilter> plain;
+      Camera(plain, volume, v[0], v[1], v[2], true);
+      Apply(plain, config);
+      plain->SetValueRange(0.0, 1.0);
+      const Image reference = Render(plain, line->GetOutput());
+      ASSERT_TRUE(fast.Ok && reference.Ok);
+      EXPECT_TRUE(fast == reference)
+        << "mode " << config.Mode << " traversal " << config.Traversal << " units " << units << ": "
+        << MaxAbsDifference(fast.Intensity, reference.Intensity);
+    }
   }
 }
 
@@ -507,6 +594,10 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
         filter->SetValueRange(0.0, 255.0);
         filter->SetNeighbourhoodSize(3);
         filter->SetActivityRadius(3.0);
+        // Voxel units for AIP: the bound then widens the angle by the metric's stretch.
+        filter->SetFilterUnits(mode == vtkConfocalRayCastFilter::AVERAGE_INTENSITY
+            ? vtkConfocalRayCastFilter::VOXEL_UNITS
+            : vtkConfocalRayCastFilter::PHYSICAL_UNITS);
         filter->SetFastAngularTolerance(setting[1]);
         filter->SetFilterMethodToExact();
         const Image exact = Render(filter, volume);
@@ -682,12 +773,20 @@ TEST(ConfocalRayCastHanning, SkippingChangesNothing)
         EXPECT_GT(largest, 0.0);
         if (parallel && method == 1 && !config.Shade && config.Traversal != 2)
         {
-          // Only what the scene needs: the blocks within n of a spot (at most 8 per spot), not
-          // the 60 of the volume.
+          // Only what the scene needs: read at the voxels, the blocks within n of a spot (at
+          // most 8 per spot), not the 60 of the volume; read at the ray's points (blocks
+          // within n + 1), also the bricks of the slices next to the visited voxels along z
+          // (at most twice as many).
           filter->EmptySpaceSkippingOn();
+          filter->FilterInterpolationOff();
           filter->ReleaseFilteredVolume();
           Render(filter, volume);
           EXPECT_LE(filter->GetNumberOfFilteredBricks(), 32);
+          EXPECT_GT(filter->GetNumberOfFilteredBricks(), 0);
+          filter->FilterInterpolationOn();
+          filter->ReleaseFilteredVolume();
+          Render(filter, volume);
+          EXPECT_LE(filter->GetNumberOfFilteredBricks(), 64);
           EXPECT_GT(filter->GetNumberOfFilteredBricks(), 0);
         }
       }
@@ -799,10 +898,20 @@ TEST(ConfocalRayCastHanning, PropertiesAndPrintSelf)
   EXPECT_EQ(filter->GetActivityRadius(), 0.0);
   filter->SetFastAngularTolerance(90.0);
   EXPECT_EQ(filter->GetFastAngularTolerance(), 45.0);
+  EXPECT_EQ(filter->GetFilterUnits(), vtkConfocalRayCastFilter::PHYSICAL_UNITS);
+  EXPECT_STREQ(filter->GetFilterUnitsAsString(), "Physical");
+  filter->SetFilterUnitsToVoxel();
+  EXPECT_STREQ(filter->GetFilterUnitsAsString(), "Voxel");
+  filter->SetFilterUnits(-3);
+  EXPECT_EQ(filter->GetFilterUnits(), vtkConfocalRayCastFilter::PHYSICAL_UNITS);
+  filter->SetFilterUnits(5);
+  EXPECT_EQ(filter->GetFilterUnits(), vtkConfocalRayCastFilter::VOXEL_UNITS);
+  EXPECT_EQ(filter->GetFilterInterpolation(), 1);
+  filter->FilterInterpolationOff();
   std::ostringstream os;
   filter->Print(os);
-  for (const char* name :
-    { "NeighbourhoodSize", "ActivityRadius", "FilterMethod: Exact", "FastAngularTolerance" })
+  for (const char* name : { "NeighbourhoodSize", "ActivityRadius", "FilterMethod: Exact",
+         "FastAngularTolerance", "FilterUnits: Voxel", "FilterInterpolation: 0" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }
