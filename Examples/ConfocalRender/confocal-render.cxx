@@ -453,6 +453,11 @@ void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, Volum
   caster->SetActivityRadius(o.ActivityRadius.value_or(static_cast<double>(o.Hanning)));
   caster->SetFilterMethod(o.FilterMethod == "exact" ? vtkConfocalRayCastFilter::EXACT_FILTER
                                                     : vtkConfocalRayCastFilter::FAST_FILTER);
+  if (!o.HanningUnits.empty())
+  {
+    caster->SetFilterUnits(o.HanningUnits == "voxel" ? vtkConfocalRayCastFilter::VOXEL_UNITS
+                                                     : vtkConfocalRayCastFilter::PHYSICAL_UNITS);
+  }
 
   r.Caster->SetCamera(r.Camera);
   PlaceCamera(o, volume, o.Azimuth, r);
@@ -472,9 +477,14 @@ void DescribeRenderer(
   if (o.Hanning > 0)
   {
     report.emplace_back("hanning",
-      Json::Object({ { "n", Json::Number(o.Hanning) },
-                     { "r_max", Json::Number(r.Caster->GetActivityRadius()) },
-                     { "filter", Json::String(o.FilterMethod) } },
+      Json::Object(
+        { { "n", Json::Number(o.Hanning) },
+          { "r_max", Json::Number(r.Caster->GetActivityRadius()) },
+          { "filter", Json::String(o.FilterMethod) },
+          { "units",
+            Json::String(r.Caster->GetFilterUnits() == vtkConfocalRayCastFilter::VOXEL_UNITS
+                ? "voxel"
+                : "physical") } },
         2));
   }
   report.emplace_back("range", Json::Array({ Json::Number(r.Range[0]), Json::Number(r.Range[1]) }));

@@ -25,6 +25,12 @@ std::vector<std::pair<std::string, std::string>> PaperPresets()
       "Fig. 10 left: tobacco-100, FtB, intersection algorithm (exact), threshold 10, "
       "central projection 35 degrees" },
     { "fig10-threshold20", "Fig. 10 right: the same with threshold 20" },
+    { "fig11",
+      "Fig. 11: paramecium-56, FtB, intersection algorithm (exact), no filter, no shading, "
+      "central projection 10 degrees, I0 = 0.1, t = 0.9 (fig16's 'before')" },
+    { "fig12",
+      "Fig. 12: euplotes-2x27, BtF, intersection algorithm (exact), no filter, no shading, "
+      "central projection 10 degrees, I0 = 0.2, t = 0.85 (fig17's 'before')" },
     { "fig15",
       "Fig. 15: tobacco-100, BtF, I0 = 0.2, t = 0.85, n = r_max = 3, central 15 degrees, Phong "
       "with one light, Ia = 0.2, s = d = 0.4, a = 0.2" },
@@ -74,6 +80,21 @@ void ApplyPaperPreset(const std::string& name, RenderOptions& o)
     o.Traversal = "exact";
     o.ThresholdFraction = (name == "fig10-threshold10" ? 10.0 : 20.0) / 255.0;
     o.ViewAngle = 35;
+    return;
+  }
+  if (name == "fig11" || name == "fig12")
+  {
+    // The paper's "common" algorithms (Fig. 11 FtB, Fig. 12 BtF) with the intersection
+    // algorithm, no filter and no shading; I0 and t of the figures they are compared with
+    // (16 and 17), so that the pairs differ by the paper's method only.
+    const bool paramecium = name == "fig11";
+    o.Phantom = paramecium ? "paramecium-56" : "euplotes-2x27";
+    o.Mode = paramecium ? "ftb" : "btf";
+    o.Traversal = "exact";
+    o.ThresholdFraction = 20.0 / 255.0;
+    o.ViewAngle = 10;
+    o.Ambient = paramecium ? 0.1 : 0.2;
+    o.Transparency = paramecium ? 0.9 : 0.85;
     return;
   }
   o.Mode = "btf";
@@ -333,6 +354,15 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
         }
       }
     });
+  cli.AddOption("--hanning-units", "", "voxel|physical",
+    "--hanning: measure the distances (eq. 14) and RMAX between voxel indices\n"
+    "(voxel: a neighbour one slice away is 1 away) or in micrometres, RMAX in\n"
+    "units of the smallest spacing (physical, the default: docs/hanning.md)",
+    [&](const std::string& v)
+    {
+      ParseChoice(v, { "voxel", "physical" }, "--hanning-units");
+      o.HanningUnits = v;
+    });
   cli.AddOption("--filter", "", "exact|fast",
     "--hanning: sum the neighbourhood at every sample (exact) or filter the\n"
     "volume once per view direction (fast, the default)",
@@ -343,7 +373,8 @@ void ParseRenderOptions(int argc, const char* const* argv, RenderOptions& o, std
     });
   cli.AddOption("--preset", "", "NAME",
     "the parameters of one of the paper's figures (then changed by the other\n"
-    "options): fig10-threshold10, fig10-threshold20, fig15, fig16, fig17, fig18",
+    "options): fig10-threshold10, fig10-threshold20, fig11, fig12, fig15, fig16,\n"
+    "fig17, fig18",
     [&](const std::string& v)
     {
       if (v != o.Preset)

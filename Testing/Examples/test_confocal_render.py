@@ -135,7 +135,8 @@ class VolumeRendering(unittest.TestCase):
                                 "-o", temp("fig17.tif")).stdout)
         self.assertEqual(report["preset"], "fig17")
         self.assertEqual(report["mode"], "btf")
-        self.assertEqual(report["hanning"], {"n": 3, "r_max": 3, "filter": "fast"})
+        self.assertEqual(report["hanning"],
+                         {"n": 3, "r_max": 3, "filter": "fast", "units": "physical"})
         self.assertEqual(report["camera"]["view_angle"], 15)
         image = tifffile.imread(temp("fig17.tif"))
         self.assertEqual(image.shape, (40, 48, 2))
@@ -155,8 +156,35 @@ class VolumeRendering(unittest.TestCase):
         exact = tifffile.imread(temp("hanning_exact.tif"))
         fast = tifffile.imread(temp("hanning_fast.tif"))
         np.testing.assert_allclose(fast, exact, rtol=1e-4, atol=1e-6)
+        # The paper's "before" pictures: the intersection algorithm, no filter, no shading, 10
+        # degrees, on the data of fig16 and fig17.
+        for name, phantom, mode in (("fig11", "paramecium-56", "ftb"),
+                                    ("fig12", "euplotes-2x27", "btf")):
+            report = json.loads(run("--preset", name, "--size", "40x32", "--json", "--float",
+                                    "-o", temp(name + ".tif")).stdout)
+            self.assertEqual((report["preset"], report["mode"], report["traversal"]),
+                             (name, mode, "exact"))
+            self.assertNotIn("hanning", report)
+            self.assertEqual(report["camera"]["view_angle"], 10)
+            self.assertIn(phantom, report["input"])
+            image = tifffile.imread(temp(name + ".tif"))
+            self.assertEqual(image.shape[:2], (32, 40))
+            self.assertTrue(np.isfinite(image).all())
+            self.assertGreater(image.max(), 0)
+        # The filter's units: physical by default, voxel on request; they differ on an
+        # anisotropic stack (euplotes-2x27: 0.25 x 0.25 x 1.5 um) seen obliquely (along z the
+        # distances across the line are in x and y only, where the two units are proportional).
+        units = {}
+        for flag in ("voxel", "physical", None):
+            args = ["--hanning-units", flag] if flag else []
+            report = json.loads(run(*common, *args, "--elevation", "40", "--json",
+                                    "-o", temp(f"units_{flag}.tif")).stdout)
+            self.assertEqual(report["hanning"]["units"], flag or "physical")
+            units[flag] = tifffile.imread(temp(f"units_{flag}.tif"))
+        np.testing.assert_array_equal(units["physical"], units[None])
+        self.assertGreater(np.abs(units["voxel"] - units["physical"]).max(), 1e-3)
         for args in (["--preset", "fig99"], ["--hanning", "9"], ["--hanning", "2,-1"],
-                     ["--filter", "slow"]):
+                     ["--filter", "slow"], ["--hanning-units", "metre"]):
             run(*args, "-o", temp("x.png"), expect=2)
 
     def test_view_up_along_the_view_direction_is_an_error(self):
