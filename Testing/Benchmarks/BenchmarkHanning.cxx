@@ -54,7 +54,7 @@ struct Options
   std::vector<std::string> Projections = { "parallel", "central" };
   int Image = 512;
   int Repetitions = 3;
-  int ExactRepetitions = 1;   ///< the exact path is slow: fewer repetitions
+  int ExactRepetitions = 1;   ///< the exact path is slow: fewer repetitions (0: not run)
   double Tolerance = 0.0;     ///< FastAngularTolerance, degrees (0: the filter's default)
   std::string ImageDirectory; ///< where to write the images as raw float32 (empty: nowhere)
 };
@@ -64,7 +64,8 @@ enum class Variant
   Plain,
   Exact,
   FastCold,
-  FastCached
+  FastCached,
+  FastCentres ///< cold, FilterInterpolation off: the filtered field read at the voxels' centres
 };
 const char* Name(Variant v)
 {
@@ -76,6 +77,8 @@ const char* Name(Variant v)
       return "exact";
     case Variant::FastCold:
       return "fast";
+    case Variant::FastCentres:
+      return "fast-centres";
     default:
       return "fast-cached";
   }
@@ -136,6 +139,7 @@ void Configure(
   filter->SetActivityRadius(n);
   filter->SetFilterMethod(variant == Variant::Exact ? vtkConfocalRayCastFilter::EXACT_FILTER
                                                     : vtkConfocalRayCastFilter::FAST_FILTER);
+  filter->SetFilterInterpolation(variant != Variant::FastCentres);
   if (scene.Tolerance > 0.0)
   {
     filter->SetFastAngularTolerance(scene.Tolerance);
@@ -150,7 +154,7 @@ void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
   filter->Update(); // warm-up: block grid (and, cached, the filtered volume)
   for (auto _ : state)
   {
-    if (variant == Variant::FastCold)
+    if (variant == Variant::FastCold || variant == Variant::FastCentres)
     {
       state.PauseTiming();
       filter->ReleaseFilteredVolume();
@@ -263,7 +267,7 @@ int main(int argc, char** argv)
     }
     else if (const char* v6 = value("--exact-repetitions="))
     {
-      options.ExactRepetitions = std::max(1, std::stoi(v6));
+      options.ExactRepetitions = std::max(0, std::stoi(v6));
     }
     else if (const char* v5 = value("--write-images="))
     {
@@ -318,7 +322,11 @@ int main(int argc, char** argv)
     add(0, Variant::Plain);
     for (int n : options.Sizes)
     {
-      add(n, Variant::Exact);
+      if (options.ExactRepetitions > 0)
+      {
+        add(n, Variant::Exact);
+      }
+      add(n, Variant::FastCentres);
       add(n, Variant::FastCold);
       add(n, Variant::FastCached);
     }
@@ -345,9 +353,10 @@ int main(int argc, char** argv)
             << " (Exact: " << options.ExactRepetitions << ")\n"
             << "times in seconds, (ratio to the unfiltered rendering); error of Fast against "
                "Exact: RMS relative to the RMS of Exact, max relative to the max of Exact\n\n"
-            << "| preset | projection | n | unfiltered | Exact | Fast (filtering + rendering) "
-               "| Fast, cached | Fast error RMS | Fast error max | filtered volume | bound |\n"
-            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+            << "| preset | projection | n | unfiltered | Exact | Fast at voxel centres "
+               "| Fast (filtering + rendering) | Fast / at centres | Fast, cached | Fast error RMS "
+               "| Fast error max | filtered volume | bound |\n"
+            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const Scene& scene : scenes)
   {
     const double plain = seconds[Key(scene, 0, Variant::Plain)];
@@ -355,6 +364,7 @@ int main(int argc, char** argv)
     {
       const double exact = seconds[Key(scene, n, Variant::Exact)];
       const double fast = seconds[Key(scene, n, Variant::FastCold)];
+      const double centres = seconds[Key(scene, n, Variant::FastCentres)];
       const double cached = seconds[Key(scene, n, Variant::FastCached)];
       const Result& e = Results()[Key(scene, n, Variant::Exact)];
       const Result& f = Results()[Key(scene, n, Variant::FastCold)];
@@ -369,10 +379,11 @@ int main(int argc, char** argv)
       };
       std::cout << "| " << scene.Preset << " | " << (scene.Central ? "central" : "parallel")
                 << " | " << n << " | " << std::fixed << std::setprecision(3) << plain << " | "
-                << ratio(exact) << " | " << ratio(fast) << " | " << ratio(cached) << " | "
-                << std::scientific << std::setprecision(1) << rms << " | " << max << " | "
-                << std::fixed << std::setprecision(0) << f.Bytes / 1048576.0 << " MB | "
-                << std::scientific << std::setprecision(1) << f.Bound << " |\n";
+                << ratio(exact) << " | " << ratio(centres) << " | " << ratio(fast) << " | "
+                << std::setprecision(2) << (centres > 0.0 ? fast / centres : 0.0) << " | "
+                << ratio(cached) << " | " << std::scientific << std::setprecision(1) << rms << " | "
+                << max << " | " << std::fixed << std::setprecision(0) << f.Bytes / 1048576.0
+                << " MB | " << std::scientific << std::setprecision(1) << f.Bound << " |\n";
     }
   }
   return 0;

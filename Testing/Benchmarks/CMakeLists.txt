@@ -47,6 +47,10 @@ add_executable(HanningQualityStudy HanningQualityStudy.cxx)
 target_link_libraries(HanningQualityStudy PRIVATE confocal_warnings ConfocalDVR::IO
   ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel
   VTK::ImagingGeneral VTK::IOImage VTK::RenderingCore)
+# Not a test: the Hanning filter's resolution study (scripts/hanning-resolution-study.sh).
+add_executable(HanningResolutionStudy HanningResolutionStudy.cxx StudyImages.cxx)
+target_link_libraries(HanningResolutionStudy PRIVATE confocal_warnings ConfocalDVR::Filters
+  ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingCore)
 
 # Peak memory of confocal-render against the raw volume, per mode (docs/hardening.md, "Memory
 # bounds"); the full run is `memory_peak.py --render confocal-render` (paramecium-56).
