@@ -389,8 +389,10 @@ std::string vtkConfocalRayCastEngine::DescribeVolume(
 
 int vtkConfocalRayCastEngine::GhostLevels(const cr::RenderSettings& s)
 {
-  return (s.Traversal == cr::TraversalMethod::Trilinear ? 1 : 0) +
-    (s.Hanning.Active() ? s.Hanning.N : 0) + (s.Shade && s.IsCompositing() ? 1 : 0);
+  const bool cells =
+    s.Traversal == cr::TraversalMethod::Trilinear || (s.Hanning.Active() && s.Hanning.Interpolate);
+  return (cells ? 1 : 0) + (s.Hanning.Active() ? s.Hanning.N : 0) +
+    (s.Shade && s.IsCompositing() ? 1 : 0);
 }
 
 std::string vtkConfocalRayCastEngine::SetPiece(

@@ -69,9 +69,10 @@ public:
   static std::string SetPiece(Volume& volume, const int ownExtent[6], const int wholeExtent[6]);
 
   /**
-   * The ghost voxels a piece needs around its own for `settings`: a trilinear sample reads the
-   * cell's corners (1), the Hanning filter n voxels around each (n), shading a central difference
-   * (1), these add up.
+   * The ghost voxels a piece needs around its own for `settings`: a trilinear sample, or a voxel
+   * sample of the filter read at the ray's point (HanningSettings::Interpolate), reads a cell's
+   * corners (1), the Hanning filter n voxels around each (n), shading a central difference (1),
+   * these add up.
    */
   static int GhostLevels(const confocal::rendering::RenderSettings& settings);
 
