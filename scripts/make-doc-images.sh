@@ -88,6 +88,13 @@ done
 compose "$out/guide-presets.png" 3 "$tmp/fig10-threshold10.png" "fig10-threshold10" \
   "$tmp/fig15.png" "fig15" "$tmp/fig17.png" "fig17"
 
+echo "+ the paper's before and after: fig12 (intersection algorithm, no filter) and fig17"
+for preset in fig12 fig17; do
+  render --preset "$preset" --size 192x192 -o "$tmp/$preset.png"
+done
+compose "$out/hanning-fig12-fig17.png" 2 "$tmp/fig12.png" "fig12: IA, no filter" \
+  "$tmp/fig17.png" "fig17: filter, Phong"
+
 echo "+ surface fitting vs volume rendering (confocal-compare)"
 xvfb "$bin/confocal-compare" --phantom paramecium-18 --size 192x192 --zoom 1.8 \
   --neighbourhood 3 --no-progress -o "$out/guide-compare.png" --markdown "$tmp/compare.md"

@@ -1,7 +1,8 @@
 /**
  * @file StudyImages.h
- * @brief What the Hanning studies (HanningQualityStudy, HanningResolutionStudy) measure and
- * write: RGB pictures of the ray caster, PSNR and SSIM against a reference, thumbnails.
+ * @brief What HanningResolutionStudy measures and writes, with the definitions of
+ * HanningQualityStudy: RGB pictures of the ray caster, PSNR and SSIM against a reference,
+ * thumbnails.
  *
  * - PSNR = 10 log10(L^2 / MSE) over all pixels and channels, L the dynamic range (the
  *   reference's largest value).
