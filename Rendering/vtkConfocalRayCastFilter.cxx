@@ -381,6 +381,7 @@ int vtkConfocalRayCastFilter::RequestUpdateExtent(
     s.Shade = this->Shade != 0;
     s.Hanning.N = this->NeighbourhoodSize;
     s.Hanning.Radius = this->ActivityRadius;
+    s.Hanning.Interpolate = this->FilterInterpolation != 0;
     inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), controller->GetLocalProcessId());
     inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), controller->GetNumberOfProcesses());
     inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), vtkConfocalRayCastEngine::GhostLevels(s));
