@@ -155,7 +155,8 @@ void ComposePieces(const VolumeGeometry& whole, const RayCamera& camera,
           const double length = inVolume ? w1 - w0 : 0.0;
           for (int c = 0; c < nc; ++c)
           {
-            value[c] = length > 0.0 ? static_cast<float>(static_cast<double>(value[c]) / length) : 0.0f;
+            value[c] =
+              length > 0.0 ? static_cast<float>(static_cast<double>(value[c]) / length) : 0.0f;
           }
         }
         if (mode == ProjectionMode::MaximumIntensity)

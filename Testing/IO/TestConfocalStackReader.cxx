@@ -30,10 +30,10 @@
 
 using confocal_test::CheckFile;
 using confocal_test::CompareVoxels;
-using confocal_test::ExpectColors;
-using confocal_test::ExpectSpacing;
 using confocal_test::Data;
+using confocal_test::ExpectColors;
 using confocal_test::Expected;
+using confocal_test::ExpectSpacing;
 using confocal_test::Fixture;
 using confocal_test::MessageCatcher;
 
