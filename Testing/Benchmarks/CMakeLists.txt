@@ -43,7 +43,7 @@ target_link_libraries(BenchmarkHanning PRIVATE benchmark::benchmark confocal_war
 add_test(NAME benchmark.hanning.smoke COMMAND BenchmarkHanning --smoke)
 set_tests_properties(benchmark.hanning.smoke PROPERTIES LABELS benchmark)
 # Not a test: the Hanning filter's quality study (scripts/hanning-quality-study.sh).
-add_executable(HanningQualityStudy HanningQualityStudy.cxx)
+add_executable(HanningQualityStudy HanningQualityStudy.cxx StudyImages.cxx)
 target_link_libraries(HanningQualityStudy PRIVATE confocal_warnings ConfocalDVR::IO
   ConfocalDVR::Filters ConfocalDVR::Rendering VTK::CommonCore VTK::CommonDataModel
   VTK::ImagingGeneral VTK::IOImage VTK::RenderingCore)
