@@ -196,6 +196,14 @@ public:
       ijk[this->A] = this->First + this->SA * static_cast<int>(k);
       ijk[this->Minor[0]] = this->MinorIndex(0, y[0]);
       ijk[this->Minor[1]] = this->MinorIndex(1, y[1]);
+      // Another piece's voxel is outside this piece's block layout: step over it first.
+      if (this->Piece && !this->Own(ijk))
+      {
+        ++k;
+        y[0] += this->M[0];
+        y[1] += this->M[1];
+        continue;
+      }
       if (blocks)
       {
         const int b[3] = { ijk[0] >> blocks->Shift, ijk[1] >> blocks->Shift,
@@ -212,13 +220,6 @@ public:
             continue;
           }
         }
-      }
-      if (this->Piece && !this->Own(ijk))
-      {
-        ++k; // (another piece's voxel)
-        y[0] += this->M[0];
-        y[1] += this->M[1];
-        continue;
       }
       sample.Distance = this->Distance(k);
       if (!visitor.Visit(sample))
