@@ -33,8 +33,32 @@ set(raycast_kernel_headers
   confocalVolumeSampler.h
   confocalVoxelTraversal.h)
 
+# The engine's rendering per scalar type (vtkConfocalRayCastEngineRender.txx; other types are
+# rendered from a copy as double, vtkConfocalRayCastEngine::Render). Every type's kernels in one
+# translation unit were the longest step of the build: CMake writes one per group of types, which
+# compile in parallel.
+set(engine_render_sources)
+foreach (group IN ITEMS
+    "8|signed char|unsigned char"
+    "16|short|unsigned short"
+    "Float|float"
+    "Double|double")
+  string(REPLACE "|" ";" types "${group}")
+  list(POP_FRONT types name)
+  set(CONFOCAL_ENGINE_INSTANTIATIONS "")
+  foreach (type IN LISTS types)
+    string(APPEND CONFOCAL_ENGINE_INSTANTIATIONS "CONFOCAL_RAYCAST_ENGINE_INSTANTIATE(${type})\n")
+  endforeach ()
+  set(source "${CMAKE_CURRENT_BINARY_DIR}/vtkConfocalRayCastEngineRender${name}.cxx")
+  configure_file(vtkConfocalRayCastEngineRender.cxx.in "${source}" @ONLY)
+  list(APPEND engine_render_sources "${source}")
+endforeach ()
+
 vtk_module_add_module(ConfocalDVR::Rendering
   CLASSES        ${colour_classes} ${raycast_classes}
   PRIVATE_CLASSES ${raycast_kernels} ${raycast_private_classes}
-  PRIVATE_HEADERS ${colour_kernel_headers} ${raycast_kernel_headers})
+  SOURCES        ${engine_render_sources}
+  PRIVATE_HEADERS ${colour_kernel_headers} ${raycast_kernel_headers}
+    vtkConfocalRayCastEngineInternals.h
+  PRIVATE_TEMPLATES vtkConfocalRayCastEngineRender.txx)
 vtk_module_compile_options(ConfocalDVR::Rendering PRIVATE ${CONFOCAL_WARNING_FLAGS})

@@ -638,7 +638,8 @@ TEST(ConfocalRayCastFilter, ChannelsAreIndependent)
   EXPECT_NEAR(coloured.Rgba[4 * 100 + 1], 0.5f * b.I(100 % 16, 100 / 16), 1e-6);
 }
 
-// The voxels are read in place through typed views: every scalar type gives the same picture.
+// The voxels of 8- and 16-bit, float and double volumes are read in place through typed views,
+// the other types from a copy as double: every scalar type gives the same picture.
 TEST(ConfocalRayCastFilter, AllScalarTypesGiveTheSameImage)
 {
   const int dims[3] = { 9, 8, 7 };
@@ -657,14 +658,56 @@ TEST(ConfocalRayCastFilter, AllScalarTypesGiveTheSameImage)
       Render(filter, MakeVolume<unsigned short>(dims, spacing, Zero, 1, f)),
       Render(filter, MakeVolume<short>(dims, spacing, Zero, 1, f)),
       Render(filter, MakeVolume<float>(dims, spacing, Zero, 1, f)),
+      Render(filter, MakeVolume<char>(dims, spacing, Zero, 1, f)),
+      Render(filter, MakeVolume<signed char>(dims, spacing, Zero, 1, f)),
       Render(filter, MakeVolume<int>(dims, spacing, Zero, 1, f)),
-      Render(filter, MakeVolume<long long>(dims, spacing, Zero, 1, f)) };
+      Render(filter, MakeVolume<unsigned int>(dims, spacing, Zero, 1, f)),
+      Render(filter, MakeVolume<long>(dims, spacing, Zero, 1, f)),
+      Render(filter, MakeVolume<unsigned long>(dims, spacing, Zero, 1, f)),
+      Render(filter, MakeVolume<long long>(dims, spacing, Zero, 1, f)),
+      Render(filter, MakeVolume<unsigned long long>(dims, spacing, Zero, 1, f)) };
     for (const Image& image : images)
     {
       ASSERT_TRUE(image.Ok);
       EXPECT_LT(MaxAbsDifference(image.Intensity, reference.Intensity), 1e-6);
     }
   }
+}
+
+// The copy of a volume of another type follows its voxels: changed in place and marked
+// modified, the picture is the one of the new values.
+TEST(ConfocalRayCastFilter, ConvertedVolumeFollowsItsVoxels)
+{
+  const int dims[3] = { 9, 8, 7 };
+  auto f = [](int i, int j, int k, int) { return ((i * 7 + j * 3 + k * 11) % 17) * 7.0; };
+  auto g = [](int i, int j, int k, int) { return ((i * 5 + j * 13 + k * 3) % 11) * 9.0; };
+  vtkNew<vtkConfocalRayCastFilter> filter;
+  filter->SetValueRange(0.0, 120.0);
+  filter->SetMode(1);
+  ObliqueCamera(filter, MakeVolume<float>(dims, Unit, Zero, 1, f), 0.2, 0.6, 1.0, 50.0, 12);
+  const Image before = Render(filter, MakeVolume<float>(dims, Unit, Zero, 1, f));
+  const Image after = Render(filter, MakeVolume<float>(dims, Unit, Zero, 1, g));
+  ASSERT_TRUE(before.Ok && after.Ok);
+  ASSERT_GT(MaxAbsDifference(before.Intensity, after.Intensity), 0.1);
+  vtkSmartPointer<vtkImageData> volume = MakeVolume<int>(dims, Unit, Zero, 1, f);
+  filter->SetInputData(volume);
+  const Image first = Render(filter, volume);
+  int* voxels = static_cast<int*>(volume->GetScalarPointer());
+  for (int k = 0, n = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i, ++n)
+      {
+        voxels[n] = static_cast<int>(g(i, j, k, 0));
+      }
+    }
+  }
+  volume->GetPointData()->GetScalars()->Modified();
+  const Image second = Render(filter, volume);
+  ASSERT_TRUE(first.Ok && second.Ok);
+  EXPECT_LT(MaxAbsDifference(first.Intensity, before.Intensity), 1e-6);
+  EXPECT_LT(MaxAbsDifference(second.Intensity, after.Intensity), 1e-6);
 }
 
 // Sum and average along oblique rays: AIP of a constant is the constant, SIP is it times the
