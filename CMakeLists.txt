@@ -19,6 +19,8 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(CONFOCAL_BUILD_TESTING "Build the tests and benchmarks" ON)
+option(CONFOCAL_BUILD_BENCHMARKS
+  "With the tests, build the benchmarks and studies of Testing/Benchmarks" ON)
 option(CONFOCAL_WITH_PARAVIEW "Build the ParaView plugin when the ParaView SDK is found" ON)
 set(CONFOCAL_SANITIZE "" CACHE STRING "Sanitizers for our code, e.g. address,undefined")
 # Not with sanitizers: python3 cannot load an ASan-instrumented extension module.

@@ -1,6 +1,8 @@
 # Tests: GoogleTest executables registered with CTest, one test file per class at least.
 find_package(GTest 1.12 REQUIRED)
-find_package(benchmark REQUIRED)
+if (CONFOCAL_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif ()
 include(GoogleTest)
 
 # Debian's python3 (with tifffile and numpy): the first python3 on PATH may be another one.
@@ -64,7 +66,9 @@ add_subdirectory(Filters)
 add_subdirectory(Rendering)
 add_subdirectory(RenderingVolume)
 add_subdirectory(Examples)
-add_subdirectory(Benchmarks)
+if (CONFOCAL_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif ()
 add_subdirectory(Fuzz)
 add_subdirectory(Hardening)
 add_subdirectory(Python)

@@ -67,8 +67,8 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
     { cat "$build.configure.log"; exit 1; }
   rm -f "$build.configure.log"
 fi
-echo "+ cmake --build $build --target FuzzStackReader FuzzStackDescription"
-cmake --build "$build" -j "$jobs" --target FuzzStackReader FuzzStackDescription
+echo "+ cmake --build $build -j $(nproc) --target FuzzStackReader FuzzStackDescription"
+cmake --build "$build" -j "$(nproc)" --target FuzzStackReader FuzzStackDescription
 
 # 2. Seeds: Testing/Data and the fixtures (written by tifffile/oiiotool as the tests do).
 python=/usr/bin/python3

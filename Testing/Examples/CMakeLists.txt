@@ -2,6 +2,9 @@
 add_test(NAME confocal-render.cli
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_confocal_render.py"
     "$<TARGET_FILE:confocal-render>" "${CONFOCAL_TEST_TEMP_DIR}/cli")
+# COST: the longest tests start first, so that two cores finish together (a clean build has no
+# timings of an earlier run for CTest to go by).
+set_tests_properties(confocal-render.cli PROPERTIES COST 120)
 
 # The Phong ray tracer of Fig. 5: its kernel against eq. 1 by hand, and the phong-spheres program.
 confocal_add_gtest(TestPhongSpheres

@@ -8,7 +8,7 @@ add_test(NAME hardening.bad-inputs
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs.py"
     --render "$<TARGET_FILE:confocal-render>" --work "${CONFOCAL_TEST_TEMP_DIR}/bad-inputs"
     --check-table "${PROJECT_SOURCE_DIR}/docs/hardening.md")
-set_tests_properties(hardening.bad-inputs PROPERTIES LABELS hardening)
+set_tests_properties(hardening.bad-inputs PROPERTIES LABELS hardening COST 75)
 
 # Every mode, traversal and filter with 1, 2, 8 threads and repeated; two filters at once;
 # AbortExecute from another thread.

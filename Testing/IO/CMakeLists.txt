@@ -47,7 +47,7 @@ endif ()
 add_test(NAME confocal-render.stacks
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_reader_cli.py"
     "$<TARGET_FILE:confocal-render>" "${CONFOCAL_FIXTURES_DIR}" "${CONFOCAL_TEST_TEMP_DIR}/stacks")
-set_tests_properties(confocal-render.stacks PROPERTIES FIXTURES_REQUIRED tiff_fixtures)
+set_tests_properties(confocal-render.stacks PROPERTIES FIXTURES_REQUIRED tiff_fixtures COST 35)
 
 confocal_add_gtest(TestConfocalStackMetadata
   SOURCES   TestConfocalStackMetadata.cxx

@@ -32,7 +32,7 @@ if (CONFOCAL_XVFB_RUN)
       "${CONFOCAL_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/TestConfocalVolumeRepresentation.py"
       "$<TARGET_FILE:ConfocalDVR>" "$<TARGET_FILE:confocal-render>"
       "${CONFOCAL_TEST_TEMP_DIR}/paraview-representation")
-  set_tests_properties(paraview.representation PROPERTIES LABELS "paraview;xvfb")
+  set_tests_properties(paraview.representation PROPERTIES LABELS "paraview;xvfb" COST 50)
 else ()
   confocal_skip_paraview_test(paraview.representation)
 endif ()
@@ -57,7 +57,7 @@ add_test(NAME paraview.plugin.install
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_install.py"
     "${CMAKE_COMMAND}" "${CONFOCAL_PVBATCH}" "${CMAKE_BINARY_DIR}"
     "${CONFOCAL_TEST_TEMP_DIR}/paraview-install")
-set_tests_properties(paraview.plugin.install PROPERTIES LABELS paraview)
+set_tests_properties(paraview.plugin.install PROPERTIES LABELS paraview COST 33)
 
 # The pvbatch version of confocal-compare against the C++ program.
 if (CONFOCAL_XVFB_RUN)
