@@ -343,6 +343,7 @@ int vtkConfocalVolumeMapper::GetRequiredGhostLevels(bool shade) const
   s.Shade = shade;
   s.Hanning.N = this->NeighbourhoodSize;
   s.Hanning.Radius = this->ActivityRadius;
+  s.Hanning.Interpolate = this->FilterInterpolation != 0;
   return vtkConfocalRayCastEngine::GhostLevels(s);
 }
 
@@ -487,7 +488,10 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   s.TerminationTolerance = this->TerminationTolerance;
   s.SkipEmptySpace = this->EmptySpaceSkipping != 0;
   s.Hanning.N = this->NeighbourhoodSize;
-  s.Hanning.Radius = this->ActivityRadius * unit;
+  s.Hanning.Units = this->FilterUnits == VOXEL_UNITS ? confocal::filters::HanningUnits::Voxel
+                                                     : confocal::filters::HanningUnits::Physical;
+  s.Hanning.Interpolate = this->FilterInterpolation != 0;
+  s.Hanning.Radius = this->ActivityRadius * (this->FilterUnits == VOXEL_UNITS ? 1.0 : unit);
   s.Hanning.Fast = this->FilterMethod == FAST_FILTER &&
     !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
   s.Channels = nc;
@@ -723,7 +727,11 @@ void vtkConfocalVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   }
   os << indent << "NeighbourhoodSize: " << this->NeighbourhoodSize
      << (this->NeighbourhoodSize > 0 ? "\n" : " (filter off)\n");
-  os << indent << "ActivityRadius: " << this->ActivityRadius << " voxels\n";
+  os << indent << "ActivityRadius: " << this->ActivityRadius
+     << (this->FilterUnits == VOXEL_UNITS ? " voxels\n" : " units of the smallest spacing\n");
+  os << indent << "FilterUnits: " << (this->FilterUnits == VOXEL_UNITS ? "Voxel" : "Physical")
+     << "\n";
+  os << indent << "FilterInterpolation: " << (this->FilterInterpolation ? "On" : "Off") << "\n";
   os << indent << "FilterMethod: " << (this->FilterMethod == EXACT_FILTER ? "Exact" : "Fast")
      << "\n";
   os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";

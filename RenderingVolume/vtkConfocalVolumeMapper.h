@@ -101,6 +101,11 @@ public:
     EXACT_FILTER = 0,
     FAST_FILTER = 1
   };
+  enum FilterUnitsTypes
+  {
+    PHYSICAL_UNITS = 0,
+    VOXEL_UNITS = 1
+  };
 
   /// Renders the volume into the renderer (see the class comment).
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
@@ -166,14 +171,23 @@ public:
   ///@}
 
   ///@{
-  /// The paper's neighbourhood filter (eq. 14-16): n in [0, 8] (0: off, default), r_max in
-  /// voxels of the smallest spacing (default 3), the path (FAST_FILTER by default) and the fast
-  /// path's angular tolerance in central projection (degrees, default 1); see
-  /// vtkConfocalRayCastFilter.
+  /// The paper's neighbourhood filter (eq. 14-16), as vtkConfocalRayCastFilter's: n in [0, 8]
+  /// (0: off, default); r_max (default 3) in the units of FilterUnits: by default
+  /// (PHYSICAL_UNITS) in units of the smallest spacing with physical distances, in voxels with
+  /// VOXEL_UNITS; FilterInterpolation (on by default): voxel traversals read the filtered field
+  /// at the ray's point between coarse slices; the path (FAST_FILTER by default) and the fast
+  /// path's angular tolerance in central projection (degrees, default 1).
   vtkSetClampMacro(NeighbourhoodSize, int, 0, 8);
   vtkGetMacro(NeighbourhoodSize, int);
   vtkSetClampMacro(ActivityRadius, double, 0.0, 1e6);
   vtkGetMacro(ActivityRadius, double);
+  vtkSetClampMacro(FilterUnits, int, PHYSICAL_UNITS, VOXEL_UNITS);
+  vtkGetMacro(FilterUnits, int);
+  void SetFilterUnitsToPhysical() { this->SetFilterUnits(PHYSICAL_UNITS); }
+  void SetFilterUnitsToVoxel() { this->SetFilterUnits(VOXEL_UNITS); }
+  vtkSetMacro(FilterInterpolation, vtkTypeBool);
+  vtkGetMacro(FilterInterpolation, vtkTypeBool);
+  vtkBooleanMacro(FilterInterpolation, vtkTypeBool);
   vtkSetClampMacro(FilterMethod, int, EXACT_FILTER, FAST_FILTER);
   vtkGetMacro(FilterMethod, int);
   vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
@@ -277,6 +291,8 @@ protected:
   double Exposure = 0.0;
   int NeighbourhoodSize = 0;
   double ActivityRadius = 3.0;
+  int FilterUnits = PHYSICAL_UNITS;
+  vtkTypeBool FilterInterpolation = 1;
   int FilterMethod = FAST_FILTER;
   double FastAngularTolerance = 1.0;
   vtkTypeBool EarlyRayTermination = 1;

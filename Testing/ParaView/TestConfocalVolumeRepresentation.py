@@ -144,6 +144,30 @@ for prop, value in changes:
     check(f"{prop} = {value} reaches the mapper", changed > 8, f"largest change {changed}")
     setattr(display, prop, old)
 
+# The Hanning filter's units and where voxel samples read it (2:1 voxels: both matter).
+# Their effect is small on this cell: a change, where the same settings give the same picture.
+display.ConfocalNeighbourhoodSize = 3
+Render(view)
+SaveScreenshot(base, view, ImageResolution=SIZE)
+filtered = read_png(base)
+Render(view)
+again = os.path.join(temp, "base-again.png")
+SaveScreenshot(again, view, ImageResolution=SIZE)
+same = np.abs(read_png(again) - filtered).max()
+check("the same settings give the same picture", same == 0, f"largest change {same}")
+for prop, value in [("ConfocalFilterUnits", 1), ("ConfocalFilterInterpolation", 0)]:
+    old = getattr(display, prop)
+    setattr(display, prop, value)
+    Render(view)
+    shot = os.path.join(temp, f"changed-{prop}.png")
+    SaveScreenshot(shot, view, ImageResolution=SIZE)
+    d = np.abs(read_png(shot) - filtered)
+    check(f"{prop} = {value} reaches the mapper", d.max() > 2 and (d > 0).sum() > 100,
+          f"largest change {d.max()}, {(d > 0).sum()} values changed")
+    print(f"note {prop} = {value}: largest change {d.max()}/255, {(d > 0).sum()} values changed")
+    setattr(display, prop, old)
+display.ConfocalNeighbourhoodSize = 0
+
 # One channel: ParaView's colour map colours it (a red-only map gives a red picture).
 one = ExtractComponent(Input=reader, Component=0)
 shown = Show(one, view)

@@ -224,6 +224,8 @@ FilterPicture Filtered(Scene& scene, vtkImageData* image)
   filter->SetSpecularPower(p->GetSpecularPower());
   filter->SetNeighbourhoodSize(m->GetNeighbourhoodSize());
   filter->SetActivityRadius(m->GetActivityRadius());
+  filter->SetFilterUnits(m->GetFilterUnits());
+  filter->SetFilterInterpolation(m->GetFilterInterpolation());
   filter->SetFilterMethod(m->GetFilterMethod());
   filter->Update();
   vtkFloatArray* rgba =
@@ -279,6 +281,8 @@ TEST(ConfocalVolumeMapper, StillImageIsTheFiltersForTheSameCamera)
     int Hanning;
     int Method;
     int Channels;
+    int Units = vtkConfocalVolumeMapper::PHYSICAL_UNITS;
+    bool Interpolate = true;
   };
   double c[3];
   Cell(1)->GetCenter(c);
@@ -298,6 +302,11 @@ TEST(ConfocalVolumeMapper, StillImageIsTheFiltersForTheSameCamera)
       2 },
     { "two channels parallel MIP", { c[0] + 40, c[1] + 50, c[2] + 100 }, true, 30, 1, false, 0, 1,
       2 },
+    // The filter's units and where voxel samples read it (1.5:1 voxels: both change the picture).
+    { "central BtF Hanning voxel units", { c[0] + 50, c[1] - 60, c[2] + 110 }, false, 35, 4, false,
+      2, 0, 1, vtkConfocalVolumeMapper::VOXEL_UNITS, true },
+    { "parallel FtB Hanning at voxel centres", { c[0] + 60, c[1] + 40, c[2] + 120 }, true, 30, 5,
+      true, 2, 1, 1, vtkConfocalVolumeMapper::PHYSICAL_UNITS, false },
   };
   for (const Case& k : cases)
   {
@@ -316,6 +325,16 @@ TEST(ConfocalVolumeMapper, StillImageIsTheFiltersForTheSameCamera)
     scene.Property->SetAmbient(0.2);
     scene.Property->SetDiffuse(0.6);
     scene.Property->SetSpecular(0.3);
+    if (k.Units != vtkConfocalVolumeMapper::PHYSICAL_UNITS || !k.Interpolate)
+    {
+      // The setting changes the filter's picture, or the comparison below would not test it.
+      const FilterPicture defaults = Filtered(scene, image);
+      scene.Mapper->SetFilterUnits(k.Units);
+      scene.Mapper->SetFilterInterpolation(k.Interpolate);
+      const Comparison change = Compare(Filtered(scene, image).Eight, defaults.Eight);
+      EXPECT_GT(change.Rms, 1.0) << k.Name << ": the setting changes the picture by RMS "
+                                 << change.Rms << "/255 only";
+    }
     const Picture mapped = scene.Shot();
     const FilterPicture filtered = Filtered(scene, image);
     ASSERT_EQ(filtered.Eight.Rgb.size(), mapped.Rgb.size()) << k.Name;

@@ -163,6 +163,8 @@ confocalForward(Exposure, double);
 confocalForward(NeighbourhoodSize, int);
 confocalForward(ActivityRadius, double);
 confocalForward(FilterMethod, int);
+confocalForward(FilterUnits, int);
+confocalForward(FilterInterpolation, int);
 confocalForward(MaximumImageSampleDistance, double);
 #undef confocalForward
 

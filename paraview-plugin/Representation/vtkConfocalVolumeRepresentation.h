@@ -42,6 +42,8 @@ public:
   void SetConfocalNeighbourhoodSize(int n);
   void SetConfocalActivityRadius(double radius);
   void SetConfocalFilterMethod(int method);
+  void SetConfocalFilterUnits(int units);
+  void SetConfocalFilterInterpolation(int interpolate);
   void SetConfocalMaximumImageSampleDistance(double distance);
   ///@}
 

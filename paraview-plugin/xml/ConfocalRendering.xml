@@ -328,10 +328,41 @@
         </Hints>
         <Documentation>
           r_max of eq. 15: neighbours at this distance from the ray or farther have weight 0.
-          In voxels, i.e. units of the smallest spacing (distances are physical, so a voxel one
-          z-slice away counts as s_z / s_min). Default 3 (the paper's).
+          In the units of FilterUnits: by default units of the smallest spacing (distances are
+          physical, so a voxel one z-slice away counts as s_z / s_min); voxels with Voxel.
+          Default 3 (the paper's).
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FilterUnits" command="SetFilterUnits" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Physical"/>
+          <Entry value="1" text="Voxel"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="NeighbourhoodSize" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>
+          The units of the filter's distances (eq. 14) and of ActivityRadius. Physical (default):
+          world distances, ActivityRadius in units of the smallest spacing. Voxel: distances
+          between voxel indices, a neighbour one slice away is 1 away however thick the slices
+          (the paper's eq. 14 applied to the indices; docs/hanning.md compares the two).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FilterInterpolation" command="SetFilterInterpolation"
+                         number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="NeighbourhoodSize" value="0" inverse="1"/>
+        </Hints>
+        <Documentation>
+          With the Bresenham or exact traversal: read the filtered field at the ray's point
+          between coarse slices (on, the default: no terraces between z-slices) or at the
+          visited voxel's centre (off). The trilinear traversal always interpolates.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FilterMethod" command="SetFilterMethod" number_of_elements="1"
                          default_values="1">
         <EnumerationDomain name="enum">
@@ -435,6 +466,8 @@
       <PropertyGroup label="Hanning filter (eq. 14-16)">
         <Property name="NeighbourhoodSize"/>
         <Property name="ActivityRadius"/>
+        <Property name="FilterUnits"/>
+        <Property name="FilterInterpolation"/>
         <Property name="FilterMethod"/>
         <Property name="FastAngularTolerance"/>
       </PropertyGroup>

@@ -90,8 +90,30 @@
       <DoubleVectorProperty name="ConfocalActivityRadius" command="SetConfocalActivityRadius"
                             number_of_elements="1" default_values="3" label="Hanning r_max">
         <DoubleRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>The filter's radius r_max, in voxels of the smallest spacing.</Documentation>
+        <Documentation>
+          The filter's radius r_max, in the units of Hanning Units (by default units of the
+          smallest spacing).
+        </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ConfocalFilterUnits" command="SetConfocalFilterUnits"
+                         number_of_elements="1" default_values="0" label="Hanning Units">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Physical"/>
+          <Entry value="1" text="Voxel"/>
+        </EnumerationDomain>
+        <Documentation>
+          The units of the filter's distances and of r_max: physical (default; r_max in units
+          of the smallest spacing) or voxel indices (a neighbour one slice away is 1 away).
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ConfocalFilterInterpolation" command="SetConfocalFilterInterpolation"
+                         number_of_elements="1" default_values="1" label="Hanning Interpolation">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Voxel traversals read the filtered field at the ray's point between coarse slices
+          (on, the default) or at the visited voxel's centre (off).
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="ConfocalFilterMethod" command="SetConfocalFilterMethod"
                          number_of_elements="1" default_values="1" label="Hanning Method">
         <EnumerationDomain name="enum">
@@ -164,6 +186,8 @@
             <Property name="Shade" exposed_name="ConfocalShade"/>
             <Property name="ConfocalNeighbourhoodSize"/>
             <Property name="ConfocalActivityRadius"/>
+            <Property name="ConfocalFilterUnits"/>
+            <Property name="ConfocalFilterInterpolation"/>
             <Property name="ConfocalFilterMethod"/>
             <Property name="ConfocalMaximumImageSampleDistance"/>
             <Hints>
