@@ -144,28 +144,38 @@ for prop, value in changes:
     check(f"{prop} = {value} reaches the mapper", changed > 8, f"largest change {changed}")
     setattr(display, prop, old)
 
-# The Hanning filter's units and where voxel samples read it (2:1 voxels: both matter).
-# Their effect is small on this cell: a change, where the same settings give the same picture.
+# The Hanning filter's units and where voxel samples read it (2:1 voxels: both matter; the
+# Bresenham traversal, where the reading point matters). Each setting changes the picture in its
+# own way, and going back gives the first picture again, bit for bit.
+display.ConfocalTraversal = 0
 display.ConfocalNeighbourhoodSize = 3
-Render(view)
-SaveScreenshot(base, view, ImageResolution=SIZE)
-filtered = read_png(base)
-Render(view)
-again = os.path.join(temp, "base-again.png")
-SaveScreenshot(again, view, ImageResolution=SIZE)
-same = np.abs(read_png(again) - filtered).max()
-check("the same settings give the same picture", same == 0, f"largest change {same}")
-for prop, value in [("ConfocalFilterUnits", 1), ("ConfocalFilterInterpolation", 0)]:
-    old = getattr(display, prop)
-    setattr(display, prop, value)
+
+
+def screenshot(name):
     Render(view)
-    shot = os.path.join(temp, f"changed-{prop}.png")
+    shot = os.path.join(temp, name + ".png")
     SaveScreenshot(shot, view, ImageResolution=SIZE)
-    d = np.abs(read_png(shot) - filtered)
-    check(f"{prop} = {value} reaches the mapper", d.max() > 2 and (d > 0).sum() > 100,
+    return read_png(shot)
+
+
+filtered = screenshot("hanning-base")
+display.ConfocalFilterUnits = 1
+voxel_units = screenshot("hanning-voxel-units")
+display.ConfocalFilterUnits = 0
+display.ConfocalFilterInterpolation = 0
+at_centres = screenshot("hanning-at-voxel-centres")
+display.ConfocalFilterInterpolation = 1
+back = screenshot("hanning-back")
+for name, picture in (("ConfocalFilterUnits = 1", voxel_units),
+                      ("ConfocalFilterInterpolation = 0", at_centres)):
+    d = np.abs(picture - filtered)
+    check(f"{name} reaches the mapper", d.max() > 2 and (d > 0).sum() > 100,
           f"largest change {d.max()}, {(d > 0).sum()} values changed")
-    print(f"note {prop} = {value}: largest change {d.max()}/255, {(d > 0).sum()} values changed")
-    setattr(display, prop, old)
+    print(f"note {name}: largest change {d.max()}/255, {(d > 0).sum()} values changed")
+check("the two Hanning settings give two different pictures",
+      np.abs(voxel_units - at_centres).max() > 2, "the same picture")
+check("back to the defaults, the first picture again", np.abs(back - filtered).max() == 0,
+      f"largest change {np.abs(back - filtered).max()}")
 display.ConfocalNeighbourhoodSize = 0
 
 # One channel: ParaView's colour map colours it (a red-only map gives a red picture).
