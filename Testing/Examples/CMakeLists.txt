@@ -5,6 +5,11 @@ add_test(NAME confocal-render.cli
 # COST: the longest tests start first, so that two cores finish together (a clean build has no
 # timings of an earlier run for CTest to go by).
 set_tests_properties(confocal-render.cli PROPERTIES COST 120)
+if (CONFOCAL_SANITIZE)
+  # 60 runs of the program, 5 minutes under the sanitizers: its option parsing, errors and
+  # writers are run there by hardening.bad-inputs, confocal-render.stacks and the IO tests.
+  set_tests_properties(confocal-render.cli PROPERTIES DISABLED TRUE)
+endif ()
 
 # The Phong ray tracer of Fig. 5: its kernel against eq. 1 by hand, and the phong-spheres program.
 confocal_add_gtest(TestPhongSpheres
