@@ -115,7 +115,9 @@ public:
    * Renders `target` (Width x Height pixels of `camera`) of `volume` with `settings` and the
    * channels' value scales. `fastTolerance` (radians) is the Hanning fast path's angular
    * tolerance in central projection. Returns false when aborted (the target is then incomplete).
-   * The objects must stay valid during the call.
+   * The objects must stay valid during the call. Voxels of 8- and 16-bit integer, float and
+   * double type are read in place; other types from a copy as double, kept with the caches
+   * until the array changes.
    */
   bool Render(const Volume& volume, const confocal::rendering::RayCamera& camera,
     const confocal::rendering::RenderSettings& settings,
@@ -141,7 +143,7 @@ public:
   void ReleaseFilteredVolume();
   ///@}
 
-  /// Frees every cache (block grid, filtered volume).
+  /// Frees every cache (block grid, filtered volume, the copy of a volume of another type).
   void ReleaseCaches();
 
 private:
