@@ -309,8 +309,8 @@ void HanningKernel::Build(int n, const double* window)
 }
 
 //------------------------------------------------------------------------------
-// The sums of a whole 8 x 8 plane of a brick at once: eight rows of eight voxels, one lane of
-// eight floats per row, every tap's weight loaded once for the eight rows. Each voxel still
+// The sums of the box's rows of an 8 x 8 plane of a brick at once: one lane of eight floats per
+// row, every tap's weight loaded once for the rows. Each voxel still
 // adds the taps in the kernel's order, one IEEE multiplication and addition each, so the bits
 // do not depend on the vector width (GCC's vector extensions; plain loops elsewhere).
 #if defined(__GNUC__)
@@ -340,8 +340,8 @@ void HanningAccumulate(
       for (int t = rows[r].Begin; t < rows[r].End; ++t)
       {
         const float wt = w[t];
-        const float* q = row + dx[t];
-        for (int y = 0; y < HanningBrick; ++y, q += side)
+        const float* q = row + dx[t] + b0[1] * side;
+        for (int y = b0[1]; y < b1[1]; ++y, q += side) // (only the box's rows: sub-bricks)
         {
 #if defined(__GNUC__)
           HanningLane v;
@@ -402,6 +402,7 @@ void HanningBrickFilter::Configure(const int dims[3], int n)
   std::copy(dims, dims + 3, this->Dims);
   const std::size_t side = static_cast<std::size_t>(HanningBrick + 2 * n);
   this->Field.resize(side * side * side);
+  this->Ones.resize(side * side * side);
   this->Sums.resize(side * side * side);
   this->Wide.resize((side + 2) * (side + 2) * (side + 2));
   this->Accumulator.resize(HanningBrickVoxels);
@@ -429,7 +430,7 @@ void HanningBrickFilter::WeightSums(
     return;
   }
   // Near a face: the same sums over the indicator of the volume.
-  float* field = this->Field.data();
+  float* field = this->Ones.data();
   for (int z = 0; z < side; ++z)
   {
     const int Z = origin[2] - n + z;
@@ -444,7 +445,7 @@ void HanningBrickFilter::WeightSums(
       }
     }
   }
-  const float* s = this->Field.data();
+  const float* s = this->Ones.data();
   if (kernel.SeparableAxis >= 0)
   {
     HanningSumAlongAxis(n, kernel.SeparableAxis, s, this->Sums.data());

@@ -222,23 +222,50 @@ public:
     const int origin[3], const int b0[3], const int b1[3], const float* sums, float lo, float hi,
     float* out)
   {
-    const int n = this->N, side = HanningBrick + 2 * n;
-    const int lower[3] = { origin[0] - n, origin[1] - n, origin[2] - n };
-    Gather(volume, c, map, lower, side, this->Field.data());
-    this->Finish(kernel, this->Field.data(), b0, b1, sums, lo, hi, out);
+    this->GatherValues(volume, c, map, origin);
+    this->FinishValues(kernel, b0, b1, sums, lo, hi, out);
   }
 
   template <typename T, class Map>
   void Gradient(const HanningSource<T>& volume, int c, const Map& map, const HanningKernel& kernel,
     int axis, const int origin[3], const int b0[3], const int b1[3], const float* sums, float* out)
   {
+    this->GatherGradient(volume, c, map, axis, origin);
+    this->FinishGradient(kernel, b0, b1, sums, out);
+  }
+
+  ///@{
+  /// Values and Gradient in two steps, for boxes of one brick with kernels of their own (central
+  /// projection): the Gather step reads the brick's neighbourhood once, then each box's Finish
+  /// step filters it with the box's kernel. WeightSums may be called in between.
+  template <typename T, class Map>
+  void GatherValues(const HanningSource<T>& volume, int c, const Map& map, const int origin[3])
+  {
+    const int n = this->N, side = HanningBrick + 2 * n;
+    const int lower[3] = { origin[0] - n, origin[1] - n, origin[2] - n };
+    Gather(volume, c, map, lower, side, this->Field.data());
+  }
+  void FinishValues(const HanningKernel& kernel, const int b0[3], const int b1[3],
+    const float* sums, float lo, float hi, float* out)
+  {
+    this->Finish(kernel, this->Field.data(), b0, b1, sums, lo, hi, out);
+  }
+  template <typename T, class Map>
+  void GatherGradient(
+    const HanningSource<T>& volume, int c, const Map& map, int axis, const int origin[3])
+  {
     const int n = this->N, side = HanningBrick + 2 * n, wide = side + 2;
     const int lower[3] = { origin[0] - n - 1, origin[1] - n - 1, origin[2] - n - 1 };
     Gather(volume, c, map, lower, wide, this->Wide.data());
     this->GradientField(axis, origin);
+  }
+  void FinishGradient(
+    const HanningKernel& kernel, const int b0[3], const int b1[3], const float* sums, float* out)
+  {
     const float infinity = std::numeric_limits<float>::infinity();
     this->Finish(kernel, this->Field.data(), b0, b1, sums, -infinity, infinity, out);
   }
+  ///@}
 
   /// Channel c of the box [lower, lower + side)^3 through `map`, zero outside the volume.
   template <typename T, class Map>
@@ -296,6 +323,7 @@ private:
   int N = 0;
   int Dims[3] = { 1, 1, 1 };
   std::vector<float> Field; ///< side^3: the field on the neighbourhood cube
+  std::vector<float> Ones;  ///< side^3: WeightSums' indicator of the volume
   std::vector<float> Wide;  ///< (side + 2)^3: values for the gradient field
   std::vector<float> Sums;  ///< side^3: sums along the separable axis
   std::vector<float> Accumulator;

@@ -23,16 +23,23 @@
  * that direction stays below Tolerance: asin((rho + Reach) / D) <= Tolerance with rho the box's
  * half-diagonal and D its distance from the eye. Each brick takes the kernel of the largest
  * aligned group of 8^3, 4^3, 2^3 bricks (or of itself) that passes, else is split into 4^3 or
- * 2^3 sub-bricks with their own kernels; bricks for which even 2^3 fails (next to the eye) are
- * marked Exact: their samples are evaluated by the exact path.
- * filters::HanningDirectionErrorBound() bounds the resulting value error; the largest bound of the
- * kernels built is kept.
+ * 2^3 sub-bricks with their own kernels. Nearer to the eye (D below about (rho + Reach) /
+ * Tolerance: 57 voxel diagonals at 1 degree, all of a small stack in ParaView's default view)
+ * even 2^3 fails; the brick is then split into boxes, down to single voxels, for which only the
+ * directions to the voxels' centres stay within Tolerance (Reach not counted: a voxel's own
+ * kernel is the direction to its centre). Only bricks with a voxel within Reach of the eye are
+ * marked Exact: their samples are evaluated by the exact path. (Before, every brick that failed
+ * 2^3 was exact, and a small stack in ParaView took 35 s a frame instead of 0.2 s.)
+ * filters::HanningDirectionErrorBound() bounds the resulting value error, for the angle that
+ * Reach adds too; the largest bound of the kernels built is kept.
  *
  * Bricks are computed on demand, when a ray first reads them (Tuple, ShellTuple), so only what
  * the rays reach is filtered: with early ray termination, far less than the volume. Threads
  * share the bricks: the first to need one computes it under the block's lock, the others wait
  * for it; a brick's values depend on nothing but the volume and the key, so the image is the
  * same for any number of threads. They stay until Reset() (the caller's cache decides).
+ *
+ * A brick's boxes are filtered from one read of its neighbourhood per channel (and shell axis).
  *
  * Memory: 4 bytes per voxel and stored channel for every brick computed (512 voxels), plus,
  * when shading, as much again per axis for the bricks that touch a shell; per block a pointer
@@ -48,6 +55,7 @@
 #include "confocalVoxelTraversal.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
@@ -94,9 +102,10 @@ struct FilteredBrickWorkspace
   float Sums[filters::HanningBrickVoxels];
   float Scratch[filters::HanningBrickVoxels];
   double ErrorBound = 0.0; ///< the largest bound of the kernels this thread built
-  /// Central projection: Kernel's group of bricks (its size in bricks per axis, its first voxel;
-  /// a size 0 when the kernel is a sub-brick's).
+  /// Central projection: Kernel's group of bricks (its size in bricks per axis, its first voxel).
   int Group[6] = { 0, 0, 0, 0, 0, 0 };
+  /// Central projection next to the eye: the sub-bricks of one brick and their kernels.
+  std::vector<filters::HanningKernel> BoxKernels;
 };
 
 class FilteredVolume
@@ -340,10 +349,45 @@ private:
     const filters::HanningKernel* whole =
       this->Directions.Parallel ? &this->Shared : this->GroupKernel(bc, ws);
     int boxes[3] = { filters::HanningBrick, filters::HanningBrick, filters::HanningBrick };
-    if (!whole && !this->SubBrickSize(origin, extent, boxes))
+    bool strict = true;
+    if (!whole && !this->SubBrickSize(origin, extent, boxes, strict))
     {
       return ExactBrick;
     }
+    // The brick's boxes (step(box index, b0, b1)) and their kernels.
+    const auto forEachBox = [&](const auto& step)
+    {
+      std::size_t box = 0;
+      for (int sz = 0; sz < extent[2]; sz += boxes[2])
+      {
+        for (int sy = 0; sy < extent[1]; sy += boxes[1])
+        {
+          for (int sx = 0; sx < extent[0]; sx += boxes[0], ++box)
+          {
+            const int b0[3] = { sx, sy, sz };
+            step(box, b0, this->BoxEnd(b0, boxes, extent));
+          }
+        }
+      }
+    };
+    if (!whole)
+    {
+      forEachBox(
+        [&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
+        {
+          if (ws.BoxKernels.size() <= box)
+          {
+            ws.BoxKernels.resize(box + 1);
+          }
+          this->SubBrickKernel(origin, b0, b1, strict, ws.BoxKernels[box], ws);
+        });
+    }
+    const auto kernel = [&](std::size_t box) -> const filters::HanningKernel&
+    { return whole ? *whole : ws.BoxKernels[box]; };
+    // Each box's weight sums, then per channel (and shell axis) one read of the brick's
+    // neighbourhood filtered box by box.
+    forEachBox([&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
+      { ws.Filter.WeightSums(kernel(box), origin, b0, b1.data(), ws.Sums); });
     const std::size_t size = static_cast<std::size_t>(filters::HanningBrickVoxels) * this->Stored;
     if (values)
     {
@@ -363,22 +407,58 @@ private:
       source.Dims[a] = view.Dims[a];
       source.Inc[a] = view.Inc[a];
     }
-    for (int sz = 0; sz < extent[2]; sz += boxes[2])
+    const int zero[3] = { 0, 0, 0 };
+    for (int c = 0; c < this->Channels; ++c)
     {
-      for (int sy = 0; sy < extent[1]; sy += boxes[1])
+      const int slot = this->Slot[c];
+      if (slot < 0)
       {
-        for (int sx = 0; sx < extent[0]; sx += boxes[0])
+        continue;
+      }
+      if (values)
+      {
+        ws.Filter.GatherValues(source, c, view.Scales[c], origin);
+        forEachBox([&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
+          { ws.Filter.FinishValues(kernel(box), b0, b1.data(), ws.Sums, 0.0f, 1.0f, ws.Scratch); });
+        this->Scatter(ws.Scratch, zero, extent, slot, this->Values[b].get());
+      }
+      for (int a = 0; a < 3; ++a)
+      {
+        int lo, hi;
+        if (!(shellAxes >> a & 1u) || !this->ShellRange(a, origin[a], lo, hi))
         {
-          const int b0[3] = { sx, sy, sz };
-          const int b1[3] = { std::min(sx + boxes[0], extent[0]),
-            std::min(sy + boxes[1], extent[1]), std::min(sz + boxes[2], extent[2]) };
-          const filters::HanningKernel& kernel =
-            whole ? *whole : this->SubBrickKernel(origin, b0, b1, ws);
-          this->ComputeBox(source, view, kernel, origin, b0, b1, values, shellAxes, block, ws);
+          continue;
+        }
+        hi = std::min(hi, extent[a]);
+        ws.Filter.GatherGradient(source, c, view.Scales[c], a, origin);
+        forEachBox(
+          [&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
+          {
+            int s0[3] = { b0[0], b0[1], b0[2] }, s1[3] = { b1[0], b1[1], b1[2] };
+            s0[a] = std::max(s0[a], lo);
+            s1[a] = std::min(s1[a], hi);
+            if (s1[a] > s0[a])
+            {
+              ws.Filter.FinishGradient(kernel(box), s0, s1, ws.Sums, ws.Scratch);
+            }
+          });
+        int s0[3] = { 0, 0, 0 }, s1[3] = { extent[0], extent[1], extent[2] };
+        s0[a] = lo;
+        s1[a] = hi;
+        if (s1[a] > s0[a])
+        {
+          this->Scatter(ws.Scratch, s0, s1, slot, this->Shells[a][b].get());
         }
       }
     }
     return 0;
+  }
+
+  /// The end of the box of size `boxes` at b0 in a brick of `extent` voxels.
+  static std::array<int, 3> BoxEnd(const int b0[3], const int boxes[3], const int extent[3])
+  {
+    return { std::min(b0[0] + boxes[0], extent[0]), std::min(b0[1] + boxes[1], extent[1]),
+      std::min(b0[2] + boxes[2], extent[2]) };
   }
 
   void BlockCoordinates(int block, int b[3]) const
@@ -415,7 +495,7 @@ private:
     return hi > lo;
   }
 
-  /// Half the world diagonal of a box of e voxels.
+  /// Half the world diagonal of a box of e voxel steps.
   double HalfDiagonal(const double e[3]) const
   {
     double largest = 0.0;
@@ -427,27 +507,41 @@ private:
     return 0.5 * largest;
   }
 
-  /// The centre (world) and the largest ray angle of the sub-brick [b0, b1) of the brick at
-  /// `origin`; false when the eye is too close for any bound.
-  bool SubBrickAngle(
-    const int origin[3], const int b0[3], const int b1[3], Vec3& centre, double& angle) const
+  /**
+   * Whether the box [b0, b1) of the brick at `origin` may be filtered with the direction from
+   * the eye to its centre, and `bound`, the largest angle between that direction and a ray that
+   * samples one of its voxels (the voxels' centres are within rho of the box's centre, the rays
+   * within Reach of them: asin((rho + Reach) / D) at the distance D of the centre). Strict: every
+   * such ray is within Tolerance, the box's half diagonal counted in full. Else (the eye too
+   * close for that even with 2^3 boxes): the directions to the centres of the box's voxels are
+   * within Tolerance, the rays' spread around them (Reach) not counted, as long as the eye is
+   * farther than Reach from every voxel of the box.
+   */
+  bool BoxPasses(const int origin[3], const int b0[3], const int b1[3], bool strict, Vec3& centre,
+    double& bound) const
   {
     Vec3 index;
-    double extent[3];
+    double extent[3], spread[3];
     for (int a = 0; a < 3; ++a)
     {
       index[a] = origin[a] + 0.5 * (b0[a] + b1[a] - 1);
       extent[a] = b1[a] - b0[a];
+      spread[a] = extent[a] - 1.0; // between the first and the last voxel centre
     }
     centre = this->Geometry.IndexToPoint(index);
     const double distance = Norm(centre - this->Directions.Eye);
-    const double spread = this->HalfDiagonal(extent) + this->Directions.Reach;
-    if (!(spread < distance))
+    const double rho = this->HalfDiagonal(spread), reach = this->Directions.Reach;
+    if (!(rho + reach < distance))
     {
       return false;
     }
-    angle = std::asin(spread / distance);
-    return angle <= this->Directions.Tolerance;
+    bound = std::asin((rho + reach) / distance);
+    if (strict)
+    {
+      const double outer = this->HalfDiagonal(extent) + reach;
+      return outer < distance && std::asin(outer / distance) <= this->Directions.Tolerance;
+    }
+    return std::asin(rho / distance) <= this->Directions.Tolerance;
   }
 
   /**
@@ -480,8 +574,8 @@ private:
   /**
    * Central projection: the kernel of the largest group of bricks aligned on multiples of its
    * size (8 bricks per axis, halved as NextSize does down to the brick alone) that passes, the
-   * direction from the eye to the group's centre; null when even the brick is too close to the
-   * eye. The thread keeps the last group's kernel: neighbouring bricks share it.
+   * direction from the eye to the group's centre; null when even the brick does not pass. The
+   * thread keeps the last group's kernel: neighbouring bricks share it.
    */
   const filters::HanningKernel* GroupKernel(const int brick[3], FilteredBrickWorkspace& ws) const
   {
@@ -496,13 +590,13 @@ private:
       }
       const int zero[3] = { 0, 0, 0 };
       Vec3 centre;
-      double angle;
-      if (this->SubBrickAngle(first, zero, extent, centre, angle))
+      double bound;
+      if (this->BoxPasses(first, zero, extent, true, centre, bound))
       {
         const int key[6] = { g[0], g[1], g[2], first[0], first[1], first[2] };
         if (!std::equal(key, key + 6, ws.Group))
         {
-          this->BuildKernel(centre, angle, ws);
+          this->BuildKernel(centre, bound, ws.Kernel, ws);
           std::copy(key, key + 6, ws.Group);
         }
         return &ws.Kernel;
@@ -511,98 +605,63 @@ private:
     return nullptr;
   }
 
-  /// The kernel of the direction from the eye to `centre`, and its error bound.
-  void BuildKernel(const Vec3& centre, double angle, FilteredBrickWorkspace& ws) const
+  /// The kernel of the direction from the eye to `centre`; the error bound of rays within
+  /// `angle` of it is merged into the workspace's.
+  void BuildKernel(const Vec3& centre, double angle, filters::HanningKernel& kernel,
+    FilteredBrickWorkspace& ws) const
   {
     const Vec3 u = Normalized(centre - this->Directions.Eye);
     const int n = this->Directions.N, side = 2 * n + 1;
     ws.Window.resize(static_cast<std::size_t>(side * side * side));
     const double bound = filters::HanningWindowAndBound(
       n, this->Directions.Radius, this->Directions.Metric, u.V, angle, ws.Window.data());
-    ws.Kernel.Build(n, ws.Window.data());
+    kernel.Build(n, ws.Window.data());
     ws.ErrorBound = std::max(ws.ErrorBound, bound);
   }
 
-  /// Central projection: the sub-brick sizes (voxels per axis, 8 to 2, halved as NextSize does)
-  /// for which every sub-brick of the brick passes; false if even 2^3 fails (the brick is exact).
-  bool SubBrickSize(const int origin[3], const int extent[3], int size[3]) const
+  /// Central projection: the sub-brick sizes (voxels per axis, halved as NextSize does) for which
+  /// every sub-brick of the brick passes: strictly down to 2^3, else loosely (BoxPasses) down to
+  /// single voxels; false if even those fail (the eye is within Reach of one: the brick is exact).
+  /// `strict` says which.
+  bool SubBrickSize(const int origin[3], const int extent[3], int size[3], bool& strict) const
   {
-    do
+    for (const bool pass : { true, false })
     {
-      bool ok = true;
-      for (int sz = 0; sz < extent[2] && ok; sz += size[2])
+      std::fill(size, size + 3, filters::HanningBrick);
+      do
       {
-        for (int sy = 0; sy < extent[1] && ok; sy += size[1])
+        bool ok = true;
+        for (int sz = 0; sz < extent[2] && ok; sz += size[2])
         {
-          for (int sx = 0; sx < extent[0] && ok; sx += size[0])
+          for (int sy = 0; sy < extent[1] && ok; sy += size[1])
           {
-            const int b0[3] = { sx, sy, sz };
-            const int b1[3] = { std::min(sx + size[0], extent[0]),
-              std::min(sy + size[1], extent[1]), std::min(sz + size[2], extent[2]) };
-            Vec3 centre;
-            double angle;
-            ok = this->SubBrickAngle(origin, b0, b1, centre, angle);
+            for (int sx = 0; sx < extent[0] && ok; sx += size[0])
+            {
+              const int b0[3] = { sx, sy, sz };
+              Vec3 centre;
+              double bound;
+              ok =
+                this->BoxPasses(origin, b0, BoxEnd(b0, size, extent).data(), pass, centre, bound);
+            }
           }
         }
-      }
-      if (ok)
-      {
-        return true;
-      }
-    } while (this->NextSize(size, 2));
+        if (ok)
+        {
+          strict = pass;
+          return true;
+        }
+      } while (this->NextSize(size, pass ? 2 : 1));
+    }
     return false;
   }
 
-  const filters::HanningKernel& SubBrickKernel(
-    const int origin[3], const int b0[3], const int b1[3], FilteredBrickWorkspace& ws) const
+  void SubBrickKernel(const int origin[3], const int b0[3], const std::array<int, 3>& b1,
+    bool strict, filters::HanningKernel& kernel, FilteredBrickWorkspace& ws) const
   {
     Vec3 centre;
-    double angle = 0.0;
-    this->SubBrickAngle(origin, b0, b1, centre, angle);
-    this->BuildKernel(centre, angle, ws);
-    ws.Group[0] = 0; // the thread's kernel is no longer a group's
-    return ws.Kernel;
-  }
-
-  template <typename T>
-  void ComputeBox(const filters::HanningSource<T>& source, const VolumeView<T>& view,
-    const filters::HanningKernel& kernel, const int origin[3], const int b0[3], const int b1[3],
-    bool values, std::uint8_t shellAxes, int block, FilteredBrickWorkspace& ws)
-  {
-    const std::size_t b = static_cast<std::size_t>(block);
-    ws.Filter.WeightSums(kernel, origin, b0, b1, ws.Sums);
-    for (int c = 0; c < this->Channels; ++c)
-    {
-      const int slot = this->Slot[c];
-      if (slot < 0)
-      {
-        continue;
-      }
-      if (values)
-      {
-        ws.Filter.Values(
-          source, c, view.Scales[c], kernel, origin, b0, b1, ws.Sums, 0.0f, 1.0f, ws.Scratch);
-        this->Scatter(ws.Scratch, b0, b1, slot, this->Values[b].get());
-      }
-      for (int a = 0; a < 3; ++a)
-      {
-        int lo, hi;
-        if (!(shellAxes >> a & 1u) || !this->ShellRange(a, origin[a], lo, hi))
-        {
-          continue;
-        }
-        int s0[3] = { b0[0], b0[1], b0[2] }, s1[3] = { b1[0], b1[1], b1[2] };
-        s0[a] = std::max(s0[a], lo);
-        s1[a] = std::min(s1[a], hi);
-        if (s1[a] <= s0[a])
-        {
-          continue;
-        }
-        ws.Filter.Gradient(
-          source, c, view.Scales[c], kernel, a, origin, s0, s1, ws.Sums, ws.Scratch);
-        this->Scatter(ws.Scratch, s0, s1, slot, this->Shells[a][b].get());
-      }
-    }
+    double bound = 0.0;
+    this->BoxPasses(origin, b0, b1.data(), strict, centre, bound);
+    this->BuildKernel(centre, bound, kernel, ws);
   }
 
   void Scatter(const float* in, const int b0[3], const int b1[3], int slot, float* brick) const

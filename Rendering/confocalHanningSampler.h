@@ -492,7 +492,22 @@ public:
       : this->Store.Tuple(ijk[0], ijk[1], ijk[2], this->View, *this->Workspace);
     if (!t0 || !t1)
     {
-      this->SlowTrilinearValues(cell, values);
+      // (an exact brick: the two corners' values, not SlowTrilinearValues' eight)
+      float v0[MaxChannels], v1[MaxChannels];
+      AxisCorner(cell, a, 0, ijk);
+      this->Values(ijk, v0);
+      AxisCorner(cell, a, 1, ijk);
+      this->Values(ijk, v1);
+      float raw[MaxChannels];
+      if (!this->Store.AreAllChannelsStored())
+      {
+        confocal::rendering::TrilinearValues(this->View, cell, raw);
+      }
+      for (int c = 0; c < this->View.Channels; ++c)
+      {
+        values[c] =
+          this->Store.GetSlot(c) < 0 ? raw[c] : UnitClamp(v0[c] + cell.W[a] * (v1[c] - v0[c]));
+      }
       return;
     }
     float raw[MaxChannels];

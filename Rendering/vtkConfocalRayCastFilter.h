@@ -410,8 +410,11 @@ public:
   /**
    * Central projection, FAST_FILTER: the largest angle in degrees, (0, 45], between a ray and
    * the direction its samples were filtered with. Each brick of 8^3 voxels (or sub-brick of 4^3,
-   * 2^3) is filtered with the direction from the eye to its centre; bricks too close to the eye
-   * for 2^3 are evaluated exactly. Default 1.
+   * 2^3) is filtered with the direction from the eye to its centre. Bricks too close to the eye
+   * for 2^3 are split into boxes down to single voxels whose voxels' centres are within the
+   * tolerance of the box's direction (the rays' spread around a voxel's centre is then not
+   * counted; GetFastErrorBound() still does); only bricks within a voxel diagonal of the eye are
+   * evaluated exactly. Default 1.
    */
   vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
   vtkGetMacro(FastAngularTolerance, double);

@@ -571,8 +571,10 @@ TEST(ConfocalRayCastHanning, FastPathIsTheLineFilterVolume)
 TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
 {
   auto volume = NoisyCells();
-  // Far: whole bricks; near: sub-bricks and exact bricks; inside: the exact path.
-  const double distances[3][2] = { { 10.0, 2.0 }, { 3.0, 5.0 }, { 0.0, 15.0 } };
+  // Far: whole bricks; near: sub-bricks and exact bricks; near with a tolerance that no 2^3
+  // sub-brick meets: the loose boxes down to single voxels (BoxPasses), where the exact path
+  // used to be; inside: the exact path.
+  const double distances[4][2] = { { 10.0, 2.0 }, { 3.0, 5.0 }, { 3.0, 0.1 }, { 0.0, 15.0 } };
   int approximated = 0;
   for (const auto& setting : distances)
   {
@@ -626,6 +628,12 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
         {
           EXPECT_TRUE(fast == exact);
           EXPECT_EQ(filter->GetNumberOfFilteredBricks(), 0);
+        }
+        if (setting[1] < 1.0)
+        {
+          // (The eye is 3 volume sizes away: no voxel is within Reach of it, no brick exact.)
+          EXPECT_GT(bound, 0.0);
+          EXPECT_GT(filter->GetNumberOfFilteredBricks(), 0);
         }
       }
     }

@@ -386,7 +386,8 @@
         <DoubleRangeDomain name="range" min="0.001" max="45"/>
         <Documentation>
           Fast filter, central projection: the largest angle (degrees) between a ray and the
-          direction its samples were filtered with. Default 1.
+          direction its samples were filtered with (next to the eye: between the directions to
+          the voxels' centres and the direction they were filtered with). Default 1.
         </Documentation>
       </DoubleVectorProperty>
 
