@@ -92,6 +92,14 @@ inline double VoxelDiagonal(const VolumeGeometry& geometry)
   return largest;
 }
 
+/// A box [B0, B1) of a brick (brick coordinates) filtered with one kernel (an index into the
+/// workspace's BoxKernels; -1: the shared kernel of parallel projection).
+struct BrickBox
+{
+  int B0[3], B1[3];
+  int Kernel;
+};
+
 /// One thread's workspace for computing bricks.
 struct FilteredBrickWorkspace
 {
@@ -104,7 +112,9 @@ struct FilteredBrickWorkspace
   double ErrorBound = 0.0; ///< the largest bound of the kernels this thread built
   /// Central projection: Kernel's group of bricks (its size in bricks per axis, its first voxel).
   int Group[6] = { 0, 0, 0, 0, 0, 0 };
-  /// Central projection next to the eye: the sub-bricks of one brick and their kernels.
+  /// The boxes of the brick being computed (brick coordinates) and, in central projection, their
+  /// kernels.
+  std::vector<BrickBox> Boxes;
   std::vector<filters::HanningKernel> BoxKernels;
 };
 
@@ -118,6 +128,12 @@ public:
     const FilterDirections& directions)
   {
     this->Geometry = geometry;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Offset[a] = -static_cast<int>(std::lround(geometry.Whole[2 * a] + 0.5));
+      this->WholeDims[a] =
+        static_cast<int>(std::lround(geometry.Whole[2 * a + 1] - geometry.Whole[2 * a]));
+    }
     this->Directions = directions;
     this->Channels = channels;
     this->StoredMask = stored;
@@ -344,50 +360,26 @@ private:
       origin[a] = bc[a] * filters::HanningBrick;
       extent[a] = std::min(filters::HanningBrick, this->Geometry.Dims[a] - origin[a]);
     }
-    // One kernel for the brick (the view direction, or the one of its group of bricks), or
-    // sub-bricks with their own, or the exact path.
-    const filters::HanningKernel* whole =
-      this->Directions.Parallel ? &this->Shared : this->GroupKernel(bc, ws);
-    int boxes[3] = { filters::HanningBrick, filters::HanningBrick, filters::HanningBrick };
-    bool strict = true;
-    if (!whole && !this->SubBrickSize(origin, extent, boxes, strict))
+    // The brick's boxes and their kernels: the view direction's, or in central projection those
+    // the whole volume's bricks that this one overlaps chose (one for a group of bricks, or
+    // sub-bricks with their own); none when one of them is exact.
+    if (!this->PlanBoxes(origin, extent, ws))
     {
       return ExactBrick;
     }
-    // The brick's boxes (step(box index, b0, b1)) and their kernels.
     const auto forEachBox = [&](const auto& step)
     {
-      std::size_t box = 0;
-      for (int sz = 0; sz < extent[2]; sz += boxes[2])
+      for (const BrickBox& box : ws.Boxes)
       {
-        for (int sy = 0; sy < extent[1]; sy += boxes[1])
-        {
-          for (int sx = 0; sx < extent[0]; sx += boxes[0], ++box)
-          {
-            const int b0[3] = { sx, sy, sz };
-            step(box, b0, this->BoxEnd(b0, boxes, extent));
-          }
-        }
+        step(box.Kernel, box.B0, box.B1);
       }
     };
-    if (!whole)
-    {
-      forEachBox(
-        [&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
-        {
-          if (ws.BoxKernels.size() <= box)
-          {
-            ws.BoxKernels.resize(box + 1);
-          }
-          this->SubBrickKernel(origin, b0, b1, strict, ws.BoxKernels[box], ws);
-        });
-    }
-    const auto kernel = [&](std::size_t box) -> const filters::HanningKernel&
-    { return whole ? *whole : ws.BoxKernels[box]; };
+    const auto kernel = [&](int k) -> const filters::HanningKernel&
+    { return k < 0 ? this->Shared : ws.BoxKernels[static_cast<std::size_t>(k)]; };
     // Each box's weight sums, then per channel (and shell axis) one read of the brick's
     // neighbourhood filtered box by box.
-    forEachBox([&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
-      { ws.Filter.WeightSums(kernel(box), origin, b0, b1.data(), ws.Sums); });
+    forEachBox([&](int k, const int b0[3], const int b1[3])
+      { ws.Filter.WeightSums(kernel(k), origin, b0, b1, ws.Sums); });
     const std::size_t size = static_cast<std::size_t>(filters::HanningBrickVoxels) * this->Stored;
     if (values)
     {
@@ -418,8 +410,8 @@ private:
       if (values)
       {
         ws.Filter.GatherValues(source, c, view.Scales[c], origin);
-        forEachBox([&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
-          { ws.Filter.FinishValues(kernel(box), b0, b1.data(), ws.Sums, 0.0f, 1.0f, ws.Scratch); });
+        forEachBox([&](int k, const int b0[3], const int b1[3])
+          { ws.Filter.FinishValues(kernel(k), b0, b1, ws.Sums, 0.0f, 1.0f, ws.Scratch); });
         this->Scatter(ws.Scratch, zero, extent, slot, this->Values[b].get());
       }
       for (int a = 0; a < 3; ++a)
@@ -432,14 +424,14 @@ private:
         hi = std::min(hi, extent[a]);
         ws.Filter.GatherGradient(source, c, view.Scales[c], a, origin);
         forEachBox(
-          [&](std::size_t box, const int b0[3], const std::array<int, 3>& b1)
+          [&](int k, const int b0[3], const int b1[3])
           {
             int s0[3] = { b0[0], b0[1], b0[2] }, s1[3] = { b1[0], b1[1], b1[2] };
             s0[a] = std::max(s0[a], lo);
             s1[a] = std::min(s1[a], hi);
             if (s1[a] > s0[a])
             {
-              ws.Filter.FinishGradient(kernel(box), s0, s1, ws.Sums, ws.Scratch);
+              ws.Filter.FinishGradient(kernel(k), s0, s1, ws.Sums, ws.Scratch);
             }
           });
         int s0[3] = { 0, 0, 0 }, s1[3] = { extent[0], extent[1], extent[2] };
@@ -452,6 +444,95 @@ private:
       }
     }
     return 0;
+  }
+
+  /**
+   * The boxes of the brick of `extent` voxels at `origin` (ws.Boxes, ws.BoxKernels); false when
+   * one of its voxels is to be evaluated exactly. In central projection the kernels are chosen
+   * brick by brick on the whole volume's grid of bricks (global indices: a piece of a
+   * distributed volume need not start at a multiple of 8), so that every voxel is filtered with
+   * the same direction whichever piece holds it: a brick of a piece overlaps up to 2^3 bricks of
+   * the whole, and takes the part of each one's boxes that falls in it.
+   */
+  bool PlanBoxes(const int origin[3], const int extent[3], FilteredBrickWorkspace& ws) const
+  {
+    ws.Boxes.clear();
+    if (this->Directions.Parallel)
+    {
+      ws.Boxes.push_back(BrickBox{ { 0, 0, 0 }, { extent[0], extent[1], extent[2] }, -1 });
+      return true;
+    }
+    int first[3], last[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = (origin[a] + this->Offset[a]) >> 3;
+      last[a] = (origin[a] + this->Offset[a] + extent[a] - 1) >> 3;
+    }
+    std::size_t kernels = 0;
+    int g[3];
+    for (g[2] = first[2]; g[2] <= last[2]; ++g[2])
+    {
+      for (g[1] = first[1]; g[1] <= last[1]; ++g[1])
+      {
+        for (g[0] = first[0]; g[0] <= last[0]; ++g[0])
+        {
+          // The whole volume's brick g: its first voxel (local indices) and its extent.
+          int at[3], whole[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            at[a] = g[a] * filters::HanningBrick - this->Offset[a];
+            whole[a] =
+              std::min(filters::HanningBrick, this->WholeDims[a] - g[a] * filters::HanningBrick);
+          }
+          int size[3] = { filters::HanningBrick, filters::HanningBrick, filters::HanningBrick };
+          bool strict = true;
+          const filters::HanningKernel* group = this->GroupKernel(g, ws);
+          if (!group && !this->SubBrickSize(at, whole, size, strict))
+          {
+            return false;
+          }
+          for (int sz = 0; sz < whole[2]; sz += size[2])
+          {
+            for (int sy = 0; sy < whole[1]; sy += size[1])
+            {
+              for (int sx = 0; sx < whole[0]; sx += size[0])
+              {
+                const int b0[3] = { sx, sy, sz };
+                const std::array<int, 3> b1 = BoxEnd(b0, size, whole);
+                // The part of the box in this brick (brick coordinates).
+                BrickBox box;
+                bool empty = false;
+                for (int a = 0; a < 3; ++a)
+                {
+                  box.B0[a] = std::max(at[a] + b0[a] - origin[a], 0);
+                  box.B1[a] = std::min(at[a] + b1[a] - origin[a], extent[a]);
+                  empty = empty || box.B1[a] <= box.B0[a];
+                }
+                if (empty)
+                {
+                  continue;
+                }
+                if (ws.BoxKernels.size() <= kernels)
+                {
+                  ws.BoxKernels.resize(kernels + 1);
+                }
+                if (group)
+                {
+                  ws.BoxKernels[kernels] = *group;
+                }
+                else
+                {
+                  this->SubBrickKernel(at, b0, b1, strict, ws.BoxKernels[kernels], ws);
+                }
+                box.Kernel = static_cast<int>(kernels++);
+                ws.Boxes.push_back(box);
+              }
+            }
+          }
+        }
+      }
+    }
+    return true;
   }
 
   /// The end of the box of size `boxes` at b0 in a brick of `extent` voxels.
@@ -572,7 +653,8 @@ private:
   }
 
   /**
-   * Central projection: the kernel of the largest group of bricks aligned on multiples of its
+   * Central projection: for the whole volume's brick `brick` (global brick coordinates), the
+   * kernel of the largest group of bricks aligned on multiples of its
    * size (8 bricks per axis, halved as NextSize does down to the brick alone) that passes, the
    * direction from the eye to the group's centre; null when even the brick does not pass. The
    * thread keeps the last group's kernel: neighbouring bricks share it.
@@ -582,16 +664,17 @@ private:
     int g[3] = { filters::HanningBrick, filters::HanningBrick, filters::HanningBrick };
     do
     {
-      int first[3], extent[3];
+      int first[3], extent[3], local[3];
       for (int a = 0; a < 3; ++a)
       {
         first[a] = brick[a] / g[a] * g[a] * filters::HanningBrick;
-        extent[a] = std::min(g[a] * filters::HanningBrick, this->Geometry.Dims[a] - first[a]);
+        extent[a] = std::min(g[a] * filters::HanningBrick, this->WholeDims[a] - first[a]);
+        local[a] = first[a] - this->Offset[a];
       }
       const int zero[3] = { 0, 0, 0 };
       Vec3 centre;
       double bound;
-      if (this->BoxPasses(first, zero, extent, true, centre, bound))
+      if (this->BoxPasses(local, zero, extent, true, centre, bound))
       {
         const int key[6] = { g[0], g[1], g[2], first[0], first[1], first[2] };
         if (!std::equal(key, key + 6, ws.Group))
@@ -680,6 +763,10 @@ private:
   }
 
   VolumeGeometry Geometry;
+  /// The whole volume: its first voxel's index in the geometry's (Offset: global = local +
+  /// Offset) and its dimensions; the geometry's own for a volume that is not a piece.
+  int Offset[3] = { 0, 0, 0 };
+  int WholeDims[3] = { 1, 1, 1 };
   FilterDirections Directions;
   BlockLayout Layout;
   int Channels = 0;

@@ -60,8 +60,6 @@ for cam, (eye, up) in cameras.items():
             ("FtB shaded Hanning3 exact", FTB, BRESENHAM, 1, 3, 0, 0.1),
             ("MIP", MIP, TRILINEAR, 0, 0, 0, 0.0), ("SIP", SIP, EXACT, 0, 0, 0, 0.0),
             ("AIP", AIP, TRILINEAR, 0, 0, 0, 0.0), ("FIP", FIP, BRESENHAM, 0, 0, 0, 0.0)):
-        if name == "FtB shaded Hanning3 fast" and cam != "oblique":
-            continue  # 12 s a run along z (the fast path's set-up); BtF fast covers +z and -z
         cases.append(dict(name=f"{name} {cam}", mode=mode, traversal=traversal, shade=shade,
                           hanning=hanning, fast=fast, background=background, size=[56, 48],
                           parallel=0, eye=eye, focus=center, up=up))

@@ -1,7 +1,8 @@
 // A volume rendered in pieces (the MPI ranks' boxes of voxels, with ghost voxels around them)
 // and composed (confocalPieceCompositing.h) against the volume rendered whole: every mode, the
 // three traversals, parallel and central cameras and one inside the volume, z slabs and blocks,
-// the Hanning filter (exact and fast) and shading, whose neighbourhoods reach across the cuts.
+// the Hanning filter (exact and fast, parallel and central) and shading, whose neighbourhoods
+// reach across the cuts.
 #include "confocalPieceCompositing.h"
 #include "vtkConfocalRayCastEngine.h"
 
@@ -166,6 +167,13 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
       true, 0.2f },
     { "FtB Hanning n=1 fast trilinear parallel", M::FrontToBack, T::Trilinear, true,
       { -25, 20, 65 }, false, 1, true, 0.0f },
+    // Central projection, fast: every voxel must take the kernel of the whole volume's brick
+    // whatever piece holds it (the cuts are not multiples of 8). Near: boxes down to voxels;
+    // far: groups of bricks and sub-bricks.
+    { "BtF Hanning n=2 fast central", M::BackToFront, T::Bresenham, false, { 30, 30, 70 }, true, 2,
+      true, 0.2f },
+    { "FtB Hanning n=2 fast trilinear central far", M::FrontToBack, T::Trilinear, false,
+      { 160, 130, 420 }, true, 2, true, 0.0f },
   };
   // Cuts: three z slabs; blocks split along x and z.
   const std::vector<std::vector<std::array<int, 6>>> cuts = {
@@ -179,7 +187,9 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
     view.FocalPoint = confocal::Vec3(c);
     view.ParallelProjection = k.Parallel;
     view.ParallelScale = 14.0;
-    view.ViewAngle = k.Name.find("inside") != std::string::npos ? 80.0 : 35.0;
+    view.ViewAngle = k.Name.find("inside") != std::string::npos ? 80.0
+      : k.Name.find("far") != std::string::npos                 ? 4.0
+                                                                : 35.0;
     ASSERT_EQ(cr::RayCamera::Validate(view, W, H), "") << k.Name;
     const cr::RayCamera camera(view, W, H);
     cr::RenderSettings s;
