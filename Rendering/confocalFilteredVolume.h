@@ -367,19 +367,14 @@ private:
     {
       return ExactBrick;
     }
-    const auto forEachBox = [&](const auto& step)
-    {
-      for (const BrickBox& box : ws.Boxes)
-      {
-        step(box.Kernel, box.B0, box.B1);
-      }
-    };
-    const auto kernel = [&](int k) -> const filters::HanningKernel&
-    { return k < 0 ? this->Shared : ws.BoxKernels[static_cast<std::size_t>(k)]; };
+    const auto kernel = [&](const BrickBox& box) -> const filters::HanningKernel&
+    { return box.Kernel < 0 ? this->Shared : ws.BoxKernels[static_cast<std::size_t>(box.Kernel)]; };
     // Each box's weight sums, then per channel (and shell axis) one read of the brick's
     // neighbourhood filtered box by box.
-    forEachBox([&](int k, const int b0[3], const int b1[3])
-      { ws.Filter.WeightSums(kernel(k), origin, b0, b1, ws.Sums); });
+    for (const BrickBox& box : ws.Boxes)
+    {
+      ws.Filter.WeightSums(kernel(box), origin, box.B0, box.B1, ws.Sums);
+    }
     const std::size_t size = static_cast<std::size_t>(filters::HanningBrickVoxels) * this->Stored;
     if (values)
     {
@@ -410,8 +405,10 @@ private:
       if (values)
       {
         ws.Filter.GatherValues(source, c, view.Scales[c], origin);
-        forEachBox([&](int k, const int b0[3], const int b1[3])
-          { ws.Filter.FinishValues(kernel(k), b0, b1, ws.Sums, 0.0f, 1.0f, ws.Scratch); });
+        for (const BrickBox& box : ws.Boxes)
+        {
+          ws.Filter.FinishValues(kernel(box), box.B0, box.B1, ws.Sums, 0.0f, 1.0f, ws.Scratch);
+        }
         this->Scatter(ws.Scratch, zero, extent, slot, this->Values[b].get());
       }
       for (int a = 0; a < 3; ++a)
@@ -423,17 +420,17 @@ private:
         }
         hi = std::min(hi, extent[a]);
         ws.Filter.GatherGradient(source, c, view.Scales[c], a, origin);
-        forEachBox(
-          [&](int k, const int b0[3], const int b1[3])
+        for (const BrickBox& box : ws.Boxes)
+        {
+          int s0[3] = { box.B0[0], box.B0[1], box.B0[2] },
+              s1[3] = { box.B1[0], box.B1[1], box.B1[2] };
+          s0[a] = std::max(s0[a], lo);
+          s1[a] = std::min(s1[a], hi);
+          if (s1[a] > s0[a])
           {
-            int s0[3] = { b0[0], b0[1], b0[2] }, s1[3] = { b1[0], b1[1], b1[2] };
-            s0[a] = std::max(s0[a], lo);
-            s1[a] = std::min(s1[a], hi);
-            if (s1[a] > s0[a])
-            {
-              ws.Filter.FinishGradient(kernel(k), s0, s1, ws.Sums, ws.Scratch);
-            }
-          });
+            ws.Filter.FinishGradient(kernel(box), s0, s1, ws.Sums, ws.Scratch);
+          }
+        }
         int s0[3] = { 0, 0, 0 }, s1[3] = { extent[0], extent[1], extent[2] };
         s0[a] = lo;
         s1[a] = hi;
@@ -485,9 +482,8 @@ private:
               std::min(filters::HanningBrick, this->WholeDims[a] - g[a] * filters::HanningBrick);
           }
           int size[3] = { filters::HanningBrick, filters::HanningBrick, filters::HanningBrick };
-          bool strict = true;
           const filters::HanningKernel* group = this->GroupKernel(g, ws);
-          if (!group && !this->SubBrickSize(at, whole, size, strict))
+          if (!group && !this->SubBrickSize(at, whole, size))
           {
             return false;
           }
@@ -522,7 +518,7 @@ private:
                 }
                 else
                 {
-                  this->SubBrickKernel(at, b0, b1, strict, ws.BoxKernels[kernels], ws);
+                  this->SubBrickKernel(at, b0, b1, ws.BoxKernels[kernels], ws);
                 }
                 box.Kernel = static_cast<int>(kernels++);
                 ws.Boxes.push_back(box);
@@ -705,8 +701,7 @@ private:
   /// Central projection: the sub-brick sizes (voxels per axis, halved as NextSize does) for which
   /// every sub-brick of the brick passes: strictly down to 2^3, else loosely (BoxPasses) down to
   /// single voxels; false if even those fail (the eye is within Reach of one: the brick is exact).
-  /// `strict` says which.
-  bool SubBrickSize(const int origin[3], const int extent[3], int size[3], bool& strict) const
+  bool SubBrickSize(const int origin[3], const int extent[3], int size[3]) const
   {
     for (const bool pass : { true, false })
     {
@@ -730,7 +725,6 @@ private:
         }
         if (ok)
         {
-          strict = pass;
           return true;
         }
       } while (this->NextSize(size, pass ? 2 : 1));
@@ -738,12 +732,14 @@ private:
     return false;
   }
 
+  /// The kernel of the box [b0, b1) of the brick at `origin` (the bound is the same whichever
+  /// rule let the box pass).
   void SubBrickKernel(const int origin[3], const int b0[3], const std::array<int, 3>& b1,
-    bool strict, filters::HanningKernel& kernel, FilteredBrickWorkspace& ws) const
+    filters::HanningKernel& kernel, FilteredBrickWorkspace& ws) const
   {
     Vec3 centre;
     double bound = 0.0;
-    this->BoxPasses(origin, b0, b1.data(), strict, centre, bound);
+    this->BoxPasses(origin, b0, b1.data(), false, centre, bound);
     this->BuildKernel(centre, bound, kernel, ws);
   }
 

@@ -623,6 +623,9 @@ int vtkConfocalRayCastFilter::RequestData(
   const cr::RayCamera camera(view, width, height);
 
   cr::RenderSettings settings = MakeSettings(this, internals.Lights, volume, camera);
+  this->FilterMethodUsed = settings.Hanning.N > 0 && settings.Hanning.Radius > 0.0
+    ? (settings.Hanning.Fast ? FAST_FILTER : EXACT_FILTER)
+    : -1;
   cr::ValueScale scales[MaxChannels];
   MakeValueScales(this, volume, controller, settings.Channels, scales);
   const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(settings.Channels);
@@ -809,5 +812,6 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FilterUnits: " << this->GetFilterUnitsAsString() << "\n";
   os << indent << "FilterInterpolation: " << this->FilterInterpolation << "\n";
   os << indent << "FilterMethod: " << this->GetFilterMethodAsString() << "\n";
+  os << indent << "FilterMethodUsed: " << this->FilterMethodUsed << "\n";
   os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";
 }

@@ -434,6 +434,14 @@ public:
   void ReleaseFilteredVolume();
   ///@}
 
+  /**
+   * The filter method the last rendering used: FilterMethod, except that FAST_FILTER becomes
+   * EXACT_FILTER in central projection with the eye in or within 16 voxels of the volume
+   * (vtkConfocalRayCastEngine::EyeTooCloseForFastFilter: the fast path would be slower there);
+   * -1 before a rendering with the filter on (NeighbourhoodSize and ActivityRadius > 0).
+   */
+  int GetFilterMethodUsed() const { return this->FilterMethodUsed; }
+
   /// Includes the camera's and the transfer functions' modification times.
   vtkMTimeType GetMTime() override;
 
@@ -480,6 +488,7 @@ protected:
   int FilterUnits = PHYSICAL_UNITS;
   vtkTypeBool FilterInterpolation = 1;
   double FastAngularTolerance = 1.0;
+  int FilterMethodUsed = -1;
 
 private:
   vtkConfocalRayCastFilter(const vtkConfocalRayCastFilter&) = delete;

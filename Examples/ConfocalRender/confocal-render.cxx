@@ -481,6 +481,14 @@ void DescribeRenderer(
         { { "n", Json::Number(o.Hanning) },
           { "r_max", Json::Number(r.Caster->GetActivityRadius()) },
           { "filter", Json::String(o.FilterMethod) },
+          // What was used: fast becomes exact with the eye in or next to the volume.
+          { "filter_used",
+            Json::String(r.Caster->GetFilterMethodUsed() == vtkConfocalRayCastFilter::FAST_FILTER
+                ? "fast"
+                : r.Caster->GetFilterMethodUsed() == vtkConfocalRayCastFilter::EXACT_FILTER
+                ? "exact"
+                : "none") },
+          { "fast_error_bound", Json::Number(r.Caster->GetFastErrorBound()) },
           { "units",
             Json::String(r.Caster->GetFilterUnits() == vtkConfocalRayCastFilter::VOXEL_UNITS
                 ? "voxel"

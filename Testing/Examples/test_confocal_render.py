@@ -135,9 +135,16 @@ class VolumeRendering(unittest.TestCase):
                                 "-o", temp("fig17.tif")).stdout)
         self.assertEqual(report["preset"], "fig17")
         self.assertEqual(report["mode"], "btf")
-        self.assertEqual(report["hanning"],
-                         {"n": 3, "r_max": 3, "filter": "fast", "units": "physical"})
+        hanning = dict(report["hanning"])
+        self.assertGreater(hanning.pop("fast_error_bound"), 0.0)  # central projection
+        self.assertEqual(hanning, {"n": 3, "r_max": 3, "filter": "fast", "filter_used": "fast",
+                                   "units": "physical"})
         self.assertEqual(report["camera"]["view_angle"], 15)
+        # The camera inside (fig18): fast becomes exact, and the report says so.
+        report = json.loads(run("--preset", "fig18", "--size", "12x10", "--json",
+                                "-o", temp("fig18.png")).stdout)
+        self.assertEqual((report["hanning"]["filter"], report["hanning"]["filter_used"]),
+                         ("fast", "exact"))
         image = tifffile.imread(temp("fig17.tif"))
         self.assertEqual(image.shape, (40, 48, 2))
         self.assertTrue(np.isfinite(image).all())

@@ -624,6 +624,10 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
           EXPECT_LE(bound, 1500.0 * error)
             << "distance " << distance << " mode " << mode << " traversal " << traversal;
         }
+        // The eye inside: the exact path instead, and the filter says so.
+        EXPECT_EQ(filter->GetFilterMethodUsed(),
+          distance == 0.0 ? vtkConfocalRayCastFilter::EXACT_FILTER
+                          : vtkConfocalRayCastFilter::FAST_FILTER);
         if (distance == 0.0)
         {
           EXPECT_TRUE(fast == exact);
