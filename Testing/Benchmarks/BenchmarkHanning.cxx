@@ -24,6 +24,7 @@
 #include "vtkConfocalThreads.h"
 
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -106,6 +107,28 @@ std::map<std::string, Result>& Results()
   return results;
 }
 
+/// What went wrong in the runs (a failed update, an image of the wrong size or not finite):
+/// printed at the end, and the program exits 1.
+std::vector<std::string>& Failures()
+{
+  static std::vector<std::string> failures;
+  return failures;
+}
+
+/// Counts the error events of an algorithm (a failed RequestData reports one).
+class ErrorCounter : public vtkCommand
+{
+public:
+  static ErrorCounter* New() { return new ErrorCounter; }
+  void Execute(vtkObject*, unsigned long, void* message) override
+  {
+    ++this->Count;
+    this->Last = message ? static_cast<const char*>(message) : "";
+  }
+  int Count = 0;
+  std::string Last;
+};
+
 std::string Key(const Scene& scene, int n, Variant v)
 {
   return scene.Preset + "/" + (scene.Central ? "central" : "parallel") + "/n" + std::to_string(n) +
@@ -151,6 +174,8 @@ void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
   vtkNew<vtkConfocalRayCastFilter> filter;
   vtkNew<vtkCamera> camera;
   Configure(filter, camera, *scene, n, variant);
+  vtkNew<ErrorCounter> errors;
+  filter->AddObserver(vtkCommand::ErrorEvent, errors);
   filter->Update(); // warm-up: block grid (and, cached, the filtered volume)
   for (auto _ : state)
   {
@@ -163,13 +188,38 @@ void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
     filter->Modified();
     filter->Update();
   }
-  Result& result = Results()[Key(*scene, n, variant)];
+  const std::string key = Key(*scene, n, variant);
+  Result& result = Results()[key];
   auto* intensity =
     vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("Intensity"));
-  if (intensity)
+  int dims[3];
+  filter->GetOutput()->GetDimensions(dims);
+  const vtkIdType pixels = static_cast<vtkIdType>(scene->Image) * scene->Image;
+  std::string failure;
+  if (errors->Count > 0)
+  {
+    failure = std::to_string(errors->Count) + " failed updates: " + errors->Last;
+  }
+  else if (!intensity || dims[0] != scene->Image || dims[1] != scene->Image ||
+    intensity->GetNumberOfTuples() != pixels)
+  {
+    failure = "no Intensity image of " + std::to_string(scene->Image) + " x " +
+      std::to_string(scene->Image) + " pixels";
+  }
+  else
   {
     result.Intensity.assign(
       intensity->GetPointer(0), intensity->GetPointer(0) + intensity->GetNumberOfValues());
+    if (!std::all_of(result.Intensity.begin(), result.Intensity.end(),
+          [](float v) { return std::isfinite(v); }))
+    {
+      failure = "values that are not finite";
+    }
+  }
+  if (!failure.empty())
+  {
+    Failures().push_back(key + ": " + failure);
+    state.SkipWithError(failure.c_str());
   }
   result.Bytes = static_cast<double>(filter->GetFilteredVolumeBytes());
   result.Bound = filter->GetFastErrorBound();
@@ -386,5 +436,9 @@ int main(int argc, char** argv)
                 << " MB | " << std::scientific << std::setprecision(1) << f.Bound << " |\n";
     }
   }
-  return 0;
+  for (const std::string& failure : Failures())
+  {
+    std::cerr << "BenchmarkHanning: " << failure << "\n";
+  }
+  return Failures().empty() ? 0 : 1;
 }

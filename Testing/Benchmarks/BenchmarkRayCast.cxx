@@ -349,8 +349,31 @@ void WriteImage(const Options& options, const VolumeRun& run, Look look, const s
   writer->Write();
 }
 
+/// The largest RMS error (normalised) a renderer may show against the reference. --smoke (its
+/// fixed volumes and 64^2 pictures): a few times the largest measured (cell-32 and
+/// paramecium-18, ours / fixed point / GPU on llvmpipe: composite up to 8.5e-3, shaded up to
+/// 1.4e-2, MIP up to 3.0e-2), so that a renderer that drifts fails; other runs: a quarter of the
+/// range, which only a broken mapping reaches.
+double ErrorLimit(const Options& options, Look look)
+{
+  if (!options.Smoke)
+  {
+    return 0.25;
+  }
+  switch (look)
+  {
+    case Look::Composite:
+      return 0.03;
+    case Look::Shaded:
+    case Look::ShadedSpecular:
+      return 0.05;
+    default:
+      return 0.1;
+  }
+}
+
 /// Renders every image once and measures its error; returns false if a VTK image is black or
-/// an error is not below 0.25.
+/// an error is not below ErrorLimit().
 bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& options)
 {
   bool ok = true;
@@ -414,13 +437,13 @@ bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& opti
         ok = false;
       }
     }
-    // Same scene, same units: an error of a quarter of the range means a broken mapping.
     for (const double error : { row.Ours, row.FixedPoint, row.Gpu })
     {
-      if (!(error < 0.25))
+      if (!(error < ErrorLimit(options, look)))
       {
         std::cerr << "BenchmarkRayCast: RMS error " << error << " (" << run.Data.Name << ", "
-                  << bench::LookName(look) << "): the images do not show the same scene\n";
+                  << bench::LookName(look) << ") is not below " << ErrorLimit(options, look)
+                  << "\n";
         ok = false;
       }
     }
