@@ -490,25 +490,26 @@ public:
     const float* t1 = t0 && (cell.I0[a] & 7) < 7 && cell.I1[a] == cell.I0[a] + 1
       ? t0 + this->Stride[a]
       : this->Store.Tuple(ijk[0], ijk[1], ijk[2], this->View, *this->Workspace);
+    float exact[2][MaxChannels];
     if (!t0 || !t1)
     {
-      // (an exact brick: the two corners' values, not SlowTrilinearValues' eight)
-      float v0[MaxChannels], v1[MaxChannels];
-      AxisCorner(cell, a, 0, ijk);
-      this->Values(ijk, v0);
-      AxisCorner(cell, a, 1, ijk);
-      this->Values(ijk, v1);
-      float raw[MaxChannels];
-      if (!this->Store.AreAllChannelsStored())
+      // An exact brick: the two corners' values through Values(), laid out as stored tuples.
+      for (int high = 0; high < 2; ++high)
       {
-        confocal::rendering::TrilinearValues(this->View, cell, raw);
+        float v[MaxChannels];
+        AxisCorner(cell, a, high, ijk);
+        this->Values(ijk, v);
+        for (int c = 0; c < this->View.Channels; ++c)
+        {
+          const int slot = this->Store.GetSlot(c);
+          if (slot >= 0)
+          {
+            exact[high][slot] = v[c];
+          }
+        }
       }
-      for (int c = 0; c < this->View.Channels; ++c)
-      {
-        values[c] =
-          this->Store.GetSlot(c) < 0 ? raw[c] : UnitClamp(v0[c] + cell.W[a] * (v1[c] - v0[c]));
-      }
-      return;
+      t0 = exact[0];
+      t1 = exact[1];
     }
     float raw[MaxChannels];
     if (!this->Store.AreAllChannelsStored())

@@ -62,11 +62,15 @@ vtkSmartPointer<vtkImageData> Cell()
 struct Result
 {
   std::vector<float> Intensity, Rgba, Depth, Transmittance, ChannelRgb;
+  int FilteredBricks = 0;
+  double FastErrorBound = 0.0;
 };
 
-/// Renders `volume` (a piece if `own` is given) into a W x H image.
+/// Renders `volume` (a piece if `own` is given) into a W x H image. The fast Hanning path gives
+/// way to the exact one next to the eye as the filter's does, unless `forceFast`.
 Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettings settings,
-  const cr::ValueScale* scales, const int* own = nullptr, const int* whole = nullptr)
+  const cr::ValueScale* scales, const int* own = nullptr, const int* whole = nullptr,
+  bool forceFast = false)
 {
   vtkConfocalRayCastEngine engine;
   vtkConfocalRayCastEngine::Volume volume;
@@ -78,7 +82,7 @@ Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettin
     EXPECT_EQ(vtkConfocalRayCastEngine::SetPiece(volume, own, whole), "");
   }
   settings.Hanning.Fast = settings.Hanning.Fast &&
-    !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
+    (forceFast || !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera));
   const int nc = volume.Channels;
   Result r;
   r.Intensity.assign(static_cast<std::size_t>(W) * H * nc, -1.0f);
@@ -95,6 +99,8 @@ Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettin
   target.Transmittance = r.Transmittance.data();
   target.ChannelRgb = r.ChannelRgb.data();
   EXPECT_TRUE(engine.Render(volume, camera, settings, scales, 0.0175, target, {}));
+  r.FilteredBricks = engine.GetNumberOfFilteredBricks();
+  r.FastErrorBound = engine.GetFastErrorBound();
   return r;
 }
 
@@ -280,4 +286,64 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
       EXPECT_GT(lit, 200) << what << ": a picture to compare";
     }
   }
+}
+
+// The fast path with the eye inside the volume, which the filter and the mapper hand to the
+// exact path: bricks with a voxel within a voxel diagonal of the eye are evaluated exactly, the
+// others filtered in boxes down to single voxels. AIP's values, means of filtered values, are
+// within the fast path's bound of the exact path's (exact bricks add no error).
+TEST(RayCastPieces, FastPathWithTheEyeInside)
+{
+  vtkSmartPointer<vtkImageData> image = Cell();
+  int whole[6];
+  image->GetExtent(whole);
+  double c[3];
+  image->GetCenter(c);
+  cr::ValueScale scales[cr::MaxChannels];
+  for (int k = 0; k < 2; ++k)
+  {
+    double range[2];
+    vtkConfocalRayCastEngine::AutomaticRange(image->GetPointData()->GetScalars(), k, range);
+    scales[k] = cr::ValueScale::FromRange(range[0], range[1]);
+  }
+  cr::ViewParameters view;
+  view.Position = confocal::Vec3(14.2, 8.1, 19.3);
+  view.FocalPoint = confocal::Vec3(c);
+  view.ViewAngle = 80.0;
+  const cr::RayCamera camera(view, W, H);
+  cr::RenderSettings s;
+  s.Mode = cr::ProjectionMode::AverageIntensity;
+  s.Traversal = cr::TraversalMethod::Bresenham;
+  s.Channels = 2;
+  s.Hanning.N = 2;
+  s.Hanning.Radius = 1.5;
+  const Result exact = Render(image, camera, s, scales);
+  s.Hanning.Fast = true;
+  const Result fast = Render(image, camera, s, scales, nullptr, nullptr, true);
+  EXPECT_GT(fast.FilteredBricks, 0);
+  EXPECT_GT(fast.FastErrorBound, 0.0);
+  double largest = 0.0;
+  for (std::size_t k = 0; k < exact.Intensity.size(); ++k)
+  {
+    largest =
+      std::max(largest, static_cast<double>(std::abs(fast.Intensity[k] - exact.Intensity[k])));
+  }
+  EXPECT_GT(largest, 0.0) << "filtered bricks, yet the exact image";
+  EXPECT_LE(largest, fast.FastErrorBound + 1e-5);
+  // A piece that holds the eye (the middle z slab) renders too: its exact bricks and boxes on
+  // the whole volume's grid of bricks.
+  const int own[6] = { 0, 47, 0, 39, 10, 19 };
+  const int ghost = vtkConfocalRayCastEngine::GhostLevels(s);
+  int extent[6];
+  for (int a = 0; a < 3; ++a)
+  {
+    extent[2 * a] = std::max(whole[2 * a], own[2 * a] - ghost);
+    extent[2 * a + 1] = std::min(whole[2 * a + 1], own[2 * a + 1] + ghost);
+  }
+  vtkNew<vtkExtractVOI> voi;
+  voi->SetInputData(image);
+  voi->SetVOI(extent);
+  voi->Update();
+  const Result piece = Render(voi->GetOutput(), camera, s, scales, own, whole, true);
+  EXPECT_GT(piece.FilteredBricks, 0);
 }
