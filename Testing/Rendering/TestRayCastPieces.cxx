@@ -6,6 +6,7 @@
 #include "confocalPieceCompositing.h"
 #include "vtkConfocalRayCastEngine.h"
 
+#include "vtkDataArray.h"
 #include "vtkExtractVOI.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
@@ -104,6 +105,37 @@ Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettin
   return r;
 }
 
+/// The channels' value scales: each channel's data range.
+void DataScales(vtkImageData* image, cr::ValueScale scales[])
+{
+  for (int k = 0; k < image->GetPointData()->GetScalars()->GetNumberOfComponents(); ++k)
+  {
+    double range[2];
+    vtkConfocalRayCastEngine::AutomaticRange(image->GetPointData()->GetScalars(), k, range);
+    scales[k] = cr::ValueScale::FromRange(range[0], range[1]);
+  }
+}
+
+/// Renders the piece of `image` whose own voxels are `own` (extent), with the ghost voxels the
+/// settings need around it, as an MPI rank holds it.
+Result RenderPiece(vtkImageData* image, const int own[6], const cr::RayCamera& camera,
+  const cr::RenderSettings& settings, const cr::ValueScale* scales, bool forceFast = false)
+{
+  int whole[6], extent[6];
+  image->GetExtent(whole);
+  const int ghost = vtkConfocalRayCastEngine::GhostLevels(settings);
+  for (int a = 0; a < 3; ++a)
+  {
+    extent[2 * a] = std::max(whole[2 * a], own[2 * a] - ghost);
+    extent[2 * a + 1] = std::min(whole[2 * a + 1], own[2 * a + 1] + ghost);
+  }
+  vtkNew<vtkExtractVOI> voi;
+  voi->SetInputData(image);
+  voi->SetVOI(extent);
+  voi->Update();
+  return Render(voi->GetOutput(), camera, settings, scales, own, whole, forceFast);
+}
+
 struct Case
 {
   std::string Name;
@@ -134,19 +166,12 @@ double Relative(const std::vector<float>& a, const std::vector<float>& b, double
 TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
 {
   vtkSmartPointer<vtkImageData> image = Cell();
-  int whole[6];
-  image->GetExtent(whole);
   cr::VolumeGeometry geometry;
   ASSERT_EQ(vtkConfocalRayCastEngine::ImageGeometry(image, geometry), "");
   double c[3];
   image->GetCenter(c);
   cr::ValueScale scales[cr::MaxChannels];
-  for (int k = 0; k < 2; ++k)
-  {
-    double range[2];
-    vtkConfocalRayCastEngine::AutomaticRange(image->GetPointData()->GetScalars(), k, range);
-    scales[k] = cr::ValueScale::FromRange(range[0], range[1]);
-  }
+  DataScales(image, scales);
   using M = cr::ProjectionMode;
   using T = cr::TraversalMethod;
   const Case cases[] = {
@@ -223,24 +248,13 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
     {
       piecewise.Mode = M::SumIntensity;
     }
-    const int ghost = vtkConfocalRayCastEngine::GhostLevels(s);
     for (std::size_t cut = 0; cut < cuts.size(); ++cut)
     {
       std::vector<Result> results;
       std::vector<cr::PieceImage> pieces;
       for (const auto& own : cuts[cut])
       {
-        int extent[6];
-        for (int a = 0; a < 3; ++a)
-        {
-          extent[2 * a] = std::max(whole[2 * a], own[2 * a] - ghost);
-          extent[2 * a + 1] = std::min(whole[2 * a + 1], own[2 * a + 1] + ghost);
-        }
-        vtkNew<vtkExtractVOI> voi;
-        voi->SetInputData(image);
-        voi->SetVOI(extent);
-        voi->Update();
-        results.push_back(Render(voi->GetOutput(), camera, piecewise, scales, own.data(), whole));
+        results.push_back(RenderPiece(image, own.data(), camera, piecewise, scales));
       }
       for (std::size_t p = 0; p < results.size(); ++p)
       {
@@ -295,17 +309,10 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
 TEST(RayCastPieces, FastPathWithTheEyeInside)
 {
   vtkSmartPointer<vtkImageData> image = Cell();
-  int whole[6];
-  image->GetExtent(whole);
   double c[3];
   image->GetCenter(c);
   cr::ValueScale scales[cr::MaxChannels];
-  for (int k = 0; k < 2; ++k)
-  {
-    double range[2];
-    vtkConfocalRayCastEngine::AutomaticRange(image->GetPointData()->GetScalars(), k, range);
-    scales[k] = cr::ValueScale::FromRange(range[0], range[1]);
-  }
+  DataScales(image, scales);
   cr::ViewParameters view;
   view.Position = confocal::Vec3(14.2, 8.1, 19.3);
   view.FocalPoint = confocal::Vec3(c);
@@ -333,17 +340,6 @@ TEST(RayCastPieces, FastPathWithTheEyeInside)
   // A piece that holds the eye (the middle z slab) renders too: its exact bricks and boxes on
   // the whole volume's grid of bricks.
   const int own[6] = { 0, 47, 0, 39, 10, 19 };
-  const int ghost = vtkConfocalRayCastEngine::GhostLevels(s);
-  int extent[6];
-  for (int a = 0; a < 3; ++a)
-  {
-    extent[2 * a] = std::max(whole[2 * a], own[2 * a] - ghost);
-    extent[2 * a + 1] = std::min(whole[2 * a + 1], own[2 * a + 1] + ghost);
-  }
-  vtkNew<vtkExtractVOI> voi;
-  voi->SetInputData(image);
-  voi->SetVOI(extent);
-  voi->Update();
-  const Result piece = Render(voi->GetOutput(), camera, s, scales, own, whole, true);
+  const Result piece = RenderPiece(image, own, camera, s, scales, true);
   EXPECT_GT(piece.FilteredBricks, 0);
 }
