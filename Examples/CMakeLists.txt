@@ -8,6 +8,14 @@ target_include_directories(confocal_program_support PUBLIC "${CMAKE_CURRENT_SOUR
 target_link_libraries(confocal_program_support
   PUBLIC  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel
   PRIVATE OpenImageIO::OpenImageIO confocal_warnings)
+# The options the programs share that make a pipeline: the stack (files or the phantom) and
+# the camera.
+add_library(confocal_program_scene STATIC
+  Common/confocalCameraOptions.cxx
+  Common/confocalStackInput.cxx)
+target_link_libraries(confocal_program_scene
+  PUBLIC  confocal_program_support ConfocalDVR::IO ConfocalDVR::Filters VTK::RenderingCore
+  PRIVATE confocal_warnings)
 
 # confocal-render: the command line users live in.
 add_executable(confocal-render
@@ -16,14 +24,14 @@ add_executable(confocal-render
   ConfocalRender/confocalRenderOptions.cxx)
 target_compile_definitions(confocal-render PRIVATE "CONFOCALDVR_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(confocal-render PRIVATE
-  confocal_program_support confocal_warnings
+  confocal_program_scene confocal_warnings
   ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering)
 install(TARGETS confocal-render RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # confocal-view: an interactive viewer (a VTK window, the trackball camera and our mapper).
 add_executable(confocal-view ConfocalView/confocal-view.cxx)
 target_link_libraries(confocal-view PRIVATE
-  confocal_program_support confocal_warnings
+  confocal_program_scene confocal_warnings
   ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::RenderingVolume
   VTK::IOImage VTK::InteractionStyle VTK::RenderingCore VTK::RenderingOpenGL2
   VTK::RenderingUI)
@@ -55,7 +63,7 @@ add_executable(confocal-compare
   ConfocalCompare/confocalOtsu.cxx)
 target_compile_definitions(confocal-compare PRIVATE "CONFOCALDVR_VERSION=\"${PROJECT_VERSION}\"")
 target_link_libraries(confocal-compare PRIVATE
-  confocal_program_support confocal_warnings
+  confocal_program_scene confocal_warnings
   ConfocalDVR::IO ConfocalDVR::Filters ConfocalDVR::Rendering
   VTK::FiltersCore VTK::ImagingCore VTK::IOXML VTK::RenderingCore
   VTK::RenderingFreeType VTK::RenderingOpenGL2)

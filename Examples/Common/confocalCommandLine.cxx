@@ -236,6 +236,85 @@ int ParseChoice(
   throw UsageError(what + ": '" + text + "' is not one of " + list);
 }
 
+std::array<int, 2> ParseIntegerPair(const std::string& text, const std::string& what)
+{
+  const std::vector<std::string> items = SplitList(text);
+  if (items.size() != 2)
+  {
+    throw UsageError(what + ": expected two comma-separated integers, got '" + text + "'");
+  }
+  return { ParseInteger(items[0], what), ParseInteger(items[1], what) };
+}
+
+std::array<double, 3> ParseVector3(const std::string& text, const std::string& what)
+{
+  const std::vector<double> x = ParseNumbers(text, 3, what);
+  return { x[0], x[1], x[2] };
+}
+
+double ParseInRange(const std::string& text, const std::string& what, const std::string& symbol,
+  double low, double high, bool open)
+{
+  const double x = ParseNumber(text, what);
+  if (open ? !(x > low && x < high) : !(x >= low && x <= high))
+  {
+    std::ostringstream message;
+    message << what << ": need " << low << (open ? " < " : " <= ") << symbol
+            << (open ? " < " : " <= ") << high << ", got '" << text << "'";
+    throw UsageError(message.str());
+  }
+  return x;
+}
+
+std::array<int, 2> ParseSize(const std::string& text, const std::string& what, int low, int high)
+{
+  const std::size_t x = text.find('x');
+  if (x == std::string::npos)
+  {
+    throw UsageError(what + ": expected WxH such as 512x512, got '" + text + "'");
+  }
+  const int w = ParseInteger(text.substr(0, x), what);
+  const int h = ParseInteger(text.substr(x + 1), what);
+  if (w < low || h < low || w > high || h > high)
+  {
+    throw UsageError(what + ": width and height must be " + std::to_string(low) + ".." +
+      std::to_string(high) + ", got '" + text + "'");
+  }
+  return { w, h };
+}
+
+std::array<double, 4> ParseLight(const std::string& text, const std::string& what)
+{
+  const std::vector<double> l = ParseNumbers(text, 0, what);
+  if (l.size() != 3 && l.size() != 4)
+  {
+    throw UsageError(what + ": expected X,Y,Z or X,Y,Z,I, got '" + text + "'");
+  }
+  if (l[0] == 0 && l[1] == 0 && l[2] == 0)
+  {
+    throw UsageError(what + ": the direction must not be zero");
+  }
+  if (l.size() == 4 && !(l[3] >= 0))
+  {
+    throw UsageError(what + ": the intensity must be >= 0");
+  }
+  return { l[0], l[1], l[2], l.size() == 4 ? l[3] : 1.0 };
+}
+
+std::array<double, 5> ParsePhong(
+  const std::string& text, const std::string& what, double maxShininess)
+{
+  const std::vector<double> p = ParseNumbers(text, 5, what);
+  const auto unit = [](double x) { return x >= 0 && x <= 1; };
+  if (!(p[0] >= 0 && unit(p[1]) && unit(p[2]) && unit(p[3]) && p[4] >= 0 && p[4] <= maxShininess))
+  {
+    std::ostringstream message;
+    message << what << ": need Ia >= 0, a, d, s in [0, 1], h in [0, " << maxShininess << "]";
+    throw UsageError(message.str());
+  }
+  return { p[0], p[1], p[2], p[3], p[4] };
+}
+
 std::string LowerCaseExtension(const std::string& fileName)
 {
   const std::size_t dot = fileName.find_last_of('.');

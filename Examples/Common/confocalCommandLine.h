@@ -69,6 +69,22 @@ std::vector<double> ParseNumbers(
 std::vector<std::string> SplitList(const std::string& text, char separator = ',');
 /// The file name's extension in lower case, without the dot ("png", "tif"); "" if none.
 std::string LowerCaseExtension(const std::string& fileName);
+/// Two comma-separated integers, "FIRST,LAST".
+std::array<int, 2> ParseIntegerPair(const std::string& text, const std::string& what);
+/// Three comma-separated numbers, "X,Y,Z".
+std::array<double, 3> ParseVector3(const std::string& text, const std::string& what);
+/// A number within [low, high], or within (low, high) when `open`; the error names it `symbol`
+/// ("need 0 < DEG < 180").
+double ParseInRange(const std::string& text, const std::string& what, const std::string& symbol,
+  double low, double high, bool open = false);
+/// "WxH" (a picture or window size) with each side within [low, high].
+std::array<int, 2> ParseSize(const std::string& text, const std::string& what, int low, int high);
+/// A directional light "X,Y,Z[,I]": the direction towards it (not zero), intensity I >= 0
+/// (default 1).
+std::array<double, 4> ParseLight(const std::string& text, const std::string& what);
+/// Phong's terms "Ia,a,d,s,h": Ia >= 0, a, d, s in [0, 1], h in [0, maxShininess].
+std::array<double, 5> ParsePhong(
+  const std::string& text, const std::string& what, double maxShininess);
 /// `text` must be one of `choices`; returns its index.
 int ParseChoice(
   const std::string& text, const std::vector<std::string>& choices, const std::string& what);

@@ -6,11 +6,11 @@
 #include "confocalOtsu.h"
 #include "confocalPhantomModel.h"
 #include "confocalProgramSupport.h"
+#include "confocalStackInput.h"
 
 #include "vtkConfocalPhantomSource.h"
 #include "vtkConfocalPseudocolorFilter.h"
 #include "vtkConfocalRayCastFilter.h"
-#include "vtkConfocalStackReader.h"
 #include "vtkConfocalThreads.h"
 #include "vtkIntensityProjectionFilter.h"
 
@@ -33,7 +33,6 @@
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
-#include "vtkStringArray.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtkWindowedSincPolyDataFilter.h"
 #include "vtkXMLPolyDataWriter.h"
@@ -83,61 +82,6 @@ std::string Fixed(double value, int digits)
   std::ostringstream out;
   out << std::fixed << std::setprecision(digits) << value;
   return out.str();
-}
-
-// The phantom (no INPUT) or the stack reader.
-vtkSmartPointer<vtkAlgorithm> MakeSource(
-  const confocal::CompareOptions& o, vtkSmartPointer<vtkConfocalPhantomSource>& phantom)
-{
-  if (o.Inputs.empty())
-  {
-    std::string known;
-    bool found = false;
-    for (int i = 0; i < vtkConfocalPhantomSource::GetNumberOfPresets(); ++i)
-    {
-      const std::string name = vtkConfocalPhantomSource::GetPresetName(i);
-      known += (i ? ", " : "") + name;
-      found = found || name == o.Phantom;
-    }
-    if (!found)
-    {
-      throw confocal::UsageError("--phantom: unknown preset '" + o.Phantom + "' (" + known + ")");
-    }
-    phantom = vtkSmartPointer<vtkConfocalPhantomSource>::New();
-    phantom->SetPreset(o.Phantom.c_str());
-    phantom->SetSeed(o.Seed);
-    if (o.Spacing)
-    {
-      phantom->SetSpacing(o.Spacing->data());
-    }
-    return phantom;
-  }
-  auto reader = vtkSmartPointer<vtkConfocalStackReader>::New();
-  if (o.FileRange)
-  {
-    reader->SetFilePattern(o.Inputs.front().c_str());
-    reader->SetFileRange((*o.FileRange)[0], (*o.FileRange)[1]);
-  }
-  else if (o.Inputs.size() == 1)
-  {
-    reader->SetFileName(o.Inputs.front().c_str());
-  }
-  else
-  {
-    vtkNew<vtkStringArray> names;
-    for (const std::string& name : o.Inputs)
-    {
-      names->InsertNextValue(name);
-    }
-    reader->SetFileNames(names);
-  }
-  if (o.Spacing)
-  {
-    reader->SetDataSpacing(o.Spacing->data());
-    reader->OverrideSpacingOn();
-  }
-  reader->SetTimePoint(o.Frame);
-  return reader;
 }
 
 /// Otsu's threshold t of a channel (class 0: values <= t) and the smallest value above it.
@@ -336,87 +280,142 @@ std::string Megabytes(std::size_t bytes)
   return Fixed(static_cast<double>(bytes) / 1e6, 1) + " MB";
 }
 
-int Run(const confocal::CompareOptions& o)
+// One comparison, step by step: each step reads what the ones before it made and adds its own
+// results (and times) for the picture and the report at the end.
+class Comparison
 {
-  if (!std::getenv("DISPLAY"))
+public:
+  explicit Comparison(const confocal::CompareOptions& options)
+    : Options(options)
   {
-    throw RunError("no X display for VTK's OpenGL surface rendering: run under xvfb-run -a");
+    this->Progress->SetEnabled(options.Progress);
   }
-  vtkConfocalThreads::UseParallelBackend(o.Threads);
-  vtkNew<confocal::ErrorCollector> errors;
-  vtkNew<confocal::ProgressBar> progress;
-  progress->SetEnabled(o.Progress);
-  Stopwatch total, clock;
-  std::vector<Member> times;
+
+  void ReadStack();
+  void FitSurface();
+  void PlaceCameraAndLight();
+  void RenderSurface();
+  void RenderVolume();
+  void ProjectAlongZ();
+  void CompareWithGroundTruth();
+  void WriteOutputs();
+  void Report();
+
+private:
+  std::string ModeName() const;
+  std::string MarkdownReport() const;
+  std::string JsonReport() const;
+
+  const confocal::CompareOptions& Options;
+  vtkNew<confocal::ErrorCollector> Errors;
+  vtkNew<confocal::ProgressBar> Progress;
+  Stopwatch Total, Clock;
+  std::vector<Member> Times;
 
   // The stack and the channel both reconstructions show.
-  vtkSmartPointer<vtkConfocalPhantomSource> phantom;
-  vtkSmartPointer<vtkAlgorithm> source = MakeSource(o, phantom);
-  const std::string input = o.Inputs.empty() ? "phantom:" + o.Phantom
-                                             : o.Inputs.front() +
-      (o.Inputs.size() > 1 ? " (+" + std::to_string(o.Inputs.size() - 1) + " files)" : "");
-  errors->Watch(source);
-  progress->Watch(source, o.Inputs.empty() ? "phantom" : "reading");
-  source->Update();
-  progress->Finish();
-  errors->Check();
-  vtkImageData* volume = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
-  if (!volume || !volume->GetPointData()->GetScalars() || volume->GetNumberOfPoints() == 0)
+  vtkSmartPointer<vtkAlgorithm> Source;
+  vtkConfocalPhantomSource* Phantom = nullptr; // the source, when it is the phantom
+  std::string Input;
+  vtkImageData* Volume = nullptr;
+  vtkSmartPointer<vtkImageData> Channel;
+  double Range[2] = { 0.0, 1.0 };
+  int Dims[3] = { 0, 0, 0 };
+
+  // Surface fitting.
+  double Otsu = 0.0, Iso = 0.0;
+  vtkSmartPointer<vtkPolyData> Surface;
+  double CubesTime = 0.0, SmoothTime = 0.0, FirstFrame = 0.0, Frame = 0.0;
+  vtkSmartPointer<vtkImageData> SurfacePicture;
+
+  // The scene both share: one vtkCamera object and one light (direction towards it, intensity).
+  vtkNew<vtkCamera> Camera;
+  double Light[4] = { 0.0, 0.0, 1.0, 1.0 };
+
+  // Direct volume rendering.
+  double Threshold = 0.0;
+  vtkNew<vtkConfocalRayCastFilter> Caster;
+  double DvrTime = 0.0;
+  vtkSmartPointer<vtkImageData> DvrPicture;
+
+  // Fig. 9's 2D views: the AIP and MIP along z of every channel.
+  std::vector<vtkSmartPointer<vtkImageData>> Projections;
+  std::vector<double> ProjectionSeconds;
+
+  // Agreement with the phantom's ground truth.
+  std::vector<Member> Truth;
+  std::string DistanceText = "n/a (not the phantom)", PsnrText = "n/a (not the phantom)";
+};
+
+void Comparison::ReadStack()
+{
+  this->Source = confocal::MakeStackSource(this->Options.Input);
+  this->Phantom = vtkConfocalPhantomSource::SafeDownCast(this->Source);
+  this->Input = confocal::StackInputName(this->Options.Input);
+  this->Errors->Watch(this->Source);
+  this->Progress->Watch(this->Source, this->Phantom ? "phantom" : "reading");
+  this->Source->Update();
+  this->Progress->Finish();
+  this->Errors->Check();
+  this->Volume = vtkImageData::SafeDownCast(this->Source->GetOutputDataObject(0));
+  if (!this->Volume || !this->Volume->GetPointData()->GetScalars() ||
+    this->Volume->GetNumberOfPoints() == 0)
   {
-    throw RunError(input + ": no voxels were read");
+    throw RunError(this->Input + ": no voxels were read");
   }
-  times.emplace_back("read", Json::Number(clock.Lap()));
-  vtkDataArray* scalars = volume->GetPointData()->GetScalars();
+  this->Times.emplace_back("read", Json::Number(this->Clock.Lap()));
+  vtkDataArray* scalars = this->Volume->GetPointData()->GetScalars();
   const int channels = scalars->GetNumberOfComponents();
-  if (o.Channel >= channels)
+  if (this->Options.Channel >= channels)
   {
-    throw confocal::UsageError("--channel: " + std::to_string(o.Channel) + " is not a channel of " +
-      input + ", which has " + std::to_string(channels));
+    throw confocal::UsageError("--channel: " + std::to_string(this->Options.Channel) +
+      " is not a channel of " + this->Input + ", which has " + std::to_string(channels));
   }
   vtkNew<vtkImageExtractComponents> extract;
-  extract->SetInputData(volume);
-  extract->SetComponents(o.Channel);
+  extract->SetInputData(this->Volume);
+  extract->SetComponents(this->Options.Channel);
   extract->Update();
-  vtkImageData* channel = extract->GetOutput();
-  double range[2];
-  scalars->GetFiniteRange(range, o.Channel);
-  if (!(range[1] > range[0]))
+  this->Channel = extract->GetOutput();
+  scalars->GetFiniteRange(this->Range, this->Options.Channel);
+  if (!(this->Range[1] > this->Range[0]))
   {
-    throw RunError(input + ": channel " + std::to_string(o.Channel) + " is constant (" +
-      Fixed(range[0], 3) + "): there is no surface to fit");
+    throw RunError(this->Input + ": channel " + std::to_string(this->Options.Channel) +
+      " is constant (" + Fixed(this->Range[0], 3) + "): there is no surface to fit");
   }
-  int dims[3];
-  volume->GetDimensions(dims);
+  this->Volume->GetDimensions(this->Dims);
+}
 
+void Comparison::FitSurface()
+{
   // The iso-value: the user's, or halfway between Otsu's threshold t and the next data value,
   // so that the surface separates Otsu's classes (values <= t, values > t) even when t is a
   // data value (a binary volume's t is its background value).
-  const OtsuClasses classes = OtsuOfChannel(scalars, o.Channel);
-  const double otsu = classes.Threshold;
-  times.emplace_back("otsu", Json::Number(clock.Lap()));
-  const double iso = o.Iso ? *o.Iso : 0.5 * (classes.Threshold + classes.NextValue);
-  const double threshold = o.Threshold ? *o.Threshold : iso;
+  const OtsuClasses classes =
+    OtsuOfChannel(this->Volume->GetPointData()->GetScalars(), this->Options.Channel);
+  this->Otsu = classes.Threshold;
+  this->Times.emplace_back("otsu", Json::Number(this->Clock.Lap()));
+  this->Iso =
+    this->Options.Iso ? *this->Options.Iso : 0.5 * (classes.Threshold + classes.NextValue);
+  this->Threshold = this->Options.Threshold ? *this->Options.Threshold : this->Iso;
 
-  // Surface fitting: Marching Cubes, optional windowed-sinc smoothing.
+  // Marching Cubes, then optional windowed-sinc smoothing.
   vtkNew<vtkMarchingCubes> cubes;
-  errors->Watch(cubes);
-  progress->Watch(cubes, "surface");
-  cubes->SetInputData(channel);
-  cubes->SetValue(0, iso);
+  this->Errors->Watch(cubes);
+  this->Progress->Watch(cubes, "surface");
+  cubes->SetInputData(this->Channel);
+  cubes->SetValue(0, this->Iso);
   cubes->ComputeNormalsOn();
   cubes->ComputeScalarsOff();
   cubes->Update();
-  progress->Finish();
-  errors->Check();
-  const double cubesTime = clock.Lap();
-  vtkSmartPointer<vtkPolyData> surface = cubes->GetOutput();
-  double smoothTime = 0.0;
-  if (o.Smooth > 0 && surface->GetNumberOfPolys() > 0)
+  this->Progress->Finish();
+  this->Errors->Check();
+  this->CubesTime = this->Clock.Lap();
+  this->Surface = cubes->GetOutput();
+  if (this->Options.Smooth > 0 && this->Surface->GetNumberOfPolys() > 0)
   {
     vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-    smooth->SetInputData(surface);
-    smooth->SetNumberOfIterations(o.Smooth);
-    smooth->SetPassBand(o.PassBand);
+    smooth->SetInputData(this->Surface);
+    smooth->SetNumberOfIterations(this->Options.Smooth);
+    smooth->SetPassBand(this->Options.PassBand);
     smooth->BoundarySmoothingOff();
     smooth->FeatureEdgeSmoothingOff();
     smooth->NonManifoldSmoothingOn();
@@ -425,238 +424,240 @@ int Run(const confocal::CompareOptions& o)
     normals->SetInputConnection(smooth->GetOutputPort());
     normals->SplittingOff();
     normals->ConsistencyOff();
-    errors->Watch(smooth);
-    errors->Watch(normals);
+    this->Errors->Watch(smooth);
+    this->Errors->Watch(normals);
     normals->Update();
-    errors->Check();
-    surface = normals->GetOutput();
-    smoothTime = clock.Lap();
+    this->Errors->Check();
+    this->Surface = normals->GetOutput();
+    this->SmoothTime = this->Clock.Lap();
   }
-  const vtkIdType triangles = surface->GetNumberOfPolys();
+}
 
-  // The camera both use (one vtkCamera object) and the one light.
-  vtkNew<vtkCamera> camera;
-  camera->SetParallelProjection(o.Parallel);
-  camera->SetViewAngle(o.ViewAngle);
-  vtkNew<vtkConfocalRayCastFilter> caster;
-  caster->SetCamera(camera);
-  caster->SetOutputSize(o.Size[0], o.Size[1]);
-  caster->ResetCamera(channel);
-  camera->Azimuth(o.Azimuth);
-  camera->Elevation(o.Elevation);
-  camera->OrthogonalizeViewUp();
-  if (o.Zoom != 1.0)
+void Comparison::PlaceCameraAndLight()
+{
+  confocal::SetProjection(this->Camera, this->Options.Camera);
+  this->Caster->SetCamera(this->Camera);
+  this->Caster->SetOutputSize(this->Options.Size[0], this->Options.Size[1]);
+  this->Caster->ResetCamera(this->Channel);
+  confocal::TurnDefaultView(this->Camera, this->Options.Camera, this->Options.Camera.Azimuth);
+  confocal::SetExplicitCamera(this->Camera, this->Options.Camera);
+  if (this->Options.Light)
   {
-    o.Parallel ? camera->Zoom(o.Zoom) : camera->Dolly(o.Zoom);
-  }
-  if (o.FocalPoint)
-  {
-    camera->SetFocalPoint(o.FocalPoint->data());
-  }
-  if (o.CameraPosition)
-  {
-    camera->SetPosition(o.CameraPosition->data());
-  }
-  if (o.ViewUp)
-  {
-    camera->SetViewUp(o.ViewUp->data());
-  }
-  double light[4] = { 0.0, 0.0, 1.0, 1.0 };
-  if (o.Light)
-  {
-    std::copy(o.Light->begin(), o.Light->end(), light);
+    std::copy(this->Options.Light->begin(), this->Options.Light->end(), this->Light);
   }
   else
   {
-    for (int a = 0; a < 3; ++a)
+    for (int a = 0; a < 3; ++a) // a headlight
     {
-      light[a] = camera->GetPosition()[a] - camera->GetFocalPoint()[a]; // a headlight
+      this->Light[a] = this->Camera->GetPosition()[a] - this->Camera->GetFocalPoint()[a];
     }
   }
-  clock.Lap();
+  this->Clock.Lap();
+}
 
-  // The surface, rendered by VTK's OpenGL with that camera and light.
+// The surface, rendered by VTK's OpenGL with the shared camera and light; the first frame and
+// a second one timed.
+void Comparison::RenderSurface()
+{
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(surface);
+  mapper->SetInputData(this->Surface);
   mapper->ScalarVisibilityOff();
   vtkNew<vtkActor> actor;
   actor->SetMapper(mapper);
   vtkProperty* property = actor->GetProperty();
   property->SetInterpolationToPhong();
   property->SetColor(1.0, 1.0, 1.0);
-  property->SetAmbientColor(o.Phong[0], o.Phong[0], o.Phong[0]); // VTK's ambient: a * colour
-  property->SetAmbient(o.Phong[1]);
-  property->SetDiffuse(o.Phong[2]);
-  property->SetSpecular(o.Phong[3]);
-  property->SetSpecularPower(o.Phong[4]);
-  vtkNew<vtkLight> vtklight;
-  vtklight->SetLightTypeToSceneLight();
-  vtklight->PositionalOff();
-  vtklight->SetFocalPoint(0.0, 0.0, 0.0);
-  vtklight->SetPosition(light[0], light[1], light[2]); // shines from +L towards the origin
-  vtklight->SetIntensity(light[3]);
+  property->SetAmbientColor(this->Options.Phong[0], this->Options.Phong[0],
+    this->Options.Phong[0]); // VTK's ambient: a * colour
+  property->SetAmbient(this->Options.Phong[1]);
+  property->SetDiffuse(this->Options.Phong[2]);
+  property->SetSpecular(this->Options.Phong[3]);
+  property->SetSpecularPower(this->Options.Phong[4]);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->PositionalOff();
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  light->SetPosition(this->Light[0], this->Light[1], this->Light[2]); // shines from +L to 0
+  light->SetIntensity(this->Light[3]);
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(0.0, 0.0, 0.0);
   renderer->AutomaticLightCreationOff();
-  renderer->AddLight(vtklight);
+  renderer->AddLight(light);
   renderer->TwoSidedLightingOn();
   renderer->AddActor(actor);
-  renderer->SetActiveCamera(camera);
+  renderer->SetActiveCamera(this->Camera);
   renderer->ResetCameraClippingRange();
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
-  window->SetSize(o.Size[0], o.Size[1]);
+  window->SetSize(this->Options.Size[0], this->Options.Size[1]);
   window->AddRenderer(renderer);
   window->Render();
-  const double firstFrame = clock.Lap();
+  this->FirstFrame = this->Clock.Lap();
   window->Render();
-  const double frame = clock.Lap();
+  this->Frame = this->Clock.Lap();
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGB();
   grab->ReadFrontBufferOff();
   grab->Update();
-  vtkNew<vtkImageData> surfacePicture;
-  surfacePicture->DeepCopy(grab->GetOutput());
-  clock.Lap();
+  this->SurfacePicture = vtkSmartPointer<vtkImageData>::New();
+  this->SurfacePicture->DeepCopy(grab->GetOutput());
+  this->Clock.Lap();
+}
 
-  // Direct volume rendering with the same camera and light.
-  Configure(caster, o, range, threshold, camera, light);
-  caster->SetInputData(channel);
-  errors->Watch(caster);
-  progress->Watch(caster, "rendering");
-  caster->Update();
-  progress->Finish();
-  errors->Check();
-  const double dvrTime = clock.Lap();
-  vtkSmartPointer<vtkImageData> dvrPicture = Colour(caster->GetOutput(), errors);
+void Comparison::RenderVolume()
+{
+  Configure(this->Caster, this->Options, this->Range, this->Threshold, this->Camera, this->Light);
+  this->Caster->SetInputData(this->Channel);
+  this->Errors->Watch(this->Caster);
+  this->Progress->Watch(this->Caster, "rendering");
+  this->Caster->Update();
+  this->Progress->Finish();
+  this->Errors->Check();
+  this->DvrTime = this->Clock.Lap();
+  this->DvrPicture = Colour(this->Caster->GetOutput(), this->Errors);
+}
 
-  // The axis projections in pseudocolour (Fig. 9's AIP and MIP), every channel.
-  std::vector<vtkSmartPointer<vtkImageData>> projections;
-  std::vector<double> projectionSeconds;
+void Comparison::ProjectAlongZ()
+{
   for (int mode : { vtkIntensityProjectionFilter::AVERAGE, vtkIntensityProjectionFilter::MAXIMUM })
   {
     vtkNew<vtkIntensityProjectionFilter> projection;
-    errors->Watch(projection);
-    projection->SetInputData(volume);
+    this->Errors->Watch(projection);
+    projection->SetInputData(this->Volume);
     projection->SetAxis(2);
     projection->SetMode(mode);
     projection->Update();
-    errors->Check();
-    projectionSeconds.push_back(clock.Lap());
-    projections.push_back(Colour(projection->GetOutput(), errors));
+    this->Errors->Check();
+    this->ProjectionSeconds.push_back(this->Clock.Lap());
+    this->Projections.push_back(Colour(projection->GetOutput(), this->Errors));
   }
+}
 
-  // Ground truth (the phantom): the surface's distance to the true boundary; the DVR's PSNR
-  // against the same rendering of the phantom's clean volume.
-  std::vector<Member> truth;
-  std::string distanceText = "n/a (not the phantom)", psnrText = "n/a (not the phantom)";
-  if (phantom)
+// On the phantom: the surface's distance to the true boundary; the DVR's PSNR against the same
+// rendering of the phantom's clean volume, and what the Hanning filter gained.
+void Comparison::CompareWithGroundTruth()
+{
+  if (!this->Phantom)
   {
-    const confocal::filters::PhantomModel* model = phantom->GetModel();
-    if (!model)
-    {
-      throw RunError("the phantom has no model");
-    }
-    const DistanceStatistics d = SurfaceDistance(surface, *model);
-    times.emplace_back("surface_distance", Json::Number(clock.Lap()));
-    truth.emplace_back("surface_distance_um",
-      Json::Object(
-        { { "mean", Json::Number(d.Mean) }, { "rms", Json::Number(d.Rms) },
-          { "max", Json::Number(d.Max) },
-          { "points", Json::Number(static_cast<double>(surface->GetNumberOfPoints())) } },
-        4));
-    // No "|" in the text: it goes into a Markdown table cell.
-    distanceText = "distance to the true boundary: mean " + Fixed(d.Mean, 3) + " µm, RMS " +
-      Fixed(d.Rms, 3) + " µm, max " + Fixed(d.Max, 3) + " µm";
-    if (phantom->GetNoise())
-    {
-      vtkNew<vtkConfocalPhantomSource> clean;
-      clean->SetParameters(phantom->GetParameters());
-      clean->NoiseOff();
-      vtkNew<vtkImageExtractComponents> cleanChannel;
-      cleanChannel->SetInputConnection(clean->GetOutputPort());
-      cleanChannel->SetComponents(o.Channel);
-      // The truth: the clean volume rendered without the Hanning filter.
-      vtkNew<vtkConfocalRayCastFilter> reference;
-      Configure(reference, o, range, threshold, camera, light);
-      reference->SetNeighbourhoodSize(0);
-      reference->SetInputConnection(cleanChannel->GetOutputPort());
-      errors->Watch(clean);
-      errors->Watch(reference);
-      reference->Update();
-      errors->Check();
-      const double psnr = Psnr(caster->GetOutput(), reference->GetOutput());
-      times.emplace_back("dvr_clean_reference", Json::Number(clock.Lap()));
-      truth.emplace_back("dvr_psnr_db", Json::Number(psnr));
-      psnrText = "PSNR " + Fixed(psnr, 2) + " dB vs the clean volume's rendering";
-      if (o.Neighbourhood > 0)
-      {
-        // What the filter gained: the same noisy volume rendered without it.
-        vtkNew<vtkConfocalRayCastFilter> unfiltered;
-        Configure(unfiltered, o, range, threshold, camera, light);
-        unfiltered->SetNeighbourhoodSize(0);
-        unfiltered->SetInputData(channel);
-        errors->Watch(unfiltered);
-        unfiltered->Update();
-        errors->Check();
-        const double before = Psnr(unfiltered->GetOutput(), reference->GetOutput());
-        times.emplace_back("dvr_unfiltered", Json::Number(clock.Lap()));
-        truth.emplace_back("dvr_psnr_unfiltered_db", Json::Number(before));
-        psnrText = "PSNR " + Fixed(psnr, 2) + " dB with the Hanning filter, " + Fixed(before, 2) +
-          " dB without, vs the clean volume's rendering";
-      }
-    }
-    else
-    {
-      truth.emplace_back("dvr_psnr_db", "null");
-      psnrText = "n/a (a noise-free preset)";
-    }
+    return;
   }
+  const confocal::filters::PhantomModel* model = this->Phantom->GetModel();
+  if (!model)
+  {
+    throw RunError("the phantom has no model");
+  }
+  const DistanceStatistics d = SurfaceDistance(this->Surface, *model);
+  this->Times.emplace_back("surface_distance", Json::Number(this->Clock.Lap()));
+  this->Truth.emplace_back("surface_distance_um",
+    Json::Object(
+      { { "mean", Json::Number(d.Mean) }, { "rms", Json::Number(d.Rms) },
+        { "max", Json::Number(d.Max) },
+        { "points", Json::Number(static_cast<double>(this->Surface->GetNumberOfPoints())) } },
+      4));
+  // No "|" in the text: it goes into a Markdown table cell.
+  this->DistanceText = "distance to the true boundary: mean " + Fixed(d.Mean, 3) + " µm, RMS " +
+    Fixed(d.Rms, 3) + " µm, max " + Fixed(d.Max, 3) + " µm";
+  if (!this->Phantom->GetNoise())
+  {
+    this->Truth.emplace_back("dvr_psnr_db", "null");
+    this->PsnrText = "n/a (a noise-free preset)";
+    return;
+  }
+  vtkNew<vtkConfocalPhantomSource> clean;
+  clean->SetParameters(this->Phantom->GetParameters());
+  clean->NoiseOff();
+  vtkNew<vtkImageExtractComponents> cleanChannel;
+  cleanChannel->SetInputConnection(clean->GetOutputPort());
+  cleanChannel->SetComponents(this->Options.Channel);
+  // The truth: the clean volume rendered without the Hanning filter.
+  vtkNew<vtkConfocalRayCastFilter> reference;
+  Configure(reference, this->Options, this->Range, this->Threshold, this->Camera, this->Light);
+  reference->SetNeighbourhoodSize(0);
+  reference->SetInputConnection(cleanChannel->GetOutputPort());
+  this->Errors->Watch(clean);
+  this->Errors->Watch(reference);
+  reference->Update();
+  this->Errors->Check();
+  const double psnr = Psnr(this->Caster->GetOutput(), reference->GetOutput());
+  this->Times.emplace_back("dvr_clean_reference", Json::Number(this->Clock.Lap()));
+  this->Truth.emplace_back("dvr_psnr_db", Json::Number(psnr));
+  this->PsnrText = "PSNR " + Fixed(psnr, 2) + " dB vs the clean volume's rendering";
+  if (this->Options.Neighbourhood > 0)
+  {
+    // What the filter gained: the same noisy volume rendered without it.
+    vtkNew<vtkConfocalRayCastFilter> unfiltered;
+    Configure(unfiltered, this->Options, this->Range, this->Threshold, this->Camera, this->Light);
+    unfiltered->SetNeighbourhoodSize(0);
+    unfiltered->SetInputData(this->Channel);
+    this->Errors->Watch(unfiltered);
+    unfiltered->Update();
+    this->Errors->Check();
+    const double before = Psnr(unfiltered->GetOutput(), reference->GetOutput());
+    this->Times.emplace_back("dvr_unfiltered", Json::Number(this->Clock.Lap()));
+    this->Truth.emplace_back("dvr_psnr_unfiltered_db", Json::Number(before));
+    this->PsnrText = "PSNR " + Fixed(psnr, 2) + " dB with the Hanning filter, " + Fixed(before, 2) +
+      " dB without, vs the clean volume's rendering";
+  }
+}
 
-  // The picture: surface | DVR over AIP | MIP, each labelled.
-  const int w = o.Size[0], h = o.Size[1];
-  const double* spacing = volume->GetSpacing();
-  const double aspect = (dims[0] * spacing[0]) / (dims[1] * spacing[1]);
+std::string Comparison::ModeName() const
+{
+  if (this->Options.Mode == "btf" || this->Options.Mode == "ftb")
+  {
+    return this->Options.Mode == "btf" ? "BtF" : "FtB";
+  }
+  std::string name = this->Options.Mode;
+  std::transform(name.begin(), name.end(), name.begin(),
+    [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
+  return name;
+}
+
+// The picture (surface | DVR over AIP | MIP, each labelled), the single panels, the surface.
+void Comparison::WriteOutputs()
+{
+  const int w = this->Options.Size[0], h = this->Options.Size[1];
+  const double* spacing = this->Volume->GetSpacing();
+  const double aspect = (this->Dims[0] * spacing[0]) / (this->Dims[1] * spacing[1]);
   confocal::Canvas canvas(2 * w, 2 * h);
-  canvas.Paste(surfacePicture, 0, h);
-  canvas.Paste(dvrPicture, w, h);
-  canvas.PasteFitted(projections[0], aspect, 0, 0, w, h);
-  canvas.PasteFitted(projections[1], aspect, w, 0, w, h);
+  canvas.Paste(this->SurfacePicture, 0, h);
+  canvas.Paste(this->DvrPicture, w, h);
+  canvas.PasteFitted(this->Projections[0], aspect, 0, 0, w, h);
+  canvas.PasteFitted(this->Projections[1], aspect, w, 0, w, h);
   // Labels wrapped to their panel (w - 8 pixels), so that none runs into the next panel.
   const int font = std::max(10, std::min(w, h) / 24);
   const int labelWidth = w - 8;
-  int top = canvas.DrawWrappedLabel("Surface: Marching Cubes, iso " + Fixed(iso, 1) +
-      (o.Iso ? "" : " (Otsu)") + (o.Smooth ? ", smoothed " + std::to_string(o.Smooth) : ""),
+  int top = canvas.DrawWrappedLabel("Surface: Marching Cubes, iso " + Fixed(this->Iso, 1) +
+      (this->Options.Iso ? "" : " (Otsu)") +
+      (this->Options.Smooth ? ", smoothed " + std::to_string(this->Options.Smooth) : ""),
     4, 2 * h - 2, font, labelWidth);
-  canvas.DrawWrappedLabel(std::to_string(triangles) + " triangles, " +
-      Fixed(cubesTime + smoothTime, 2) + " s + " + Fixed(frame, 3) + " s/frame",
+  canvas.DrawWrappedLabel(std::to_string(this->Surface->GetNumberOfPolys()) + " triangles, " +
+      Fixed(this->CubesTime + this->SmoothTime, 2) + " s + " + Fixed(this->Frame, 3) + " s/frame",
     4, top - 2, font, labelWidth);
-  const std::string mode = o.Mode == "btf" ? "BtF"
-    : o.Mode == "ftb"                      ? "FtB"
-                      : std::string(1, static_cast<char>(std::toupper(o.Mode[0]))) +
-      static_cast<char>(std::toupper(o.Mode[1])) + static_cast<char>(std::toupper(o.Mode[2]));
-  top = canvas.DrawWrappedLabel("Volume: " + mode + ", t " + Fixed(o.Transparency, 2) + ", I0 " +
-      Fixed(o.Background, 2) + (o.Shade ? ", Phong" : ""),
+  top = canvas.DrawWrappedLabel("Volume: " + this->ModeName() + ", t " +
+      Fixed(this->Options.Transparency, 2) + ", I0 " + Fixed(this->Options.Background, 2) +
+      (this->Options.Shade ? ", Phong" : ""),
     w + 4, 2 * h - 2, font, labelWidth);
-  canvas.DrawWrappedLabel("threshold " + Fixed(threshold, 1) +
-      (o.Neighbourhood > 0
-          ? ", Hanning n " + std::to_string(o.Neighbourhood) + ", r " + Fixed(o.ActivityRadius, 1)
+  canvas.DrawWrappedLabel("threshold " + Fixed(this->Threshold, 1) +
+      (this->Options.Neighbourhood > 0
+          ? ", Hanning n " + std::to_string(this->Options.Neighbourhood) + ", r " +
+            Fixed(this->Options.ActivityRadius, 1)
           : std::string()) +
-      ", " + Fixed(dvrTime, 2) + " s",
+      ", " + Fixed(this->DvrTime, 2) + " s",
     w + 4, top - 2, font, labelWidth);
   canvas.DrawLabel("AIP along z", 4, h - 2, font);
   canvas.DrawLabel("MIP along z", w + 4, h - 2, font);
-  confocal::WritePicture(canvas.ToImage(), o.Output);
-  if (!o.Panels.empty())
+  confocal::WritePicture(canvas.ToImage(), this->Options.Output);
+  if (!this->Options.Panels.empty())
   {
-    const std::pair<const char*, vtkImageData*> panels[] = { { "surface", surfacePicture },
-      { "dvr", dvrPicture }, { "aip", projections[0] }, { "mip", projections[1] } };
+    const std::pair<const char*, vtkImageData*> panels[] = { { "surface", this->SurfacePicture },
+      { "dvr", this->DvrPicture }, { "aip", this->Projections[0] },
+      { "mip", this->Projections[1] } };
     for (const auto& panel : panels)
     {
       confocal::Canvas single(w, h);
-      if (panel.second == surfacePicture.Get() || panel.second == dvrPicture.Get())
+      if (panel.second == this->SurfacePicture.Get() || panel.second == this->DvrPicture.Get())
       {
         single.Paste(panel.second, 0, 0);
       }
@@ -664,110 +665,158 @@ int Run(const confocal::CompareOptions& o)
       {
         single.PasteFitted(panel.second, aspect, 0, 0, w, h);
       }
-      confocal::WritePicture(single.ToImage(), o.Panels + "-" + panel.first + ".png");
+      confocal::WritePicture(single.ToImage(), this->Options.Panels + "-" + panel.first + ".png");
     }
   }
-  if (!o.Surface.empty())
+  if (!this->Options.Surface.empty())
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
-    errors->Watch(writer);
-    writer->SetInputData(surface);
-    writer->SetFileName(o.Surface.c_str());
+    this->Errors->Watch(writer);
+    writer->SetInputData(this->Surface);
+    writer->SetFileName(this->Options.Surface.c_str());
     if (!writer->Write())
     {
-      errors->Check(o.Surface);
-      throw RunError(o.Surface + ": cannot write the surface");
+      this->Errors->Check(this->Options.Surface);
+      throw RunError(this->Options.Surface + ": cannot write the surface");
     }
   }
-  times.emplace_back("write", Json::Number(clock.Lap()));
-  times.emplace_back("total", Json::Number(total.Lap()));
+  this->Times.emplace_back("write", Json::Number(this->Clock.Lap()));
+  this->Times.emplace_back("total", Json::Number(this->Total.Lap()));
+}
 
-  // The table.
-  const std::size_t surfaceBytes = Bytes(surface), imageBytes = Bytes(caster->GetOutput());
-  const std::vector<Member> surfaceReport = { { "iso", Json::Number(iso) },
-    { "iso_source", Json::String(o.Iso ? "user" : "otsu") }, { "otsu", Json::Number(otsu) },
-    { "smoothing_iterations", Json::Number(o.Smooth) },
-    { "triangles", Json::Number(static_cast<double>(triangles)) },
-    { "points", Json::Number(static_cast<double>(surface->GetNumberOfPoints())) },
-    { "memory_bytes", Json::Number(static_cast<double>(surfaceBytes)) },
+std::string Comparison::JsonReport() const
+{
+  const double triangles = static_cast<double>(this->Surface->GetNumberOfPolys());
+  const std::vector<Member> surface = { { "iso", Json::Number(this->Iso) },
+    { "iso_source", Json::String(this->Options.Iso ? "user" : "otsu") },
+    { "otsu", Json::Number(this->Otsu) },
+    { "smoothing_iterations", Json::Number(this->Options.Smooth) },
+    { "triangles", Json::Number(triangles) },
+    { "points", Json::Number(static_cast<double>(this->Surface->GetNumberOfPoints())) },
+    { "memory_bytes", Json::Number(static_cast<double>(Bytes(this->Surface))) },
     { "time_s",
-      Json::Object(
-        { { "marching_cubes", Json::Number(cubesTime) }, { "smoothing", Json::Number(smoothTime) },
-          { "first_frame", Json::Number(firstFrame) }, { "frame", Json::Number(frame) } },
+      Json::Object({ { "marching_cubes", Json::Number(this->CubesTime) },
+                     { "smoothing", Json::Number(this->SmoothTime) },
+                     { "first_frame", Json::Number(this->FirstFrame) },
+                     { "frame", Json::Number(this->Frame) } },
         4) } };
-  const std::vector<Member> dvrReport = { { "mode", Json::String(o.Mode) },
-    { "traversal", Json::String(o.Traversal) }, { "threshold", Json::Number(threshold) },
-    { "value_range", Json::Array({ Json::Number(range[0]), Json::Number(range[1]) }) },
-    { "transparency", Json::Number(o.Transparency) },
-    { "background_intensity", Json::Number(o.Background) }, { "shade", o.Shade ? "true" : "false" },
+  const std::vector<Member> dvr = { { "mode", Json::String(this->Options.Mode) },
+    { "traversal", Json::String(this->Options.Traversal) },
+    { "threshold", Json::Number(this->Threshold) },
+    { "value_range", Json::Array({ Json::Number(this->Range[0]), Json::Number(this->Range[1]) }) },
+    { "transparency", Json::Number(this->Options.Transparency) },
+    { "background_intensity", Json::Number(this->Options.Background) },
+    { "shade", this->Options.Shade ? "true" : "false" },
     { "hanning",
-      o.Neighbourhood > 0 ? Json::Object({ { "neighbourhood", Json::Number(o.Neighbourhood) },
-                                           { "activity_radius", Json::Number(o.ActivityRadius) } },
-                              4)
-                          : "null" },
-    { "memory_bytes", Json::Number(static_cast<double>(imageBytes)) },
-    { "time_s", Json::Object({ { "render", Json::Number(dvrTime) } }, 4) } };
-  const std::vector<Member> report = { { "input", Json::String(input) },
-    { "channel", Json::Number(o.Channel) },
+      this->Options.Neighbourhood > 0
+        ? Json::Object({ { "neighbourhood", Json::Number(this->Options.Neighbourhood) },
+                         { "activity_radius", Json::Number(this->Options.ActivityRadius) } },
+            4)
+        : "null" },
+    { "memory_bytes", Json::Number(static_cast<double>(Bytes(this->Caster->GetOutput()))) },
+    { "time_s", Json::Object({ { "render", Json::Number(this->DvrTime) } }, 4) } };
+  vtkCamera* camera = this->Camera;
+  const std::vector<Member> report = { { "input", Json::String(this->Input) },
+    { "channel", Json::Number(this->Options.Channel) },
     { "dimensions",
-      Json::Array({ Json::Number(dims[0]), Json::Number(dims[1]), Json::Number(dims[2]) }) },
-    { "spacing_um", Vector(spacing) },
-    { "volume_memory_bytes", Json::Number(static_cast<double>(Bytes(volume))) },
-    { "surface", Json::Object(surfaceReport, 2) }, { "dvr", Json::Object(dvrReport, 2) },
+      Json::Array({ Json::Number(this->Dims[0]), Json::Number(this->Dims[1]),
+        Json::Number(this->Dims[2]) }) },
+    { "spacing_um", Vector(this->Volume->GetSpacing()) },
+    { "volume_memory_bytes", Json::Number(static_cast<double>(Bytes(this->Volume))) },
+    { "surface", Json::Object(surface, 2) }, { "dvr", Json::Object(dvr, 2) },
     { "projections_time_s",
-      Json::Object({ { "aip", Json::Number(projectionSeconds[0]) },
-                     { "mip", Json::Number(projectionSeconds[1]) } },
+      Json::Object({ { "aip", Json::Number(this->ProjectionSeconds[0]) },
+                     { "mip", Json::Number(this->ProjectionSeconds[1]) } },
         2) },
-    { "ground_truth", truth.empty() ? "null" : Json::Object(truth, 2) },
+    { "ground_truth", this->Truth.empty() ? "null" : Json::Object(this->Truth, 2) },
     { "camera",
-      Json::Object({ { "position", Vector(camera->GetPosition()) },
-                     { "focal_point", Vector(camera->GetFocalPoint()) },
-                     { "view_up", Vector(camera->GetViewUp()) },
-                     { "projection", Json::String(o.Parallel ? "parallel" : "central") },
-                     { "view_angle", Json::Number(camera->GetViewAngle()) },
-                     { "parallel_scale", Json::Number(camera->GetParallelScale()) } },
+      Json::Object(
+        { { "position", Vector(camera->GetPosition()) },
+          { "focal_point", Vector(camera->GetFocalPoint()) },
+          { "view_up", Vector(camera->GetViewUp()) },
+          { "projection", Json::String(this->Options.Camera.Parallel ? "parallel" : "central") },
+          { "view_angle", Json::Number(camera->GetViewAngle()) },
+          { "parallel_scale", Json::Number(camera->GetParallelScale()) } },
         2) },
     { "light",
       Json::Object(
-        { { "direction", Vector(light) }, { "intensity", Json::Number(light[3]) } }, 2) },
-    { "panel_size", Json::Array({ Json::Number(w), Json::Number(h) }) },
-    { "output", Json::String(o.Output) },
+        { { "direction", Vector(this->Light) }, { "intensity", Json::Number(this->Light[3]) } },
+        2) },
+    { "panel_size",
+      Json::Array({ Json::Number(this->Options.Size[0]), Json::Number(this->Options.Size[1]) }) },
+    { "output", Json::String(this->Options.Output) },
     { "threads", Json::Number(vtkSMPTools::GetEstimatedNumberOfThreads()) },
     { "peak_rss_bytes", Json::Number(static_cast<double>(PeakResidentBytes())) },
-    { "timings_s", Json::Object(times, 2) } };
-  if (!o.Json.empty())
+    { "timings_s", Json::Object(this->Times, 2) } };
+  return Json::Object(report) + "\n";
+}
+
+std::string Comparison::MarkdownReport() const
+{
+  const std::string hanning = this->Options.Neighbourhood > 0
+    ? ", Hanning n = " + std::to_string(this->Options.Neighbourhood) +
+      ", r = " + Fixed(this->Options.ActivityRadius, 1)
+    : std::string();
+  std::ostringstream md;
+  md << "| " << this->Input << ", channel " << this->Options.Channel << " (" << this->Dims[0]
+     << " × " << this->Dims[1] << " × " << this->Dims[2] << ", " << Megabytes(Bytes(this->Volume))
+     << ") | surface fitting (Marching Cubes) | direct volume rendering (" << this->ModeName()
+     << ") |\n"
+     << "| --- | --- | --- |\n"
+     << "| parameters | iso " << Fixed(this->Iso, 2)
+     << (this->Options.Iso ? "" : " (Otsu's threshold " + Fixed(this->Otsu, 2) + ")") << ", "
+     << (this->Options.Smooth ? std::to_string(this->Options.Smooth) + " smoothing iterations"
+                              : "no smoothing")
+     << " | threshold " << Fixed(this->Threshold, 2) << ", t "
+     << Fixed(this->Options.Transparency, 2) << ", I0 " << Fixed(this->Options.Background, 2)
+     << ", " << this->Options.Traversal << (this->Options.Shade ? ", Phong" : "") << hanning
+     << " |\n"
+     << "| time | " << Fixed(this->CubesTime, 3) << " s Marching Cubes"
+     << (this->Options.Smooth ? " + " + Fixed(this->SmoothTime, 3) + " s smoothing" : "") << "; "
+     << Fixed(this->Frame, 4) << " s per frame (first " << Fixed(this->FirstFrame, 3) << " s) | "
+     << Fixed(this->DvrTime, 3) << " s per " << this->Options.Size[0] << " × "
+     << this->Options.Size[1] << " image |\n"
+     << "| size | " << this->Surface->GetNumberOfPolys() << " triangles, "
+     << Megabytes(Bytes(this->Surface)) << " | " << Megabytes(Bytes(this->Caster->GetOutput()))
+     << " image, voxels read in place |\n"
+     << "| agreement with the ground truth | " << this->DistanceText << " | " << this->PsnrText
+     << " |\n"
+     << "\nAxis projections along z (AIP, MIP, every channel): "
+     << Fixed(this->ProjectionSeconds[0], 3) << " s, " << Fixed(this->ProjectionSeconds[1], 3)
+     << " s. Peak memory " << Megabytes(PeakResidentBytes()) << ", "
+     << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads.\n";
+  return md.str();
+}
+
+void Comparison::Report()
+{
+  if (!this->Options.Json.empty())
   {
-    WriteText(o.Json, Json::Object(report) + "\n");
+    WriteText(this->Options.Json, this->JsonReport());
   }
-  if (!o.Markdown.empty())
+  if (!this->Options.Markdown.empty())
   {
-    std::ostringstream md;
-    md << "| " << input << ", channel " << o.Channel << " (" << dims[0] << " × " << dims[1] << " × "
-       << dims[2] << ", " << Megabytes(Bytes(volume))
-       << ") | surface fitting (Marching Cubes) | direct volume rendering (" << mode << ") |\n"
-       << "| --- | --- | --- |\n"
-       << "| parameters | iso " << Fixed(iso, 2)
-       << (o.Iso ? "" : " (Otsu's threshold " + Fixed(otsu, 2) + ")") << ", "
-       << (o.Smooth ? std::to_string(o.Smooth) + " smoothing iterations" : "no smoothing")
-       << " | threshold " << Fixed(threshold, 2) << ", t " << Fixed(o.Transparency, 2) << ", I0 "
-       << Fixed(o.Background, 2) << ", " << o.Traversal << (o.Shade ? ", Phong" : "")
-       << (o.Neighbourhood > 0 ? ", Hanning n = " + std::to_string(o.Neighbourhood) +
-                ", r = " + Fixed(o.ActivityRadius, 1)
-                               : std::string())
-       << " |\n"
-       << "| time | " << Fixed(cubesTime, 3) << " s Marching Cubes"
-       << (o.Smooth ? " + " + Fixed(smoothTime, 3) + " s smoothing" : "") << "; " << Fixed(frame, 4)
-       << " s per frame (first " << Fixed(firstFrame, 3) << " s) | " << Fixed(dvrTime, 3)
-       << " s per " << w << " × " << h << " image |\n"
-       << "| size | " << triangles << " triangles, " << Megabytes(surfaceBytes) << " | "
-       << Megabytes(imageBytes) << " image, voxels read in place |\n"
-       << "| agreement with the ground truth | " << distanceText << " | " << psnrText << " |\n"
-       << "\nAxis projections along z (AIP, MIP, every channel): " << Fixed(projectionSeconds[0], 3)
-       << " s, " << Fixed(projectionSeconds[1], 3) << " s. Peak memory "
-       << Megabytes(PeakResidentBytes()) << ", " << vtkSMPTools::GetEstimatedNumberOfThreads()
-       << " threads.\n";
-    WriteText(o.Markdown, md.str());
+    WriteText(this->Options.Markdown, this->MarkdownReport());
   }
+}
+
+int Run(const confocal::CompareOptions& o)
+{
+  if (!std::getenv("DISPLAY"))
+  {
+    throw RunError("no X display for VTK's OpenGL surface rendering: run under xvfb-run -a");
+  }
+  vtkConfocalThreads::UseParallelBackend(o.Threads);
+  Comparison comparison(o);
+  comparison.ReadStack();
+  comparison.FitSurface();
+  comparison.PlaceCameraAndLight();
+  comparison.RenderSurface();
+  comparison.RenderVolume();
+  comparison.ProjectAlongZ();
+  comparison.CompareWithGroundTruth();
+  comparison.WriteOutputs();
+  comparison.Report();
   return 0;
 }
 } // namespace

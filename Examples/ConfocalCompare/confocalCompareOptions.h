@@ -5,6 +5,9 @@
 #ifndef confocalCompareOptions_h
 #define confocalCompareOptions_h
 
+#include "confocalCameraOptions.h"
+#include "confocalStackInput.h"
+
 #include <array>
 #include <optional>
 #include <string>
@@ -13,16 +16,18 @@
 namespace confocal
 {
 
+inline CameraOptions DefaultCamera()
+{
+  CameraOptions camera;
+  camera.ViewAngle = 25.0;
+  camera.Elevation = -35.0;
+  return camera;
+}
+
 struct CompareOptions
 {
-  // Input: files (one multi-page TIFF, a printf pattern with FileRange, or a list), or a phantom.
-  std::vector<std::string> Inputs;
-  std::optional<std::array<int, 2>> FileRange;
-  std::string Phantom = "paramecium-18";
-  int Seed = 1;
-  std::optional<std::array<double, 3>> Spacing;
-  int Frame = 0;
-  int Channel = 0; // the channel both reconstructions show
+  StackInputOptions Input; // files or the phantom
+  int Channel = 0;         // the channel both reconstructions show
 
   // Surface fitting (SF).
   std::optional<double> Iso; // data units; unset: Otsu's threshold of the channel
@@ -42,10 +47,7 @@ struct CompareOptions
   // The scene both share: one light, Phong's coefficients, the camera, the panel size.
   std::optional<std::array<double, 4>> Light; // direction towards the light, intensity
   std::array<double, 5> Phong{ { 0.2, 0.2, 0.4, 0.4, 10.0 } }; // Ia, a, d, s, h
-  bool Parallel = false;
-  double ViewAngle = 25.0;
-  double Azimuth = 0.0, Elevation = -35.0, Zoom = 1.0;
-  std::optional<std::array<double, 3>> CameraPosition, FocalPoint, ViewUp;
+  CameraOptions Camera = DefaultCamera(); // 25 degrees as Fig. 9, the cells from the side
   std::array<int, 2> Size{ { 320, 320 } };
 
   // Outputs.

@@ -7,7 +7,6 @@
 #include "confocalPseudocolor.h"
 #include "confocalRenderOptions.h"
 
-#include "vtkConfocalPhantomSource.h"
 #include "vtkConfocalPseudocolorFilter.h"
 #include "vtkConfocalRayCastFilter.h"
 #include "vtkConfocalStackMetadata.h"
@@ -28,7 +27,6 @@
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
-#include "vtkStringArray.h"
 
 #include <algorithm>
 #include <array>
@@ -59,72 +57,6 @@ public:
 private:
   std::chrono::steady_clock::time_point Start = std::chrono::steady_clock::now();
 };
-
-// The stack reader for the INPUT arguments, or the phantom when there are none.
-vtkSmartPointer<vtkAlgorithm> MakeSource(const confocal::RenderOptions& o)
-{
-  if (o.Inputs.empty())
-  {
-    auto phantom = vtkSmartPointer<vtkConfocalPhantomSource>::New();
-    std::string known;
-    bool found = false;
-    for (int i = 0; i < vtkConfocalPhantomSource::GetNumberOfPresets(); ++i)
-    {
-      const std::string name = vtkConfocalPhantomSource::GetPresetName(i);
-      known += (i ? ", " : "") + name;
-      found = found || name == o.Phantom;
-    }
-    if (!found)
-    {
-      throw confocal::UsageError("--phantom: unknown preset '" + o.Phantom + "' (" + known + ")");
-    }
-    phantom->SetPreset(o.Phantom.c_str());
-    phantom->SetSeed(o.Seed);
-    phantom->SetNoise(!o.Clean);
-    if (o.Spacing)
-    {
-      phantom->SetSpacing(o.Spacing->data());
-    }
-    return phantom;
-  }
-  auto reader = vtkSmartPointer<vtkConfocalStackReader>::New();
-  if (o.FileRange)
-  {
-    reader->SetFilePattern(o.Inputs.front().c_str());
-    reader->SetFileRange((*o.FileRange)[0], (*o.FileRange)[1]);
-  }
-  else if (o.Inputs.size() == 1)
-  {
-    reader->SetFileName(o.Inputs.front().c_str());
-  }
-  else
-  {
-    vtkNew<vtkStringArray> names;
-    for (const std::string& name : o.Inputs)
-    {
-      names->InsertNextValue(name);
-    }
-    reader->SetFileNames(names);
-  }
-  if (o.Spacing)
-  {
-    reader->SetDataSpacing(o.Spacing->data());
-    reader->OverrideSpacingOn();
-  }
-  reader->SetTimePoint(o.Frame);
-  return reader;
-}
-
-std::string InputName(const confocal::RenderOptions& o)
-{
-  if (o.Inputs.empty())
-  {
-    return "phantom:" + o.Phantom + (o.Clean ? ":clean" : "");
-  }
-  return o.Inputs.size() == 1
-    ? o.Inputs.front()
-    : o.Inputs.front() + " (+" + std::to_string(o.Inputs.size() - 1) + " files)";
-}
 
 std::string ScalarTypeName(int type)
 {
@@ -359,19 +291,12 @@ void PlaceCamera(
   const confocal::RenderOptions& o, vtkImageData* volume, double azimuth, VolumeRenderer& r)
 {
   vtkCamera* camera = r.Camera;
-  camera->SetParallelProjection(o.Parallel);
-  camera->SetViewAngle(o.ViewAngle);
+  confocal::SetProjection(camera, o.Camera);
   if (!r.Caster->ResetCamera(volume))
   {
     throw RunError("the volume is empty");
   }
-  camera->Azimuth(azimuth);
-  camera->Elevation(o.Elevation);
-  camera->OrthogonalizeViewUp();
-  if (o.Zoom != 1.0)
-  {
-    o.Parallel ? camera->Zoom(o.Zoom) : camera->Dolly(o.Zoom);
-  }
+  confocal::TurnDefaultView(camera, o.Camera, azimuth);
   if (o.CameraInside)
   {
     // The paper's Fig. 18: the eye inside the cell, a quarter of the stack's width left of its
@@ -384,18 +309,7 @@ void PlaceCamera(
     camera->SetPosition(centre[0] - 0.25 * (bounds[1] - bounds[0]), centre[1], centre[2]);
     camera->SetViewUp(0, 0, 1);
   }
-  if (o.FocalPoint)
-  {
-    camera->SetFocalPoint(o.FocalPoint->data());
-  }
-  if (o.CameraPosition)
-  {
-    camera->SetPosition(o.CameraPosition->data());
-  }
-  if (o.ViewUp)
-  {
-    camera->SetViewUp(o.ViewUp->data());
-  }
+  confocal::SetExplicitCamera(camera, o.Camera);
 }
 
 void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, VolumeRenderer& r)
@@ -460,7 +374,7 @@ void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, Volum
   }
 
   r.Caster->SetCamera(r.Camera);
-  PlaceCamera(o, volume, o.Azimuth, r);
+  PlaceCamera(o, volume, o.Camera.Azimuth, r);
 }
 
 void DescribeRenderer(
@@ -500,7 +414,7 @@ void DescribeRenderer(
     Json::Object({ { "position", vector(r.Camera->GetPosition()) },
                    { "focal_point", vector(r.Camera->GetFocalPoint()) },
                    { "view_up", vector(r.Camera->GetViewUp()) },
-                   { "projection", Json::String(o.Parallel ? "parallel" : "central") },
+                   { "projection", Json::String(o.Camera.Parallel ? "parallel" : "central") },
                    { "view_angle", Json::Number(r.Camera->GetViewAngle()) },
                    { "parallel_scale", Json::Number(r.Camera->GetParallelScale()) } },
       2));
@@ -538,7 +452,7 @@ std::vector<vtkSmartPointer<vtkImageData>> RenderTurntable(const confocal::Rende
     progress->Show("turntable", static_cast<double>(k) / o.Turntable);
     // Each view from the default one, so that the orbit is about the stack's vertical even
     // with --elevation, and frame k is the view at azimuth + 360 k / N.
-    PlaceCamera(o, volume, o.Azimuth + 360.0 * k / o.Turntable, r);
+    PlaceCamera(o, volume, o.Camera.Azimuth + 360.0 * k / o.Turntable, r);
     r.Caster->Update();
     errors->Check("frame " + std::to_string(k));
     auto frame = vtkSmartPointer<vtkImageData>::New();
@@ -804,11 +718,11 @@ int Run(const confocal::RenderOptions& o)
   std::vector<Member> timings;
   std::vector<Member> report;
 
-  vtkSmartPointer<vtkAlgorithm> source = MakeSource(o);
+  vtkSmartPointer<vtkAlgorithm> source = confocal::MakeStackSource(o.Input);
   const confocal::AbortOnInterrupt abortable(source);
-  const std::string input = InputName(o);
+  const std::string input = confocal::StackInputName(o.Input);
   errors->Watch(source);
-  progress->Watch(source, o.Inputs.empty() ? "phantom" : "reading");
+  progress->Watch(source, o.Input.Inputs.empty() ? "phantom" : "reading");
   source->UpdateInformation();
   errors->Check();
   if (!o.Info)

@@ -5,7 +5,9 @@
 #ifndef confocalRenderOptions_h
 #define confocalRenderOptions_h
 
+#include "confocalCameraOptions.h"
 #include "confocalCommandLine.h"
+#include "confocalStackInput.h"
 
 #include <array>
 #include <optional>
@@ -17,14 +19,7 @@ namespace confocal
 
 struct RenderOptions
 {
-  // Input: files (one multi-page TIFF, a printf pattern with FileRange, or a list), or a phantom.
-  std::vector<std::string> Inputs;
-  std::optional<std::array<int, 2>> FileRange;
-  std::string Phantom = "paramecium-18";
-  int Seed = 1;
-  bool Clean = false;
-  std::optional<std::array<double, 3>> Spacing;
-  int Frame = 0;
+  StackInputOptions Input; // files or the phantom
 
   // What to compute: an axis projection (Fig. 6) when --axis is given, else volume rendering.
   std::string Mode = "mip"; // fip|mip|sip|aip, and btf|ftb for volume rendering
@@ -55,10 +50,7 @@ struct RenderOptions
   bool CameraInside = false;                  // the preset puts the eye inside the cell
 
   // Volume rendering: the camera, relative to the default view that frames the volume.
-  bool Parallel = false;
-  double ViewAngle = 30.0;
-  std::optional<std::array<double, 3>> CameraPosition, FocalPoint, ViewUp;
-  double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
+  CameraOptions Camera;
   int Turntable = 0; // frames orbiting the volume; 0 = one picture
   double FramesPerSecond = 12.0;
 

@@ -3,9 +3,8 @@
 // the traversal, the Hanning filter and shading, reset the view and save screenshots.
 #include "confocalCommandLine.h"
 #include "confocalProgramSupport.h"
+#include "confocalStackInput.h"
 
-#include "vtkConfocalPhantomSource.h"
-#include "vtkConfocalStackReader.h"
 #include "vtkConfocalThreads.h"
 #include "vtkConfocalVolumeMapper.h"
 
@@ -20,11 +19,11 @@
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
-#include "vtkStringArray.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <array>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -32,11 +31,17 @@
 
 namespace
 {
+confocal::StackInputOptions EuplotesInput()
+{
+  confocal::StackInputOptions input;
+  input.Phantom = "euplotes-2x27";
+  return input;
+}
+
 struct ViewOptions
 {
-  std::vector<std::string> Inputs;
-  std::string Phantom = "euplotes-2x27";
-  int Width = 800, Height = 800;
+  confocal::StackInputOptions Input = EuplotesInput(); // files or the phantom
+  std::array<int, 2> Size{ { 800, 800 } };
   int Mode = vtkConfocalVolumeMapper::BACK_TO_FRONT;
   int Hanning = 3;
   bool HanningOn = false;
@@ -62,27 +67,13 @@ const char* const Keys = "Keys (in the window):\n"
 ViewOptions Parse(int argc, char* argv[])
 {
   ViewOptions o;
-  confocal::CommandLine cl("confocal-view", "[STACK ...] [options]",
-    "Shows a confocal stack (a multi-page TIFF, ImageJ hyperstack, OME-TIFF, or a series of "
-    "single-page files) or, without STACK, the built-in phantom, volume-rendered with the "
+  confocal::CommandLine cl("confocal-view", "[INPUT ...] [options]",
+    "Shows a confocal stack (a multi-page TIFF, ImageJ hyperstack, OME-TIFF, or a series of\n"
+    "single-page files) or, without INPUT, the built-in phantom, volume-rendered with the\n"
     "paper's method in a window that turns with the mouse.");
-  cl.AddOption("--phantom", "", "NAME", "the phantom preset without STACK (default euplotes-2x27)",
-    [&o](const std::string& v) { o.Phantom = v; });
+  confocal::AddStackInputOptions(cl, o.Input);
   cl.AddOption("--size", "", "WxH", "window size in pixels (default 800x800)",
-    [&o](const std::string& v)
-    {
-      const std::vector<std::string> wh = confocal::SplitList(v, 'x');
-      if (wh.size() != 2)
-      {
-        throw confocal::UsageError("--size: expected WxH, got '" + v + "'");
-      }
-      o.Width = confocal::ParseInteger(wh[0], "--size width");
-      o.Height = confocal::ParseInteger(wh[1], "--size height");
-      if (o.Width < 16 || o.Height < 16 || o.Width > 8192 || o.Height > 8192)
-      {
-        throw confocal::UsageError("--size: each side must be in [16, 8192]");
-      }
-    });
+    [&o](const std::string& v) { o.Size = confocal::ParseSize(v, "--size", 16, 8192); });
   cl.AddOption("--mode", "", "MODE", "fip|mip|sip|aip|btf|ftb at start (default btf)",
     [&o](const std::string& v) { o.Mode = confocal::ParseChoice(v, ModeNames, "--mode"); });
   cl.AddOption("--hanning", "", "N", "the Hanning filter's n when on (default 3; 'h' toggles it)",
@@ -106,42 +97,9 @@ ViewOptions Parse(int argc, char* argv[])
       std::exit(0);
     });
   cl.SetEpilog(Keys);
-  o.Inputs = cl.Parse(argc, argv);
+  o.Input.Inputs = cl.Parse(argc, argv);
+  confocal::CheckStackInputOptions(o.Input);
   return o;
-}
-
-vtkSmartPointer<vtkAlgorithm> MakeSource(const ViewOptions& o)
-{
-  if (o.Inputs.empty())
-  {
-    auto phantom = vtkSmartPointer<vtkConfocalPhantomSource>::New();
-    bool found = false;
-    for (int i = 0; i < vtkConfocalPhantomSource::GetNumberOfPresets(); ++i)
-    {
-      found = found || o.Phantom == vtkConfocalPhantomSource::GetPresetName(i);
-    }
-    if (!found)
-    {
-      throw confocal::UsageError("--phantom: unknown preset '" + o.Phantom + "'");
-    }
-    phantom->SetPreset(o.Phantom.c_str());
-    return phantom;
-  }
-  auto reader = vtkSmartPointer<vtkConfocalStackReader>::New();
-  if (o.Inputs.size() == 1)
-  {
-    reader->SetFileName(o.Inputs.front().c_str());
-  }
-  else
-  {
-    vtkNew<vtkStringArray> names;
-    for (const std::string& name : o.Inputs)
-    {
-      names->InsertNextValue(name);
-    }
-    reader->SetFileNames(names);
-  }
-  return reader;
 }
 
 /// The viewer's state and its keys.
@@ -271,10 +229,10 @@ int main(int argc, char* argv[])
     vtkConfocalThreads::UseParallelBackend();
     vtkNew<confocal::ErrorCollector> errors;
     errors->SetWarningPrefix("confocal-view: warning: ");
-    vtkSmartPointer<vtkAlgorithm> source = MakeSource(o);
+    vtkSmartPointer<vtkAlgorithm> source = confocal::MakeStackSource(o.Input);
     errors->Watch(source);
     source->Update();
-    errors->Check(o.Inputs.empty() ? "phantom " + o.Phantom : o.Inputs.front());
+    errors->Check(confocal::StackInputName(o.Input));
     vtkImageData* volume = vtkImageData::SafeDownCast(source->GetOutputDataObject(0));
 
     vtkNew<vtkConfocalVolumeMapper> mapper;
@@ -296,7 +254,7 @@ int main(int argc, char* argv[])
     renderer->SetBackground(0.0, 0.0, 0.0);
     renderer->ResetCamera();
     vtkNew<vtkRenderWindow> window;
-    window->SetSize(o.Width, o.Height);
+    window->SetSize(o.Size[0], o.Size[1]);
     window->SetWindowName("confocal-view");
     window->AddRenderer(renderer);
 

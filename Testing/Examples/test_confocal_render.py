@@ -200,6 +200,21 @@ class VolumeRendering(unittest.TestCase):
         self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
         self.assertFalse(os.path.exists(temp("x.png")))
 
+    def test_analytic_phantoms_are_clean_and_cells_noisy_unless_clean(self):
+        # The sphere preset is 200 inside a radius, 0 outside, no noise: its MIP along z has
+        # exactly those two values (confocal-render once added noise to it).
+        out = temp("sphere_mip.tif")
+        run("--phantom", "sphere", "--axis", "z", "--mode", "mip", "--float", "-o", out)
+        self.assertEqual(sorted(set(np.unique(tifffile.imread(out)).tolist())), [0.0, 200.0])
+        # The cell presets are noisy, and --clean gives the noise-free volume of the same cells.
+        noisy, clean = temp("p18_noisy.tif"), temp("p18_clean.tif")
+        run("--phantom", "paramecium-18", "--axis", "z", "--mode", "aip", "--float", "-o", noisy)
+        run("--phantom", "paramecium-18", "--clean", "--axis", "z", "--mode", "aip", "--float",
+            "-o", clean)
+        a, b = tifffile.imread(noisy), tifffile.imread(clean)
+        self.assertGreater(np.abs(a - b).max(), 1.0)
+        self.assertLess(abs(float(a.mean()) - float(b.mean())), 0.05 * float(b.mean()))
+
 
 class Outputs(unittest.TestCase):
     @classmethod

@@ -117,6 +117,30 @@ try:
           run.stdout + run.stderr)
     if os.path.exists(still):
         looks_like_the_cell("--screenshot", picture(still), (200, 160))
+    # The input options are confocal-render's. The sphere phantom is defined in micrometres:
+    # with --spacing 2,1,1 its volume is twice as wide (128 x 64 x 64 um), the default view
+    # frames the larger volume, and the sphere spans sqrt(3/6) of its width at spacing 1 (the
+    # bounding sphere's radius grows with the diagonal), to perspective's few per cent.
+    widths = []
+    for spacing in ("1,1,1", "2,1,1"):
+        shot = os.path.join(temp, f"spacing-{spacing.replace(',', '-')}.png")
+        run = subprocess.run([program, "--phantom", "sphere", "--spacing", spacing, "--size",
+                              "240x240", "--mode", "mip", "--screenshot", shot], env=env,
+                             capture_output=True, text=True)
+        check(f"--spacing {spacing}: one frame", run.returncode == 0 and os.path.exists(shot),
+              run.stdout + run.stderr)
+        if os.path.exists(shot):
+            cols = np.nonzero(picture(shot).max(axis=(0, 2)) > 100)[0]
+            widths.append(cols.max() - cols.min() + 1 if cols.size else 0)
+    if len(widths) == 2 and widths[0] > 0:
+        ratio = widths[1] / widths[0]
+        check(f"--spacing 2,1,1: the sphere {ratio:.3f} of its width at 1,1,1 (sqrt(1/2) = 0.707)",
+              abs(ratio - 0.5 ** 0.5) < 0.05)
+    for args, message in ((["a.tif", "b.tif", "--files", "1,2"], "--files needs exactly one"),
+                          (["--spacing", "1,1,0"], "--spacing: values must be positive")):
+        bad = subprocess.run([program, *args], env=env, capture_output=True, text=True)
+        check(f"{' '.join(args)}: status 2, '{message}'",
+              bad.returncode == 2 and message in bad.stderr, bad.stderr)
     bad = subprocess.run([program, "--mode", "xyz"], env=env, capture_output=True, text=True)
     check("a bad option: status 2 and a message", bad.returncode == 2 and "--mode" in bad.stderr,
           bad.stderr)

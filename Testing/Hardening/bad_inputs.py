@@ -516,7 +516,7 @@ for _name, _args, _msg in [
         ('spacing-negative', ['--spacing', '-1,1,1'],
          "--spacing: values must be positive, got '-1,1,1'"),
         ('spacing-inf', ['--spacing', '1,inf,1'], "--spacing: 'inf' is not a finite number"),
-        ('zoom-0', ['--zoom', '0'], "--zoom: need F > 0, got '0'"),
+        ('zoom-0', ['--zoom', '0'], "--zoom: need 0 < F <= 1e6, got '0'"),
         ('threshold-nan', ['--threshold', 'nan'], "--threshold: 'nan' is not a finite number"),
         ('threads-0', ['--threads', '0'], "--threads: need 1..1024, got '0'"),
         ('hanning-9', ['--hanning', '9'], "--hanning: n must be 0..8, got '9'"),
