@@ -259,6 +259,40 @@ void vtkConfocalVolumeMapper::ReleaseFilteredVolume()
   this->Internals->Engine.ReleaseFilteredVolume();
 }
 
+double* vtkConfocalVolumeMapper::GetBounds()
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  int box[6];
+  const int* whole = this->WholeExtent;
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return this->Superclass::GetBounds();
+  }
+  input->GetExtent(box);
+  const bool piece = whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5] &&
+    !std::equal(whole, whole + 6, box);
+  if (piece && !vtkConfocalPieces::OwnVoxels(input, whole, box))
+  {
+    vtkMath::UninitializeBounds(this->Bounds); // (a piece without voxels of its own)
+    return this->Bounds;
+  }
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double xyz[3];
+    input->TransformContinuousIndexToPhysicalPoint(
+      box[(corner & 1) ? 1 : 0] + ((corner & 1) ? 0.5 : -0.5),
+      box[(corner & 2) ? 3 : 2] + ((corner & 2) ? 0.5 : -0.5),
+      box[(corner & 4) ? 5 : 4] + ((corner & 4) ? 0.5 : -0.5), xyz);
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Bounds[2 * a] = corner ? std::min(this->Bounds[2 * a], xyz[a]) : xyz[a];
+      this->Bounds[2 * a + 1] = corner ? std::max(this->Bounds[2 * a + 1], xyz[a]) : xyz[a];
+    }
+  }
+  return this->Bounds;
+}
+
+//------------------------------------------------------------------------------
 void vtkConfocalVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Internals->Display.ReleaseGraphicsResources(window);

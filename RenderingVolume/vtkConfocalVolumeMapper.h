@@ -111,6 +111,13 @@ public:
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
+  /// The box the rays sample: the voxels' cells, half a spacing beyond the points (the input's
+  /// bounds), and for a piece of a distributed volume only the voxels it owns. IceT reads back
+  /// only the part of each rank's picture inside its props' bounds, and the renderer takes the
+  /// camera's clipping range and ResetCamera's framing from them.
+  double* GetBounds() VTK_SIZEHINT(6) override;
+  using Superclass::GetBounds;
+
   /// VTK's blend modes where they mean one of ours (COMPOSITE: BtF unless FtB is set); others
   /// are an error and change nothing.
   void SetBlendMode(int mode) override;

@@ -31,9 +31,17 @@ view.UseColorPaletteForBackground = 0
 view.Background = [0.0, 0.0, 0.0]
 view.UseLight = 0
 view.EnableRenderOnInteraction = 0
+# FXAA (on in pvbatch's render views) smooths edges of the composited picture under MPI but not
+# of the 1-rank one (up to 35/255 at the cell's silhouette): off, so that the pictures compare
+# our renderer and IceT's compositing, not a screen-space filter.
+view.UseFXAA = 0
 display = Show(reader, view)
 display.SetRepresentationType("Confocal Volume")
 ColorBy(display, ("POINTS", "Intensity"))
+# Under pvbatch --symmetric every rank runs this script, and ColorBy fits the colour map to the
+# data the rank holds (its slab: 0..1736, 0..3084, 0..1753 on 3 ranks): one range for all.
+GetColorTransferFunction("Intensity").RescaleTransferFunction(0.0, 4095.0)
+GetOpacityTransferFunction("Intensity").RescaleTransferFunction(0.0, 4095.0)
 display.ConfocalExposure = 0.5  # (the automatic exposure depends on the whole picture)
 display.ConfocalThreshold = 0.1
 display.ConfocalTransparency = 0.85

@@ -6,10 +6,10 @@ n = 3 (fast and exact), and MIP, SIP, AIP, FIP. Asserts RMS <= 1/255 and largest
 <= 4/255 on the 8-bit pictures (and, tighter, on the float intensities), and that each rank
 read only the pages of its z slab and ghost slices. The representation: the screenshots of a
 one-channel stack, BtF and FtB shaded with the Hanning filter (fast and exact) for the three
-cameras (parallel projection): MIP refused with its message under MPI, and the differences
-from the 1-rank screenshots measured (printed, not yet within the issue's bound:
-docs/distributed.md), the two-channel stack's too. And client-server: `mpirun -np 2 pvserver`
-with a pvpython client connected over localhost, its screenshot measured alike. Starts its own
+cameras (parallel projection), against the 1-rank screenshots with the same bound; MIP refused
+with its message under MPI; the two-channel stack's differences measured (one alpha for all
+channels: docs/distributed.md). And client-server: `mpirun -np 2 pvserver` with a pvpython
+client connected over localhost, its screenshot within the same bound. Starts its own
 Xvfb on a free display (pvbatch wants one; `xvfb-run -a mpirun ...` loses the X connection).
 usage: test_distributed.py MPIRUN PVBATCH PACKAGE_DIR PLUGIN OUT"""
 import json
@@ -185,14 +185,18 @@ for n in (2, 3):
         lit = (a.max(axis=2) > 20).sum()
         what = (f"np {n} representation {view['name']}: RMS {rms:.3f}/255, largest "
                 f"{largest}/255, {lit} lit pixels")
-        # Measured, not asserted: under IceT's compositing pass the ranks' images differ from
-        # the 1-rank picture by more than the issue's bound (docs/distributed.md, open).
-        check(f"np {n} representation {view['name']}: a picture", lit > 1000, f"{lit} lit")
-        print(f"note {what} (measured, not asserted: docs/distributed.md)")
+        if k < two_channels:
+            # One channel: "over" composes the ranks' pictures exactly, up to IceT's 8 bits.
+            check(what, rms <= 1.0 and largest <= 4 and lit > 1000,
+                  f"rms {rms}, largest {largest}, lit {lit}")
+        else:
+            # Several channels share one alpha (docs/distributed.md): measured, not asserted.
+            check(f"np {n} representation {view['name']}: a picture", lit > 1000, f"{lit} lit")
+            print(f"note {what} (measured, not asserted: docs/distributed.md)")
 a, b = screenshot(os.path.join(out, "np1-0.png")), screenshot(os.path.join(out, "client-0.png"))
 rms, largest = np.sqrt(np.mean((a - b) ** 2)), np.abs(a - b).max()
-check("client-server: the client's screenshot is a picture", (b.max(axis=2) > 20).sum() > 1000)
-print(f"note client-server {views[0]['name']}: RMS {rms:.3f}/255, largest {largest}/255 against "
-      "1-rank pvbatch (measured, not asserted: docs/distributed.md)")
+check(f"client-server {views[0]['name']}: RMS {rms:.3f}/255, largest {largest}/255 against "
+      "1-rank pvbatch", rms <= 1.0 and largest <= 4 and (b.max(axis=2) > 20).sum() > 1000,
+      f"rms {rms}, largest {largest}")
 print(f"{len(failures)} failed")
 sys.exit(1 if failures else 0)

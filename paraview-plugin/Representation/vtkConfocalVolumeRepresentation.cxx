@@ -51,8 +51,7 @@ int vtkConfocalVolumeRepresentation::RequestUpdateExtent(
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   if (controller && controller->GetNumberOfProcesses() > 1)
   {
-    const int ghosts =
-      this->GetConfocalMapper()->GetRequiredGhostLevels(this->Property->GetShade(0) != 0);
+    const int ghosts = this->RequiredGhostLevels();
     for (int k = 0; k < inputVector[0]->GetNumberOfInformationObjects(); ++k)
     {
       inputVector[0]->GetInformationObject(k)->Set(
@@ -144,13 +143,37 @@ vtkConfocalVolumeMapper* vtkConfocalVolumeRepresentation::GetConfocalMapper()
   return vtkConfocalVolumeMapper::SafeDownCast(this->VolumeMapper);
 }
 
-// Each setter passes the value on and marks the representation modified, so that the view
-// renders again.
+int vtkConfocalVolumeRepresentation::RequiredGhostLevels()
+{
+  return this->GetConfocalMapper()->GetRequiredGhostLevels(this->Property->GetShade(0) != 0);
+}
+
+void vtkConfocalVolumeRepresentation::SettingChanged(int ghostLevelsBefore)
+{
+  if (this->RequiredGhostLevels() != ghostLevelsBefore)
+  {
+    this->MarkModified();
+  }
+  else
+  {
+    this->Modified();
+  }
+}
+
+void vtkConfocalVolumeRepresentation::SetShade(bool shade)
+{
+  const int ghosts = this->RequiredGhostLevels();
+  this->Superclass::SetShade(shade);
+  this->SettingChanged(ghosts);
+}
+
+// Each setter passes the value on (see SettingChanged).
 #define confocalForward(Property, Type)                                                            \
   void vtkConfocalVolumeRepresentation::SetConfocal##Property(Type value)                          \
   {                                                                                                \
+    const int ghosts = this->RequiredGhostLevels();                                                \
     this->GetConfocalMapper()->Set##Property(value);                                               \
-    this->Modified();                                                                              \
+    this->SettingChanged(ghosts);                                                                  \
   }
 confocalForward(Mode, int);
 confocalForward(Traversal, int);

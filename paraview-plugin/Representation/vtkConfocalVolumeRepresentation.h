@@ -47,6 +47,10 @@ public:
   void SetConfocalMaximumImageSampleDistance(double distance);
   ///@}
 
+  /// The superclass's (the volume property's shading); under MPI the pipeline updates again
+  /// when the ghost voxels the gradients need change.
+  void SetShade(bool shade);
+
   /// ParaView's blend modes are not the paper's: ConfocalMode decides (this does nothing).
   void SetBlendMode(int) {}
 
@@ -72,6 +76,14 @@ protected:
     vtkInformationVector* outputVector) override;
 
 private:
+  /// The ghost levels the current settings need (RequestUpdateExtent asks for them under MPI).
+  int RequiredGhostLevels();
+  /// After a setting changed: the view renders again, and when the setting changed the ghost
+  /// levels the pieces need, the representation updates its input first (MarkModified:
+  /// ParaView updates a representation only then, so Modified alone would keep the pieces of
+  /// the first update, e.g. without the ghost slices that shading or trilinear sampling needs).
+  void SettingChanged(int ghostLevelsBefore);
+
   vtkConfocalVolumeRepresentation(const vtkConfocalVolumeRepresentation&) = delete;
   void operator=(const vtkConfocalVolumeRepresentation&) = delete;
 };
