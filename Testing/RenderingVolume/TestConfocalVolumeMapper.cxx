@@ -12,6 +12,7 @@
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
@@ -451,6 +452,99 @@ TEST(ConfocalVolumeMapper, InteractiveFramesAreSmallerAndFaster)
   scene.Window->SetDesiredUpdateRate(0.0001);
   scene.Shot();
   EXPECT_EQ(scene.Mapper->GetLastImageSize()[0] * scene.Mapper->GetLastImageSize()[1], stillRays);
+}
+
+TEST(ConfocalVolumeMapper, BoundsAreTheVoxelCellsItDraws)
+{
+  // IceT reads back only the part of a rank's picture inside its props' bounds, and the
+  // renderer takes the clipping range from them: they must hold the voxels' cells (half a
+  // spacing beyond the points), and for a piece only the voxels it owns.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(4, 5, 6);
+  image->SetOrigin(1.0, 2.0, 3.0);
+  image->SetSpacing(0.5, 1.0, 2.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  vtkNew<vtkConfocalVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  const double cells[6] = { 0.75, 2.75, 1.5, 6.5, 2.0, 14.0 };
+  const double* bounds = mapper->GetBounds();
+  for (int k = 0; k < 6; ++k)
+  {
+    EXPECT_DOUBLE_EQ(bounds[k], cells[k]) << k;
+  }
+  // The first z slab 0..3 of a whole volume 0..5: it owns 0..2 (slice 3 is the next piece's).
+  vtkNew<vtkImageData> piece;
+  piece->SetExtent(0, 3, 0, 4, 0, 3);
+  piece->SetOrigin(1.0, 2.0, 3.0);
+  piece->SetSpacing(0.5, 1.0, 2.0);
+  piece->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  mapper->SetInputData(piece);
+  const int whole[6] = { 0, 3, 0, 4, 0, 5 };
+  mapper->SetWholeExtent(whole);
+  const double own[6] = { 0.75, 2.75, 1.5, 6.5, 2.0, 8.0 };
+  bounds = mapper->GetBounds();
+  for (int k = 0; k < 6; ++k)
+  {
+    EXPECT_DOUBLE_EQ(bounds[k], own[k]) << k;
+  }
+}
+
+TEST(ConfocalVolumeMapper, RaysOnVoxelFacesDoNotFollowTheRoundingOfTheProjection)
+{
+  // An axis-aligned parallel view whose pixel centres fall on voxel faces (1 pixel = 1 voxel of
+  // 0.25 um, the focal point on a voxel, an even image; mpi.pvbatch's set-up): each ray runs
+  // along a plane of faces, and which voxels it takes must not follow the rounding of the
+  // camera's matrices (it differs between 1 and N MPI ranks: their clipping ranges, IceT's
+  // explicit projection). Random voxels, so that the neighbour column changes the picture;
+  // without the snap to the faces this differs by RMS 14/255, in both voxel traversals.
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(96, 80, 31);
+  image->SetSpacing(0.25, 0.25, 1.0);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+  unsigned char* v = static_cast<unsigned char*>(image->GetScalarPointer());
+  unsigned state = 12345u;
+  for (vtkIdType k = 0; k < 96 * 80 * 31; ++k)
+  {
+    state = state * 1664525u + 1013904223u;
+    v[k] = static_cast<unsigned char>(state >> 24);
+  }
+  for (int traversal : { vtkConfocalVolumeMapper::EXACT, vtkConfocalVolumeMapper::BRESENHAM })
+  {
+    Scene scene(image);
+    scene.Mapper->SetMode(vtkConfocalVolumeMapper::MAXIMUM_INTENSITY);
+    scene.Mapper->SetTraversal(traversal);
+    scene.Mapper->SetExposure(1.0);
+    const double focal[3] = { 12.0, 10.0, 15.0 }, eye[3] = { 12.0, 10.0, 75.0 };
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    Aim(camera, eye, focal, true, 30.0, 0.25 * Size / 2);
+    camera->SetClippingRange(44.0, 105.0);
+    std::vector<Picture> pictures{ scene.Shot() };
+    // The same projection rounded otherwise, as IceT's explicit matrix (its product with the
+    // camera's) is under MPI: every entry times s, then divided by s.
+    vtkNew<vtkMatrix4x4> projection, rounded;
+    projection->DeepCopy(camera->GetProjectionTransformMatrix(1.0, -1.0, 1.0));
+    for (const double scale : { 3.0, 7.0, 0.1, 11.0, 1.0 / 3.0 })
+    {
+      for (int r = 0; r < 4; ++r)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          rounded->SetElement(r, c, projection->GetElement(r, c) * scale / scale);
+        }
+      }
+      camera->SetExplicitProjectionTransformMatrix(rounded);
+      camera->UseExplicitProjectionTransformMatrixOn();
+      pictures.push_back(scene.Shot());
+    }
+    camera->UseExplicitProjectionTransformMatrixOff();
+    for (std::size_t k = 1; k < pictures.size(); ++k)
+    {
+      const Comparison c = Compare(pictures[0], pictures[k]);
+      EXPECT_EQ(c.Largest, 0) << "traversal " << traversal << ", rounded projection " << k
+                              << ": RMS " << c.Rms << "/255";
+    }
+    EXPECT_GT(*std::max_element(pictures[0].Rgb.begin(), pictures[0].Rgb.end()), 200);
+  }
 }
 
 TEST(ConfocalVolumeMapper, BadInputIsReportedOnceAndDrawsNothing)
