@@ -3,7 +3,7 @@ each case of OUT/views.json its stack shown as "Confocal Volume" in a render vie
 composites the ranks' images in the order of their bounds), the screenshot saved by rank 0 as
 OUT/np<N>-<k>.png; then MIP, which the representation refuses under MPI (see the log).
 As a client of a pvserver: `pvpython mpi_representation.py PLUGIN OUT HOST:PORT` connects
-first, loads the plugin on both sides and saves OUT/client-<k>.png for the first case."""
+first, loads the plugin on both sides and saves OUT/client-0.png for the second case."""
 import json
 import sys
 
@@ -17,7 +17,7 @@ if len(sys.argv) > 3:
     host, port = sys.argv[3].rsplit(":", 1)
     Connect(host, int(port))
     LoadPlugin(plugin, remote=True, ns=globals())
-    prefix, views = "client", views[:1]
+    prefix, views = "client", views[1:2]  # (the first view that needs ghost voxels)
 else:
     prefix = f"np{vtkMultiProcessController.GetGlobalController().GetNumberOfProcesses()}"
 LoadPlugin(plugin, remote=False, ns=globals())

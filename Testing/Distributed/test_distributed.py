@@ -70,7 +70,11 @@ with open(os.path.join(out, "cases.json"), "w") as f:
 stack1 = os.path.join(out, "cell-1channel.tif")
 tifffile.imwrite(stack1, voxels[:, :1], imagej=True, resolution=(4.0, 4.0),
                  metadata={"spacing": 1.0, "unit": "micron", "axes": "ZCYX"})
-views = []
+# First a view that needs no ghost voxels, so that the next ones need more than the pieces of
+# the first update have (the representation must update them).
+views = [dict(name="FtB +z, no ghosts needed", stack=stack1, mode=FTB, traversal=BRESENHAM,
+              shade=0, hanning=0, fast=0, background=0.0, eye=cameras["+z"][0], focus=center,
+              up=cameras["+z"][1])]
 for cam, (eye, up) in cameras.items():
     for name, mode, traversal, shade, hanning, fast, background in (
             ("BtF shaded Hanning3 fast", BTF, EXACT, 1, 3, 1, 0.2),
@@ -81,7 +85,7 @@ for cam, (eye, up) in cameras.items():
                           shade=shade, hanning=hanning, fast=fast, background=background,
                           eye=eye, focus=center, up=up))
 two_channels = len(views)
-views.append(dict(views[0], name="two channels, BtF shaded Hanning3 fast +z", stack=stack))
+views.append(dict(views[1], name="two channels, BtF shaded Hanning3 fast +z", stack=stack))
 with open(os.path.join(out, "views.json"), "w") as f:
     json.dump(views, f)
 
@@ -193,9 +197,9 @@ for n in (2, 3):
             # Several channels share one alpha (docs/distributed.md): measured, not asserted.
             check(f"np {n} representation {view['name']}: a picture", lit > 1000, f"{lit} lit")
             print(f"note {what} (measured, not asserted: docs/distributed.md)")
-a, b = screenshot(os.path.join(out, "np1-0.png")), screenshot(os.path.join(out, "client-0.png"))
+a, b = screenshot(os.path.join(out, "np1-1.png")), screenshot(os.path.join(out, "client-0.png"))
 rms, largest = np.sqrt(np.mean((a - b) ** 2)), np.abs(a - b).max()
-check(f"client-server {views[0]['name']}: RMS {rms:.3f}/255, largest {largest}/255 against "
+check(f"client-server {views[1]['name']}: RMS {rms:.3f}/255, largest {largest}/255 against "
       "1-rank pvbatch", rms <= 1.0 and largest <= 4 and (b.max(axis=2) > 20).sum() > 1000,
       f"rms {rms}, largest {largest}")
 print(f"{len(failures)} failed")
