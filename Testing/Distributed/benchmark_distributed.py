@@ -3,9 +3,12 @@
 Each rank generates (vtkConfocalPhantomSource, a z slab with its ghost slices) or reads its
 piece, renders its part of the picture and rank 0 composes it (vtkConfocalDistributedRendering).
 Prints one JSON line per repetition with: ranks, preset, the slowest rank's seconds for the
-update, each rank's voxels held and peak resident memory (MiB, getrusage). Compare runs of
-different N made one after the other on the same machine (docs/distributed.md).
-usage: mpirun -np N pvbatch --symmetric benchmark_distributed.py PRESET SIZE REPETITIONS"""
+update, each rank's voxels held, its resident memory before the first update (pvbatch, Python
+and the plugin), the peak after it (MiB, getrusage) and the bytes of its volume and output.
+THREADS (default 0: all cores) sets each rank's threads, so that 1 rank x 1 thread and N ranks
+x 1 thread compare the distribution on one machine. Compare runs of different N made one
+after the other on the same machine (docs/distributed.md).
+usage: mpirun -np N pvbatch --symmetric benchmark_distributed.py PRESET SIZE REPETITIONS [THREADS]"""
 import json
 import resource
 import sys
@@ -14,9 +17,15 @@ import time
 from vtkmodules.vtkCommonCore import vtkDoubleArray
 from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
+from vtkmodules.vtkCommonCore import vtkSMPTools
+
 from confocaldvr import vtkConfocalPhantomSource, vtkConfocalRayCastFilter
 
 preset, size, repetitions = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
+threads = int(sys.argv[4]) if len(sys.argv) > 4 else 0
+if threads > 0:
+    vtkSMPTools.Initialize(threads)
+before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 controller = vtkMultiProcessController.GetGlobalController()
 rank, ranks = controller.GetLocalProcessId(), controller.GetNumberOfProcesses()
 
@@ -39,13 +48,19 @@ for repetition in range(repetitions):
     seconds = time.perf_counter() - start
     held = source.GetOutput().GetNumberOfPoints()
     rss = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    volume = source.GetOutput().GetActualMemorySize() / 1024.0
+    output = f.GetOutput().GetActualMemorySize() / 1024.0
     mine, every = vtkDoubleArray(), vtkDoubleArray()
-    for value in (seconds, held, rss):
+    for value in (seconds, held, rss, before, volume, output):
         mine.InsertNextValue(value)
     controller.Gather(mine, every, 0)
     if rank == 0:
-        rows = [[every.GetValue(3 * r + k) for k in range(3)] for r in range(ranks)]
+        rows = [[every.GetValue(6 * r + k) for k in range(6)] for r in range(ranks)]
         print(json.dumps(dict(ranks=ranks, preset=preset, size=size, repetition=repetition,
+                              threads=vtkSMPTools.GetEstimatedNumberOfThreads(),
                               seconds=max(r[0] for r in rows),
                               voxels_per_rank=[int(r[1]) for r in rows],
-                              peak_rss_mib=[round(r[2]) for r in rows])), flush=True)
+                              peak_rss_mib=[round(r[2]) for r in rows],
+                              start_rss_mib=[round(r[3]) for r in rows],
+                              volume_mib=[round(r[4]) for r in rows],
+                              output_mib=[round(r[5]) for r in rows])), flush=True)
