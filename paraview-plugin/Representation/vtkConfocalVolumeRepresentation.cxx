@@ -1,14 +1,12 @@
 #include "vtkConfocalVolumeRepresentation.h"
 
 #include "vtkCommunicator.h"
-#include "vtkConfocalPieces.h"
 #include "vtkConfocalVolumeMapper.h"
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
-#include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
@@ -116,25 +114,8 @@ int vtkConfocalVolumeRepresentation::RequestData(
   this->Cache = piece.GetPointer();
   this->VolumeMapper->SetInputData(piece);
   mapper->SetWholeExtent(this->WholeExtent);
-  int own[6];
-  vtkMath::UninitializeBounds(this->DataBounds);
-  if (vtkConfocalPieces::OwnVoxels(piece, this->WholeExtent, own))
-  {
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      double xyz[3];
-      piece->TransformContinuousIndexToPhysicalPoint(
-        own[(corner & 1) ? 1 : 0] + ((corner & 1) ? 0.5 : -0.5),
-        own[(corner & 2) ? 3 : 2] + ((corner & 2) ? 0.5 : -0.5),
-        own[(corner & 4) ? 5 : 4] + ((corner & 4) ? 0.5 : -0.5), xyz);
-      for (int a = 0; a < 3; ++a)
-      {
-        this->DataBounds[2 * a] = corner ? std::min(this->DataBounds[2 * a], xyz[a]) : xyz[a];
-        this->DataBounds[2 * a + 1] =
-          corner ? std::max(this->DataBounds[2 * a + 1], xyz[a]) : xyz[a];
-      }
-    }
-  }
+  // (The mapper's bounds: the cells of the voxels this rank owns, the box it draws.)
+  mapper->GetBounds(this->DataBounds);
   return result;
 }
 
