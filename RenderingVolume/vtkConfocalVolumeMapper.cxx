@@ -165,6 +165,8 @@ public:
   /// The automatic exposure of the last still frame (0: none yet).
   double AutomaticExposure = 0.0;
   std::string LastError; ///< so that a broken input is reported once, not every frame
+  /// The warning that several channels in pieces are approximate was given (once per mapper).
+  bool WarnedChannelsInPieces = false;
   // Per-frame buffers, reused.
   std::vector<float> Intensity, Rgba, MaxDistance, ZBuffer;
   std::vector<unsigned char> Image;
@@ -424,6 +426,16 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
         "composes BtF and FtB (eq. 5-6), not maxima, sums or first values drawn with their "
         "value as opacity (under MPI render FIP, MIP, SIP and AIP with the Confocal Volume "
         "Rendering filter, which composes every mode)";
+    }
+    if (error.empty() && volume.Channels > 1 && !internals.WarnedChannelsInPieces)
+    {
+      vtkWarningMacro(<< volume.Channels
+                      << " channels drawn in pieces: IceT's \"over\" carries one alpha for all "
+                         "channels, each of which has its own transparency along a ray, so the "
+                         "picture is close to the single-process one, not equal to it "
+                         "(docs/distributed.md); the Confocal Volume Rendering filter composes "
+                         "channels exactly");
+      internals.WarnedChannelsInPieces = true;
     }
   }
   vtkRenderWindow* window = ren->GetRenderWindow();

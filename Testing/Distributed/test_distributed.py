@@ -123,6 +123,9 @@ try:
         refused = "MIP cannot be drawn in pieces" in run.stdout + run.stderr
         check(f"np {n}: MIP {'refused with its message' if n > 1 else 'drawn'}",
               refused == (n > 1), (run.stdout + run.stderr)[-2000:])
+        warned = "2 channels drawn in pieces" in run.stdout + run.stderr
+        check(f"np {n}: two channels drawn {'with a warning' if n > 1 else 'without one'}",
+              warned == (n > 1), (run.stdout + run.stderr)[-2000:])
     # Client-server: 2 server ranks, a pvpython client over localhost.
     import socket
     with socket.socket() as probe:
