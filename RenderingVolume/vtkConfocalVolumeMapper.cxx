@@ -91,6 +91,13 @@ double AutomaticExposure(const float* rgba, std::size_t pixels)
   return 1.0 / static_cast<double>(lit[rank]);
 }
 
+/// Whether data of `extent` is a piece of the volume `whole` (WholeExtent; empty: not set).
+bool IsPieceOf(const int whole[6], const int extent[6])
+{
+  return whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5] &&
+    !std::equal(whole, whole + 6, extent);
+}
+
 /// The rows of a 4 x 4 matrix times the column vector (x, y, z, 1).
 void Transform(const double m[16], const double in[3], double out[4])
 {
@@ -271,9 +278,7 @@ double* vtkConfocalVolumeMapper::GetBounds()
     return this->Superclass::GetBounds();
   }
   input->GetExtent(box);
-  const bool piece = whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5] &&
-    !std::equal(whole, whole + 6, box);
-  if (piece && !vtkConfocalPieces::OwnVoxels(input, whole, box))
+  if (IsPieceOf(whole, box) && !vtkConfocalPieces::OwnVoxels(input, whole, box))
   {
     vtkMath::UninitializeBounds(this->Bounds); // (a piece without voxels of its own)
     return this->Bounds;
@@ -409,8 +414,7 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                : vtkConfocalRayCastEngine::DescribeVolume(input, scalars, volume);
   // A piece of a distributed volume: only its own voxels (none: nothing to draw).
   const int* whole = this->WholeExtent;
-  const bool piece = whole[0] <= whole[1] && whole[2] <= whole[3] && whole[4] <= whole[5] &&
-    !std::equal(whole, whole + 6, input->GetExtent());
+  const bool piece = IsPieceOf(whole, input->GetExtent());
   if (error.empty() && piece)
   {
     int own[6];
