@@ -43,7 +43,12 @@
  *
  * Memory: 4 bytes per voxel and stored channel for every brick computed (512 voxels), plus,
  * when shading, as much again per axis for the bricks that touch a shell; per block a pointer
- * per array and two bytes of state. VTK-free.
+ * per array and two bytes of state. A memory limit bounds it (SetMemoryLimit, Trim): between
+ * two bands of image rows, when no thread reads, the bricks computed first are freed until the
+ * bricks hold at most the limit less the most a band has added, so that the next band stays
+ * within the limit too. A freed brick is computed again if a ray needs it, with the same values:
+ * the limit costs time, never a different image. (Without one, paramecium-56 shaded held
+ * 2.2 GB, 5 times the raw volume: rays reach most of its bricks.) VTK-free.
  */
 #ifndef confocalFilteredVolume_h
 #define confocalFilteredVolume_h
@@ -59,7 +64,9 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -161,6 +168,9 @@ public:
       this->Lock[b].store(0, std::memory_order_relaxed);
     }
     this->ErrorBound = 0.0;
+    this->Held.store(0, std::memory_order_relaxed);
+    this->Computed.clear();
+    this->FreedBricks = 0;
     for (int a = 0; a < 3; ++a)
     {
       const Vec3 column(
@@ -176,6 +186,22 @@ public:
         n, directions.Radius, directions.Metric, directions.Direction.V, window.data());
       this->Shared.Build(n, window.data());
     }
+  }
+
+  /// Frees every brick and the per-block state (Reset() starts again).
+  void Release()
+  {
+    this->Values.clear();
+    this->Values.shrink_to_fit();
+    for (auto& shell : this->Shells)
+    {
+      shell.clear();
+      shell.shrink_to_fit();
+    }
+    this->State.reset();
+    this->Lock.reset();
+    this->Held.store(0, std::memory_order_relaxed);
+    this->Computed.clear();
   }
 
   /// The bricks of a volume: the block grid's blocks.
@@ -264,22 +290,52 @@ public:
     return axes;
   }
 
-  /// The bytes held by the bricks.
+  /// The bytes held by the bricks and the per-block bookkeeping.
   std::size_t GetBytes() const
   {
-    std::size_t arrays = 0;
-    for (std::size_t b = 0; b < this->Values.size(); ++b)
-    {
-      arrays += this->Values[b] != nullptr;
-      for (const auto& shell : this->Shells)
-      {
-        arrays += shell[b] != nullptr;
-      }
-    }
-    return arrays * filters::HanningBrickVoxels * static_cast<std::size_t>(this->Stored) *
-      sizeof(float) +
-      this->Values.size() * (4 * sizeof(void*) + 2);
+    return this->GetBrickBytes() + this->Values.size() * (4 * sizeof(void*) + 2);
   }
+  /// The bytes of the bricks' arrays (values and shells).
+  std::size_t GetBrickBytes() const { return this->Held.load(std::memory_order_relaxed); }
+
+  ///@{
+  /// The most bytes of bricks the renderer keeps between bands (0: no limit; see the file
+  /// comment). The store only records it: the renderer calls Trim().
+  void SetMemoryLimit(std::size_t bytes) { this->MemoryLimit = bytes; }
+  std::size_t GetMemoryLimit() const { return this->MemoryLimit; }
+  ///@}
+
+  /**
+   * Frees bricks, those computed first first, until their arrays hold at most `bytes`. Call
+   * only when no thread reads the store (between bands): readers hold no lock on a brick.
+   * A freed brick is computed again when next needed; a brick to be evaluated exactly stays so.
+   */
+  void Trim(std::size_t bytes)
+  {
+    const std::size_t arrayBytes = this->ArrayBytes();
+    while (this->Held.load(std::memory_order_relaxed) > bytes && !this->Computed.empty())
+    {
+      const std::size_t b = static_cast<std::size_t>(this->Computed.front());
+      this->Computed.pop_front();
+      std::size_t freed = this->Values[b] != nullptr;
+      this->Values[b].reset();
+      for (auto& shell : this->Shells)
+      {
+        freed += shell[b] != nullptr;
+        shell[b].reset();
+      }
+      if (freed)
+      {
+        this->Held.fetch_sub(freed * arrayBytes, std::memory_order_relaxed);
+        ++this->FreedBricks;
+      }
+      this->State[b].store(
+        static_cast<std::uint8_t>(this->State[b].load(std::memory_order_relaxed) & ExactBrick),
+        std::memory_order_relaxed);
+    }
+  }
+  /// How many times Trim() has freed a brick since Reset().
+  std::size_t GetNumberOfFreedBricks() const { return this->FreedBricks; }
   int GetNumberOfBricks() const
   {
     int count = 0;
@@ -376,16 +432,24 @@ private:
       ws.Filter.WeightSums(kernel(box), origin, box.B0, box.B1, ws.Sums);
     }
     const std::size_t size = static_cast<std::size_t>(filters::HanningBrickVoxels) * this->Stored;
+    std::size_t arrays = 0;
     if (values)
     {
       this->Values[b].reset(new float[size]);
+      ++arrays;
     }
     for (int a = 0; a < 3; ++a)
     {
       if (shellAxes >> a & 1u)
       {
         this->Shells[a][b].reset(new float[size]);
+        ++arrays;
       }
+    }
+    this->Held.fetch_add(arrays * this->ArrayBytes(), std::memory_order_relaxed);
+    {
+      const std::lock_guard<std::mutex> guard(this->ComputedLock);
+      this->Computed.push_back(block);
     }
     filters::HanningSource<T> source;
     source.Data = view.Data;
@@ -758,6 +822,13 @@ private:
     }
   }
 
+  /// The bytes of one brick's array of stored channels.
+  std::size_t ArrayBytes() const
+  {
+    return static_cast<std::size_t>(filters::HanningBrickVoxels) *
+      static_cast<std::size_t>(this->Stored) * sizeof(float);
+  }
+
   VolumeGeometry Geometry;
   /// The whole volume: its first voxel's index in the geometry's (Offset: global = local +
   /// Offset) and its dimensions; the geometry's own for a volume that is not a piece.
@@ -777,6 +848,13 @@ private:
   std::unique_ptr<std::atomic<std::uint8_t>[]> State; ///< ValuesReady | ShellReady << a | Exact
   std::unique_ptr<std::atomic<std::uint8_t>[]> Lock;
   double ErrorBound = 0.0;
+  // The memory limit: the bytes of the arrays, and the blocks in the order their arrays were
+  // computed (a block computed again, or given a shell later, is listed again).
+  std::size_t MemoryLimit = 0;
+  std::atomic<std::size_t> Held{ 0 };
+  std::mutex ComputedLock;
+  std::deque<int> Computed;
+  std::size_t FreedBricks = 0;
 };
 
 } // namespace confocal::rendering

@@ -297,10 +297,30 @@ double vtkConfocalRayCastEngine::GetFastErrorBound() const
 
 void vtkConfocalRayCastEngine::ReleaseFilteredVolume()
 {
-  this->Caches->Filtered = FilteredVolumeCache();
+  FilteredVolumeCache& cache = this->Caches->Filtered;
+  cache.Valid = false;
+  cache.Store.Release();
 }
 
 void vtkConfocalRayCastEngine::ReleaseCaches()
 {
+  const std::size_t limit = this->Caches->FilteredMemoryLimit;
   this->Caches = std::unique_ptr<Internals>(new Internals);
+  this->Caches->FilteredMemoryLimit = limit;
+}
+
+void vtkConfocalRayCastEngine::SetFilteredVolumeMemoryLimit(std::size_t bytes)
+{
+  this->Caches->FilteredMemoryLimit = bytes;
+}
+
+std::size_t vtkConfocalRayCastEngine::GetFilteredVolumeMemoryLimit() const
+{
+  return this->Caches->FilteredMemoryLimit;
+}
+
+std::size_t vtkConfocalRayCastEngine::GetNumberOfFreedFilteredBricks() const
+{
+  const FilteredVolumeCache& cache = this->Caches->Filtered;
+  return cache.Valid ? cache.Store.GetNumberOfFreedBricks() : 0;
 }

@@ -135,6 +135,19 @@ public:
   bool GetKeepFilterDirections() const { return this->KeepFilterDirections; }
 
   ///@{
+  /**
+   * The most bytes the Hanning fast path's bricks hold between two bands of image rows (0, the
+   * default here: no limit). When a band leaves more, the bricks computed first are freed, down
+   * to the limit less the most a band has added; a freed brick needed again is computed again,
+   * with the same values (confocalFilteredVolume.h). The limit costs time, never a different
+   * image. The number of bricks freed since the filtered volume was started counts it.
+   */
+  void SetFilteredVolumeMemoryLimit(std::size_t bytes);
+  std::size_t GetFilteredVolumeMemoryLimit() const;
+  std::size_t GetNumberOfFreedFilteredBricks() const;
+  ///@}
+
+  ///@{
   /// The Hanning fast path's filtered volume kept for the next rendering: its bytes, bricks and
   /// the largest bound of its value error (0 in parallel projection); Release frees it.
   std::size_t GetFilteredVolumeBytes() const;

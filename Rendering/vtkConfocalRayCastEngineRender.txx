@@ -172,11 +172,25 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
   cr::engine::TileWorker<T> worker(caster, target, control.PollAbort);
   const int bands = (target.Height + cr::engine::TileSize - 1) / cr::engine::TileSize;
   bool stopped = false;
+  // The memory limit of the filtered volume, kept between bands (no thread reads it then): down
+  // to the limit less the most a band has added, so that the next band stays within it too.
+  cr::FilteredVolume* limited = context.Fast && this->FilteredMemoryLimit ? context.Fast : nullptr;
+  std::size_t growth = 0;
+  if (limited)
+  {
+    limited->Trim(this->FilteredMemoryLimit);
+  }
   for (int band = 0; band < bands && !stopped; ++band)
   {
     worker.Y0 = band * cr::engine::TileSize;
     worker.Y1 = std::min(worker.Y0 + cr::engine::TileSize, target.Height);
+    const std::size_t before = limited ? limited->GetBrickBytes() : 0;
     vtkSMPTools::For(0, worker.TilesX, 1, worker);
+    if (limited)
+    {
+      growth = std::max(growth, limited->GetBrickBytes() - before);
+      limited->Trim(this->FilteredMemoryLimit > growth ? this->FilteredMemoryLimit - growth : 0);
+    }
     stopped =
       (control.BandDone && control.BandDone(static_cast<double>(band + 1) / bands)) || aborted();
   }

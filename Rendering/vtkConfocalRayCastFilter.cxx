@@ -305,6 +305,11 @@ int vtkConfocalRayCastFilter::GetNumberOfFilteredBricks()
   return this->Internals->Engine.GetNumberOfFilteredBricks();
 }
 
+vtkIdType vtkConfocalRayCastFilter::GetNumberOfFreedFilteredBricks()
+{
+  return static_cast<vtkIdType>(this->Internals->Engine.GetNumberOfFreedFilteredBricks());
+}
+
 double vtkConfocalRayCastFilter::GetFastErrorBound()
 {
   return this->Internals->Engine.GetFastErrorBound();
@@ -644,6 +649,8 @@ int vtkConfocalRayCastFilter::RequestData(
     return false;
   };
   const double fastTolerance = vtkMath::RadiansFromDegrees(this->FastAngularTolerance);
+  internals.Engine.SetFilteredVolumeMemoryLimit(
+    static_cast<std::size_t>(this->FilteredVolumeMemoryLimit * 1048576.0));
   std::unique_ptr<Output> image;
   if (root)
   {
@@ -814,4 +821,5 @@ void vtkConfocalRayCastFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FilterMethod: " << this->GetFilterMethodAsString() << "\n";
   os << indent << "FilterMethodUsed: " << this->FilterMethodUsed << "\n";
   os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";
+  os << indent << "FilteredVolumeMemoryLimit: " << this->FilteredVolumeMemoryLimit << " MiB\n";
 }

@@ -422,6 +422,21 @@ public:
 
   ///@{
   /**
+   * FAST_FILTER: the most memory, in MiB (2^20 bytes), that the filtered volume keeps between
+   * two bands of 16 image rows; 0: no limit. When a band leaves more, the bricks computed first
+   * are freed, down to the limit less the most a band has added, and computed again if a later
+   * ray needs them: the limit costs time when the rays reach more bricks than it holds, never a
+   * different image. A band that needs more than the limit holds more while it is drawn.
+   * Default 256 (docs/hanning.md measures it).
+   */
+  vtkSetClampMacro(FilteredVolumeMemoryLimit, double, 0.0, 1.0e9);
+  vtkGetMacro(FilteredVolumeMemoryLimit, double);
+  /// How many bricks the limit has freed since the filtered volume was started.
+  vtkIdType GetNumberOfFreedFilteredBricks();
+  ///@}
+
+  ///@{
+  /**
    * About the fast path's filtered volume after a rendering: its memory in bytes (kept until
    * the input, the direction (parallel) or the eye (central), n, r, the tolerance or the value
    * range change, or ReleaseFilteredVolume()); its number of bricks; the worst-case bound on
@@ -488,6 +503,7 @@ protected:
   int FilterUnits = PHYSICAL_UNITS;
   vtkTypeBool FilterInterpolation = 1;
   double FastAngularTolerance = 1.0;
+  double FilteredVolumeMemoryLimit = 256.0;
   int FilterMethodUsed = -1;
 
 private:

@@ -263,6 +263,11 @@ vtkIdType vtkConfocalVolumeMapper::GetFilteredVolumeBytes()
   return static_cast<vtkIdType>(this->Internals->Engine.GetFilteredVolumeBytes());
 }
 
+vtkIdType vtkConfocalVolumeMapper::GetNumberOfFreedFilteredBricks()
+{
+  return static_cast<vtkIdType>(this->Internals->Engine.GetNumberOfFreedFilteredBricks());
+}
+
 void vtkConfocalVolumeMapper::ReleaseFilteredVolume()
 {
   this->Internals->Engine.ReleaseFilteredVolume();
@@ -650,6 +655,8 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // While the camera moves, the Hanning fast path keeps the volume it filtered for the last
   // direction (filtering it again for every frame's direction costs seconds).
   internals.Engine.SetKeepFilterDirections(interactive && this->AutoAdjustSampleDistances);
+  internals.Engine.SetFilteredVolumeMemoryLimit(
+    static_cast<std::size_t>(this->FilteredVolumeMemoryLimit * 1048576.0));
   vtkNew<vtkTimerLog> cast;
   cast->StartTimer();
   const bool completed = internals.Engine.Render(volume, camera, s, scales,
@@ -785,6 +792,9 @@ void vtkConfocalVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FilterMethod: " << (this->FilterMethod == EXACT_FILTER ? "Exact" : "Fast")
      << "\n";
   os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";
+  os << indent << "FilteredVolumeMemoryLimit: " << this->FilteredVolumeMemoryLimit << " MiB\n";
+  os << indent
+     << "FreedFilteredBricks: " << this->Internals->Engine.GetNumberOfFreedFilteredBricks() << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "TerminationTolerance: " << this->TerminationTolerance << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";

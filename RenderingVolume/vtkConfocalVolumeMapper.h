@@ -182,8 +182,9 @@ public:
   /// (0: off, default); r_max (default 3) in the units of FilterUnits: by default
   /// (PHYSICAL_UNITS) in units of the smallest spacing with physical distances, in voxels with
   /// VOXEL_UNITS; FilterInterpolation (on by default): voxel traversals read the filtered field
-  /// at the ray's point between coarse slices; the path (FAST_FILTER by default) and the fast
-  /// path's angular tolerance in central projection (degrees, default 1).
+  /// at the ray's point between coarse slices; the path (FAST_FILTER by default), the fast
+  /// path's angular tolerance in central projection (degrees, default 1) and the most memory its
+  /// filtered volume keeps between bands of rows (MiB, default 256, 0: no limit).
   vtkSetClampMacro(NeighbourhoodSize, int, 0, 8);
   vtkGetMacro(NeighbourhoodSize, int);
   vtkSetClampMacro(ActivityRadius, double, 0.0, 1e6);
@@ -199,6 +200,8 @@ public:
   vtkGetMacro(FilterMethod, int);
   vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
   vtkGetMacro(FastAngularTolerance, double);
+  vtkSetClampMacro(FilteredVolumeMemoryLimit, double, 0.0, 1.0e9);
+  vtkGetMacro(FilteredVolumeMemoryLimit, double);
   ///@}
 
   ///@{
@@ -279,8 +282,10 @@ public:
 
   ///@{
   /// Bytes of the Hanning fast path's filtered volume kept for the next frame; Release frees it.
+  /// The bricks FilteredVolumeMemoryLimit has freed since the filtered volume was started.
   vtkIdType GetFilteredVolumeBytes();
   void ReleaseFilteredVolume();
+  vtkIdType GetNumberOfFreedFilteredBricks();
   ///@}
 
 protected:
@@ -302,6 +307,7 @@ protected:
   vtkTypeBool FilterInterpolation = 1;
   int FilterMethod = FAST_FILTER;
   double FastAngularTolerance = 1.0;
+  double FilteredVolumeMemoryLimit = 256.0; ///< MiB, 0: none
   vtkTypeBool EarlyRayTermination = 1;
   double TerminationTolerance = 1e-4;
   vtkTypeBool EmptySpaceSkipping = 1;

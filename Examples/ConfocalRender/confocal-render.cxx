@@ -367,6 +367,7 @@ void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, Volum
   caster->SetActivityRadius(o.ActivityRadius.value_or(static_cast<double>(o.Hanning)));
   caster->SetFilterMethod(o.FilterMethod == "exact" ? vtkConfocalRayCastFilter::EXACT_FILTER
                                                     : vtkConfocalRayCastFilter::FAST_FILTER);
+  caster->SetFilteredVolumeMemoryLimit(o.FilterMemory);
   if (!o.HanningUnits.empty())
   {
     caster->SetFilterUnits(o.HanningUnits == "voxel" ? vtkConfocalRayCastFilter::VOXEL_UNITS
@@ -403,6 +404,12 @@ void DescribeRenderer(
                 ? "exact"
                 : "none") },
           { "fast_error_bound", Json::Number(r.Caster->GetFastErrorBound()) },
+          // The filtered volume kept after the rendering, its limit, and the bricks it freed.
+          { "filtered_volume_bytes",
+            Json::Number(static_cast<double>(r.Caster->GetFilteredVolumeBytes())) },
+          { "filter_memory_limit_mib", Json::Number(o.FilterMemory) },
+          { "filtered_bricks_freed",
+            Json::Number(static_cast<double>(r.Caster->GetNumberOfFreedFilteredBricks())) },
           { "units",
             Json::String(r.Caster->GetFilterUnits() == vtkConfocalRayCastFilter::VOXEL_UNITS
                 ? "voxel"
@@ -636,6 +643,12 @@ void CheckMemory(const confocal::RenderOptions& o, vtkAlgorithm* source, const s
       if (!confocal::io::CheckedProduct({ stored, 512, channels, 4 }, filtered))
       {
         filtered = huge;
+      }
+      // (--filter-memory bounds it between bands of rows)
+      const auto limit = static_cast<std::uint64_t>(o.FilterMemory * 1048576.0);
+      if (limit > 0)
+      {
+        filtered = std::min(filtered, limit);
       }
       parts.emplace_back("the Hanning filter's filtered volume", filtered);
     }

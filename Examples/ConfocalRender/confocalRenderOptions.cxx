@@ -277,6 +277,12 @@ void AddHanningOptions(CommandLine& cli, RenderOptions& o)
       ParseChoice(v, { "exact", "fast" }, "--filter");
       o.FilterMethod = v;
     });
+  cli.AddOption("--filter-memory", "", "MIB",
+    "--filter fast: the most memory the filtered volume keeps between bands of\n"
+    "16 rows, in MiB; bricks beyond it are filtered again when needed (the same\n"
+    "picture, more time). 0: no limit. Default 256",
+    [&o](const std::string& v)
+    { o.FilterMemory = ParseInRange(v, "--filter-memory", "MIB", 0.0, 1.0e9, false); });
   cli.AddOption("--preset", "", "NAME",
     "the parameters of one of the paper's figures (then changed by the other\n"
     "options): fig10-threshold10, fig10-threshold20, fig11, fig12, fig15, fig16,\n"

@@ -45,6 +45,7 @@ struct RenderOptions
   int Hanning = 0;                            // the paper's neighbourhood n (0 = off)
   std::optional<double> ActivityRadius;       // r_max in voxels (default n)
   std::string FilterMethod = "fast";          // exact|fast
+  double FilterMemory = 256.0;                // fast: the filtered volume's limit, MiB (0: none)
   std::string HanningUnits;                   // voxel|physical ("": the filter's default)
   std::string Preset;                         // a paper figure's parameters, or ""
   bool CameraInside = false;                  // the preset puts the eye inside the cell

@@ -12,10 +12,12 @@
 // projection, the filter's worst-case error bound. The scene is the paper's Fig. 15: front to
 // back compositing, transparency 0.85, I0 0.2, Phong (a = 0.2, d = s = 0.4), threshold 0.1,
 // Bresenham traversal, view angle 15 degrees, an oblique view (azimuth 30, elevation 35).
+// The fast variants keep the filter's memory limit (FilteredVolumeMemoryLimit, or
+// --memory-limit); "no limit" is the cold fast variant without one, for what the limit costs.
 // Run:
 //   build/hanning/bin/BenchmarkHanning [--presets=paramecium-18,euplotes-2x27] [--sizes=1,2,3]
 //     [--image=512] [--repetitions=3] [--exact-repetitions=1] [--projections=parallel,central]
-//     [--tolerance=DEGREES] [--smoke]
+//     [--tolerance=DEGREES] [--memory-limit=MIB] [--smoke]
 //     [--write-images=<directory>] [google-benchmark flags]
 // --write-images writes every image's Intensity as raw float32 (W x H x channels, bottom row
 // first), named after the benchmark with '/' replaced by '_'.
@@ -57,6 +59,7 @@ struct Options
   int Repetitions = 3;
   int ExactRepetitions = 1;   ///< the exact path is slow: fewer repetitions (0: not run)
   double Tolerance = 0.0;     ///< FastAngularTolerance, degrees (0: the filter's default)
+  double MemoryLimit = -1.0;  ///< FilteredVolumeMemoryLimit, MiB (< 0: the filter's default)
   std::string ImageDirectory; ///< where to write the images as raw float32 (empty: nowhere)
 };
 
@@ -66,7 +69,8 @@ enum class Variant
   Exact,
   FastCold,
   FastCached,
-  FastCentres ///< cold, FilterInterpolation off: the filtered field read at the voxels' centres
+  FastCentres,  ///< cold, FilterInterpolation off: the filtered field read at the voxels' centres
+  FastUnlimited ///< cold, no memory limit
 };
 const char* Name(Variant v)
 {
@@ -80,6 +84,8 @@ const char* Name(Variant v)
       return "fast";
     case Variant::FastCentres:
       return "fast-centres";
+    case Variant::FastUnlimited:
+      return "fast-unlimited";
     default:
       return "fast-cached";
   }
@@ -92,6 +98,7 @@ struct Scene
   bool Central = false;
   int Image = 512;
   double Tolerance = 0.0;
+  double MemoryLimit = -1.0;
 };
 
 /// What a benchmark left behind for the tables.
@@ -100,6 +107,7 @@ struct Result
   std::vector<float> Intensity;
   double Bytes = 0.0;
   double Bound = 0.0;
+  long long Freed = 0; ///< bricks the memory limit freed
 };
 std::map<std::string, Result>& Results()
 {
@@ -167,6 +175,14 @@ void Configure(
   {
     filter->SetFastAngularTolerance(scene.Tolerance);
   }
+  if (variant == Variant::FastUnlimited)
+  {
+    filter->SetFilteredVolumeMemoryLimit(0.0);
+  }
+  else if (scene.MemoryLimit >= 0.0)
+  {
+    filter->SetFilteredVolumeMemoryLimit(scene.MemoryLimit);
+  }
 }
 
 void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
@@ -179,7 +195,8 @@ void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
   filter->Update(); // warm-up: block grid (and, cached, the filtered volume)
   for (auto _ : state)
   {
-    if (variant == Variant::FastCold || variant == Variant::FastCentres)
+    if (variant == Variant::FastCold || variant == Variant::FastCentres ||
+      variant == Variant::FastUnlimited)
     {
       state.PauseTiming();
       filter->ReleaseFilteredVolume();
@@ -223,6 +240,7 @@ void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
   }
   result.Bytes = static_cast<double>(filter->GetFilteredVolumeBytes());
   result.Bound = filter->GetFastErrorBound();
+  result.Freed = static_cast<long long>(filter->GetNumberOfFreedFilteredBricks());
 }
 
 /// Medians of the repetitions (or the single run's time), seconds.
@@ -311,6 +329,10 @@ int main(int argc, char** argv)
     {
       options.Repetitions = std::max(1, std::stoi(v4));
     }
+    else if (const char* v8 = value("--memory-limit="))
+    {
+      options.MemoryLimit = std::atof(v8);
+    }
     else if (const char* v7 = value("--tolerance="))
     {
       options.Tolerance = std::stod(v7);
@@ -354,6 +376,7 @@ int main(int argc, char** argv)
       scene.Central = projection == "central";
       scene.Image = options.Image;
       scene.Tolerance = options.Tolerance;
+      scene.MemoryLimit = options.MemoryLimit;
       scenes.push_back(scene);
     }
   }
@@ -379,6 +402,7 @@ int main(int argc, char** argv)
       add(n, Variant::FastCentres);
       add(n, Variant::FastCold);
       add(n, Variant::FastCached);
+      add(n, Variant::FastUnlimited);
     }
   }
 
@@ -397,16 +421,18 @@ int main(int argc, char** argv)
     }
   }
   auto& seconds = reporter.Seconds;
-  std::cout << "\nvtkSMPTools backend " << backend << ", "
-            << vtkSMPTools::GetEstimatedNumberOfThreads() << " threads; " << options.Image << " x "
-            << options.Image << " pixels; medians of " << options.Repetitions
-            << " (Exact: " << options.ExactRepetitions << ")\n"
-            << "times in seconds, (ratio to the unfiltered rendering); error of Fast against "
-               "Exact: RMS relative to the RMS of Exact, max relative to the max of Exact\n\n"
-            << "| preset | projection | n | unfiltered | Exact | Fast at voxel centres "
-               "| Fast (filtering + rendering) | Fast / at centres | Fast, cached | Fast error RMS "
-               "| Fast error max | filtered volume | bound |\n"
-            << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  std::cout
+    << "\nvtkSMPTools backend " << backend << ", " << vtkSMPTools::GetEstimatedNumberOfThreads()
+    << " threads; " << options.Image << " x " << options.Image << " pixels; medians of "
+    << options.Repetitions << " (Exact: " << options.ExactRepetitions << ")\n"
+    << "times in seconds, (ratio to the unfiltered rendering); error of Fast against "
+       "Exact: RMS relative to the RMS of Exact, max relative to the max of Exact\n\n"
+    << "| preset | projection | n | unfiltered | Exact | Fast at voxel centres "
+       "| Fast (filtering + rendering) | Fast / at centres | Fast, cached | Fast error RMS "
+       "| Fast error max | filtered volume (bricks freed) | Fast, no memory limit | no limit: "
+       "filtered volume | bound |\n"
+    << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- "
+       "| --- |\n";
   for (const Scene& scene : scenes)
   {
     const double plain = seconds[Key(scene, 0, Variant::Plain)];
@@ -416,6 +442,8 @@ int main(int argc, char** argv)
       const double fast = seconds[Key(scene, n, Variant::FastCold)];
       const double centres = seconds[Key(scene, n, Variant::FastCentres)];
       const double cached = seconds[Key(scene, n, Variant::FastCached)];
+      const double unlimited = seconds[Key(scene, n, Variant::FastUnlimited)];
+      const Result& u = Results()[Key(scene, n, Variant::FastUnlimited)];
       const Result& e = Results()[Key(scene, n, Variant::Exact)];
       const Result& f = Results()[Key(scene, n, Variant::FastCold)];
       double rms = 0.0, max = 0.0;
@@ -433,7 +461,9 @@ int main(int argc, char** argv)
                 << std::setprecision(2) << (centres > 0.0 ? fast / centres : 0.0) << " | "
                 << ratio(cached) << " | " << std::scientific << std::setprecision(1) << rms << " | "
                 << max << " | " << std::fixed << std::setprecision(0) << f.Bytes / 1048576.0
-                << " MB | " << std::scientific << std::setprecision(1) << f.Bound << " |\n";
+                << " MB (" << f.Freed << ") | " << ratio(unlimited) << " | " << std::fixed
+                << std::setprecision(0) << u.Bytes / 1048576.0 << " MB | " << std::scientific
+                << std::setprecision(1) << f.Bound << " |\n";
     }
   }
   for (const std::string& failure : Failures())

@@ -32,15 +32,20 @@ for _mode in ("btf", "ftb"):
     for _traversal in ("bresenham", "trilinear"):
         CASES.append((f"{_mode}-{_traversal}-shade",
                       ["--mode", _mode, "--traversal", _traversal, "--shade"] + VOLUME))
+HANNING = ["--mode", "ftb", "--traversal", "bresenham", "--hanning", "3"] + VOLUME
 CASES += [
-    ("ftb-bresenham-shade-hanning3",
-     ["--mode", "ftb", "--traversal", "bresenham", "--shade", "--hanning", "3"] + VOLUME),
+    ("ftb-bresenham-shade-hanning3", HANNING + ["--shade"]),
+    ("ftb-bresenham-hanning3", HANNING),
+    # The fast filter without its memory limit (--filter-memory 0): what the limit saves.
+    ("ftb-bresenham-shade-hanning3-unlimited", HANNING + ["--shade", "--filter-memory", "0"]),
+    ("ftb-bresenham-hanning3-unlimited", HANNING + ["--filter-memory", "0"]),
     ("axis-z-mip", ["--axis", "z", "--mode", "mip"]),
     ("axis-z-aip", ["--axis", "z", "--mode", "aip"]),
 ]
 SMOKE_CASES = ["info", "ftb-trilinear-shade"]
-# Not held to the bound: they render nothing (startup is the program alone).
-UNBOUNDED = {"startup"}
+# Not held to the bound: startup renders nothing (the program alone); the unlimited cases show
+# what the fast filter's memory limit saves.
+UNBOUNDED = {"startup", "ftb-bresenham-shade-hanning3-unlimited", "ftb-bresenham-hanning3-unlimited"}
 
 SAMPLE_BYTES = {"uint8": 1, "uint16": 2, "int16": 2, "float32": 4, "float64": 8}
 MB = 1e6

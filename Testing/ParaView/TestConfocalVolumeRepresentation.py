@@ -13,6 +13,7 @@ output must be shown as Confocal Picture: confocal-render's picture for the same
 Run by CTest as: pvbatch TestConfocalVolumeRepresentation.py PLUGIN CONFOCAL_RENDER TEMP_DIR
 """
 import os
+import re
 import subprocess
 import sys
 
@@ -176,6 +177,19 @@ check("the two Hanning settings give two different pictures",
       np.abs(voxel_units - at_centres).max() > 2, "the same picture")
 check("back to the defaults, the first picture again", np.abs(back - filtered).max() == 0,
       f"largest change {np.abs(back - filtered).max()}")
+# A memory limit far below the filtered volume frees bricks and refilters them: same picture.
+display.ConfocalFilteredVolumeMemoryLimit = 0.01
+limited = screenshot("hanning-memory-limit")
+# (the representation is not wrapped for Python: its PrintSelf prints the mapper's state)
+printed = str(display.GetClientSideObject().GetActiveRepresentation())
+freed = re.search(r"FreedFilteredBricks: (\d+)", printed)
+check("the memory limit reaches the mapper",
+      "FilteredVolumeMemoryLimit: 0.01 MiB" in printed and freed and int(freed.group(1)) > 0,
+      "printed: " + " ".join(line.strip() for line in printed.splitlines() if "Filtered" in line))
+check("a memory limit gives the same picture", np.abs(limited - filtered).max() == 0,
+      f"largest change {np.abs(limited - filtered).max()}")
+print(f"note memory limit 0.01 MiB: {freed.group(1) if freed else '?'} bricks freed")
+display.ConfocalFilteredVolumeMemoryLimit = 256
 display.ConfocalNeighbourhoodSize = 0
 
 # One channel: ParaView's colour map colours it (a red-only map gives a red picture).

@@ -895,6 +895,47 @@ TEST(ConfocalRayCastHanning, CacheFollowsWhatItDependsOn)
   EXPECT_LT(MaxAbsDifference(fast.Intensity, exact.Intensity), 2e-5);
 }
 
+// A memory limit smaller than the bricks the rays reach frees bricks between bands of rows and
+// filters them again when a later band needs them: the same bits as without a limit (any
+// number of threads, parallel and central, shaded), and at most the limit held afterwards.
+TEST(ConfocalRayCastHanning, MemoryLimitFreesBricksNotPixels)
+{
+  const int dims[3] = { 64, 56, 20 };
+  auto volume = NoisyCells(2, dims);
+  const vtkIdType bookkeeping = 8 * 7 * 3 * static_cast<vtkIdType>(4 * sizeof(void*) + 2);
+  for (const bool parallel : { true, false })
+  {
+    vtkNew<vtkConfocalRayCastFilter> filter;
+    Camera(filter, volume, 0.4, -0.7, 1.0, parallel, 3.0, 64); // 4 bands of 16 rows
+    Apply(filter, Configs[6]);                                 // shaded front to back
+    filter->SetNeighbourhoodSize(2);
+    filter->SetFilteredVolumeMemoryLimit(0.0);
+    const Image unlimited = Render(filter, volume);
+    ASSERT_TRUE(unlimited.Ok);
+    const vtkIdType all = filter->GetFilteredVolumeBytes() - bookkeeping;
+    EXPECT_EQ(filter->GetNumberOfFreedFilteredBricks(), 0);
+    ASSERT_GT(all, 4 * 2 * 512 * 4 * 8); // more than a few bricks: the limit has work to do
+
+    const double limit = static_cast<double>(all) / 4.0; // bytes
+    filter->SetFilteredVolumeMemoryLimit(limit / 1048576.0);
+    for (const int threads : { 1, 2, 8 })
+    {
+      filter->ReleaseFilteredVolume();
+      Image limited;
+      vtkSMPTools::LocalScope(
+        vtkSMPTools::Config{ threads }, [&]() { limited = Render(filter, volume); });
+      EXPECT_TRUE(limited == unlimited) << "parallel " << parallel << ", threads " << threads;
+      EXPECT_GT(filter->GetNumberOfFreedFilteredBricks(), 0);
+      EXPECT_LE(filter->GetFilteredVolumeBytes() - bookkeeping, static_cast<vtkIdType>(limit));
+    }
+    // Again with what the last rendering kept, and once more with no limit.
+    EXPECT_TRUE(Render(filter, volume) == unlimited);
+    filter->SetFilteredVolumeMemoryLimit(0.0);
+    EXPECT_TRUE(Render(filter, volume) == unlimited);
+    EXPECT_EQ(filter->GetFilteredVolumeBytes() - bookkeeping, all);
+  }
+}
+
 TEST(ConfocalRayCastHanning, PropertiesAndPrintSelf)
 {
   vtkNew<vtkConfocalRayCastFilter> filter;
@@ -920,10 +961,14 @@ TEST(ConfocalRayCastHanning, PropertiesAndPrintSelf)
   EXPECT_EQ(filter->GetFilterUnits(), vtkConfocalRayCastFilter::VOXEL_UNITS);
   EXPECT_EQ(filter->GetFilterInterpolation(), 1);
   filter->FilterInterpolationOff();
+  EXPECT_EQ(filter->GetFilteredVolumeMemoryLimit(), 256.0);
+  filter->SetFilteredVolumeMemoryLimit(-1.0);
+  EXPECT_EQ(filter->GetFilteredVolumeMemoryLimit(), 0.0);
   std::ostringstream os;
   filter->Print(os);
-  for (const char* name : { "NeighbourhoodSize", "ActivityRadius", "FilterMethod: Exact",
-         "FastAngularTolerance", "FilterUnits: Voxel", "FilterInterpolation: 0" })
+  for (const char* name :
+    { "NeighbourhoodSize", "ActivityRadius", "FilterMethod: Exact", "FastAngularTolerance",
+      "FilterUnits: Voxel", "FilterInterpolation: 0", "FilteredVolumeMemoryLimit: 0 MiB" })
   {
     EXPECT_NE(os.str().find(name), std::string::npos) << name;
   }

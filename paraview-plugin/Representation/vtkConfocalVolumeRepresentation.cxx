@@ -170,6 +170,7 @@ confocalForward(FilterMethod, int);
 confocalForward(FilterUnits, int);
 confocalForward(FilterInterpolation, int);
 confocalForward(MaximumImageSampleDistance, double);
+confocalForward(FilteredVolumeMemoryLimit, double);
 #undef confocalForward
 
 void vtkConfocalVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)

@@ -45,6 +45,7 @@ public:
   void SetConfocalFilterUnits(int units);
   void SetConfocalFilterInterpolation(int interpolate);
   void SetConfocalMaximumImageSampleDistance(double distance);
+  void SetConfocalFilteredVolumeMemoryLimit(double mebibytes);
   ///@}
 
   /// The superclass's (the volume property's shading); under MPI the pipeline updates again

@@ -390,6 +390,17 @@
           the voxels' centres and the direction they were filtered with). Default 1.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="FilteredVolumeMemoryLimit"
+                            command="SetFilteredVolumeMemoryLimit" number_of_elements="1"
+                            default_values="256" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e9"/>
+        <Documentation>
+          Fast filter: the most memory (MiB) the filtered volume keeps between bands of 16
+          image rows, per process. Bricks beyond it are freed, those filtered first first, and
+          filtered again if a later ray needs them: the same image, more time. 0: no limit.
+          Default 256.
+        </Documentation>
+      </DoubleVectorProperty>
 
       <!-- Output and speed -->
       <IntVectorProperty name="ComputeDepth" command="SetComputeDepth" number_of_elements="1"
@@ -471,6 +482,7 @@
         <Property name="FilterInterpolation"/>
         <Property name="FilterMethod"/>
         <Property name="FastAngularTolerance"/>
+        <Property name="FilteredVolumeMemoryLimit"/>
       </PropertyGroup>
       <PropertyGroup label="Output and speed" panel_visibility="advanced">
         <Property name="ComputeDepth"/>

@@ -122,6 +122,17 @@
         </EnumerationDomain>
         <Documentation>The filter's path (the fast one is exact in parallel projection).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ConfocalFilteredVolumeMemoryLimit"
+                            command="SetConfocalFilteredVolumeMemoryLimit"
+                            number_of_elements="1" default_values="256"
+                            label="Hanning Memory Limit (MiB)" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1e9"/>
+        <Documentation>
+          Fast Hanning filter: the most memory (MiB) its filtered volume keeps between bands of
+          image rows, per process; bricks beyond it are freed and filtered again if needed (the
+          same picture, more time). 0: no limit. Default 256.
+        </Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ConfocalMaximumImageSampleDistance"
                             command="SetConfocalMaximumImageSampleDistance"
                             number_of_elements="1" default_values="8"
@@ -189,6 +200,7 @@
             <Property name="ConfocalFilterUnits"/>
             <Property name="ConfocalFilterInterpolation"/>
             <Property name="ConfocalFilterMethod"/>
+            <Property name="ConfocalFilteredVolumeMemoryLimit"/>
             <Property name="ConfocalMaximumImageSampleDistance"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
