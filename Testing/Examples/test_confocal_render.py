@@ -137,8 +137,10 @@ class VolumeRendering(unittest.TestCase):
         self.assertEqual(report["mode"], "btf")
         hanning = dict(report["hanning"])
         self.assertGreater(hanning.pop("fast_error_bound"), 0.0)  # central projection
+        self.assertGreater(hanning.pop("filtered_volume_bytes"), 0)
         self.assertEqual(hanning, {"n": 3, "r_max": 3, "filter": "fast", "filter_used": "fast",
-                                   "units": "physical"})
+                                   "units": "physical", "filter_memory_limit_mib": 256,
+                                   "filtered_bricks_freed": 0})
         self.assertEqual(report["camera"]["view_angle"], 15)
         # The camera inside (fig18): fast becomes exact, and the report says so.
         report = json.loads(run("--preset", "fig18", "--size", "12x10", "--json",
@@ -163,6 +165,16 @@ class VolumeRendering(unittest.TestCase):
         exact = tifffile.imread(temp("hanning_exact.tif"))
         fast = tifffile.imread(temp("hanning_fast.tif"))
         np.testing.assert_allclose(fast, exact, rtol=1e-4, atol=1e-6)
+        # A memory limit far below the filtered volume frees bricks and filters them again: the
+        # same values, bit for bit.
+        kept = {}
+        for limit in ("0", "0.05"):
+            report = json.loads(run(*common, "--filter", "fast", "--filter-memory", limit,
+                                    "--json", "-o", temp("hanning_limited.tif")).stdout)
+            kept[limit] = report["hanning"]["filtered_volume_bytes"]
+            self.assertEqual(report["hanning"]["filtered_bricks_freed"] > 0, limit != "0")
+        self.assertLess(kept["0.05"], kept["0"] - 2**20)  # (bricks and per-block bookkeeping)
+        np.testing.assert_array_equal(tifffile.imread(temp("hanning_limited.tif")), fast)
         # The paper's "before" pictures: the intersection algorithm, no filter, no shading, 10
         # degrees, on the data of fig16 and fig17.
         for name, phantom, mode in (("fig11", "paramecium-56", "ftb"),
@@ -191,7 +203,8 @@ class VolumeRendering(unittest.TestCase):
         np.testing.assert_array_equal(units["physical"], units[None])
         self.assertGreater(np.abs(units["voxel"] - units["physical"]).max(), 1e-3)
         for args in (["--preset", "fig99"], ["--hanning", "9"], ["--hanning", "2,-1"],
-                     ["--filter", "slow"], ["--hanning-units", "metre"]):
+                     ["--filter", "slow"], ["--hanning-units", "metre"],
+                     ["--filter-memory", "-1"], ["--filter-memory", "lots"]):
             run(*args, "-o", temp("x.png"), expect=2)
 
     def test_view_up_along_the_view_direction_is_an_error(self):
