@@ -550,11 +550,12 @@ def _(w):
     return ['--phantom', 'sphere', '--size', '32768x32768'] + out(w)
 
 
-@case('filtered-copy-too-large', '--hanning 3 --filter fast on the 1600x1600x56 RGB '
-      'paramecium-56 phantom (with 1 GiB)', 1,
+@case('filtered-copy-too-large', '--hanning 3 --filter fast --filter-memory 0 (no limit) on the '
+      '1600x1600x56 RGB paramecium-56 phantom (with 1 GiB; the default 256 MiB limit fits)', 1,
       'the Hanning filter\'s filtered volume needs up to')
 def _(w):
-    return ['--phantom', 'paramecium-56', '--hanning', '3', '--filter', 'fast'] + out(w)
+    return ['--phantom', 'paramecium-56', '--hanning', '3', '--filter', 'fast',
+            '--filter-memory', '0'] + out(w)
 
 
 @case('output-directory-missing', '-o into a directory that does not exist', 1,
