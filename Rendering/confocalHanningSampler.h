@@ -490,6 +490,10 @@ public:
     const float* t1 = t0 && (cell.I0[a] & 7) < 7 && cell.I1[a] == cell.I0[a] + 1
       ? t0 + this->Stride[a]
       : this->Store.Tuple(ijk[0], ijk[1], ijk[2], this->View, *this->Workspace);
+    this->AxisA = a;
+    std::copy(cell.I0, cell.I0 + 3, this->AxisQ0);
+    this->AxisTuples[0] = t0;
+    this->AxisTuples[1] = t1;
     float exact[2][MaxChannels];
     if (!t0 || !t1)
     {
@@ -524,12 +528,53 @@ public:
     }
   }
 
-  /// The gradient at such a cell: the blend of its two corners' Gradient().
+  /// The gradient at such a cell: the blend of its two corners' Gradient(). Call after
+  /// AxisValues() for the same cell: away from the shells it reads the corners' neighbours
+  /// through the corners' tuples found there (the same arithmetic as the blend below).
   Vec3 AxisGradient(const TrilinearCell& cell, int a, int c)
   {
-    if (this->Store.GetSlot(c) < 0)
+    const int slot = this->Store.GetSlot(c);
+    if (slot < 0)
     {
       return confocal::rendering::TrilinearGradient(this->View, cell, c);
+    }
+    if (this->AxisTuples[0] && this->AxisTuples[1] && this->AxisA == a &&
+      std::equal(cell.I0, cell.I0 + 3, this->AxisQ0) && cell.I1[a] == cell.I0[a] + 1 &&
+      !this->TouchesShell(cell))
+    {
+      Vec3 g;
+      const float w = cell.W[a];
+      for (int high = 0; high < 2; ++high)
+      {
+        const float weight = high ? w : 1.0f - w;
+        if (weight == 0.0f)
+        {
+          continue;
+        }
+        int q[3] = { cell.I0[0], cell.I0[1], cell.I0[2] };
+        q[a] = cell.I1[a] * high + cell.I0[a] * (1 - high);
+        const float* centre = this->AxisTuples[high];
+        Vec3 gc;
+        for (int b = 0; b < 3; ++b)
+        {
+          if (this->View.Dims[b] < 2)
+          {
+            continue;
+          }
+          const int within = q[b] & (filters::HanningBrick - 1);
+          int lo[3] = { q[0], q[1], q[2] }, hi[3] = { q[0], q[1], q[2] };
+          --lo[b];
+          ++hi[b];
+          const float highValue = within < filters::HanningBrick - 1
+            ? centre[this->Stride[b] + slot]
+            : this->Value(hi[0], hi[1], hi[2], slot, c);
+          const float lowValue =
+            within > 0 ? centre[slot - this->Stride[b]] : this->Value(lo[0], lo[1], lo[2], slot, c);
+          gc[b] = static_cast<double>((highValue - lowValue) * 0.5f);
+        }
+        g += static_cast<double>(weight) * gc;
+      }
+      return g;
     }
     Vec3 g;
     for (int high = 0; high < 2; ++high)
@@ -715,6 +760,19 @@ private:
     this->Loaded = true;
     return true;
   }
+  /// Whether a corner of the cell is in the shell of an axis (of at least 2 voxels).
+  bool TouchesShell(const TrilinearCell& cell) const
+  {
+    for (int b = 0; b < 3; ++b)
+    {
+      if (this->View.Dims[b] >= 2 &&
+        (this->Store.InShell(b, cell.I0[b]) || this->Store.InShell(b, cell.I1[b])))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
   bool SameCell(const TrilinearCell& cell) const
   {
     return this->Loaded && std::equal(cell.I0, cell.I0 + 3, this->I0) &&
@@ -762,6 +820,11 @@ private:
   std::ptrdiff_t Stride[3] = { 0, 0, 0 }; ///< the steps along the axes within a brick
   const float* Bricks[8] = {};
   const float* Corner[8] = {};
+  // The cell of the last AxisValues(): its axis, first corner and the corners' tuples (null:
+  // an exact brick).
+  int AxisA = -1;
+  int AxisQ0[3] = { 0, 0, 0 };
+  const float* AxisTuples[2] = {};
 };
 
 } // namespace confocal::rendering
