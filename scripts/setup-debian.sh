@@ -34,7 +34,7 @@ packages=(cmake ninja-build g++ make pkg-config git
   libopencv-core-dev # OpenImageIO's CMake target names /usr/include/opencv4
   libgtest-dev libbenchmark-dev
   xvfb xauth imagemagick xdotool # screenshots of the real GUI (Testing/ParaView/test_gui.py)
-  python3 python3-numpy python3-tifffile python3-skimage python3-pil
+  python3 python3-numpy python3-tifffile python3-skimage python3-pil python3-matplotlib
   imagej
   clang-14 libclang-rt-14-dev) # libFuzzer and the sanitizers' runtime (scripts/fuzz.sh)
 if [ "$sdk" = paraview ]; then

@@ -17,7 +17,10 @@
 //     [--volumes=cell-256,paramecium-18,euplotes-2x27] [--image=512] [--repetitions=7]
 //     [--reference-step=0.0625] [--check-step=0.03125] [--central] [--smoke]
 //     [--write-images=<directory>] [--timings-only] [--vtk-step=1] [--tolerance=1e-4]
-//     [google-benchmark flags]
+//     [--json=<file>] [google-benchmark flags]
+//
+// --json writes the tables' points (renderer, traversal and step, row, median time, RMS) for
+// scripts/plot-speed-error.py, which draws the speed-against-error plot of docs/benchmarks.md.
 //
 // A volume is cell-<n> (the synthetic cell of RayCastTiming, n^3) or a phantom preset, with
 // :<channel> for a multi-channel one (default channel 1, "structures"). Without an X display
@@ -67,6 +70,7 @@ struct Options
   bool Errors = true;         ///< false: timings only (for profiling)
   double VtkStep = 1.0;       ///< VTK's sample distance, voxels
   double Tolerance = 1e-4;    ///< our TerminationTolerance (the filter's default)
+  std::string JsonFile;       ///< where to write the points as JSON (empty: nowhere)
 };
 
 /// Our traversals in the second table (Trilinear 2 beyond the issue's list: a cheaper point of
@@ -287,6 +291,10 @@ bool ParseOptions(int argc, char** argv, Options& options, std::vector<char*>& r
     else if (const char* v7 = value("--tolerance="))
     {
       options.Tolerance = std::atof(v7);
+    }
+    else if (const char* v8 = value("--json="))
+    {
+      options.JsonFile = v8;
     }
     else if (arg == "--timings-only")
     {
@@ -644,6 +652,97 @@ void PrintTables(const std::vector<std::unique_ptr<VolumeRun>>& runs, const Timi
     }
   }
 }
+/// A JSON string (the names here are plain text; quotes, backslashes and controls escaped).
+std::string Quoted(const std::string& text)
+{
+  std::string out = "\"";
+  for (const char c : text)
+  {
+    if (c == '"' || c == '\\')
+    {
+      out += '\\';
+      out += c;
+    }
+    else if (static_cast<unsigned char>(c) < 0x20)
+    {
+      char escape[8];
+      std::snprintf(escape, sizeof(escape), "\\u%04x", static_cast<unsigned>(c));
+      out += escape;
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+/**
+ * The points of the tables as JSON: per volume, one point per renderer (ours at the first
+ * table's setting, the fixed-point and GPU mappers, and each of our traversals and steps) and
+ * row, with the median and best wall time in ms and the RMS against the reference (-1 when
+ * errors were not measured). Returns false when the file cannot be written.
+ */
+bool WriteJson(const std::vector<std::unique_ptr<VolumeRun>>& runs, const TimingReporter& times,
+  const Options& options, int threads, const std::string& gl)
+{
+  std::ostringstream json;
+  json.precision(6);
+  json << "{\n  \"image\": " << options.Image
+       << ",\n  \"projection\": " << Quoted(options.Central ? "central" : "parallel")
+       << ",\n  \"threads\": " << threads << ",\n  \"repetitions\": " << options.Repetitions
+       << ",\n  \"reference_step\": " << options.ReferenceStep
+       << ",\n  \"vtk_step\": " << options.VtkStep << ",\n  \"opengl\": " << Quoted(gl)
+       << ",\n  \"volumes\": [";
+  const char* separator = "";
+  for (const auto& run : runs)
+  {
+    json << separator << "\n    {\"name\": " << Quoted(run->Data.Name)
+         << ", \"description\": " << Quoted(run->Data.Description) << ", \"points\": [";
+    separator = ",";
+    const char* comma = "";
+    auto point = [&](const std::string& renderer, const std::string& traversal, Look look,
+                   const std::string& timed, double rms)
+    {
+      const Timing t = times.Get(TimeName(timed, *run, look));
+      json << comma << "\n      {\"renderer\": " << Quoted(renderer)
+           << ", \"traversal\": " << Quoted(traversal)
+           << ", \"row\": " << Quoted(bench::LookName(look)) << ", \"ms\": " << t.Median * 1e3
+           << ", \"best_ms\": " << t.Best * 1e3 << ", \"rms\": " << (options.Errors ? rms : -1.0)
+           << "}";
+      comma = ",";
+    };
+    for (const Row& row : run->Rows)
+    {
+      point("ours", "Trilinear 1", row.Appearance, "ours", row.Ours);
+      point("fixed point", "", row.Appearance, "fixed_point", row.FixedPoint);
+      point("GPU (llvmpipe)", "", row.Appearance, "gpu", row.Gpu);
+      for (const Traversal& t : Traversals())
+      {
+        const auto it = row.TraversalError.find(t.Name);
+        if (it != row.TraversalError.end())
+        {
+          point("ours, traversals", t.Name, row.Appearance, std::string("traversal_") + t.Name,
+            it->second);
+        }
+      }
+    }
+    json << "\n    ]}";
+  }
+  json << "\n  ]\n}\n";
+  std::FILE* file = std::fopen(options.JsonFile.c_str(), "wb");
+  const std::string text = json.str();
+  const bool written = file && std::fwrite(text.data(), 1, text.size(), file) == text.size();
+  if (file)
+  {
+    std::fclose(file);
+  }
+  if (!written)
+  {
+    std::cerr << "BenchmarkRayCast: cannot write " << options.JsonFile << "\n";
+  }
+  return written;
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -710,5 +809,9 @@ int main(int argc, char** argv)
             << gl << "\nload average (1, 5, 15 min) before " << loadBefore << ", after " << Load()
             << "; times are medians of " << options.Repetitions << " repetitions\n";
   PrintTables(runs, reporter, options);
+  if (!options.JsonFile.empty())
+  {
+    ok = WriteJson(runs, reporter, options, threads, gl) && ok;
+  }
   return ok ? 0 : 1;
 }

@@ -24,15 +24,23 @@ target_link_libraries(BenchmarkRayCast PRIVATE benchmark::benchmark confocal_war
   VTK::IOImage VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 vtk_module_autoinit(TARGETS BenchmarkRayCast
   MODULES VTK::RenderingOpenGL2 VTK::RenderingVolumeOpenGL2)
+set(raycast_json "${CONFOCAL_BENCHMARK_TEMP_DIR}/raycast-smoke.json")
 if (CONFOCAL_XVFB_RUN)
   add_test(NAME benchmark.raycast.smoke
     COMMAND "${CONFOCAL_XVFB_RUN}" -a -s "-screen 0 1024x768x24"
-      "$<TARGET_FILE:BenchmarkRayCast>" --smoke --benchmark_min_time=0.01)
+      "$<TARGET_FILE:BenchmarkRayCast>" --smoke --benchmark_min_time=0.01
+      "--json=${raycast_json}")
 else ()
-  add_test(NAME benchmark.raycast.smoke COMMAND BenchmarkRayCast --smoke)
+  add_test(NAME benchmark.raycast.smoke COMMAND BenchmarkRayCast --smoke "--json=${raycast_json}")
 endif ()
 set_tests_properties(benchmark.raycast.smoke PROPERTIES LABELS benchmark SKIP_RETURN_CODE 77
-  ENVIRONMENT LP_NUM_THREADS=2)
+  ENVIRONMENT LP_NUM_THREADS=2 FIXTURES_SETUP raycast_json)
+# The speed-against-error plot of docs/benchmarks.md, drawn from the smoke run's JSON.
+add_test(NAME benchmark.raycast.plot
+  COMMAND "${CONFOCAL_PYTHON3}" "${PROJECT_SOURCE_DIR}/scripts/plot-speed-error.py"
+    "${raycast_json}" "${CONFOCAL_BENCHMARK_TEMP_DIR}/raycast-smoke.png")
+set_tests_properties(benchmark.raycast.plot PROPERTIES LABELS benchmark
+  FIXTURES_REQUIRED raycast_json)
 
 # The Hanning neighbourhood filter (eq. 14-16): exact and fast paths against the unfiltered
 # rendering, and the fast path's error (docs/hanning.md).
