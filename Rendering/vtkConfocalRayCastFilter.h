@@ -414,7 +414,8 @@ public:
    * for 2^3 are split into boxes down to single voxels whose voxels' centres are within the
    * tolerance of the box's direction (the rays' spread around a voxel's centre is then not
    * counted; GetFastErrorBound() still does); only bricks within a voxel diagonal of the eye are
-   * evaluated exactly. Default 1.
+   * evaluated exactly. Default 0.5: every central row of BenchmarkHanning is then within
+   * 0.5 % RMS of the exact path, at 1-1.1 x the time at 1 degree (docs/hanning.md).
    */
   vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
   vtkGetMacro(FastAngularTolerance, double);
@@ -502,7 +503,7 @@ protected:
   int FilterMethod = FAST_FILTER;
   int FilterUnits = PHYSICAL_UNITS;
   vtkTypeBool FilterInterpolation = 1;
-  double FastAngularTolerance = 1.0;
+  double FastAngularTolerance = 0.5;
   double FilteredVolumeMemoryLimit = 256.0;
   int FilterMethodUsed = -1;
 

@@ -183,7 +183,7 @@ public:
   /// (PHYSICAL_UNITS) in units of the smallest spacing with physical distances, in voxels with
   /// VOXEL_UNITS; FilterInterpolation (on by default): voxel traversals read the filtered field
   /// at the ray's point between coarse slices; the path (FAST_FILTER by default), the fast
-  /// path's angular tolerance in central projection (degrees, default 1) and the most memory its
+  /// path's angular tolerance in central projection (degrees, default 0.5) and the most memory its
   /// filtered volume keeps between bands of rows (MiB, default 256, 0: no limit).
   vtkSetClampMacro(NeighbourhoodSize, int, 0, 8);
   vtkGetMacro(NeighbourhoodSize, int);
@@ -306,7 +306,7 @@ protected:
   int FilterUnits = PHYSICAL_UNITS;
   vtkTypeBool FilterInterpolation = 1;
   int FilterMethod = FAST_FILTER;
-  double FastAngularTolerance = 1.0;
+  double FastAngularTolerance = 0.5;
   double FilteredVolumeMemoryLimit = 256.0; ///< MiB, 0: none
   vtkTypeBool EarlyRayTermination = 1;
   double TerminationTolerance = 1e-4;

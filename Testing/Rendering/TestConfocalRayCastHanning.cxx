@@ -949,6 +949,7 @@ TEST(ConfocalRayCastHanning, PropertiesAndPrintSelf)
   EXPECT_EQ(filter->GetNeighbourhoodSize(), 8);
   filter->SetActivityRadius(-1.0);
   EXPECT_EQ(filter->GetActivityRadius(), 0.0);
+  EXPECT_EQ(filter->GetFastAngularTolerance(), 0.5);
   filter->SetFastAngularTolerance(90.0);
   EXPECT_EQ(filter->GetFastAngularTolerance(), 45.0);
   EXPECT_EQ(filter->GetFilterUnits(), vtkConfocalRayCastFilter::PHYSICAL_UNITS);

@@ -381,13 +381,13 @@
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FastAngularTolerance" command="SetFastAngularTolerance"
-                            number_of_elements="1" default_values="1"
+                            number_of_elements="1" default_values="0.5"
                             panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="45"/>
         <Documentation>
           Fast filter, central projection: the largest angle (degrees) between a ray and the
           direction its samples were filtered with (next to the eye: between the directions to
-          the voxels' centres and the direction they were filtered with). Default 1.
+          the voxels' centres and the direction they were filtered with). Default 0.5.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FilteredVolumeMemoryLimit"
