@@ -5,7 +5,9 @@
 // vtkOpenGLGPUVolumeRayCastMapper (on Mesa's llvmpipe here: no GPU), for composite,
 // composite with shading (ambient + diffuse; and with specular) and MIP. Each image is compared
 // with a converged reference: ours, Trilinear, at a very fine step (1/16 voxel; its distance to
-// the 1/32 image shows convergence). Each timed run is one rendering after a warm-up rendering
+// the 1/32 image shows convergence); and, so that no row rests on our renderer as the only
+// judge, with a second reference made by VTK's GPU mapper at the same fine step (8-bit, as the
+// mappers' images are read back). Each timed run is one rendering after a warm-up rendering
 // (ours: Modified() + Update(); VTK: Render() + glFinish, without the read-back), repeated, the
 // repetitions of all runs interleaved at random; the tables give the median and best wall time
 // and the ratios VTK / ours of the medians of wall and of process CPU time, then the first
@@ -106,7 +108,10 @@ struct Row
   double Convergence = -1.0; ///< RMS(reference, reference at the check step)
   double Ours = 0.0, Ours8 = 0.0, FixedPoint = 0.0, Gpu = 0.0;
   double VtkPeak[2] = { 0.0, 0.0 }; ///< brightest pixel of each VTK image (sanity)
-  int Scene[2] = { -1, -1 };        ///< VtkRenderers ids: fixed point, GPU
+  /// RMS against the GPU mapper at the reference step: ours (8-bit), fixed point, GPU at the
+  /// timed step, and our reference (8-bit): how far the two references are apart.
+  double VsVtk[4] = { -1.0, -1.0, -1.0, -1.0 };
+  int Scene[2] = { -1, -1 }; ///< VtkRenderers ids: fixed point, GPU
   std::map<std::string, double> TraversalError;
 };
 
@@ -425,12 +430,14 @@ bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& opti
     WriteImage(options, run, look, "ours", ours);
     row.Ours = bench::RmsDifference(reference, ours);
     row.Ours8 = bench::RmsDifference(reference, bench::Quantized8(ours));
+    std::vector<float> mapped[2];
     for (int m = 0; m < 2; ++m)
     {
       const auto mapper = static_cast<bench::VtkRenderers::Mapper>(m);
       row.Scene[m] = vtk.Add(run.Data, run.Camera, look, mapper, options.VtkStep);
       vtk.Show(row.Scene[m]);
       const std::vector<float> image = vtk.Image();
+      mapped[m] = image;
       WriteImage(options, run, look, m == 0 ? "fixed_point" : "gpu", image);
       (m == 0 ? row.FixedPoint : row.Gpu) = bench::RmsDifference(reference, image);
       for (float v : image)
@@ -445,6 +452,14 @@ bool MeasureErrors(VolumeRun& run, bench::VtkRenderers& vtk, const Options& opti
         ok = false;
       }
     }
+    // The second judge: VTK's GPU mapper at the reference step (a scene that is not timed).
+    vtk.Show(vtk.Add(run.Data, run.Camera, look, bench::VtkRenderers::Gpu, options.ReferenceStep));
+    const std::vector<float> vtkReference = vtk.Image();
+    WriteImage(options, run, look, "gpu_reference", vtkReference);
+    row.VsVtk[0] = bench::RmsDifference(vtkReference, bench::Quantized8(ours));
+    row.VsVtk[1] = bench::RmsDifference(vtkReference, mapped[0]);
+    row.VsVtk[2] = bench::RmsDifference(vtkReference, mapped[1]);
+    row.VsVtk[3] = bench::RmsDifference(vtkReference, bench::Quantized8(reference));
     for (const double error : { row.Ours, row.FixedPoint, row.Gpu })
     {
       if (!(error < ErrorLimit(options, look)))
@@ -605,6 +620,18 @@ void PrintTables(const std::vector<std::unique_ptr<VolumeRun>>& runs, const Timi
                 << Error(row.Ours) << " | " << Error(row.Ours8) << " | " << Error(row.FixedPoint)
                 << " | " << Error(row.Gpu) << " | " << Error(row.Convergence) << " |\n";
     }
+    std::cout << "\nThe same images against the second reference, VTK's GPU mapper at step "
+              << stepName(options.ReferenceStep)
+              << " voxel (8-bit; RMS, values in [0, 1]). The last column is how far the two "
+                 "references are apart (ours 8-bit against it):\n\n"
+              << "| row | ours 8-bit | fixed point | GPU | our reference |\n"
+              << "| --- | --- | --- | --- | --- |\n";
+    for (const Row& row : run->Rows)
+    {
+      std::cout << "| " << bench::LookName(row.Appearance) << " | " << Error(row.VsVtk[0]) << " | "
+                << Error(row.VsVtk[1]) << " | " << Error(row.VsVtk[2]) << " | "
+                << Error(row.VsVtk[3]) << " |\n";
+    }
     std::cout << "\nThe first rendering after the voxels changed (each repetition marks them "
                  "modified first: our block grid, the fixed-point mapper's gradients and min-max "
                  "volume, the GPU mapper's texture are made again):\n\n"
@@ -702,21 +729,22 @@ bool WriteJson(const std::vector<std::unique_ptr<VolumeRun>>& runs, const Timing
     separator = ",";
     const char* comma = "";
     auto point = [&](const std::string& renderer, const std::string& traversal, Look look,
-                   const std::string& timed, double rms)
+                   const std::string& timed, double rms, double rmsVtk = -1.0)
     {
       const Timing t = times.Get(TimeName(timed, *run, look));
       json << comma << "\n      {\"renderer\": " << Quoted(renderer)
            << ", \"traversal\": " << Quoted(traversal)
            << ", \"row\": " << Quoted(bench::LookName(look)) << ", \"ms\": " << t.Median * 1e3
            << ", \"best_ms\": " << t.Best * 1e3 << ", \"rms\": " << (options.Errors ? rms : -1.0)
-           << "}";
+           << ", \"rms_vtk_reference\": " << (options.Errors ? rmsVtk : -1.0) << "}";
       comma = ",";
     };
     for (const Row& row : run->Rows)
     {
-      point("ours", "Trilinear 1", row.Appearance, "ours", row.Ours);
-      point("fixed point", "", row.Appearance, "fixed_point", row.FixedPoint);
-      point("GPU (llvmpipe)", "", row.Appearance, "gpu", row.Gpu);
+      // (ours against VTK's reference in 8 bits, as the mappers' images are)
+      point("ours", "Trilinear 1", row.Appearance, "ours", row.Ours, row.VsVtk[0]);
+      point("fixed point", "", row.Appearance, "fixed_point", row.FixedPoint, row.VsVtk[1]);
+      point("GPU (llvmpipe)", "", row.Appearance, "gpu", row.Gpu, row.VsVtk[2]);
       for (const Traversal& t : Traversals())
       {
         const auto it = row.TraversalError.find(t.Name);
