@@ -393,7 +393,7 @@
       <DoubleVectorProperty name="FilteredVolumeMemoryLimit"
                             command="SetFilteredVolumeMemoryLimit" number_of_elements="1"
                             default_values="256" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1e9"/>
+        <DoubleRangeDomain name="range" min="0"/> <!-- no max: a text field, not a slider -->
         <Documentation>
           Fast filter: the most memory (MiB) the filtered volume keeps between bands of 16
           image rows, per process. Bricks beyond it are freed, those filtered first first, and

@@ -126,7 +126,7 @@
                             command="SetConfocalFilteredVolumeMemoryLimit"
                             number_of_elements="1" default_values="256"
                             label="Hanning Memory Limit (MiB)" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1e9"/>
+        <DoubleRangeDomain name="range" min="0"/> <!-- no max: a text field, not a slider -->
         <Documentation>
           Fast Hanning filter: the most memory (MiB) its filtered volume keeps between bands of
           image rows, per process; bricks beyond it are freed and filtered again if needed (the
