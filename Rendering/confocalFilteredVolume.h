@@ -43,7 +43,7 @@
  *
  * Memory: 4 bytes per voxel and stored channel for every brick computed (512 voxels), plus,
  * when shading, as much again per axis for the bricks that touch a shell; per block a pointer
- * per array and two bytes of state. A memory limit bounds it (SetMemoryLimit, Trim): between
+ * per array and two bytes of state. A memory limit bounds it (the renderer calls Trim): between
  * two bands of image rows, when no thread reads, the bricks computed first are freed until the
  * bricks hold at most the limit less the most a band has added, so that the next band stays
  * within the limit too. A freed brick is computed again if a ray needs it, with the same values:
@@ -297,13 +297,6 @@ public:
   }
   /// The bytes of the bricks' arrays (values and shells).
   std::size_t GetBrickBytes() const { return this->Held.load(std::memory_order_relaxed); }
-
-  ///@{
-  /// The most bytes of bricks the renderer keeps between bands (0: no limit; see the file
-  /// comment). The store only records it: the renderer calls Trim().
-  void SetMemoryLimit(std::size_t bytes) { this->MemoryLimit = bytes; }
-  std::size_t GetMemoryLimit() const { return this->MemoryLimit; }
-  ///@}
 
   /**
    * Frees bricks, those computed first first, until their arrays hold at most `bytes`. Call
@@ -848,9 +841,8 @@ private:
   std::unique_ptr<std::atomic<std::uint8_t>[]> State; ///< ValuesReady | ShellReady << a | Exact
   std::unique_ptr<std::atomic<std::uint8_t>[]> Lock;
   double ErrorBound = 0.0;
-  // The memory limit: the bytes of the arrays, and the blocks in the order their arrays were
+  // For Trim: the bytes of the arrays, and the blocks in the order their arrays were
   // computed (a block computed again, or given a shell later, is listed again).
-  std::size_t MemoryLimit = 0;
   std::atomic<std::size_t> Held{ 0 };
   std::mutex ComputedLock;
   std::deque<int> Computed;

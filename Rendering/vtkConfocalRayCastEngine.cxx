@@ -232,6 +232,7 @@ bool vtkConfocalRayCastEngine::Render(const Volume& volume, const cr::RayCamera&
   const cr::RenderTarget& target, const RenderControl& control)
 {
   Internals& caches = *this->Caches;
+  caches.FilteredMemoryLimit = this->FilteredMemoryLimit;
   auto render = [&](const auto* voxels)
   {
     return caches.Render(voxels, volume, camera, settings, scales, fastTolerance,
@@ -304,19 +305,7 @@ void vtkConfocalRayCastEngine::ReleaseFilteredVolume()
 
 void vtkConfocalRayCastEngine::ReleaseCaches()
 {
-  const std::size_t limit = this->Caches->FilteredMemoryLimit;
   this->Caches = std::unique_ptr<Internals>(new Internals);
-  this->Caches->FilteredMemoryLimit = limit;
-}
-
-void vtkConfocalRayCastEngine::SetFilteredVolumeMemoryLimit(std::size_t bytes)
-{
-  this->Caches->FilteredMemoryLimit = bytes;
-}
-
-std::size_t vtkConfocalRayCastEngine::GetFilteredVolumeMemoryLimit() const
-{
-  return this->Caches->FilteredMemoryLimit;
 }
 
 std::size_t vtkConfocalRayCastEngine::GetNumberOfFreedFilteredBricks() const

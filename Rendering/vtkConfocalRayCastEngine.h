@@ -142,8 +142,8 @@ public:
    * with the same values (confocalFilteredVolume.h). The limit costs time, never a different
    * image. The number of bricks freed since the filtered volume was started counts it.
    */
-  void SetFilteredVolumeMemoryLimit(std::size_t bytes);
-  std::size_t GetFilteredVolumeMemoryLimit() const;
+  void SetFilteredVolumeMemoryLimit(std::size_t bytes) { this->FilteredMemoryLimit = bytes; }
+  std::size_t GetFilteredVolumeMemoryLimit() const { return this->FilteredMemoryLimit; }
   std::size_t GetNumberOfFreedFilteredBricks() const;
   ///@}
 
@@ -163,6 +163,7 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Caches;
   bool KeepFilterDirections = false;
+  std::size_t FilteredMemoryLimit = 0;
 };
 
 #endif

@@ -124,7 +124,8 @@ struct vtkConfocalRayCastEngine::Internals
   confocal::rendering::engine::BlockGridCache Grid;
   confocal::rendering::engine::FilteredVolumeCache Filtered;
   confocal::rendering::engine::ConvertedVolumeCache Converted;
-  /// The most bytes the filtered volume's bricks keep between bands (0: no limit).
+  /// The most bytes the filtered volume's bricks keep between bands (0: no limit), the engine's
+  /// setting for the rendering under way.
   std::size_t FilteredMemoryLimit = 0;
 
   /// Renders with voxels of type T; false when aborted.
