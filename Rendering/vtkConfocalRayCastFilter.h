@@ -415,7 +415,7 @@ public:
    * tolerance of the box's direction (the rays' spread around a voxel's centre is then not
    * counted; GetFastErrorBound() still does); only bricks within a voxel diagonal of the eye are
    * evaluated exactly. Default 0.5: every central row of BenchmarkHanning is then within
-   * 0.5 % RMS of the exact path, at 1-1.1 x the time at 1 degree (docs/hanning.md).
+   * 0.5 % RMS of the exact path, in about the time at 1 degree (0.93-1.04 x, docs/hanning.md).
    */
   vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
   vtkGetMacro(FastAngularTolerance, double);
