@@ -44,13 +44,9 @@ void ComposePieces(const VolumeGeometry& whole, const RayCamera& camera,
       // The ray in the whole volume's index space, as the caster makes it.
       Vec3 origin, direction;
       camera.PixelRay(i, j, origin, direction);
-      const Vec3 p = whole.PointToIndex(origin);
+      Vec3 p = whole.PointToIndex(origin);
       Vec3 d = whole.VectorToIndex(direction);
-      const double largest = std::max({ std::abs(d[0]), std::abs(d[1]), std::abs(d[2]) });
-      for (int a = 0; a < 3; ++a)
-      {
-        d[a] = std::abs(d[a]) < 1e-12 * largest ? 0.0 : d[a];
-      }
+      SnapAxisParallelRay(p, d);
       double w0 = 0.0, w1 = 0.0;
       const bool inVolume = Clip(p, d, whole.Whole, w0, w1);
       // The pieces it crosses, nearest first.

@@ -9,10 +9,36 @@
 #ifndef confocalRayBox_h
 #define confocalRayBox_h
 
+#include "confocalVec3.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace confocal::rendering
 {
+
+/**
+ * An index-space ray made exact where rounding would decide: a direction component that is 0 up
+ * to rounding becomes 0, and the ray, then parallel to that axis, is put on the plane of voxel
+ * faces it lies on up to rounding (an axis-aligned view whose pixel centres fall on the faces).
+ * Else the rounding of the camera's matrices, which differs with the clipping range (e.g.
+ * between 1 and N MPI ranks), would choose the voxels on one side or the other, and whether the
+ * ray meets the volume's box at all. Every consumer of a pixel's ray (the caster, the
+ * composition of pieces) must see the same ray.
+ */
+inline void SnapAxisParallelRay(Vec3& p, Vec3& d)
+{
+  const double largest = std::max({ std::abs(d[0]), std::abs(d[1]), std::abs(d[2]) });
+  for (int a = 0; a < 3; ++a)
+  {
+    if (std::abs(d[a]) < 1e-12 * largest)
+    {
+      d[a] = 0.0;
+      const double face = std::floor(p[a]) + 0.5;
+      p[a] = std::abs(p[a] - face) < 1e-9 ? face : p[a];
+    }
+  }
+}
 
 /**
  * Narrows [t0, t1] (on entry: the part of the ray wanted, e.g. [0, +inf)) to the part inside

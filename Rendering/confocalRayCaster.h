@@ -113,21 +113,7 @@ public:
     this->Camera.PixelRay(i, j, origin, direction);
     Vec3 p = this->Geometry.PointToIndex(origin);
     Vec3 d = this->Geometry.VectorToIndex(direction);
-    const double largest = std::max({ std::abs(d[0]), std::abs(d[1]), std::abs(d[2]) });
-    for (int a = 0; a < 3; ++a)
-    {
-      if (std::abs(d[a]) < 1e-12 * largest)
-      {
-        // A ray parallel to an axis up to rounding is parallel to it, and one on a plane of
-        // voxel faces up to rounding (an axis-aligned view whose pixel centres fall on the
-        // faces) is on it: else the rounding of the camera's matrices, which differs with the
-        // clipping range (e.g. between 1 and N MPI ranks), would choose the voxels on one side
-        // or the other, and whether the ray meets the volume's box at all.
-        d[a] = 0.0;
-        const double face = std::floor(p[a]) + 0.5;
-        p[a] = std::abs(p[a] - face) < 1e-9 ? face : p[a];
-      }
-    }
+    SnapAxisParallelRay(p, d);
     // The whole volume's part of the ray, and (for a piece of a volume) the part this data's
     // own voxels traverse.
     const VolumeGeometry& g = this->Geometry;

@@ -99,6 +99,30 @@ std::string VolumeGeometry::SetPiece(
   return std::string();
 }
 
+VolumeGeometry VolumeGeometry::WholeVolume() const
+{
+  VolumeGeometry whole = *this;
+  whole.Origin =
+    this->IndexToPoint(Vec3(this->Whole[0] + 0.5, this->Whole[2] + 0.5, this->Whole[4] + 0.5));
+  for (int a = 0; a < 3; ++a)
+  {
+    whole.Dims[a] = static_cast<int>(this->Whole[2 * a + 1] - this->Whole[2 * a]);
+    whole.Whole[2 * a] = whole.Traverse[2 * a] = -0.5;
+    whole.Whole[2 * a + 1] = whole.Traverse[2 * a + 1] = whole.Dims[a] - 0.5;
+  }
+  return whole;
+}
+
+void VolumeGeometry::TraverseInWhole(double box[6]) const
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const double first = this->Whole[2 * a] + 0.5;
+    box[2 * a] = this->Traverse[2 * a] - first;
+    box[2 * a + 1] = this->Traverse[2 * a + 1] - first;
+  }
+}
+
 namespace
 {
 /// World bounds of the index box (lo, hi per axis) of a geometry.

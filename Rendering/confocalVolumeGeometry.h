@@ -51,6 +51,12 @@ struct VolumeGeometry
    */
   std::string SetPiece(
     const int ownLo[3], const int ownHi[3], const int wholeLo[3], const int wholeHi[3]);
+  /// The whole volume of which this is a piece, as a geometry of its own (index 0 at the whole's
+  /// first point, nothing but its voxels traversed): the geometry the pieces' pictures are
+  /// composed in (confocalPieceCompositing.h).
+  VolumeGeometry WholeVolume() const;
+  /// The box the rays traverse (lo, hi per axis) in WholeVolume()'s index space.
+  void TraverseInWhole(double box[6]) const;
   /// Whether rays traverse less than the whole volume (a piece of it).
   bool IsPiece() const
   {

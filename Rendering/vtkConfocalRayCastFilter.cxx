@@ -691,35 +691,16 @@ int vtkConfocalRayCastFilter::RequestData(
       target.ChannelRgb = partial.ChannelRgb.data();
       rendered =
         internals.Engine.Render(volume, camera, piecewise, scales, fastTolerance, target, control);
-      for (int a = 0; a < 3; ++a)
-      {
-        partial.Box[2 * a] = own[2 * a] - whole[2 * a] - 0.5;
-        partial.Box[2 * a + 1] = own[2 * a + 1] - whole[2 * a] + 0.5;
-      }
+      volume.Geometry.TraverseInWhole(partial.Box);
     }
     if (!vtkConfocalDistributedRendering::AllOk(controller, rendered))
     {
       output->Initialize(); // aborted on some rank: no partial image
       return 0;
     }
-    // The whole volume's geometry: this piece's, its index origin moved to the whole's first
-    // voxel (rank 0 composes, and holds voxels).
-    cr::VolumeGeometry wholeGeometry = volume.Geometry;
-    if (root)
-    {
-      int first[6];
-      input->GetExtent(first);
-      wholeGeometry.Origin = volume.Geometry.IndexToPoint(
-        confocal::Vec3(whole[0] - first[0], whole[2] - first[2], whole[4] - first[4]));
-      for (int a = 0; a < 3; ++a)
-      {
-        wholeGeometry.Dims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
-        wholeGeometry.Whole[2 * a] = wholeGeometry.Traverse[2 * a] = -0.5;
-        wholeGeometry.Whole[2 * a + 1] = wholeGeometry.Traverse[2 * a + 1] =
-          wholeGeometry.Dims[a] - 0.5;
-      }
-    }
-    vtkConfocalDistributedRendering::Compose(controller, wholeGeometry, camera, settings, partial,
+    // (Rank 0 composes, and holds voxels.)
+    vtkConfocalDistributedRendering::Compose(controller,
+      root ? volume.Geometry.WholeVolume() : volume.Geometry, camera, settings, partial,
       root ? image->Target : cr::RenderTarget());
   }
 

@@ -2,18 +2,21 @@
 
 #include "confocalRayCamera.h"
 #include "confocalRenderSettings.h"
+#include "vtkConfocalDistributedRendering.h"
 #include "vtkConfocalImageDisplay.h"
 #include "vtkConfocalPieces.h"
 #include "vtkConfocalRayCastEngine.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkRenderWindow.h"
@@ -98,6 +101,33 @@ bool IsPieceOf(const int whole[6], const int extent[6])
     !std::equal(whole, whole + 6, extent);
 }
 
+/// The ranks drawing a distributed volume together: the global controller when there are
+/// several (mpirun pvbatch, pvserver), else null.
+vtkMultiProcessController* DistributedController()
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  return controller && controller->GetNumberOfProcesses() > 1 ? controller : nullptr;
+}
+
+/// The world box of the cells of the points `box` (extent) of `image`: half a spacing beyond
+/// the points.
+void CellBounds(vtkImageData* image, const int box[6], double bounds[6])
+{
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double xyz[3];
+    image->TransformContinuousIndexToPhysicalPoint(
+      box[(corner & 1) ? 1 : 0] + ((corner & 1) ? 0.5 : -0.5),
+      box[(corner & 2) ? 3 : 2] + ((corner & 2) ? 0.5 : -0.5),
+      box[(corner & 4) ? 5 : 4] + ((corner & 4) ? 0.5 : -0.5), xyz);
+    for (int a = 0; a < 3; ++a)
+    {
+      bounds[2 * a] = corner ? std::min(bounds[2 * a], xyz[a]) : xyz[a];
+      bounds[2 * a + 1] = corner ? std::max(bounds[2 * a + 1], xyz[a]) : xyz[a];
+    }
+  }
+}
+
 /// The rows of a 4 x 4 matrix times the column vector (x, y, z, 1).
 void Transform(const double m[16], const double in[3], double out[4])
 {
@@ -172,8 +202,6 @@ public:
   /// The automatic exposure of the last still frame (0: none yet).
   double AutomaticExposure = 0.0;
   std::string LastError; ///< so that a broken input is reported once, not every frame
-  /// The warning that several channels in pieces are approximate was given (once per mapper).
-  bool WarnedChannelsInPieces = false;
   // Per-frame buffers, reused.
   std::vector<float> Intensity, Rgba, MaxDistance, ZBuffer;
   std::vector<unsigned char> Image;
@@ -276,32 +304,38 @@ void vtkConfocalVolumeMapper::ReleaseFilteredVolume()
 double* vtkConfocalVolumeMapper::GetBounds()
 {
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  int box[6];
-  const int* whole = this->WholeExtent;
+  if (input && IsPieceOf(this->WholeExtent, input->GetExtent()) && DistributedController())
+  {
+    CellBounds(input, this->WholeExtent, this->Bounds); // (with voxels of its own or not)
+    return this->Bounds;
+  }
   if (!input || input->GetNumberOfPoints() == 0)
   {
     return this->Superclass::GetBounds();
   }
-  input->GetExtent(box);
-  if (IsPieceOf(whole, box) && !vtkConfocalPieces::OwnVoxels(input, whole, box))
+  if (!this->GetPieceBounds(this->Bounds))
   {
     vtkMath::UninitializeBounds(this->Bounds); // (a piece without voxels of its own)
-    return this->Bounds;
-  }
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    double xyz[3];
-    input->TransformContinuousIndexToPhysicalPoint(
-      box[(corner & 1) ? 1 : 0] + ((corner & 1) ? 0.5 : -0.5),
-      box[(corner & 2) ? 3 : 2] + ((corner & 2) ? 0.5 : -0.5),
-      box[(corner & 4) ? 5 : 4] + ((corner & 4) ? 0.5 : -0.5), xyz);
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Bounds[2 * a] = corner ? std::min(this->Bounds[2 * a], xyz[a]) : xyz[a];
-      this->Bounds[2 * a + 1] = corner ? std::max(this->Bounds[2 * a + 1], xyz[a]) : xyz[a];
-    }
   }
   return this->Bounds;
+}
+
+bool vtkConfocalVolumeMapper::GetPieceBounds(double bounds[6])
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!input || input->GetNumberOfPoints() == 0)
+  {
+    return false;
+  }
+  int box[6];
+  input->GetExtent(box);
+  if (IsPieceOf(this->WholeExtent, box) &&
+    !vtkConfocalPieces::OwnVoxels(input, this->WholeExtent, box))
+  {
+    return false;
+  }
+  CellBounds(input, box, bounds);
+  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -417,34 +451,27 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   vtkConfocalRayCastEngine::Volume volume;
   std::string error = cellFlag ? std::string("cell scalars are not supported (point data only)")
                                : vtkConfocalRayCastEngine::DescribeVolume(input, scalars, volume);
-  // A piece of a distributed volume: only its own voxels (none: nothing to draw).
+  // A piece of a distributed volume: only its own voxels. Under MPI every rank takes part in
+  // the frame, with voxels of its own or none (ranks: the ranks drawing the volume together).
   const int* whole = this->WholeExtent;
   const bool piece = IsPieceOf(whole, input->GetExtent());
-  if (error.empty() && piece)
+  vtkMultiProcessController* ranks = piece ? DistributedController() : nullptr;
+  bool holds = true;
+  if (piece)
   {
     int own[6];
-    if (!vtkConfocalPieces::OwnVoxels(input, whole, own))
+    holds = vtkConfocalPieces::OwnVoxels(input, whole, own);
+    if (!holds)
     {
-      return;
+      if (!ranks)
+      {
+        return;
+      }
+      error.clear(); // (an empty piece has nothing to describe)
     }
-    error = vtkConfocalRayCastEngine::SetPiece(volume, own, whole);
-    if (error.empty() && this->Mode != BACK_TO_FRONT && this->Mode != FRONT_TO_BACK)
+    else if (error.empty())
     {
-      error = std::string(this->GetModeAsString()) +
-        " cannot be drawn in pieces: IceT's ordered \"over\" compositing of the ranks' images "
-        "composes BtF and FtB (eq. 5-6), not maxima, sums or first values drawn with their "
-        "value as opacity (under MPI render FIP, MIP, SIP and AIP with the Confocal Volume "
-        "Rendering filter, which composes every mode)";
-    }
-    if (error.empty() && volume.Channels > 1 && !internals.WarnedChannelsInPieces)
-    {
-      vtkWarningMacro(<< volume.Channels
-                      << " channels drawn in pieces: IceT's \"over\" carries one alpha for all "
-                         "channels, each of which has its own transparency along a ray, so the "
-                         "picture is close to the single-process one, not equal to it "
-                         "(docs/distributed.md); the Confocal Volume Rendering filter composes "
-                         "channels exactly");
-      internals.WarnedChannelsInPieces = true;
+      error = vtkConfocalRayCastEngine::SetPiece(volume, own, whole);
     }
   }
   vtkRenderWindow* window = ren->GetRenderWindow();
@@ -453,19 +480,10 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     error = "the renderer has no window or camera";
   }
-  if (!error.empty())
-  {
-    internals.Error(this, error);
-    return;
-  }
 
   // The image: the viewport at the frame's sample distance, the part the volume covers.
   int width = 0, height = 0, left = 0, bottom = 0;
   ren->GetTiledSizeAndOrigin(&width, &height, &left, &bottom);
-  if (width < 1 || height < 1)
-  {
-    return;
-  }
   const bool interactive = vol->GetAllocatedRenderTime() < 1.0;
   double distance = this->ImageSampleDistance;
   if (interactive && this->AutoAdjustSampleDistances && internals.SecondsPerRay > 0.0)
@@ -475,6 +493,42 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     const double needed = std::sqrt(static_cast<double>(width) * height / std::max(rays, 1.0));
     distance = std::min(std::max(needed, this->ImageSampleDistance),
       std::max(this->MaximumImageSampleDistance, this->ImageSampleDistance));
+  }
+
+  // Under MPI the ranks agree on the frame (one reduction): whether every rank can draw, the
+  // sample distance of the slowest, and the channels, which decide how the ranks' pictures are
+  // composed. IceT's ordered "over" composes one channel of BtF or FtB; the other modes (maxima,
+  // sums, first values) and several channels (each with its own transparency) are composed
+  // here, from the ranks' float pictures, on rank 0, which draws the whole picture.
+  bool composeRanks = false;
+  int channels = volume.Channels;
+  const bool root = !ranks || ranks->GetLocalProcessId() == 0;
+  if (ranks)
+  {
+    if (error.empty() && root && !holds)
+    {
+      error = "MPI rank 0 holds none of the volume";
+    }
+    double mine[3] = { error.empty() ? 0.0 : 1.0, distance,
+      holds ? static_cast<double>(volume.Channels) : 0.0 };
+    double all[3] = { 0.0, 0.0, 0.0 };
+    ranks->AllReduce(mine, all, 3, vtkCommunicator::MAX_OP);
+    if (all[0] > 0.0 && error.empty())
+    {
+      error = "another MPI rank cannot draw its piece (see its message)";
+    }
+    distance = all[1];
+    channels = static_cast<int>(all[2]);
+    composeRanks = channels > 1 || (this->Mode != BACK_TO_FRONT && this->Mode != FRONT_TO_BACK);
+  }
+  if (!error.empty())
+  {
+    internals.Error(this, error);
+    return;
+  }
+  if (width < 1 || height < 1 || (!holds && !composeRanks))
+  {
+    return;
   }
   const int imageWidth = std::max(1, static_cast<int>(width / distance));
   const int imageHeight = std::max(1, static_cast<int>(height / distance));
@@ -487,9 +541,32 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     vol->GetMatrix(), dataToNdc);
   vtkMatrix4x4::Invert(dataToNdc, ndcToData);
   vtkMatrix4x4::Invert(vol->GetMatrix(), dataFromWorld);
+  // The rays of the volume's footprint: a piece's own voxels', or, composed here, the whole
+  // volume's, as rank 0 finds it (every rank casts the same rays).
   double bounds[6];
-  volume.Geometry.TraverseBounds(bounds); // (a piece's own voxels)
-  const ImageFootprint footprint = Footprint(dataToNdc->GetData(), bounds, imageWidth, imageHeight);
+  if (composeRanks)
+  {
+    volume.Geometry.Bounds(bounds);
+  }
+  else
+  {
+    volume.Geometry.TraverseBounds(bounds);
+  }
+  ImageFootprint footprint;
+  if (!composeRanks || root)
+  {
+    footprint = Footprint(dataToNdc->GetData(), bounds, imageWidth, imageHeight);
+  }
+  if (composeRanks)
+  {
+    int shared[4] = { footprint.Origin[0], footprint.Origin[1], footprint.Size[0],
+      footprint.Size[1] };
+    ranks->Broadcast(shared, 4, 0);
+    footprint.Origin[0] = shared[0];
+    footprint.Origin[1] = shared[1];
+    footprint.Size[0] = shared[2];
+    footprint.Size[1] = shared[3];
+  }
   this->LastImageSize[0] = footprint.Size[0];
   this->LastImageSize[1] = footprint.Size[1];
   this->LastImageSampleDistance = distance;
@@ -515,6 +592,16 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   internals.LastError.clear();
+  if (!holds)
+  {
+    // (Composed here.) No voxels on this rank: an empty picture to the composition.
+    vtkConfocalDistributedRendering::Partial nothing;
+    nothing.Allocate(footprint.Size[0], footprint.Size[1], channels);
+    vtkConfocalDistributedRendering::AllOk(ranks, true);
+    vtkConfocalDistributedRendering::Compose(
+      ranks, volume.Geometry, camera, cr::RenderSettings(), nothing, cr::RenderTarget());
+    return;
+  }
 
   // Settings: the paper's model, the property's shading and transfer functions.
   vtkVolumeProperty* property = vol->GetProperty();
@@ -657,10 +744,42 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   internals.Engine.SetKeepFilterDirections(interactive && this->AutoAdjustSampleDistances);
   internals.Engine.SetFilteredVolumeMemoryLimit(
     static_cast<std::size_t>(this->FilteredVolumeMemoryLimit * 1048576.0));
+  const double tolerance = vtkMath::RadiansFromDegrees(this->FastAngularTolerance);
   vtkNew<vtkTimerLog> cast;
   cast->StartTimer();
-  const bool completed = internals.Engine.Render(volume, camera, s, scales,
-    vtkMath::RadiansFromDegrees(this->FastAngularTolerance), target, control);
+  bool completed = true;
+  if (!composeRanks)
+  {
+    completed = internals.Engine.Render(volume, camera, s, scales, tolerance, target, control);
+  }
+  else
+  {
+    // This rank's part of the rays (no light from behind, added once when composed; AIP as SIP,
+    // divided by the whole ray's length when composed), then rank 0 composes the ranks' parts.
+    cr::RenderSettings piecewise = s;
+    piecewise.BackgroundIntensity = 0.0f;
+    if (piecewise.Mode == cr::ProjectionMode::AverageIntensity)
+    {
+      piecewise.Mode = cr::ProjectionMode::SumIntensity;
+    }
+    vtkConfocalDistributedRendering::Partial partial;
+    partial.Allocate(target.Width, target.Height, nc);
+    cr::RenderTarget part = target;
+    part.Intensity = partial.Intensity.data();
+    part.Transmittance = partial.Transmittance.data();
+    part.ChannelRgb = partial.ChannelRgb.data();
+    part.Depth = partial.Depth.data();
+    completed =
+      internals.Engine.Render(volume, camera, piecewise, scales, tolerance, part, control);
+    volume.Geometry.TraverseInWhole(partial.Box);
+    completed = vtkConfocalDistributedRendering::AllOk(ranks, completed);
+    if (completed)
+    {
+      vtkConfocalDistributedRendering::Compose(ranks,
+        root ? volume.Geometry.WholeVolume() : volume.Geometry, camera, s, partial,
+        root ? target : cr::RenderTarget());
+    }
+  }
   cast->StopTimer();
   this->LastCastTime = cast->GetElapsedTime();
   if (!completed)
@@ -668,6 +787,10 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   internals.SecondsPerRay = this->LastCastTime / static_cast<double>(rays);
+  if (composeRanks && !root)
+  {
+    return; // (rank 0 draws the composed picture)
+  }
 
   // Premultiplied 8-bit RGBA: compositing as cast; projections as light of opacity equal to
   // their brightest component (SIP per length of the volume's diagonal); times the exposure.
@@ -702,8 +825,9 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!(this->Exposure > 0.0) && (!interactive || !(internals.AutomaticExposure > 0.0)))
   {
-    // (A piece sees only its part of the picture, whose exposure would differ between ranks.)
-    internals.AutomaticExposure = piece ? 1.0 : AutomaticExposure(light, rays);
+    // (A piece drawn for IceT's "over" sees only its part of the picture, whose exposure would
+    // differ between ranks; rank 0 holds the whole of a composed one.)
+    internals.AutomaticExposure = piece && !composeRanks ? 1.0 : AutomaticExposure(light, rays);
   }
   const float exposure = static_cast<float>(this->GetEffectiveExposure());
   internals.Image.resize(rays * 4);

@@ -112,11 +112,17 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
   /// The box the rays sample: the voxels' cells, half a spacing beyond the points (the input's
-  /// bounds), and for a piece of a distributed volume only the voxels it owns. IceT reads back
-  /// only the part of each rank's picture inside its props' bounds, and the renderer takes the
-  /// camera's clipping range and ResetCamera's framing from them.
+  /// bounds). For a piece of a distributed volume under MPI, the whole volume's cells, on every
+  /// rank: every rank then takes part in each frame, or none does (the frame is agreed on by
+  /// all), and IceT, which reads back only the part of each rank's picture inside its props'
+  /// bounds, reads all of a picture composed on rank 0. The renderer takes the camera's
+  /// clipping range and ResetCamera's framing from them.
   double* GetBounds() VTK_SIZEHINT(6) override;
   using Superclass::GetBounds;
+  /// The cells of the voxels this piece owns (a piece of a distributed volume), else the
+  /// input's: the box ParaView's ordered compositing sorts the ranks by. False for a piece
+  /// without voxels of its own.
+  bool GetPieceBounds(double bounds[6]);
 
   /// VTK's blend modes where they mean one of ours (COMPOSITE: BtF unless FtB is set); others
   /// are an error and change nothing.
@@ -262,11 +268,19 @@ public:
    * input is one piece of it, with ghost voxels around the voxels it owns (under MPI the
    * "Confocal Volume" representation sets it on every rank). The mapper then casts only the
    * owned voxels (vtkConfocalPieces::OwnVoxels), with samples aligned to the whole volume's, the
-   * light from behind only where a ray leaves the whole volume, and draws premultiplied RGBA
-   * whose alpha is the accumulated opacity, for IceT's ordered "over" compositing; FIP, MIP,
-   * SIP and AIP, which "over" cannot compose, are refused with an error (the ray-cast filter
-   * composes them). The automatic exposure, which depends on the whole picture, is 1 for a
-   * piece: set Exposure. Default empty (0, -1, ...): the input is the whole volume.
+   * light from behind only where a ray leaves the whole volume. Under MPI the ranks then draw
+   * each frame together (a collective step per frame on the global controller):
+   * - one channel in BtF or FtB: each rank draws premultiplied RGBA whose alpha is the
+   *   accumulated opacity, and IceT's ordered "over" compositing blends the ranks' pictures;
+   *   the automatic exposure, which depends on the whole picture, is 1 for such a piece (set
+   *   Exposure);
+   * - FIP, MIP, SIP, AIP, and several channels in any mode ("over" composes neither maxima,
+   *   sums and first values nor several transparencies with one alpha): each rank casts its
+   *   part of the rays into float pictures (light, transmittance and colour per channel, depth),
+   *   rank 0 gathers and composes them in ray order as the ray-cast filter does
+   *   (vtkConfocalDistributedRendering) and draws the whole picture; the other ranks draw
+   *   nothing.
+   * Default empty (0, -1, ...): the input is the whole volume.
    */
   vtkSetVector6Macro(WholeExtent, int);
   vtkGetVector6Macro(WholeExtent, int);

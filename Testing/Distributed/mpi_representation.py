@@ -1,7 +1,7 @@
 """Run by every rank of `mpirun -np N pvbatch --symmetric mpi_representation.py PLUGIN OUT`: for
 each case of OUT/views.json its stack shown as "Confocal Volume" in a render view (IceT
 composites the ranks' images in the order of their bounds), the screenshot saved by rank 0 as
-OUT/np<N>-<k>.png; then MIP, which the representation refuses under MPI (see the log).
+OUT/np<N>-<k>.png.
 As a client of a pvserver: `pvpython mpi_representation.py PLUGIN OUT HOST:PORT` connects
 first, loads the plugin on both sides and saves OUT/client-0.png for the second case."""
 import json
@@ -59,6 +59,3 @@ for k, case in enumerate(views):
     view.CameraParallelProjection = 1  # (the fast Hanning path is cheapest for parallel rays)
     view.CameraParallelScale = 16
     SaveScreenshot(f"{out}/{prefix}-{k}.png", view, ImageResolution=SIZE)
-display.ConfocalMode = 1  # MIP
-Render(view)
-print("MIP rendered", flush=True)

@@ -6,9 +6,9 @@ n = 3 (fast and exact), and MIP, SIP, AIP, FIP. Asserts RMS <= 1/255 and largest
 <= 4/255 on the 8-bit pictures (and, tighter, on the float intensities), and that each rank
 read only the pages of its z slab and ghost slices. The representation: the screenshots of a
 one-channel stack, BtF and FtB shaded with the Hanning filter (fast and exact) for the three
-cameras (parallel projection), against the 1-rank screenshots with the same bound; MIP refused
-with its message under MPI; the two-channel stack's differences measured (one alpha for all
-channels: docs/distributed.md). And client-server: `mpirun -np 2 pvserver` with a pvpython
+cameras (parallel projection), MIP, SIP, AIP and FIP, and the two-channel stack in BtF, FtB
+and MIP (these composed by the mapper on rank 0, not by IceT's "over": docs/distributed.md),
+against the 1-rank screenshots with the same bound. And client-server: `mpirun -np 2 pvserver` with a pvpython
 client connected over localhost, its screenshot within the same bound. Starts its own
 Xvfb on a free display (pvbatch wants one; `xvfb-run -a mpirun ...` loses the X connection).
 usage: test_distributed.py MPIRUN PVBATCH PACKAGE_DIR PLUGIN OUT"""
@@ -84,8 +84,22 @@ for cam, (eye, up) in cameras.items():
         views.append(dict(name=f"{name} {cam}", stack=stack1, mode=mode, traversal=traversal,
                           shade=shade, hanning=hanning, fast=fast, background=background,
                           eye=eye, focus=center, up=up))
-two_channels = len(views)
-views.append(dict(views[1], name="two channels, BtF shaded Hanning3 fast +z", stack=stack))
+# The modes IceT's "over" cannot compose, and several channels: composed by the mapper on rank 0.
+for cam in ("+z", "oblique"):
+    eye, up = cameras[cam]
+    for name, mode, traversal in (("MIP", MIP, TRILINEAR), ("SIP", SIP, EXACT),
+                                  ("AIP", AIP, TRILINEAR), ("FIP", FIP, BRESENHAM)):
+        views.append(dict(name=f"{name} {cam}", stack=stack1, mode=mode, traversal=traversal,
+                          shade=0, hanning=0, fast=0, background=0.0, eye=eye, focus=center,
+                          up=up))
+for cam in ("+z", "-z", "oblique"):
+    eye, up = cameras[cam]
+    for name, mode, traversal, shade, hanning, fast, background in (
+            ("BtF shaded Hanning3 fast", BTF, EXACT, 1, 3, 1, 0.2),
+            ("FtB shaded", FTB, TRILINEAR, 1, 0, 0, 0.1), ("MIP", MIP, EXACT, 0, 0, 0, 0.0)):
+        views.append(dict(name=f"two channels, {name} {cam}", stack=stack, mode=mode,
+                          traversal=traversal, shade=shade, hanning=hanning, fast=fast,
+                          background=background, eye=eye, focus=center, up=up))
 with open(os.path.join(out, "views.json"), "w") as f:
     json.dump(views, f)
 
@@ -120,12 +134,8 @@ try:
         print(f"note np {n}: {time.time() - start:.1f} s (representation)")
         check(f"mpirun -np {n} pvbatch exits 0 (representation)", run.returncode == 0,
               run.stdout[-2000:] + run.stderr[-3000:])
-        refused = "MIP cannot be drawn in pieces" in run.stdout + run.stderr
-        check(f"np {n}: MIP {'refused with its message' if n > 1 else 'drawn'}",
-              refused == (n > 1), (run.stdout + run.stderr)[-2000:])
-        warned = "2 channels drawn in pieces" in run.stdout + run.stderr
-        check(f"np {n}: two channels drawn {'with a warning' if n > 1 else 'without one'}",
-              warned == (n > 1), (run.stdout + run.stderr)[-2000:])
+        check(f"np {n}: every view drawn without an error",
+              "Cannot render" not in run.stdout + run.stderr, (run.stdout + run.stderr)[-2000:])
     # Client-server: 2 server ranks, a pvpython client over localhost.
     import socket
     with socket.socket() as probe:
@@ -192,14 +202,8 @@ for n in (2, 3):
         lit = (a.max(axis=2) > 20).sum()
         what = (f"np {n} representation {view['name']}: RMS {rms:.3f}/255, largest "
                 f"{largest}/255, {lit} lit pixels")
-        if k < two_channels:
-            # One channel: "over" composes the ranks' pictures exactly, up to IceT's 8 bits.
-            check(what, rms <= 1.0 and largest <= 4 and lit > 1000,
-                  f"rms {rms}, largest {largest}, lit {lit}")
-        else:
-            # Several channels share one alpha (docs/distributed.md): measured, not asserted.
-            check(f"np {n} representation {view['name']}: a picture", lit > 1000, f"{lit} lit")
-            print(f"note {what} (measured, not asserted: docs/distributed.md)")
+        check(what, rms <= 1.0 and largest <= 4 and lit > 300,
+              f"rms {rms}, largest {largest}, lit {lit}")
 a, b = screenshot(os.path.join(out, "np1-1.png")), screenshot(os.path.join(out, "client-0.png"))
 rms, largest = np.sqrt(np.mean((a - b) ** 2)), np.abs(a - b).max()
 check(f"client-server {views[1]['name']}: RMS {rms:.3f}/255, largest {largest}/255 against "

@@ -136,6 +136,54 @@ Result RenderPiece(vtkImageData* image, const int own[6], const cr::RayCamera& c
   return Render(voi->GetOutput(), camera, settings, scales, own, whole, forceFast);
 }
 
+/// `image` rendered piece by piece, one piece per box of own voxels of `cut` (extents), and
+/// composed: what N MPI ranks and rank 0 do.
+Result RenderInPieces(vtkImageData* image, const cr::VolumeGeometry& geometry,
+  const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
+  const std::vector<std::array<int, 6>>& cut)
+{
+  // The pieces render without I0, AIP as SIP.
+  cr::RenderSettings piecewise = s;
+  piecewise.BackgroundIntensity = 0.0f;
+  if (s.Mode == cr::ProjectionMode::AverageIntensity)
+  {
+    piecewise.Mode = cr::ProjectionMode::SumIntensity;
+  }
+  std::vector<Result> results;
+  std::vector<cr::PieceImage> pieces;
+  for (const auto& own : cut)
+  {
+    results.push_back(RenderPiece(image, own.data(), camera, piecewise, scales));
+  }
+  for (std::size_t p = 0; p < results.size(); ++p)
+  {
+    cr::PieceImage piece;
+    piece.Intensity = results[p].Intensity.data();
+    piece.Transmittance = results[p].Transmittance.data();
+    piece.ChannelRgb = results[p].ChannelRgb.data();
+    piece.Depth = results[p].Depth.data();
+    for (int a = 0; a < 3; ++a)
+    {
+      piece.Box[2 * a] = cut[p][2 * a] - 0.5;
+      piece.Box[2 * a + 1] = cut[p][2 * a + 1] + 0.5;
+    }
+    pieces.push_back(piece);
+  }
+  const std::size_t pixels = static_cast<std::size_t>(W) * H;
+  Result composed;
+  composed.Intensity.assign(pixels * s.Channels, -1.0f);
+  composed.Rgba.assign(pixels * 4, -1.0f);
+  composed.Depth.assign(pixels, -2.0f);
+  cr::RenderTarget target;
+  target.Width = W;
+  target.Height = H;
+  target.Intensity = composed.Intensity.data();
+  target.Rgba = composed.Rgba.data();
+  target.Depth = composed.Depth.data();
+  cr::ComposePieces(geometry, camera, s, pieces, target);
+  return composed;
+}
+
 struct Case
 {
   std::string Name;
@@ -241,46 +289,9 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
     s.Hanning.Radius = 1.5 * geometry.VoxelUnit;
     s.Hanning.Fast = k.Fast;
     const Result reference = Render(image, camera, s, scales);
-    // The pieces render without I0, AIP as SIP.
-    cr::RenderSettings piecewise = s;
-    piecewise.BackgroundIntensity = 0.0f;
-    if (s.Mode == M::AverageIntensity)
-    {
-      piecewise.Mode = M::SumIntensity;
-    }
     for (std::size_t cut = 0; cut < cuts.size(); ++cut)
     {
-      std::vector<Result> results;
-      std::vector<cr::PieceImage> pieces;
-      for (const auto& own : cuts[cut])
-      {
-        results.push_back(RenderPiece(image, own.data(), camera, piecewise, scales));
-      }
-      for (std::size_t p = 0; p < results.size(); ++p)
-      {
-        cr::PieceImage piece;
-        piece.Intensity = results[p].Intensity.data();
-        piece.Transmittance = results[p].Transmittance.data();
-        piece.ChannelRgb = results[p].ChannelRgb.data();
-        piece.Depth = results[p].Depth.data();
-        for (int a = 0; a < 3; ++a)
-        {
-          piece.Box[2 * a] = cuts[cut][p][2 * a] - 0.5;
-          piece.Box[2 * a + 1] = cuts[cut][p][2 * a + 1] + 0.5;
-        }
-        pieces.push_back(piece);
-      }
-      Result composed;
-      composed.Intensity.assign(reference.Intensity.size(), -1.0f);
-      composed.Rgba.assign(reference.Rgba.size(), -1.0f);
-      composed.Depth.assign(reference.Depth.size(), -2.0f);
-      cr::RenderTarget target;
-      target.Width = W;
-      target.Height = H;
-      target.Intensity = composed.Intensity.data();
-      target.Rgba = composed.Rgba.data();
-      target.Depth = composed.Depth.data();
-      cr::ComposePieces(geometry, camera, s, pieces, target);
+      const Result composed = RenderInPieces(image, geometry, camera, s, scales, cuts[cut]);
       const std::string what = k.Name + (cut == 0 ? ", z slabs" : ", blocks");
       // Float sums in another order, and Bresenham samples whose lengths depend on the piece
       // (the transparency model is independent of them).
@@ -342,4 +353,55 @@ TEST(RayCastPieces, FastPathWithTheEyeInside)
   const int own[6] = { 0, 47, 0, 39, 10, 19 };
   const Result piece = RenderPiece(image, own, camera, s, scales, true);
   EXPECT_GT(piece.FilteredBricks, 0);
+}
+
+// An axis-aligned parallel view whose pixel centres fall on voxel faces, the volume's boundary
+// faces among them (1 pixel = 2 voxels), up to an offset of 1e-12, as the rounding of a camera's
+// matrices leaves them (IceT's projection under MPI did, by more): the composition must see the
+// rays the caster sees, or the boundary rows lose the light from behind (I0) and their voxels.
+TEST(RayCastPieces, ComposedRaysOnVoxelFaces)
+{
+  vtkSmartPointer<vtkImageData> image = Cell();
+  image->SetOrigin(3.1, -1.9, 1.0); // (x faces at 2.85 + 0.5 k, y faces at -2.15 + 0.5 k)
+  const double rounding = 1e-12;
+  cr::VolumeGeometry geometry;
+  ASSERT_EQ(vtkConfocalRayCastEngine::ImageGeometry(image, geometry), "");
+  cr::ValueScale scales[cr::MaxChannels];
+  DataScales(image, scales);
+  cr::ViewParameters view;
+  // Pixel centres at x = 14.35 + (i - 19.5), y = 8.35 + (j - 17.5): the boundary faces
+  // x = 2.85 (i = 8), x = 26.85 (i = 32), y = -2.15 (j = 7), y = 17.85 (j = 27).
+  view.Position = confocal::Vec3(14.35 - rounding, 8.35 - rounding, 90.0);
+  view.FocalPoint = confocal::Vec3(14.35 - rounding, 8.35 - rounding, 18.0);
+  view.ViewUp = confocal::Vec3(0.0, 1.0, 0.0);
+  view.ParallelProjection = true;
+  view.ParallelScale = 0.5 * H;
+  ASSERT_EQ(cr::RayCamera::Validate(view, W, H), "");
+  const cr::RayCamera camera(view, W, H);
+  const std::vector<std::array<int, 6>> slabs = { { 0, 47, 0, 39, 0, 9 }, { 0, 47, 0, 39, 10, 19 },
+    { 0, 47, 0, 39, 20, 29 } };
+  for (const cr::TraversalMethod traversal :
+    { cr::TraversalMethod::Bresenham, cr::TraversalMethod::Exact })
+  {
+    cr::RenderSettings s;
+    s.Mode = cr::ProjectionMode::BackToFront;
+    s.Traversal = traversal;
+    s.Threshold = 0.12f;
+    s.Transparency = 0.9f;
+    s.BackgroundIntensity = 0.2f;
+    s.BackgroundEverywhere = false; // (as the volume mapper draws: I0 through the volume only)
+    s.Channels = 2;
+    s.ChannelColors[0] = cr::Rgb{ 1.0f, 0.0f, 0.0f };
+    s.ChannelColors[1] = cr::Rgb{ 0.0f, 1.0f, 0.0f };
+    const Result reference = Render(image, camera, s, scales);
+    const Result composed = RenderInPieces(image, geometry, camera, s, scales, slabs);
+    // The boundary rows and columns are in the picture, lit by I0 (0.2 of each channel); the
+    // pixels beyond them are not.
+    const std::size_t corner = (static_cast<std::size_t>(7) * W + 8) * 2;
+    EXPECT_NEAR(reference.Intensity[corner], 0.2f, 1e-6);
+    EXPECT_EQ(reference.Intensity[corner - 2], 0.0f);
+    EXPECT_LE(Relative(reference.Intensity, composed.Intensity), 1e-4)
+      << static_cast<int>(traversal);
+    EXPECT_LE(Relative(reference.Rgba, composed.Rgba), 1e-4) << static_cast<int>(traversal);
+  }
 }

@@ -7,6 +7,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
@@ -114,8 +115,11 @@ int vtkConfocalVolumeRepresentation::RequestData(
   this->Cache = piece.GetPointer();
   this->VolumeMapper->SetInputData(piece);
   mapper->SetWholeExtent(this->WholeExtent);
-  // (The mapper's bounds: the cells of the voxels this rank owns, the box it draws.)
-  mapper->GetBounds(this->DataBounds);
+  // (The cells of the voxels this rank owns, the box it draws.)
+  if (!mapper->GetPieceBounds(this->DataBounds))
+  {
+    vtkMath::UninitializeBounds(this->DataBounds);
+  }
   return result;
 }
 
