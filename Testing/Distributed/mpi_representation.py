@@ -45,6 +45,8 @@ GetOpacityTransferFunction("Intensity").RescaleTransferFunction(0.0, 4095.0)
 display.ConfocalExposure = 0.5  # (the automatic exposure depends on the whole picture)
 display.ConfocalThreshold = 0.1
 display.ConfocalTransparency = 0.85
+# The cameras Reset Camera chose for the views that ask for it, with their clipping ranges.
+cameras = {}
 for k, case in enumerate(views):
     reader.FileName = case["stack"]
     display.ConfocalMode = case["mode"]
@@ -58,4 +60,30 @@ for k, case in enumerate(views):
     view.CameraViewUp = case["up"]
     view.CameraParallelProjection = 1  # (the fast Hanning path is cheapest for parallel rays)
     view.CameraParallelScale = 16
+    if case.get("reset"):
+        view.CameraParallelProjection = 0
+        reader.UpdatePipeline()
+        view.ResetCamera()
     SaveScreenshot(f"{out}/{prefix}-{k}.png", view, ImageResolution=SIZE)
+    if case.get("reset"):
+        camera = view.GetActiveCamera()
+        cameras[str(k)] = (list(camera.GetPosition()) + list(camera.GetFocalPoint()) +
+                           list(camera.GetClippingRange()))
+if prefix != "client":
+    # A user's first steps in a new view: open a stack, show it, Reset Camera. The view's bounds
+    # are then the representation's (under MPI its pieces' boxes) and must not depend on the
+    # number of ranks.
+    stack = ConfocalStackReader(FileName=views[-1]["stack"])
+    fresh = CreateView("RenderView")
+    fresh.ViewSize = SIZE
+    fresh.UseFXAA = 0
+    shown = Show(stack, fresh)
+    shown.SetRepresentationType("Confocal Volume")
+    shown.ConfocalExposure = 1.0
+    shown.ConfocalMode = 1  # MIP
+    fresh.ResetCamera()
+    SaveScreenshot(f"{out}/{prefix}-fresh.png", fresh, ImageResolution=SIZE)
+    cameras["fresh"] = list(fresh.CameraPosition) + list(fresh.CameraFocalPoint)
+if vtkMultiProcessController.GetGlobalController().GetLocalProcessId() == 0:
+    with open(f"{out}/{prefix}-cameras.json", "w") as f:
+        json.dump(cameras, f)

@@ -100,6 +100,15 @@ for cam in ("+z", "-z", "oblique"):
         views.append(dict(name=f"two channels, {name} {cam}", stack=stack, mode=mode,
                           traversal=traversal, shade=shade, hanning=hanning, fast=fast,
                           background=background, eye=eye, focus=center, up=up))
+# Reset Camera frames the volume alike for any number of ranks; a stack of 2 slices leaves the
+# third of 3 ranks without voxels of its own, and it takes part in each frame all the same.
+thin = os.path.join(out, "cell-2slices.tif")
+tifffile.imwrite(thin, voxels[14:16], imagej=True, resolution=(4.0, 4.0),
+                 metadata={"spacing": 1.0, "unit": "micron", "axes": "ZCYX"})
+for name, mode, stack_file in (("MIP", MIP, stack1), ("2 slices, two channels, MIP", MIP, thin),
+                               ("2 slices, two channels, BtF", BTF, thin)):
+    views.append(dict(views[1], name=f"{name}, Reset Camera", stack=stack_file, mode=mode,
+                      traversal=BRESENHAM, shade=0, hanning=0, fast=0, reset=True))
 with open(os.path.join(out, "views.json"), "w") as f:
     json.dump(views, f)
 
@@ -204,6 +213,15 @@ for n in (2, 3):
                 f"{largest}/255, {lit} lit pixels")
         check(what, rms <= 1.0 and largest <= 4 and lit > 300,
               f"rms {rms}, largest {largest}, lit {lit}")
+with open(os.path.join(out, "np1-cameras.json")) as f:
+    reset = json.load(f)
+for n in (2, 3):
+    with open(os.path.join(out, f"np{n}-cameras.json")) as f:
+        many = json.load(f)
+    for k, camera in reset.items():
+        name = "a new view's Reset Camera" if k == "fresh" else views[int(k)]["name"]
+        check(f"np {n} {name}: the camera of 1 rank",
+              np.allclose(camera, many[k], rtol=0, atol=1e-9), f"{camera} against {many[k]}")
 a, b = screenshot(os.path.join(out, "np1-1.png")), screenshot(os.path.join(out, "client-0.png"))
 rms, largest = np.sqrt(np.mean((a - b) ** 2)), np.abs(a - b).max()
 check(f"client-server {views[1]['name']}: RMS {rms:.3f}/255, largest {largest}/255 against "

@@ -115,10 +115,30 @@ int vtkConfocalVolumeRepresentation::RequestData(
   this->Cache = piece.GetPointer();
   this->VolumeMapper->SetInputData(piece);
   mapper->SetWholeExtent(this->WholeExtent);
-  // (The cells of the voxels this rank owns, the box it draws.)
+  // The cells of the voxels this rank owns (the box it draws) within the whole volume's points'
+  // box, which the view's bounds are with one rank: the ranks' boxes abut, their union is the
+  // 1-rank bounds (Reset Camera frames the volume alike for any number of ranks).
+  double whole[6];
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    double xyz[3];
+    input->TransformIndexToPhysicalPoint(this->WholeExtent[(corner & 1) ? 1 : 0],
+      this->WholeExtent[(corner & 2) ? 3 : 2], this->WholeExtent[(corner & 4) ? 5 : 4], xyz);
+    for (int a = 0; a < 3; ++a)
+    {
+      whole[2 * a] = corner ? std::min(whole[2 * a], xyz[a]) : xyz[a];
+      whole[2 * a + 1] = corner ? std::max(whole[2 * a + 1], xyz[a]) : xyz[a];
+    }
+  }
   if (!mapper->GetPieceBounds(this->DataBounds))
   {
     vtkMath::UninitializeBounds(this->DataBounds);
+    return result;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->DataBounds[2 * a] = std::max(this->DataBounds[2 * a], whole[2 * a]);
+    this->DataBounds[2 * a + 1] = std::min(this->DataBounds[2 * a + 1], whole[2 * a + 1]);
   }
   return result;
 }
