@@ -52,6 +52,22 @@ void ComposePieces(const VolumeGeometry& whole, const RayCamera& camera,
   const RenderSettings& settings, const std::vector<PieceImage>& pieces,
   const RenderTarget& target);
 
+/**
+ * Two pieces' images (rendered as ComposePieces wants them) as the image of one piece whose
+ * box is the union of theirs (`box`), into `target`'s Intensity, Transmittance, ChannelRgb and
+ * Depth (target.Width x target.Height, as the pieces; they may be `first`'s buffers: each pixel
+ * is read before it is written): what rendering the union would have given
+ * (FIP: a channel's first value above the threshold, or 0; MIP: the larger maximum, the nearer
+ * piece's on a tie). The union must be a box (neighbouring z slabs with the same x and y
+ * extents), so that along every ray the pieces of one merged image follow each other: a
+ * composition in steps (a tree of ranks) then gives the picture ComposePieces of all the pieces
+ * gives, up to float rounding, and for MIP of several channels up to its depth (an
+ * approximation either way).
+ */
+void MergePieces(const VolumeGeometry& whole, const RayCamera& camera,
+  const RenderSettings& settings, const PieceImage& first, const PieceImage& second,
+  const RenderTarget& target, double box[6]);
+
 } // namespace confocal::rendering
 
 #endif

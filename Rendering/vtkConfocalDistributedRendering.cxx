@@ -8,6 +8,8 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 namespace cr = confocal::rendering;
 
@@ -56,51 +58,198 @@ void vtkConfocalDistributedRendering::Unite(
   }
 }
 
+namespace
+{
+/// Where a picture's buffers are in a packet of floats: box, intensity, transmittance, RGB,
+/// depth (every rank's packet has the same length).
+struct PacketLayout
+{
+  std::size_t Intensity, Transmittance, ChannelRgb, Depth, Length;
+
+  PacketLayout(int width, int height, int channels)
+  {
+    const std::size_t pixels = static_cast<std::size_t>(width) * height;
+    this->Intensity = 6;
+    this->Transmittance = this->Intensity + pixels * channels;
+    this->ChannelRgb = this->Transmittance + pixels * channels;
+    this->Depth = this->ChannelRgb + 3 * pixels * channels;
+    this->Length = this->Depth + pixels;
+  }
+
+  cr::PieceImage Piece(const float* packet) const
+  {
+    cr::PieceImage piece;
+    std::copy(packet, packet + 6, piece.Box);
+    piece.Intensity = packet + this->Intensity;
+    piece.Transmittance = packet + this->Transmittance;
+    piece.ChannelRgb = packet + this->ChannelRgb;
+    piece.Depth = packet + this->Depth;
+    return piece;
+  }
+
+  cr::RenderTarget Target(float* packet, int width, int height) const
+  {
+    cr::RenderTarget target;
+    target.Width = width;
+    target.Height = height;
+    target.Intensity = packet + this->Intensity;
+    target.Transmittance = packet + this->Transmittance;
+    target.ChannelRgb = packet + this->ChannelRgb;
+    target.Depth = packet + this->Depth;
+    return target;
+  }
+};
+} // namespace
+
 void vtkConfocalDistributedRendering::Partial::Allocate(int width, int height, int channels)
 {
-  const std::size_t pixels = static_cast<std::size_t>(width) * height;
-  // An empty piece: no light, fully transparent, no depth.
-  this->Intensity.assign(pixels * channels, 0.0f);
-  this->Transmittance.assign(pixels * channels, 1.0f);
-  this->ChannelRgb.assign(pixels * channels * 3, 0.0f);
-  this->Depth.assign(pixels, cr::NoDepth);
+  this->Width = width;
+  this->Height = height;
+  this->Channels = channels;
+  const PacketLayout layout(width, height, channels);
+  this->Packet.assign(layout.Length, 0.0f);
+  std::fill(this->Packet.begin() + static_cast<std::ptrdiff_t>(layout.Transmittance),
+    this->Packet.begin() + static_cast<std::ptrdiff_t>(layout.ChannelRgb), 1.0f);
+  std::fill(this->Packet.begin() + static_cast<std::ptrdiff_t>(layout.Depth), this->Packet.end(),
+    cr::NoDepth);
 }
+
+cr::RenderTarget vtkConfocalDistributedRendering::Partial::Target()
+{
+  return PacketLayout(this->Width, this->Height, this->Channels)
+    .Target(this->Packet.data(), this->Width, this->Height);
+}
+
+namespace
+{
+/// Whether the ranks' boxes (6 per rank, in rank order) are z slabs of the same x and y extents
+/// that follow each other in z: then the union of any run of neighbouring ranks is a box.
+bool AreNeighbouringSlabs(const std::vector<double>& boxes, int ranks)
+{
+  for (int r = 0; r < ranks; ++r)
+  {
+    const double* b = &boxes[6 * static_cast<std::size_t>(r)];
+    if (!(b[0] < b[1] && b[2] < b[3] && b[4] < b[5]))
+    {
+      return false; // (a rank without voxels)
+    }
+    const double* before = b - 6;
+    if (r > 0 &&
+      (b[0] != before[0] || b[1] != before[1] || b[2] != before[2] || b[3] != before[3] ||
+        b[4] != before[5]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/**
+ * The ranks' pictures composed in a tree: the group of ranks [lo, hi) is its halves' pictures
+ * merged (MergePieces) by its first rank, which receives the second half's from its first rank;
+ * the whole group's last step is ComposePieces on rank 0. No rank holds more than two
+ * pictures (its own, merged in place, and the one it receives), where gathering them all on
+ * rank 0 needs N + 1.
+ */
+class TreeComposition
+{
+public:
+  TreeComposition(vtkMultiProcessController* controller, const cr::VolumeGeometry& whole,
+    const cr::RayCamera& camera, const cr::RenderSettings& settings, const PacketLayout& layout,
+    std::vector<float>& mine, const cr::RenderTarget& target)
+    : Controller(controller)
+    , Rank(controller->GetLocalProcessId())
+    , Whole(whole)
+    , Camera(camera)
+    , Settings(settings)
+    , Layout(layout)
+    , Mine(mine)
+    , Target(target)
+  {
+  }
+
+  /// Composes the group [lo, hi); whether this rank leads it (holds its picture in Mine).
+  bool Group(int lo, int hi)
+  {
+    if (hi - lo == 1)
+    {
+      return true;
+    }
+    const int mid = lo + (hi - lo + 1) / 2;
+    const vtkIdType length = static_cast<vtkIdType>(this->Layout.Length);
+    if (this->Rank >= mid)
+    {
+      if (this->Group(mid, hi))
+      {
+        this->Controller->Send(this->Mine.data(), length, lo, Tag);
+      }
+      return false;
+    }
+    if (!this->Group(lo, mid))
+    {
+      return false;
+    }
+    this->Other.resize(this->Layout.Length); // (only the ranks that merge)
+    this->Controller->Receive(this->Other.data(), length, mid, Tag);
+    const cr::PieceImage first = this->Layout.Piece(this->Mine.data());
+    const cr::PieceImage second = this->Layout.Piece(this->Other.data());
+    if (lo == 0 && hi == this->Controller->GetNumberOfProcesses())
+    {
+      cr::ComposePieces(this->Whole, this->Camera, this->Settings, { first, second }, this->Target);
+      return true;
+    }
+    double box[6];
+    cr::MergePieces(this->Whole, this->Camera, this->Settings, first, second,
+      this->Layout.Target(this->Mine.data(), this->Camera.GetWidth(), this->Camera.GetHeight()),
+      box); // (in place)
+    std::copy(box, box + 6, this->Mine.begin());
+    return true;
+  }
+
+private:
+  static constexpr int Tag = 2612; ///< (a tag of its own among the controller's messages)
+  vtkMultiProcessController* Controller;
+  int Rank;
+  const cr::VolumeGeometry& Whole;
+  const cr::RayCamera& Camera;
+  const cr::RenderSettings& Settings;
+  const PacketLayout& Layout;
+  std::vector<float>& Mine; ///< this rank's packet (its picture, then its group's)
+  std::vector<float> Other;
+  cr::RenderTarget Target;
+};
+} // namespace
 
 void vtkConfocalDistributedRendering::Compose(vtkMultiProcessController* controller,
   const cr::VolumeGeometry& whole, const cr::RayCamera& camera, const cr::RenderSettings& settings,
-  const Partial& partial, const cr::RenderTarget& target)
+  Partial& partial, const cr::RenderTarget& target)
 {
-  // One packet per rank, all of the same length: box, intensity, transmittance, RGB, depth.
-  std::vector<float> packet(6);
+  const PacketLayout layout(partial.Width, partial.Height, partial.Channels);
+  std::vector<float>& packet = partial.Packet;
   std::copy(partial.Box, partial.Box + 6, packet.begin());
-  for (const std::vector<float>* part :
-    { &partial.Intensity, &partial.Transmittance, &partial.ChannelRgb, &partial.Depth })
-  {
-    packet.insert(packet.end(), part->begin(), part->end());
-  }
   const int ranks = controller->GetNumberOfProcesses();
   const bool root = controller->GetLocalProcessId() == 0;
-  std::vector<float> all(root ? packet.size() * static_cast<std::size_t>(ranks) : 0);
+  // Z slabs (our sources' pieces) of more than two ranks compose in a tree; other cuts, and two
+  // ranks, on rank 0 from all the pictures.
+  std::vector<double> boxes(6 * static_cast<std::size_t>(ranks));
+  controller->AllGather(partial.Box, boxes.data(), 6);
+  if (ranks > 2 && AreNeighbouringSlabs(boxes, ranks))
+  {
+    TreeComposition tree(controller, whole, camera, settings, layout, packet, target);
+    tree.Group(0, ranks);
+    return;
+  }
+  std::vector<float> all(root ? layout.Length * static_cast<std::size_t>(ranks) : 0);
   controller->Gather(
-    packet.data(), root ? all.data() : nullptr, static_cast<vtkIdType>(packet.size()), 0);
+    packet.data(), root ? all.data() : nullptr, static_cast<vtkIdType>(layout.Length), 0);
   if (!root)
   {
     return;
   }
-  std::vector<cr::PieceImage> pieces(static_cast<std::size_t>(ranks));
+  std::vector<cr::PieceImage> pieces;
   for (int r = 0; r < ranks; ++r)
   {
-    const float* p = all.data() + packet.size() * static_cast<std::size_t>(r);
-    cr::PieceImage& piece = pieces[static_cast<std::size_t>(r)];
-    std::copy(p, p + 6, piece.Box);
-    p += 6;
-    piece.Intensity = p;
-    p += partial.Intensity.size();
-    piece.Transmittance = p;
-    p += partial.Transmittance.size();
-    piece.ChannelRgb = p;
-    p += partial.ChannelRgb.size();
-    piece.Depth = p;
+    pieces.push_back(layout.Piece(all.data() + layout.Length * static_cast<std::size_t>(r)));
   }
   cr::ComposePieces(whole, camera, settings, pieces, target);
 }

@@ -681,14 +681,8 @@ int vtkConfocalRayCastFilter::RequestData(
     if (holdsVoxels)
     {
       std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
-      cr::RenderTarget target;
-      target.Width = width;
-      target.Height = height;
-      target.Intensity = partial.Intensity.data();
+      cr::RenderTarget target = partial.Target();
       target.Rgba = rgba.data();
-      target.Depth = partial.Depth.data();
-      target.Transmittance = partial.Transmittance.data();
-      target.ChannelRgb = partial.ChannelRgb.data();
       rendered =
         internals.Engine.Render(volume, camera, piecewise, scales, fastTolerance, target, control);
       volume.Geometry.TraverseInWhole(partial.Box);
@@ -698,9 +692,9 @@ int vtkConfocalRayCastFilter::RequestData(
       output->Initialize(); // aborted on some rank: no partial image
       return 0;
     }
-    // (Rank 0 composes, and holds voxels.)
+    // (Rank 0 composes, and holds voxels; so do the ranks that merge pictures on the way.)
     vtkConfocalDistributedRendering::Compose(controller,
-      root ? volume.Geometry.WholeVolume() : volume.Geometry, camera, settings, partial,
+      holdsVoxels ? volume.Geometry.WholeVolume() : volume.Geometry, camera, settings, partial,
       root ? image->Target : cr::RenderTarget());
   }
 

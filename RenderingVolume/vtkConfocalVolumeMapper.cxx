@@ -597,9 +597,11 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     // (Composed here.) No voxels on this rank: an empty picture to the composition.
     vtkConfocalDistributedRendering::Partial nothing;
     nothing.Allocate(footprint.Size[0], footprint.Size[1], channels);
-    vtkConfocalDistributedRendering::AllOk(ranks, true);
-    vtkConfocalDistributedRendering::Compose(
-      ranks, volume.Geometry, camera, cr::RenderSettings(), nothing, cr::RenderTarget());
+    if (vtkConfocalDistributedRendering::AllOk(ranks, true)) // (false: a frame abandoned)
+    {
+      vtkConfocalDistributedRendering::Compose(
+        ranks, volume.Geometry, camera, cr::RenderSettings(), nothing, cr::RenderTarget());
+    }
     return;
   }
 
@@ -764,20 +766,17 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     vtkConfocalDistributedRendering::Partial partial;
     partial.Allocate(target.Width, target.Height, nc);
-    cr::RenderTarget part = target;
-    part.Intensity = partial.Intensity.data();
-    part.Transmittance = partial.Transmittance.data();
-    part.ChannelRgb = partial.ChannelRgb.data();
-    part.Depth = partial.Depth.data();
+    cr::RenderTarget part = partial.Target();
+    part.Rgba = target.Rgba;
+    part.MaxDistance = target.MaxDistance;
     completed =
       internals.Engine.Render(volume, camera, piecewise, scales, tolerance, part, control);
     volume.Geometry.TraverseInWhole(partial.Box);
     completed = vtkConfocalDistributedRendering::AllOk(ranks, completed);
     if (completed)
     {
-      vtkConfocalDistributedRendering::Compose(ranks,
-        root ? volume.Geometry.WholeVolume() : volume.Geometry, camera, s, partial,
-        root ? target : cr::RenderTarget());
+      vtkConfocalDistributedRendering::Compose(ranks, volume.Geometry.WholeVolume(), camera, s,
+        partial, root ? target : cr::RenderTarget());
     }
   }
   cast->StopTimer();

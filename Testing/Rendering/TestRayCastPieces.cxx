@@ -1,6 +1,7 @@
 // A volume rendered in pieces (the MPI ranks' boxes of voxels, with ghost voxels around them)
 // and composed (confocalPieceCompositing.h) against the volume rendered whole: every mode, the
-// three traversals, parallel and central cameras and one inside the volume, z slabs and blocks,
+// three traversals, parallel and central cameras and one inside the volume, z slabs and blocks (and
+// z slabs merged in steps, as a tree of ranks composes them),
 // the Hanning filter (exact and fast, parallel and central) and shading, whose neighbourhoods
 // reach across the cuts.
 #include "confocalPieceCompositing.h"
@@ -137,10 +138,11 @@ Result RenderPiece(vtkImageData* image, const int own[6], const cr::RayCamera& c
 }
 
 /// `image` rendered piece by piece, one piece per box of own voxels of `cut` (extents), and
-/// composed: what N MPI ranks and rank 0 do.
+/// composed: what N MPI ranks and rank 0 do. `merged`: the first two pieces merged into one
+/// first (MergePieces), as a tree of ranks composes neighbouring z slabs.
 Result RenderInPieces(vtkImageData* image, const cr::VolumeGeometry& geometry,
   const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
-  const std::vector<std::array<int, 6>>& cut)
+  const std::vector<std::array<int, 6>>& cut, bool merged = false)
 {
   // The pieces render without I0, AIP as SIP.
   cr::RenderSettings piecewise = s;
@@ -170,6 +172,21 @@ Result RenderInPieces(vtkImageData* image, const cr::VolumeGeometry& geometry,
     pieces.push_back(piece);
   }
   const std::size_t pixels = static_cast<std::size_t>(W) * H;
+  if (merged)
+  {
+    // In place, into the first piece's buffers, as the ranks do.
+    cr::RenderTarget into;
+    into.Width = W;
+    into.Height = H;
+    into.Intensity = results[0].Intensity.data();
+    into.Transmittance = results[0].Transmittance.data();
+    into.ChannelRgb = results[0].ChannelRgb.data();
+    into.Depth = results[0].Depth.data();
+    double box[6];
+    cr::MergePieces(geometry, camera, piecewise, pieces[0], pieces[1], into, box);
+    std::copy(box, box + 6, pieces[0].Box);
+    pieces.erase(pieces.begin() + 1);
+  }
   Result composed;
   composed.Intensity.assign(pixels * s.Channels, -1.0f);
   composed.Rgba.assign(pixels * 4, -1.0f);
@@ -289,10 +306,16 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
     s.Hanning.Radius = 1.5 * geometry.VoxelUnit;
     s.Hanning.Fast = k.Fast;
     const Result reference = Render(image, camera, s, scales);
-    for (std::size_t cut = 0; cut < cuts.size(); ++cut)
+    // The z slabs also as a tree of ranks composes them: the first two merged, then the third.
+    for (std::size_t cut = 0; cut <= cuts.size(); ++cut)
     {
-      const Result composed = RenderInPieces(image, geometry, camera, s, scales, cuts[cut]);
-      const std::string what = k.Name + (cut == 0 ? ", z slabs" : ", blocks");
+      const bool tree = cut == cuts.size();
+      const Result composed =
+        RenderInPieces(image, geometry, camera, s, scales, cuts[tree ? 0 : cut], tree);
+      const std::string what = k.Name +
+        (tree          ? ", z slabs merged"
+            : cut == 0 ? ", z slabs"
+                       : ", blocks");
       // Float sums in another order, and Bresenham samples whose lengths depend on the piece
       // (the transparency model is independent of them).
       const double tolerance =
