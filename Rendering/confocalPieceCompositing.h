@@ -43,9 +43,23 @@ struct PieceImage
   double Box[6] = { 0, 0, 0, 0, 0, 0 };
 };
 
+/// The settings a piece renders with for ComposePieces: `settings` without the light from
+/// behind (I0, added once when composed) and AIP as SIP (divided by the whole ray's length when
+/// composed).
+inline RenderSettings PieceSettings(const RenderSettings& settings)
+{
+  RenderSettings piece = settings;
+  piece.BackgroundIntensity = 0.0f;
+  if (piece.Mode == ProjectionMode::AverageIntensity)
+  {
+    piece.Mode = ProjectionMode::SumIntensity;
+  }
+  return piece;
+}
+
 /**
  * Composes `pieces` (each target.Width x target.Height pixels of `camera`, rendered with
- * `settings` except I0 = 0 and AIP as SIP) into `target` (Intensity, Rgba, and Depth if both
+ * PieceSettings(settings)) into `target` (Intensity, Rgba, and Depth if both
  * the target and every piece have it), `whole` being the whole volume's geometry.
  */
 void ComposePieces(const VolumeGeometry& whole, const RayCamera& camera,

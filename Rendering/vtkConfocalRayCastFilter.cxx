@@ -1,5 +1,6 @@
 #include "vtkConfocalRayCastFilter.h"
 
+#include "confocalPieceCompositing.h"
 #include "confocalRayCamera.h"
 #include "confocalRenderSettings.h"
 #include "vtkConfocalDistributedRendering.h"
@@ -667,14 +668,8 @@ int vtkConfocalRayCastFilter::RequestData(
   }
   else
   {
-    // This rank's part of the rays: no light from behind (added once, composed), AIP's sums
-    // divided by the whole ray's length when composed.
-    cr::RenderSettings piecewise = settings;
-    piecewise.BackgroundIntensity = 0.0f;
-    if (piecewise.Mode == cr::ProjectionMode::AverageIntensity)
-    {
-      piecewise.Mode = cr::ProjectionMode::SumIntensity;
-    }
+    // This rank's part of the rays (PieceSettings: no light from behind, AIP as SIP).
+    const cr::RenderSettings piecewise = cr::PieceSettings(settings);
     vtkConfocalDistributedRendering::Partial partial;
     partial.Allocate(width, height, settings.Channels);
     bool rendered = true;

@@ -1,5 +1,6 @@
 #include "vtkConfocalVolumeMapper.h"
 
+#include "confocalPieceCompositing.h"
 #include "confocalRayCamera.h"
 #include "confocalRenderSettings.h"
 #include "vtkConfocalDistributedRendering.h"
@@ -756,14 +757,8 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   else
   {
-    // This rank's part of the rays (no light from behind, added once when composed; AIP as SIP,
-    // divided by the whole ray's length when composed), then rank 0 composes the ranks' parts.
-    cr::RenderSettings piecewise = s;
-    piecewise.BackgroundIntensity = 0.0f;
-    if (piecewise.Mode == cr::ProjectionMode::AverageIntensity)
-    {
-      piecewise.Mode = cr::ProjectionMode::SumIntensity;
-    }
+    // This rank's part of the rays, then the ranks' parts composed on the way to rank 0.
+    const cr::RenderSettings piecewise = cr::PieceSettings(s);
     vtkConfocalDistributedRendering::Partial partial;
     partial.Allocate(target.Width, target.Height, nc);
     cr::RenderTarget part = partial.Target();

@@ -66,6 +66,21 @@ struct Result
   std::vector<float> Intensity, Rgba, Depth, Transmittance, ChannelRgb;
   int FilteredBricks = 0;
   double FastErrorBound = 0.0;
+
+  /// A W x H target of the buffers allocated (the others null).
+  cr::RenderTarget Target()
+  {
+    auto buffer = [](std::vector<float>& v) { return v.empty() ? nullptr : v.data(); };
+    cr::RenderTarget target;
+    target.Width = W;
+    target.Height = H;
+    target.Intensity = buffer(this->Intensity);
+    target.Rgba = buffer(this->Rgba);
+    target.Depth = buffer(this->Depth);
+    target.Transmittance = buffer(this->Transmittance);
+    target.ChannelRgb = buffer(this->ChannelRgb);
+    return target;
+  }
 };
 
 /// Renders `volume` (a piece if `own` is given) into a W x H image. The fast Hanning path gives
@@ -92,15 +107,7 @@ Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettin
   r.Depth.assign(static_cast<std::size_t>(W) * H, -2.0f);
   r.Transmittance.assign(static_cast<std::size_t>(W) * H * nc, -1.0f);
   r.ChannelRgb.assign(static_cast<std::size_t>(W) * H * nc * 3, -1.0f);
-  cr::RenderTarget target;
-  target.Width = W;
-  target.Height = H;
-  target.Intensity = r.Intensity.data();
-  target.Rgba = r.Rgba.data();
-  target.Depth = r.Depth.data();
-  target.Transmittance = r.Transmittance.data();
-  target.ChannelRgb = r.ChannelRgb.data();
-  EXPECT_TRUE(engine.Render(volume, camera, settings, scales, 0.0175, target, {}));
+  EXPECT_TRUE(engine.Render(volume, camera, settings, scales, 0.0175, r.Target(), {}));
   r.FilteredBricks = engine.GetNumberOfFilteredBricks();
   r.FastErrorBound = engine.GetFastErrorBound();
   return r;
@@ -144,13 +151,7 @@ Result RenderInPieces(vtkImageData* image, const cr::VolumeGeometry& geometry,
   const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
   const std::vector<std::array<int, 6>>& cut, bool merged = false)
 {
-  // The pieces render without I0, AIP as SIP.
-  cr::RenderSettings piecewise = s;
-  piecewise.BackgroundIntensity = 0.0f;
-  if (s.Mode == cr::ProjectionMode::AverageIntensity)
-  {
-    piecewise.Mode = cr::ProjectionMode::SumIntensity;
-  }
+  const cr::RenderSettings piecewise = cr::PieceSettings(s); // (no I0, AIP as SIP)
   std::vector<Result> results;
   std::vector<cr::PieceImage> pieces;
   for (const auto& own : cut)
@@ -175,15 +176,8 @@ Result RenderInPieces(vtkImageData* image, const cr::VolumeGeometry& geometry,
   if (merged)
   {
     // In place, into the first piece's buffers, as the ranks do.
-    cr::RenderTarget into;
-    into.Width = W;
-    into.Height = H;
-    into.Intensity = results[0].Intensity.data();
-    into.Transmittance = results[0].Transmittance.data();
-    into.ChannelRgb = results[0].ChannelRgb.data();
-    into.Depth = results[0].Depth.data();
     double box[6];
-    cr::MergePieces(geometry, camera, piecewise, pieces[0], pieces[1], into, box);
+    cr::MergePieces(geometry, camera, piecewise, pieces[0], pieces[1], results[0].Target(), box);
     std::copy(box, box + 6, pieces[0].Box);
     pieces.erase(pieces.begin() + 1);
   }
@@ -191,13 +185,7 @@ Result RenderInPieces(vtkImageData* image, const cr::VolumeGeometry& geometry,
   composed.Intensity.assign(pixels * s.Channels, -1.0f);
   composed.Rgba.assign(pixels * 4, -1.0f);
   composed.Depth.assign(pixels, -2.0f);
-  cr::RenderTarget target;
-  target.Width = W;
-  target.Height = H;
-  target.Intensity = composed.Intensity.data();
-  target.Rgba = composed.Rgba.data();
-  target.Depth = composed.Depth.data();
-  cr::ComposePieces(geometry, camera, s, pieces, target);
+  cr::ComposePieces(geometry, camera, s, pieces, composed.Target());
   return composed;
 }
 
