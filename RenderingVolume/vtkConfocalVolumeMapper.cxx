@@ -203,6 +203,7 @@ public:
   /// The automatic exposure of the last still frame (0: none yet).
   double AutomaticExposure = 0.0;
   std::string LastError; ///< so that a broken input is reported once, not every frame
+
   // Per-frame buffers, reused.
   std::vector<float> Intensity, Rgba, MaxDistance, ZBuffer;
   std::vector<unsigned char> Image;
@@ -215,6 +216,30 @@ public:
       this->LastError = message;
     }
   }
+
+  /// vtkConfocalPieces::OwnVoxels of a piece, kept while the piece and the whole extent are the
+  /// same: it reads every point's ghost flag, which at every frame made 2-rank frames slower
+  /// than 1-rank ones (docs/distributed.md).
+  bool OwnVoxels(vtkImageData* piece, const int whole[6], int own[6])
+  {
+    if (piece != this->OwnPiece || piece->GetMTime() != this->OwnTime ||
+      !std::equal(whole, whole + 6, this->OwnWhole))
+    {
+      this->OwnHeld = vtkConfocalPieces::OwnVoxels(piece, whole, this->Own);
+      this->OwnPiece = piece;
+      this->OwnTime = piece->GetMTime();
+      std::copy(whole, whole + 6, this->OwnWhole);
+    }
+    std::copy(this->Own, this->Own + 6, own);
+    return this->OwnHeld;
+  }
+
+private:
+  vtkImageData* OwnPiece = nullptr;
+  vtkMTimeType OwnTime = 0;
+  int OwnWhole[6] = { 0, -1, 0, -1, 0, -1 };
+  int Own[6] = { 0, -1, 0, -1, 0, -1 };
+  bool OwnHeld = false;
 };
 
 //------------------------------------------------------------------------------
@@ -331,7 +356,7 @@ bool vtkConfocalVolumeMapper::GetPieceBounds(double bounds[6])
   int box[6];
   input->GetExtent(box);
   if (IsPieceOf(this->WholeExtent, box) &&
-    !vtkConfocalPieces::OwnVoxels(input, this->WholeExtent, box))
+    !this->Internals->OwnVoxels(input, this->WholeExtent, box))
   {
     return false;
   }
@@ -461,7 +486,7 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (piece)
   {
     int own[6];
-    holds = vtkConfocalPieces::OwnVoxels(input, whole, own);
+    holds = internals.OwnVoxels(input, whole, own);
     if (!holds)
     {
       if (!ranks)
