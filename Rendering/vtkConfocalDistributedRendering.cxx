@@ -8,7 +8,6 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
-#include <utility>
 #include <vector>
 
 namespace cr = confocal::rendering;
