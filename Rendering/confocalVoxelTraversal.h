@@ -186,18 +186,48 @@ public:
   template <class Visitor>
   void Walk(Visitor& visitor, const BlockLayout* blocks) const
   {
+    // Two loops: the test of a piece's own voxels, in the loop of a whole volume, cost 20 % of
+    // an unfiltered Bresenham rendering (BenchmarkHanning's n0 rows).
+    if (this->Piece)
+    {
+      this->WalkVoxels<true>(visitor, blocks);
+    }
+    else
+    {
+      this->WalkVoxels<false>(visitor, blocks);
+    }
+  }
+
+private:
+  template <bool OfAPiece, class Visitor>
+  void WalkVoxels(Visitor& visitor, const BlockLayout* blocks) const
+  {
     VoxelSample sample;
     sample.Length = this->Length;
     std::int64_t y[2] = { this->Y0[0], this->Y0[1] }; // fixed point: y * 2^F + error term
+    // The block of a voxel from its three indices as computed (not read back from sample.Index,
+    // whose stores at run-time positions the load could not be forwarded from).
+    int shift = 0, strideA = 0, strideB = 0, strideC = 0;
+    if (blocks)
+    {
+      const int stride[3] = { 1, blocks->Dims[0], blocks->Dims[0] * blocks->Dims[1] };
+      shift = blocks->Shift;
+      strideA = stride[this->A];
+      strideB = stride[this->Minor[0]];
+      strideC = stride[this->Minor[1]];
+    }
     int lastBlock = -1;
     for (std::int64_t k = 0; k < this->Steps;)
     {
+      const int ia = this->First + this->SA * static_cast<int>(k);
+      const int ib = this->MinorIndex(0, y[0]);
+      const int ic = this->MinorIndex(1, y[1]);
       int* ijk = sample.Index;
-      ijk[this->A] = this->First + this->SA * static_cast<int>(k);
-      ijk[this->Minor[0]] = this->MinorIndex(0, y[0]);
-      ijk[this->Minor[1]] = this->MinorIndex(1, y[1]);
+      ijk[this->A] = ia;
+      ijk[this->Minor[0]] = ib;
+      ijk[this->Minor[1]] = ic;
       // Another piece's voxel is outside this piece's block layout: step over it first.
-      if (this->Piece && !this->Own(ijk))
+      if (OfAPiece && !this->Own(ijk))
       {
         ++k;
         y[0] += this->M[0];
@@ -206,14 +236,17 @@ public:
       }
       if (blocks)
       {
-        const int b[3] = { ijk[0] >> blocks->Shift, ijk[1] >> blocks->Shift,
-          ijk[2] >> blocks->Shift };
-        const int block = blocks->Index(b);
+        const int block =
+          (ia >> shift) * strideA + (ib >> shift) * strideB + (ic >> shift) * strideC;
         if (block != lastBlock)
         {
           lastBlock = block;
           if (visitor.CanSkipBlock(block))
           {
+            int b[3];
+            b[this->A] = ia >> shift;
+            b[this->Minor[0]] = ib >> shift;
+            b[this->Minor[1]] = ic >> shift;
             k = this->ExitStep(k, b, *blocks);
             y[0] = this->Y0[0] + k * this->M[0];
             y[1] = this->Y0[1] + k * this->M[1];
@@ -232,7 +265,6 @@ public:
     }
   }
 
-private:
   int MinorIndex(int m, std::int64_t fixedPoint) const
   {
     // Arithmetic shift: floor division by 2^F, also for negative values.
