@@ -53,6 +53,12 @@ confocal_add_gtest(TestConfocalStackMetadata
   SOURCES   TestConfocalStackMetadata.cxx
   LIBRARIES ${io_libraries})
 
+# Common's pieces of a distributed stack, as the reader, the phantom source and the renderers
+# use them.
+confocal_add_gtest(TestConfocalPieces
+  SOURCES   TestConfocalPieces.cxx
+  LIBRARIES ${io_libraries})
+
 confocal_add_gtest(TestConfocalIOKernels
   SOURCES   TestConfocalIOKernels.cxx
   LIBRARIES ${io_libraries}
