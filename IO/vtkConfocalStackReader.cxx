@@ -4,6 +4,7 @@
 #include "confocalMemory.h"
 #include "confocalStackLayout.h"
 #include "confocalTiffStructure.h"
+#include "vtkConfocalChannelRanges.h"
 #include "vtkConfocalPieces.h"
 #include "vtkConfocalStackMetadata.h"
 
@@ -965,10 +966,11 @@ int vtkConfocalStackReader::RequestData(
   // What the channels read hold, for ParaView's information: an all-NaN float channel has no
   // range (VTK's would be a placeholder from FLT_MAX down to -FLT_MAX).
   this->ChannelValueRanges->Initialize();
+  std::vector<double> ranges(2 * static_cast<std::size_t>(scalars->GetNumberOfComponents()));
+  vtkConfocalChannelRanges::Compute(scalars, ranges.data());
   for (int c = 0; c < components; ++c)
   {
-    double range[2];
-    scalars->GetFiniteRange(range, c);
+    const double* range = ranges.data() + 2 * c;
     char text[64];
     std::snprintf(text, sizeof text, "%.9g .. %.9g", range[0], range[1]);
     this->ChannelValueRanges->InsertNextValue(range[0] <= range[1] ? text : "no finite values");

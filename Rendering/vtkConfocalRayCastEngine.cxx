@@ -3,6 +3,7 @@
 #include "vtkConfocalRayCastEngineInternals.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkConfocalChannelRanges.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -15,6 +16,7 @@
 
 namespace cr = confocal::rendering;
 
+using confocal::rendering::engine::ChannelRangeCache;
 using confocal::rendering::engine::ConvertedVolumeCache;
 using confocal::rendering::engine::FilteredVolumeCache;
 using confocal::rendering::engine::MaxChannels;
@@ -157,9 +159,8 @@ std::string vtkConfocalRayCastEngine::SetPiece(
   return volume.Geometry.SetPiece(ownLo, ownHi, wholeLo, wholeHi);
 }
 
-void vtkConfocalRayCastEngine::AutomaticRange(vtkDataArray* scalars, int c, double range[2])
+void vtkConfocalRayCastEngine::AutomaticRange(double range[2])
 {
-  scalars->GetFiniteRange(range, c);
   if (!(range[0] <= range[1]))
   {
     range[0] = 0.0;
@@ -169,6 +170,25 @@ void vtkConfocalRayCastEngine::AutomaticRange(vtkDataArray* scalars, int c, doub
   {
     range[0] = 0.0;
   }
+}
+
+void vtkConfocalRayCastEngine::AutomaticRanges(const Volume& volume, double* ranges)
+{
+  ChannelRangeCache& cache = this->Caches->Ranges;
+  const VolumeKey key = VolumeKey::Of(volume);
+  if (!cache.Valid || !(cache.Key == key))
+  {
+    std::vector<double> all(2 * static_cast<std::size_t>(volume.Scalars->GetNumberOfComponents()));
+    vtkConfocalChannelRanges::Compute(volume.Scalars, all.data());
+    for (int c = 0; c < volume.Channels; ++c)
+    {
+      AutomaticRange(all.data() + 2 * c);
+    }
+    std::copy(all.begin(), all.begin() + 2 * volume.Channels, cache.Ranges);
+    cache.Key = key;
+    cache.Valid = true;
+  }
+  std::copy(cache.Ranges, cache.Ranges + 2 * volume.Channels, ranges);
 }
 
 void vtkConfocalRayCastEngine::FillTransferTable(cr::TransferTable& table,

@@ -80,9 +80,14 @@ public:
   /// string or what is wrong with it.
   static std::string ImageGeometry(vtkImageData* image, confocal::rendering::VolumeGeometry& g);
 
-  /// The automatic value range of one channel: its finite data range; [0, c] for a constant
-  /// c > 0; [0, 1] for a channel without finite values.
-  static void AutomaticRange(vtkDataArray* scalars, int c, double range[2]);
+  /// The automatic value range of a channel from its finite data range `range` (low > high when
+  /// it has no finite values), in place: the range itself; [0, c] for a constant c > 0; [0, 1]
+  /// for a channel without finite values.
+  static void AutomaticRange(double range[2]);
+
+  /// The automatic value ranges of the volume's channels (ranges[2 c], ranges[2 c + 1]), found
+  /// in one pass over its voxels (vtkConfocalChannelRanges) and kept until they change.
+  void AutomaticRanges(const Volume& volume, double* ranges);
 
   /**
    * Fills a channel's transfer table from VTK's functions tabulated over the raw values

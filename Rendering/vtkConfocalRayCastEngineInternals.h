@@ -113,6 +113,14 @@ struct ConvertedVolumeCache
   std::vector<double> Values;
 };
 
+/// The channels' automatic value ranges of the last volume (AutomaticRanges).
+struct ChannelRangeCache
+{
+  bool Valid = false;
+  VolumeKey Key;
+  double Ranges[2 * MaxChannels] = {};
+};
+
 /// Makes the cache's filtered volume the one of this rendering (vtkConfocalRayCastEngine.cxx).
 void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
   const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
@@ -124,6 +132,7 @@ struct vtkConfocalRayCastEngine::Internals
   confocal::rendering::engine::BlockGridCache Grid;
   confocal::rendering::engine::FilteredVolumeCache Filtered;
   confocal::rendering::engine::ConvertedVolumeCache Converted;
+  confocal::rendering::engine::ChannelRangeCache Ranges;
   /// The most bytes the filtered volume's bricks keep between bands (0: no limit), the engine's
   /// setting for the rendering under way.
   std::size_t FilteredMemoryLimit = 0;

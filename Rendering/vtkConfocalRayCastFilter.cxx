@@ -500,15 +500,13 @@ cr::RenderSettings MakeSettings(vtkConfocalRayCastFilter* f,
 
 /// Per channel the raw values that [0, 1] stands for: ValueRange, or the channel's data range
 /// (over every rank's piece when distributed).
-void MakeValueScales(vtkConfocalRayCastFilter* f, const vtkConfocalRayCastEngine::Volume& volume,
-  vtkMultiProcessController* controller, int& channels, cr::ValueScale scales[])
+void MakeValueScales(vtkConfocalRayCastFilter* f, vtkConfocalRayCastEngine& engine,
+  const vtkConfocalRayCastEngine::Volume& volume, vtkMultiProcessController* controller,
+  int& channels, cr::ValueScale scales[])
 {
   double ranges[2 * MaxChannels];
   channels = volume.Channels;
-  for (int c = 0; c < channels; ++c)
-  {
-    vtkConfocalRayCastEngine::AutomaticRange(volume.Scalars, c, ranges + 2 * c);
-  }
+  engine.AutomaticRanges(volume, ranges);
   if (controller)
   {
     vtkConfocalDistributedRendering::Unite(controller, channels, ranges);
@@ -633,7 +631,7 @@ int vtkConfocalRayCastFilter::RequestData(
     ? (settings.Hanning.Fast ? FAST_FILTER : EXACT_FILTER)
     : -1;
   cr::ValueScale scales[MaxChannels];
-  MakeValueScales(this, volume, controller, settings.Channels, scales);
+  MakeValueScales(this, internals.Engine, volume, controller, settings.Channels, scales);
   const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(settings.Channels);
   for (int c = 0; c < settings.Channels; ++c)
   {

@@ -668,6 +668,8 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(nc);
   cr::ValueScale scales[MaxChannels];
   double ranges[MaxChannels][2];
+  double automatic[2 * MaxChannels];
+  bool automaticFound = false;
   const bool independent = property->GetIndependentComponents() != 0;
   for (int c = 0; c < nc; ++c)
   {
@@ -683,7 +685,13 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     }
     if (!(range[1] > range[0]))
     {
-      vtkConfocalRayCastEngine::AutomaticRange(scalars, c, range);
+      if (!automaticFound)
+      {
+        internals.Engine.AutomaticRanges(volume, automatic);
+        automaticFound = true;
+      }
+      range[0] = automatic[2 * c];
+      range[1] = automatic[2 * c + 1];
     }
     scales[c] = cr::ValueScale::FromRange(range[0], range[1]);
     // One channel: the property's colour map (and opacity); several: the channel colours.

@@ -53,10 +53,13 @@ confocal_add_gtest(TestConfocalStackMetadata
   SOURCES   TestConfocalStackMetadata.cxx
   LIBRARIES ${io_libraries})
 
-# Common's pieces of a distributed stack, as the reader, the phantom source and the renderers
-# use them.
+# Common's pieces of a distributed stack and channel ranges, as the reader, the phantom source
+# and the renderers use them.
 confocal_add_gtest(TestConfocalPieces
   SOURCES   TestConfocalPieces.cxx
+  LIBRARIES ${io_libraries})
+confocal_add_gtest(TestConfocalChannelRanges
+  SOURCES   TestConfocalChannelRanges.cxx
   LIBRARIES ${io_libraries})
 
 confocal_add_gtest(TestConfocalIOKernels

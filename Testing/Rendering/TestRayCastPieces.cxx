@@ -119,7 +119,8 @@ void DataScales(vtkImageData* image, cr::ValueScale scales[])
   for (int k = 0; k < image->GetPointData()->GetScalars()->GetNumberOfComponents(); ++k)
   {
     double range[2];
-    vtkConfocalRayCastEngine::AutomaticRange(image->GetPointData()->GetScalars(), k, range);
+    image->GetPointData()->GetScalars()->GetFiniteRange(range, k);
+    vtkConfocalRayCastEngine::AutomaticRange(range);
     scales[k] = cr::ValueScale::FromRange(range[0], range[1]);
   }
 }
