@@ -155,7 +155,7 @@ class TreeComposition
 public:
   TreeComposition(vtkMultiProcessController* controller, const cr::VolumeGeometry& whole,
     const cr::RayCamera& camera, const cr::RenderSettings& settings, const PacketLayout& layout,
-    std::vector<float>& mine, const cr::RenderTarget& target)
+    std::vector<float>& mine, std::vector<float>& other, const cr::RenderTarget& target)
     : Controller(controller)
     , Rank(controller->GetLocalProcessId())
     , Whole(whole)
@@ -163,6 +163,7 @@ public:
     , Settings(settings)
     , Layout(layout)
     , Mine(mine)
+    , Other(other)
     , Target(target)
   {
   }
@@ -213,8 +214,8 @@ private:
   const cr::RayCamera& Camera;
   const cr::RenderSettings& Settings;
   const PacketLayout& Layout;
-  std::vector<float>& Mine; ///< this rank's packet (its picture, then its group's)
-  std::vector<float> Other;
+  std::vector<float>& Mine;  ///< this rank's packet (its picture, then its group's)
+  std::vector<float>& Other; ///< the picture received
   cr::RenderTarget Target;
 };
 } // namespace
@@ -234,11 +235,13 @@ void vtkConfocalDistributedRendering::Compose(vtkMultiProcessController* control
   controller->AllGather(partial.Box, boxes.data(), 6);
   if (ranks > 2 && AreNeighbouringSlabs(boxes, ranks))
   {
-    TreeComposition tree(controller, whole, camera, settings, layout, packet, target);
+    TreeComposition tree(
+      controller, whole, camera, settings, layout, packet, partial.Received, target);
     tree.Group(0, ranks);
     return;
   }
-  std::vector<float> all(root ? layout.Length * static_cast<std::size_t>(ranks) : 0);
+  std::vector<float>& all = partial.Received;
+  all.resize(root ? layout.Length * static_cast<std::size_t>(ranks) : 0);
   controller->Gather(
     packet.data(), root ? all.data() : nullptr, static_cast<vtkIdType>(layout.Length), 0);
   if (!root)

@@ -49,6 +49,9 @@ public:
   struct Partial
   {
     std::vector<float> Packet;
+    /// The other ranks' pictures this rank receives (rank 0, and the ranks that merge). Kept
+    /// with the Partial from frame to frame, like Packet, so that no frame pays for fresh pages.
+    std::vector<float> Received;
     double Box[6] = { 0, -1, 0, -1, 0, -1 };
     int Width = 0, Height = 0, Channels = 0; ///< (set by Allocate)
     /// Allocates an empty piece's picture: no light, fully transparent, no depth.

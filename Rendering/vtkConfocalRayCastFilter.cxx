@@ -83,6 +83,10 @@ public:
   vtkSmartPointer<vtkColorTransferFunction> Color[MaxChannels];
   cr::TransferTable Tables[MaxChannels];
   vtkConfocalRayCastEngine Engine;
+  /// Under MPI: this rank's picture and the pictures it receives, and its pixels' colours, kept
+  /// from frame to frame (fresh buffers cost a 512^2 rendering 0.1 s of page faults on rank 0).
+  vtkConfocalDistributedRendering::Partial Partial;
+  std::vector<float> PieceRgba;
 
   /// The transfer-function model's tables of the channels, into `settings`.
   void MakeTransferTables(cr::RenderSettings& settings);
@@ -668,14 +672,14 @@ int vtkConfocalRayCastFilter::RequestData(
   {
     // This rank's part of the rays (PieceSettings: no light from behind, AIP as SIP).
     const cr::RenderSettings piecewise = cr::PieceSettings(settings);
-    vtkConfocalDistributedRendering::Partial partial;
+    vtkConfocalDistributedRendering::Partial& partial = internals.Partial;
     partial.Allocate(width, height, settings.Channels);
     bool rendered = true;
     if (holdsVoxels)
     {
-      std::vector<float> rgba(static_cast<std::size_t>(width) * height * 4);
+      internals.PieceRgba.resize(static_cast<std::size_t>(width) * height * 4);
       cr::RenderTarget target = partial.Target();
-      target.Rgba = rgba.data();
+      target.Rgba = internals.PieceRgba.data();
       rendered =
         internals.Engine.Render(volume, camera, piecewise, scales, fastTolerance, target, control);
       volume.Geometry.TraverseInWhole(partial.Box);

@@ -207,6 +207,7 @@ public:
   // Per-frame buffers, reused.
   std::vector<float> Intensity, Rgba, MaxDistance, ZBuffer;
   std::vector<unsigned char> Image;
+  vtkConfocalDistributedRendering::Partial Partial; ///< (composed under MPI)
 
   void Error(vtkConfocalVolumeMapper* self, const std::string& message)
   {
@@ -621,7 +622,7 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   if (!holds)
   {
     // (Composed here.) No voxels on this rank: an empty picture to the composition.
-    vtkConfocalDistributedRendering::Partial nothing;
+    vtkConfocalDistributedRendering::Partial& nothing = internals.Partial;
     nothing.Allocate(footprint.Size[0], footprint.Size[1], channels);
     if (vtkConfocalDistributedRendering::AllOk(ranks, true)) // (false: a frame abandoned)
     {
@@ -792,7 +793,7 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     // This rank's part of the rays, then the ranks' parts composed on the way to rank 0.
     const cr::RenderSettings piecewise = cr::PieceSettings(s);
-    vtkConfocalDistributedRendering::Partial partial;
+    vtkConfocalDistributedRendering::Partial& partial = internals.Partial;
     partial.Allocate(target.Width, target.Height, nc);
     cr::RenderTarget part = partial.Target();
     part.Rgba = target.Rgba;
