@@ -60,10 +60,25 @@ public:
   template <typename T>
   void Build(const T* data, const std::ptrdiff_t inc[3], int zBegin, int zEnd)
   {
+    Workspace workspace;
+    this->Build(data, inc, zBegin, zEnd, workspace);
+  }
+
+  /// The row segments' ranges of a slab, kept by a thread from slab to slab (fresh for every
+  /// slab, their zero fill and page faults took 0.7 s of a 1600 x 1600 x 56 volume's grid).
+  struct Workspace
+  {
+    std::vector<float> RowMin, RowMax; // [z - z0][y][bx][c]
+  };
+
+  template <typename T>
+  void Build(const T* data, const std::ptrdiff_t inc[3], int zBegin, int zEnd, Workspace& ws)
+  {
     const int nx = this->VolumeDims[0], ny = this->VolumeDims[1], nz = this->VolumeDims[2];
     const int nbx = this->Layout.Dims[0], nby = this->Layout.Dims[1], nc = this->Channels;
     const int apron = this->Apron;
-    std::vector<float> rowMin, rowMax; // [z - z0][y][bx][c]
+    std::vector<float>& rowMin = ws.RowMin;
+    std::vector<float>& rowMax = ws.RowMax;
     for (int bz = zBegin; bz < zEnd; ++bz)
     {
       const int z0 = std::max(bz * Size - apron, 0);

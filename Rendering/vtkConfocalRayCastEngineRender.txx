@@ -72,15 +72,26 @@ struct TileWorker
 template <typename T>
 struct GridBuilder
 {
+  GridBuilder(cr::BlockGrid& grid, const T* data, const std::ptrdiff_t* inc,
+    const std::function<bool()>& pollAbort)
+    : Grid(grid)
+    , Data(data)
+    , Inc(inc)
+    , PollAbort(pollAbort)
+  {
+  }
   cr::BlockGrid& Grid;
   const T* Data;
   const std::ptrdiff_t* Inc;
   const std::function<bool()>& PollAbort;
+  vtkSMPThreadLocal<cr::BlockGrid::Workspace> Workspaces;
   void operator()(vtkIdType begin, vtkIdType end)
   {
+    cr::BlockGrid::Workspace& ws = this->Workspaces.Local();
     for (vtkIdType layer = begin; layer < end && !(this->PollAbort && this->PollAbort()); ++layer)
     {
-      this->Grid.Build(this->Data, this->Inc, static_cast<int>(layer), static_cast<int>(layer + 1));
+      this->Grid.Build(
+        this->Data, this->Inc, static_cast<int>(layer), static_cast<int>(layer + 1), ws);
     }
   }
 };
@@ -127,7 +138,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
     if (!(cache.Valid && cache.Key == key && cache.Apron == apron))
     {
       cache.Grid.Allocate(view.Dims, nc, apron);
-      cr::engine::GridBuilder<T> builder{ cache.Grid, data, view.Inc, control.PollAbort };
+      cr::engine::GridBuilder<T> builder(cache.Grid, data, view.Inc, control.PollAbort);
       vtkSMPTools::For(0, cache.Grid.GetLayout().Dims[2], builder);
       cache.Valid = !aborted(); // (an aborted grid misses layers)
       if (!cache.Valid)

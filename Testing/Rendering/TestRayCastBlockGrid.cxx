@@ -32,6 +32,14 @@ TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
   split.Allocate(dims, nc);
   split.Build(data.data(), inc, 1, split.GetLayout().Dims[2]); // any order of slabs
   split.Build(data.data(), inc, 0, 1);
+  // One workspace from slab to slab, the last (smaller) slab first, as a thread keeps it.
+  BlockGrid reused;
+  reused.Allocate(dims, nc);
+  BlockGrid::Workspace workspace;
+  for (int bz = reused.GetLayout().Dims[2] - 1; bz >= 0; --bz)
+  {
+    reused.Build(data.data(), inc, bz, bz + 1, workspace);
+  }
   const BlockLayout& layout = grid.GetLayout();
   EXPECT_EQ(layout.Dims[0], 3);
   EXPECT_EQ(layout.Dims[1], 2);
@@ -64,6 +72,8 @@ TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
           EXPECT_EQ(grid.GetMax(block, c), hi);
           EXPECT_EQ(split.GetMin(block, c), lo);
           EXPECT_EQ(split.GetMax(block, c), hi);
+          EXPECT_EQ(reused.GetMin(block, c), lo);
+          EXPECT_EQ(reused.GetMax(block, c), hi);
         }
       }
     }
