@@ -225,12 +225,13 @@ public:
       this->Reader.Values(s.Index, values);
       return;
     }
-    this->Cell = this->Points.Cell(s.Index);
     if (this->Axis >= 0)
     {
+      this->Cell = this->Points.AxisCell(s.Index, this->Axis);
       this->Reader.AxisValues(this->Cell, this->Axis, values);
       return;
     }
+    this->Cell = this->Points.Cell(s.Index);
     this->Reader.TrilinearValues(this->Cell, values);
   }
   /// Call after Values() for the same sample.
