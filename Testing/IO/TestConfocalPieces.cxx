@@ -108,48 +108,6 @@ TEST(ConfocalPieces, GhostFlagsOfOtherBoxesAreVTKs)
   }
 }
 
-namespace
-{
-// OwnVoxels by brute force: the box of the points without DUPLICATEPOINT, less a shared last
-// slice of points along each axis before the whole extent's end.
-bool BruteForceOwn(vtkImageData* data, const int whole[6], int own[6])
-{
-  int extent[6];
-  data->GetExtent(extent);
-  int box[6] = { 1 << 30, -(1 << 30), 1 << 30, -(1 << 30), 1 << 30, -(1 << 30) };
-  vtkUnsignedCharArray* ghosts = data->GetPointGhostArray();
-  vtkIdType id = 0;
-  for (int k = extent[4]; k <= extent[5]; ++k)
-  {
-    for (int j = extent[2]; j <= extent[3]; ++j)
-    {
-      for (int i = extent[0]; i <= extent[1]; ++i, ++id)
-      {
-        if (!(ghosts->GetValue(id) & vtkDataSetAttributes::DUPLICATEPOINT))
-        {
-          const int ijk[3] = { i, j, k };
-          for (int a = 0; a < 3; ++a)
-          {
-            box[2 * a] = std::min(box[2 * a], ijk[a]);
-            box[2 * a + 1] = std::max(box[2 * a + 1], ijk[a]);
-          }
-        }
-      }
-    }
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    own[2 * a] = box[2 * a];
-    own[2 * a + 1] = box[2 * a + 1] < whole[2 * a + 1] ? box[2 * a + 1] - 1 : box[2 * a + 1];
-    if (own[2 * a] > own[2 * a + 1])
-    {
-      return false;
-    }
-  }
-  return true;
-}
-}
-
 TEST(ConfocalPieces, OwnVoxelsAreTheBoxOfThePointsThatAreNoGhosts)
 {
   const int whole[6] = { 0, 70, 0, 9, 0, 11 };
@@ -163,12 +121,11 @@ TEST(ConfocalPieces, OwnVoxelsAreTheBoxOfThePointsThatAreNoGhosts)
       vtkNew<vtkImageData> data;
       data->SetExtent(const_cast<int*>(piece.WithGhosts));
       vtkConfocalPieces::MarkGhosts(data, piece);
-      int own[6], expected[6];
+      int own[6];
       ASSERT_TRUE(vtkConfocalPieces::OwnVoxels(data, whole, own));
-      ASSERT_TRUE(BruteForceOwn(data, whole, expected));
-      for (int e = 0; e < 6; ++e)
+      for (int e = 0; e < 4; ++e)
       {
-        EXPECT_EQ(own[e], expected[e]) << "piece " << p << " of " << pieces << ", bound " << e;
+        EXPECT_EQ(own[e], e % 2 ? whole[e] : 0) << "piece " << p << " of " << pieces;
       }
       // (the slab's own points less the slice it shares with the next piece)
       EXPECT_EQ(own[4], piece.Own[4]);
@@ -186,9 +143,17 @@ TEST(ConfocalPieces, OwnVoxelsAreTheBoxOfThePointsThatAreNoGhosts)
     vtkNew<vtkImageData> data;
     data->SetExtent(const_cast<int*>(whole));
     vtkConfocalPieces::MarkGhosts(data, piece);
+    // The points that are no ghosts are the box b; along each axis its last slice of points is
+    // shared with a next piece unless it is the whole extent's last.
     int own[6], expected[6];
-    const bool holds = vtkConfocalPieces::OwnVoxels(data, whole, own);
-    ASSERT_EQ(holds, BruteForceOwn(data, whole, expected));
+    bool holds = true;
+    for (int a = 0; a < 3; ++a)
+    {
+      expected[2 * a] = b[2 * a];
+      expected[2 * a + 1] = b[2 * a + 1] < whole[2 * a + 1] ? b[2 * a + 1] - 1 : b[2 * a + 1];
+      holds = holds && expected[2 * a] <= expected[2 * a + 1];
+    }
+    ASSERT_EQ(vtkConfocalPieces::OwnVoxels(data, whole, own), holds) << "box " << b[0];
     for (int e = 0; e < 6 && holds; ++e)
     {
       EXPECT_EQ(own[e], expected[e]) << "box " << b[0] << ".." << b[1] << ", bound " << e;
