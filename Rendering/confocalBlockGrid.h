@@ -55,7 +55,7 @@ public:
    * Fills the blocks of the slab bz in [zBegin, zEnd). `data` has element strides inc (inc[0]
    * = number of channels), as VolumeView. Slabs are independent: any split gives the same grid.
    * Two passes: the range of every row segment [8 bx, 8 bx + 8] (streaming through the slab's
-   * rows, comparing native values), then of the 9 x 9 segments of each block.
+   * rows, comparing native values), then of each row of blocks from its rows of segments.
    */
   template <typename T>
   void Build(const T* data, const std::ptrdiff_t inc[3], int zBegin, int zEnd)
@@ -68,7 +68,8 @@ public:
   /// slab, their zero fill and page faults took 0.7 s of a 1600 x 1600 x 56 volume's grid).
   struct Workspace
   {
-    std::vector<float> RowMin, RowMax; // [z - z0][y][bx][c]
+    std::vector<float> RowMin, RowMax;     // [z - z0][y][bx][c]
+    std::vector<float> BlockMin, BlockMax; // one row of blocks: [bx][c]
   };
 
   template <typename T>
@@ -103,31 +104,35 @@ public:
           }
         }
       }
+      // Each row of blocks from its rows of segments, read in memory order (a block's 9 x 9
+      // segments read one by one, 1600 floats apart, missed the cache at every read).
+      const std::size_t rowLength = static_cast<std::size_t>(nbx) * nc;
+      ws.BlockMin.resize(rowLength);
+      ws.BlockMax.resize(rowLength);
       for (int by = 0; by < nby; ++by)
       {
         const int y0 = std::max(by * Size - apron, 0);
         const int y1 = std::min(by * Size + Size + apron, ny - 1);
-        for (int bx = 0; bx < nbx; ++bx)
+        std::fill(ws.BlockMin.begin(), ws.BlockMin.end(), std::numeric_limits<float>::infinity());
+        std::fill(ws.BlockMax.begin(), ws.BlockMax.end(), -std::numeric_limits<float>::infinity());
+        for (int z = 0; z <= z1 - z0; ++z)
         {
-          const int b[3] = { bx, by, bz };
-          const std::size_t base = static_cast<std::size_t>(this->Layout.Index(b)) * nc;
-          for (int c = 0; c < nc; ++c)
+          for (int y = y0; y <= y1; ++y)
           {
-            float lo = std::numeric_limits<float>::infinity();
-            float hi = -std::numeric_limits<float>::infinity();
-            for (int z = 0; z <= z1 - z0; ++z)
+            const std::size_t first = (static_cast<std::size_t>(z) * ny + y) * rowLength;
+            const float* segmentMin = rowMin.data() + first;
+            const float* segmentMax = rowMax.data() + first;
+            for (std::size_t i = 0; i < rowLength; ++i)
             {
-              for (int y = y0; y <= y1; ++y)
-              {
-                const std::size_t i = ((static_cast<std::size_t>(z) * ny + y) * nbx + bx) * nc + c;
-                lo = std::min(lo, rowMin[i]);
-                hi = std::max(hi, rowMax[i]);
-              }
+              ws.BlockMin[i] = std::min(ws.BlockMin[i], segmentMin[i]);
+              ws.BlockMax[i] = std::max(ws.BlockMax[i], segmentMax[i]);
             }
-            this->Min[base + c] = lo;
-            this->Max[base + c] = hi;
           }
         }
+        const int b[3] = { 0, by, bz };
+        const std::size_t base = static_cast<std::size_t>(this->Layout.Index(b)) * nc;
+        std::copy(ws.BlockMin.begin(), ws.BlockMin.end(), this->Min.begin() + base);
+        std::copy(ws.BlockMax.begin(), ws.BlockMax.end(), this->Max.begin() + base);
       }
     }
   }
