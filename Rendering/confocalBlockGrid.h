@@ -54,8 +54,9 @@ public:
   /**
    * Fills the blocks of the slab bz in [zBegin, zEnd). `data` has element strides inc (inc[0]
    * = number of channels), as VolumeView. Slabs are independent: any split gives the same grid.
-   * Two passes: the range of every row segment [8 bx, 8 bx + 8] (streaming through the slab's
-   * rows, comparing native values), then of each row of blocks from its rows of segments.
+   * One pass through the slab's rows: the range of every row segment [8 bx, 8 bx + 8] (native
+   * values compared), merged at once into the blocks of the rows of blocks whose y range (with
+   * the apron) holds the row. No more than a row of segments and a slab of blocks is held.
    */
   template <typename T>
   void Build(const T* data, const std::ptrdiff_t inc[3], int zBegin, int zEnd)
@@ -64,12 +65,12 @@ public:
     this->Build(data, inc, zBegin, zEnd, workspace);
   }
 
-  /// The row segments' ranges of a slab, kept by a thread from slab to slab (fresh for every
-  /// slab, their zero fill and page faults took 0.7 s of a 1600 x 1600 x 56 volume's grid).
+  /// A thread's buffers, kept from slab to slab (fresh ones for every slab were 0.7 s of zero
+  /// fill and page faults on a 1600 x 1600 x 56 volume, when they held a slab of segments).
   struct Workspace
   {
-    std::vector<float> RowMin, RowMax;     // [z - z0][y][bx][c]
-    std::vector<float> BlockMin, BlockMax; // one row of blocks: [bx][c]
+    std::vector<float> SegmentMin, SegmentMax; // one row of segments: [bx][c]
+    std::vector<float> BlockMin, BlockMax;     // one slab of blocks: [by][bx][c]
   };
 
   template <typename T>
@@ -78,62 +79,53 @@ public:
     const int nx = this->VolumeDims[0], ny = this->VolumeDims[1], nz = this->VolumeDims[2];
     const int nbx = this->Layout.Dims[0], nby = this->Layout.Dims[1], nc = this->Channels;
     const int apron = this->Apron;
-    std::vector<float>& rowMin = ws.RowMin;
-    std::vector<float>& rowMax = ws.RowMax;
+    const std::size_t rowLength = static_cast<std::size_t>(nbx) * nc;
+    ws.SegmentMin.resize(rowLength);
+    ws.SegmentMax.resize(rowLength);
+    ws.BlockMin.resize(rowLength * nby);
+    ws.BlockMax.resize(rowLength * nby);
     for (int bz = zBegin; bz < zEnd; ++bz)
     {
       const int z0 = std::max(bz * Size - apron, 0);
       const int z1 = std::min(bz * Size + Size + apron, nz - 1);
-      const std::size_t rows = static_cast<std::size_t>(z1 - z0 + 1) * ny;
-      rowMin.resize(rows * nbx * nc);
-      rowMax.resize(rows * nbx * nc);
-      std::size_t r = 0;
+      std::fill(ws.BlockMin.begin(), ws.BlockMin.end(), std::numeric_limits<float>::infinity());
+      std::fill(ws.BlockMax.begin(), ws.BlockMax.end(), -std::numeric_limits<float>::infinity());
       for (int z = z0; z <= z1; ++z)
       {
         for (int y = 0; y < ny; ++y)
         {
           const T* row = data + y * inc[1] + z * inc[2];
+          std::size_t r = 0;
           for (int bx = 0; bx < nbx; ++bx)
           {
             const int x0 = std::max(bx * Size - apron, 0);
             const int x1 = std::min(bx * Size + Size + apron, nx - 1);
             for (int c = 0; c < nc; ++c, ++r)
             {
-              SegmentRange(row + x0 * inc[0] + c, x1 - x0 + 1, inc[0], rowMin[r], rowMax[r]);
+              SegmentRange(
+                row + x0 * inc[0] + c, x1 - x0 + 1, inc[0], ws.SegmentMin[r], ws.SegmentMax[r]);
             }
           }
-        }
-      }
-      // Each row of blocks from its rows of segments, read in memory order (a block's 9 x 9
-      // segments read one by one, 1600 floats apart, missed the cache at every read).
-      const std::size_t rowLength = static_cast<std::size_t>(nbx) * nc;
-      ws.BlockMin.resize(rowLength);
-      ws.BlockMax.resize(rowLength);
-      for (int by = 0; by < nby; ++by)
-      {
-        const int y0 = std::max(by * Size - apron, 0);
-        const int y1 = std::min(by * Size + Size + apron, ny - 1);
-        std::fill(ws.BlockMin.begin(), ws.BlockMin.end(), std::numeric_limits<float>::infinity());
-        std::fill(ws.BlockMax.begin(), ws.BlockMax.end(), -std::numeric_limits<float>::infinity());
-        for (int z = 0; z <= z1 - z0; ++z)
-        {
-          for (int y = y0; y <= y1; ++y)
+          // The rows of blocks by with by 8 - apron <= y <= by 8 + 8 + apron.
+          const int low = y - Size - apron;
+          const int byLow = low <= 0 ? 0 : (low + Size - 1) / Size;
+          const int byHigh = std::min((y + apron) / Size, nby - 1);
+          for (int by = byLow; by <= byHigh; ++by)
           {
-            const std::size_t first = (static_cast<std::size_t>(z) * ny + y) * rowLength;
-            const float* segmentMin = rowMin.data() + first;
-            const float* segmentMax = rowMax.data() + first;
+            float* blockMin = ws.BlockMin.data() + by * rowLength;
+            float* blockMax = ws.BlockMax.data() + by * rowLength;
             for (std::size_t i = 0; i < rowLength; ++i)
             {
-              ws.BlockMin[i] = std::min(ws.BlockMin[i], segmentMin[i]);
-              ws.BlockMax[i] = std::max(ws.BlockMax[i], segmentMax[i]);
+              blockMin[i] = std::min(blockMin[i], ws.SegmentMin[i]);
+              blockMax[i] = std::max(blockMax[i], ws.SegmentMax[i]);
             }
           }
         }
-        const int b[3] = { 0, by, bz };
-        const std::size_t base = static_cast<std::size_t>(this->Layout.Index(b)) * nc;
-        std::copy(ws.BlockMin.begin(), ws.BlockMin.end(), this->Min.begin() + base);
-        std::copy(ws.BlockMax.begin(), ws.BlockMax.end(), this->Max.begin() + base);
       }
+      const int b[3] = { 0, 0, bz };
+      const std::size_t base = static_cast<std::size_t>(this->Layout.Index(b)) * nc;
+      std::copy(ws.BlockMin.begin(), ws.BlockMin.end(), this->Min.begin() + base);
+      std::copy(ws.BlockMax.begin(), ws.BlockMax.end(), this->Max.begin() + base);
     }
   }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <string>
 #include <vector>
 
 using namespace confocal;
@@ -26,54 +27,61 @@ TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
     v = static_cast<short>(static_cast<int>(rng() % 2000) - 1000);
   }
   const std::ptrdiff_t inc[3] = { nc, nc * dims[0], nc * dims[0] * dims[1] };
-  BlockGrid grid, split;
-  grid.Allocate(dims, nc);
-  grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
-  split.Allocate(dims, nc);
-  split.Build(data.data(), inc, 1, split.GetLayout().Dims[2]); // any order of slabs
-  split.Build(data.data(), inc, 0, 1);
-  // One workspace from slab to slab, the last (smaller) slab first, as a thread keeps it.
-  BlockGrid reused;
-  reused.Allocate(dims, nc);
-  BlockGrid::Workspace workspace;
-  for (int bz = reused.GetLayout().Dims[2] - 1; bz >= 0; --bz)
+  // Without an apron, and with the aprons of the Hanning filter (n, n + 1 voxels).
+  for (int apron : { 0, 1, 4 })
   {
-    reused.Build(data.data(), inc, bz, bz + 1, workspace);
-  }
-  const BlockLayout& layout = grid.GetLayout();
-  EXPECT_EQ(layout.Dims[0], 3);
-  EXPECT_EQ(layout.Dims[1], 2);
-  EXPECT_EQ(layout.Dims[2], 3);
-  for (int bz = 0; bz < layout.Dims[2]; ++bz)
-  {
-    for (int by = 0; by < layout.Dims[1]; ++by)
+    SCOPED_TRACE("apron " + std::to_string(apron));
+    BlockGrid grid, split;
+    grid.Allocate(dims, nc, apron);
+    grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
+    split.Allocate(dims, nc, apron);
+    split.Build(data.data(), inc, 1, split.GetLayout().Dims[2]); // any order of slabs
+    split.Build(data.data(), inc, 0, 1);
+    // One workspace from slab to slab, the last (smaller) slab first, as a thread keeps it.
+    BlockGrid reused;
+    reused.Allocate(dims, nc, apron);
+    BlockGrid::Workspace workspace;
+    for (int bz = reused.GetLayout().Dims[2] - 1; bz >= 0; --bz)
     {
-      for (int bx = 0; bx < layout.Dims[0]; ++bx)
+      reused.Build(data.data(), inc, bz, bz + 1, workspace);
+    }
+    const BlockLayout& layout = grid.GetLayout();
+    EXPECT_EQ(layout.Dims[0], 3);
+    EXPECT_EQ(layout.Dims[1], 2);
+    EXPECT_EQ(layout.Dims[2], 3);
+    auto first = [apron](int b) { return std::max(8 * b - apron, 0); };
+    auto last = [apron](int b, int n) { return std::min(8 * b + 8 + apron, n - 1); };
+    for (int bz = 0; bz < layout.Dims[2]; ++bz)
+    {
+      for (int by = 0; by < layout.Dims[1]; ++by)
       {
-        const int b[3] = { bx, by, bz };
-        const int block = layout.Index(b);
-        for (int c = 0; c < nc; ++c)
+        for (int bx = 0; bx < layout.Dims[0]; ++bx)
         {
-          float lo = 1e9f, hi = -1e9f;
-          for (int z = 8 * bz; z <= std::min(8 * bz + 8, dims[2] - 1); ++z)
+          const int b[3] = { bx, by, bz };
+          const int block = layout.Index(b);
+          for (int c = 0; c < nc; ++c)
           {
-            for (int y = 8 * by; y <= std::min(8 * by + 8, dims[1] - 1); ++y)
+            float lo = 1e9f, hi = -1e9f;
+            for (int z = first(bz); z <= last(bz, dims[2]); ++z)
             {
-              for (int x = 8 * bx; x <= std::min(8 * bx + 8, dims[0] - 1); ++x)
+              for (int y = first(by); y <= last(by, dims[1]); ++y)
               {
-                const float v =
-                  data[static_cast<std::size_t>(x * inc[0] + y * inc[1] + z * inc[2] + c)];
-                lo = std::min(lo, v);
-                hi = std::max(hi, v);
+                for (int x = first(bx); x <= last(bx, dims[0]); ++x)
+                {
+                  const float v =
+                    data[static_cast<std::size_t>(x * inc[0] + y * inc[1] + z * inc[2] + c)];
+                  lo = std::min(lo, v);
+                  hi = std::max(hi, v);
+                }
               }
             }
+            EXPECT_EQ(grid.GetMin(block, c), lo);
+            EXPECT_EQ(grid.GetMax(block, c), hi);
+            EXPECT_EQ(split.GetMin(block, c), lo);
+            EXPECT_EQ(split.GetMax(block, c), hi);
+            EXPECT_EQ(reused.GetMin(block, c), lo);
+            EXPECT_EQ(reused.GetMax(block, c), hi);
           }
-          EXPECT_EQ(grid.GetMin(block, c), lo);
-          EXPECT_EQ(grid.GetMax(block, c), hi);
-          EXPECT_EQ(split.GetMin(block, c), lo);
-          EXPECT_EQ(split.GetMax(block, c), hi);
-          EXPECT_EQ(reused.GetMin(block, c), lo);
-          EXPECT_EQ(reused.GetMax(block, c), hi);
         }
       }
     }
