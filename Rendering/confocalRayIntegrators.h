@@ -89,6 +89,10 @@ public:
   {
     return (this->Ray.Skip->GetOccupancy(block) & this->Pending) == 0;
   }
+  bool CanSkipRegion(int region) const
+  {
+    return (this->Ray.Skip->GetRegionOccupancy(region) & this->Pending) == 0;
+  }
   bool Visit(const typename Evaluator::Sample& s)
   {
     float v[MaxChannels];
@@ -148,6 +152,17 @@ public:
     }
     return true;
   }
+  bool CanSkipRegion(int region) const
+  {
+    for (int c = 0; c < this->Ray.Settings->Channels; ++c)
+    {
+      if (this->Ray.Skip->GetRegionMaximum(region, c) > this->Max[c])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
   bool Visit(const typename Evaluator::Sample& s)
   {
     float v[MaxChannels];
@@ -201,6 +216,10 @@ public:
   bool CanSkipBlock(int block) const
   {
     return (this->Ray.Skip->GetOccupancy(block) & this->All) == 0;
+  }
+  bool CanSkipRegion(int region) const
+  {
+    return (this->Ray.Skip->GetRegionOccupancy(region) & this->All) == 0;
   }
   bool Visit(const typename Evaluator::Sample& s)
   {
@@ -271,6 +290,10 @@ public:
   bool CanSkipBlock(int block) const
   {
     return (this->Ray.Skip->GetOccupancy(block) & this->Active) == 0;
+  }
+  bool CanSkipRegion(int region) const
+  {
+    return (this->Ray.Skip->GetRegionOccupancy(region) & this->Active) == 0;
   }
 
   bool Visit(const typename Evaluator::Sample& s)

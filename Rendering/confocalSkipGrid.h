@@ -17,6 +17,7 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace confocal::rendering
@@ -89,6 +90,7 @@ public:
       }
       this->Occupancy[static_cast<std::size_t>(b)] = bits;
     }
+    this->BuildRegions();
   }
 
   const BlockLayout& GetLayout() const { return this->Layout; }
@@ -101,12 +103,62 @@ public:
   {
     return this->NormalisedMax[static_cast<std::size_t>(block) * this->Channels + c];
   }
+  /// The union of the occupancy bits of a region's blocks (BlockLayout::RegionShift).
+  std::uint8_t GetRegionOccupancy(int region) const
+  {
+    return this->RegionOccupancy[static_cast<std::size_t>(region)];
+  }
+  /// The largest normalised maximum of channel c among a region's blocks.
+  float GetRegionMaximum(int region, int c) const
+  {
+    return this->RegionMax[static_cast<std::size_t>(region) * this->Channels + c];
+  }
+
+  /// Regions of 4 x 4 x 4 blocks (32^3 voxels): a ray through empty space jumps a region at a
+  /// time (the jumps past single blocks were 40 % of a trilinear rendering of cell-256).
+  static constexpr int RegionShift = 2;
 
 private:
+  /// The regions' occupancy and maxima, from the blocks' (the bounds of the blocks they hold,
+  /// so that a region that can be skipped holds only blocks that can).
+  void BuildRegions()
+  {
+    this->Layout.SetRegions(RegionShift);
+    const BlockLayout& l = this->Layout;
+    const int nc = this->Channels;
+    const std::size_t regions =
+      static_cast<std::size_t>(l.RegionDims[0]) * l.RegionDims[1] * l.RegionDims[2];
+    this->RegionOccupancy.assign(regions, 0);
+    this->RegionMax.assign(regions * nc, -std::numeric_limits<float>::infinity());
+    int b[3], r[3];
+    for (b[2] = 0; b[2] < l.Dims[2]; ++b[2])
+    {
+      r[2] = b[2] >> RegionShift;
+      for (b[1] = 0; b[1] < l.Dims[1]; ++b[1])
+      {
+        r[1] = b[1] >> RegionShift;
+        for (b[0] = 0; b[0] < l.Dims[0]; ++b[0])
+        {
+          r[0] = b[0] >> RegionShift;
+          const std::size_t block = static_cast<std::size_t>(l.Index(b));
+          const std::size_t region = static_cast<std::size_t>(l.RegionIndex(r));
+          this->RegionOccupancy[region] |= this->Occupancy[block];
+          for (int c = 0; c < nc; ++c)
+          {
+            float& m = this->RegionMax[region * nc + c];
+            m = std::max(m, this->NormalisedMax[block * nc + c]);
+          }
+        }
+      }
+    }
+  }
+
   BlockLayout Layout;
   int Channels = 0;
   std::vector<float> NormalisedMax;
   std::vector<std::uint8_t> Occupancy;
+  std::vector<float> RegionMax;
+  std::vector<std::uint8_t> RegionOccupancy;
 };
 
 /**

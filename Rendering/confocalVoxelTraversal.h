@@ -15,7 +15,11 @@
  *     layout (when one is given); true means no sample of the block can change the pixel, and
  *     the walk jumps to the first sample outside the block. The jump lands exactly where the
  *     unskipped walk would be (it is computed in closed form and then verified sample by sample
- *     with the same formulas that generate the samples), so skipping changes nothing.
+ *     with the same formulas that generate the samples), so skipping changes nothing;
+ *   bool CanSkipRegion(int region)  -- asked, when the layout has regions, once per region of
+ *     blocks the walk enters, at its first skippable block; true must imply CanSkipBlock() of
+ *     every block of the region, and the walk then jumps past the whole region at once (most of
+ *     a ray is often empty space: one jump instead of one per block).
  * Visitors are templates: no virtual call or std::function per sample. VTK-free.
  */
 #ifndef confocalVoxelTraversal_h
@@ -65,14 +69,58 @@ struct PointSample
   TrilinearCell Cell;
 };
 
-/// Blocks of (1 << Shift)^3 voxels for empty-space skipping: voxel i is in block i >> Shift.
+/// Blocks of (1 << Shift)^3 voxels for empty-space skipping: voxel i is in block i >> Shift;
+/// and, when RegionShift > 0, regions of (1 << RegionShift)^3 blocks: block b is in region
+/// b >> RegionShift.
 struct BlockLayout
 {
   int Shift = 3;
   int Dims[3] = { 1, 1, 1 };
+  int RegionShift = 0;
+  int RegionDims[3] = { 1, 1, 1 };
 
   int Index(const int b[3]) const { return b[0] + this->Dims[0] * (b[1] + this->Dims[1] * b[2]); }
+  int RegionIndex(const int r[3]) const
+  {
+    return r[0] + this->RegionDims[0] * (r[1] + this->RegionDims[1] * r[2]);
+  }
+  /// Gives the layout regions of (1 << regionShift)^3 blocks (0: none).
+  void SetRegions(int regionShift)
+  {
+    this->RegionShift = regionShift;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->RegionDims[a] = ((this->Dims[a] - 1) >> regionShift) + 1;
+    }
+  }
 };
+
+/**
+ * Asked when a walk enters a skippable block b (block coordinates): the box to jump past, the
+ * block's own or, when its region was not asked before and can be skipped, the region's. The box
+ * is returned as its coordinates at `shift` (block or region coordinates with the voxel shift of
+ * blocks or of regions), the form the walks' exits take.
+ */
+template <class Visitor>
+int SkippedBox(Visitor& visitor, const BlockLayout& blocks, int b[3], int& lastRegion)
+{
+  if (blocks.RegionShift > 0)
+  {
+    const int r[3] = { b[0] >> blocks.RegionShift, b[1] >> blocks.RegionShift,
+      b[2] >> blocks.RegionShift };
+    const int region = blocks.RegionIndex(r);
+    if (region != lastRegion)
+    {
+      lastRegion = region;
+      if (visitor.CanSkipRegion(region))
+      {
+        std::copy(r, r + 3, b);
+        return blocks.Shift + blocks.RegionShift;
+      }
+    }
+  }
+  return blocks.Shift;
+}
 
 /**
  * 3D Bresenham, the paper's generalisation (§3.1): the driving axis a is the one along which
@@ -216,7 +264,7 @@ private:
       strideB = stride[this->Minor[0]];
       strideC = stride[this->Minor[1]];
     }
-    int lastBlock = -1;
+    int lastBlock = -1, lastRegion = -1;
     for (std::int64_t k = 0; k < this->Steps;)
     {
       const int ia = this->First + this->SA * static_cast<int>(k);
@@ -247,7 +295,8 @@ private:
             b[this->A] = ia >> shift;
             b[this->Minor[0]] = ib >> shift;
             b[this->Minor[1]] = ic >> shift;
-            k = this->ExitStep(k, b, *blocks);
+            const int boxShift = SkippedBox(visitor, *blocks, b, lastRegion);
+            k = this->ExitStep(k, b, boxShift);
             y[0] = this->Y0[0] + k * this->M[0];
             y[1] = this->Y0[1] + k * this->M[1];
             continue;
@@ -287,10 +336,9 @@ private:
     return (ijk[0] >> shift) == b[0] && (ijk[1] >> shift) == b[1] && (ijk[2] >> shift) == b[2];
   }
 
-  /// The first step after k whose voxel is outside block b (or Steps).
-  std::int64_t ExitStep(std::int64_t k, const int b[3], const BlockLayout& blocks) const
+  /// The first step after k whose voxel is outside block b of (1 << shift)^3 voxels (or Steps).
+  std::int64_t ExitStep(std::int64_t k, const int b[3], int shift) const
   {
-    const int shift = blocks.Shift;
     const std::int64_t never = std::numeric_limits<std::int64_t>::max();
     int ijk[3];
     this->Voxel(k, ijk);
@@ -426,20 +474,20 @@ public:
       ijk[a] = this->I0[a];
     }
     double t = this->T0;
-    int lastBlock = -1;
+    int lastBlock = -1, lastRegion = -1;
     while (true)
     {
       if (blocks)
       {
-        const int b[3] = { ijk[0] >> blocks->Shift, ijk[1] >> blocks->Shift,
-          ijk[2] >> blocks->Shift };
+        int b[3] = { ijk[0] >> blocks->Shift, ijk[1] >> blocks->Shift, ijk[2] >> blocks->Shift };
         const int block = blocks->Index(b);
         if (block != lastBlock)
         {
           lastBlock = block;
           if (visitor.CanSkipBlock(block))
           {
-            if (!this->SkipBlock(b, blocks->Shift, k, ijk, t))
+            const int boxShift = SkippedBox(visitor, *blocks, b, lastRegion);
+            if (!this->SkipBlock(b, boxShift, k, ijk, t))
             {
               return;
             }
@@ -478,8 +526,8 @@ public:
 private:
   static int Clamp(int i, int n) { return std::min(std::max(i, 0), n - 1); }
 
-  /// Moves the walk state past block b: every crossing up to the block's exit is done at once.
-  /// Returns false when the ray ends inside the block.
+  /// Moves the walk state past block b of (1 << shift)^3 voxels: every crossing up to the
+  /// block's exit is done at once. Returns false when the ray ends inside the block.
   bool SkipBlock(const int b[3], int shift, std::int64_t k[3], int ijk[3], double& t) const
   {
     double exitTime = this->T1;
@@ -616,7 +664,7 @@ public:
   void Walk(Visitor& visitor, const BlockLayout* blocks) const
   {
     PointSample sample;
-    int lastBlock = -1;
+    int lastBlock = -1, lastRegion = -1;
     for (std::int64_t k = this->First; k < this->End;)
     {
       this->Sample(k, sample);
@@ -630,7 +678,8 @@ public:
           lastBlock = block;
           if (visitor.CanSkipBlock(block))
           {
-            k = this->ExitSample(k, b, blocks->Shift);
+            const int boxShift = SkippedBox(visitor, *blocks, b, lastRegion);
+            k = this->ExitSample(k, b, boxShift);
             continue;
           }
         }

@@ -65,6 +65,7 @@ struct FirstVoxel
 {
   confocal::Vec3 Voxel;
   bool CanSkipBlock(int) { return false; }
+  bool CanSkipRegion(int) { return false; }
   bool Visit(const confocal::rendering::VoxelSample& s)
   {
     this->Voxel = confocal::Vec3(s.Index[0], s.Index[1], s.Index[2]);

@@ -33,12 +33,22 @@ struct Recorder
   std::vector<Visited> Samples;
   std::vector<std::vector<double>> Points;
   const std::vector<bool>* SkipMask = nullptr;
+  /// With regions: the mask of regions whose blocks are all in SkipMask (brute force), or a
+  /// mask that never skips a region.
+  const std::vector<bool>* RegionMask = nullptr;
   int Asked = 0;
+  int RegionsSkipped = 0;
 
   bool CanSkipBlock(int block)
   {
     ++this->Asked;
     return this->SkipMask && (*this->SkipMask)[static_cast<std::size_t>(block)];
+  }
+  bool CanSkipRegion(int region)
+  {
+    const bool skip = this->RegionMask && (*this->RegionMask)[static_cast<std::size_t>(region)];
+    this->RegionsSkipped += skip;
+    return skip;
   }
   bool Visit(const VoxelSample& s)
   {
@@ -487,6 +497,90 @@ TEST(RayCastTraversal, BlockSkippingVisitsExactlyTheUnskippedSamples)
   }
   EXPECT_GT(rays, 1500);
   EXPECT_GT(skippedSomething, 1000);
+}
+
+// Regions: jumping past a region whose blocks can all be skipped visits exactly the samples of
+// the walk that skips block by block (and so of the unskipped walk, by the test above).
+TEST(RayCastTraversal, RegionSkippingVisitsExactlyTheBlockSkippedSamples)
+{
+  std::mt19937 rng(5);
+  int regionSkips = 0, rays = 0;
+  for (int n = 0; n < 3000; ++n)
+  {
+    const int dims[3] = { 1 + static_cast<int>(rng() % 90), 1 + static_cast<int>(rng() % 90),
+      1 + static_cast<int>(rng() % 90) };
+    const int shift = 1 + static_cast<int>(rng() % 3);
+    IndexRay ray;
+    if (!RandomRay(rng, dims, ray, n % 3 == 0))
+    {
+      continue;
+    }
+    ++rays;
+    const BlockLayout blocks = Layout(dims, shift);
+    BlockLayout regions = blocks;
+    regions.SetRegions(1 + static_cast<int>(rng() % 2));
+    // Half of the regions empty, the others' blocks skippable at random.
+    const std::size_t regionCount = static_cast<std::size_t>(
+      regions.RegionDims[0] * regions.RegionDims[1] * regions.RegionDims[2]);
+    std::vector<bool> emptyRegion(regionCount);
+    for (std::size_t r = 0; r < regionCount; ++r)
+    {
+      emptyRegion[r] = rng() % 2 == 0;
+    }
+    std::vector<bool> mask = RandomMask(rng, blocks, 0.6);
+    std::vector<bool> regionMask(regionCount, true);
+    int b[3];
+    for (b[2] = 0; b[2] < blocks.Dims[2]; ++b[2])
+    {
+      for (b[1] = 0; b[1] < blocks.Dims[1]; ++b[1])
+      {
+        for (b[0] = 0; b[0] < blocks.Dims[0]; ++b[0])
+        {
+          const int r[3] = { b[0] >> regions.RegionShift, b[1] >> regions.RegionShift,
+            b[2] >> regions.RegionShift };
+          const std::size_t region = static_cast<std::size_t>(regions.RegionIndex(r));
+          const std::size_t block = static_cast<std::size_t>(blocks.Index(b));
+          if (emptyRegion[region])
+          {
+            mask[block] = true;
+          }
+          if (!mask[block])
+          {
+            regionMask[region] = false; // brute force: skippable when all its blocks are
+          }
+        }
+      }
+    }
+    auto check = [&](auto& walk)
+    {
+      Recorder byBlock, byRegion;
+      byBlock.SkipMask = byRegion.SkipMask = &mask;
+      byRegion.RegionMask = &regionMask;
+      walk.Walk(byBlock, &blocks);
+      walk.Walk(byRegion, &regions);
+      regionSkips += byRegion.RegionsSkipped;
+      ASSERT_EQ(byRegion.Samples.size(), byBlock.Samples.size());
+      for (std::size_t k = 0; k < byBlock.Samples.size(); ++k)
+      {
+        EXPECT_EQ(byRegion.Samples[k].Voxel, byBlock.Samples[k].Voxel);
+        EXPECT_EQ(byRegion.Samples[k].Length, byBlock.Samples[k].Length); // bit for bit
+        EXPECT_EQ(byRegion.Samples[k].Distance, byBlock.Samples[k].Distance);
+      }
+      ASSERT_EQ(byRegion.Points, byBlock.Points);
+      EXPECT_LE(byRegion.Asked, byBlock.Asked);
+    };
+    BresenhamTraversal bresenham;
+    bresenham.Setup(ray, dims);
+    check(bresenham);
+    ExactTraversal exact;
+    exact.Setup(ray, dims);
+    check(exact);
+    UniformTraversal uniform;
+    uniform.Setup(ray, 0.1 + (rng() % 100) / 50.0, dims);
+    check(uniform);
+  }
+  EXPECT_GT(rays, 1000);
+  EXPECT_GT(regionSkips, 2000);
 }
 
 TEST(RayCastTraversal, LongRaysAndSlivers)
