@@ -613,6 +613,14 @@ public:
       this->Ray.T1 = ray.WholeT1;
       this->Ray.Entry = ray.Origin + ray.WholeT0 * ray.Direction;
     }
+    // Reciprocals for ExitSample()'s estimates only (the exit itself is verified sample by
+    // sample), which are the cost of skipping in empty space.
+    this->InverseStep = 1.0 / step;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = this->Ray.Direction[a];
+      this->InverseDirection[a] = d != 0.0 ? 1.0 / d : 0.0;
+    }
     const double length = this->Ray.T1 - this->Ray.T0;
     double n = std::ceil(length / step);
     n = std::max(n, 1.0);
@@ -741,14 +749,16 @@ private:
       const int lo = b[a] << shift, hiEnd = (b[a] + 1) << shift;
       if (d > 0.0 && hiEnd <= this->Dims[a] - 1)
       {
-        exitTime = std::min(exitTime, this->Ray.T0 + (hiEnd - this->Ray.Entry[a]) / d);
+        exitTime = std::min(
+          exitTime, this->Ray.T0 + (hiEnd - this->Ray.Entry[a]) * this->InverseDirection[a]);
       }
       else if (d < 0.0 && lo > 0)
       {
-        exitTime = std::min(exitTime, this->Ray.T0 + (lo - this->Ray.Entry[a]) / d);
+        exitTime = std::min(
+          exitTime, this->Ray.T0 + (lo - this->Ray.Entry[a]) * this->InverseDirection[a]);
       }
     }
-    double estimate = std::ceil((exitTime - this->Ray.T0) / this->Step - 0.5);
+    double estimate = std::ceil((exitTime - this->Ray.T0) * this->InverseStep - 0.5);
     estimate =
       std::min(std::max(estimate, static_cast<double>(k + 1)), static_cast<double>(this->End));
     std::int64_t exit = static_cast<std::int64_t>(estimate);
@@ -765,6 +775,8 @@ private:
 
   IndexRay Ray;
   double Step = 1.0;
+  double InverseStep = 1.0;
+  double InverseDirection[3] = { 0.0, 0.0, 0.0 };
   int Dims[3] = { 1, 1, 1 };
   std::int64_t Count = 1; ///< samples of the whole ray
   std::int64_t First = 0; ///< this piece's samples: [First, End)
