@@ -225,6 +225,24 @@ inline Vec3 TrilinearGradient(const VolumeView<T>& view, const TrilinearCell& ce
     }
   }
   auto value = [&view, c](std::ptrdiff_t offset) { return view.Normalised(offset + c, c); };
+  // The corners' values, read once: along an axis where the cell is one voxel wide, a corner's
+  // inner neighbour is the other corner (a third fewer reads; the same values, so the same bits).
+  float corner[2][2][2];
+  for (int z = 0; z < 2; ++z)
+  {
+    for (int y = 0; y < 2; ++y)
+    {
+      for (int x = 0; x < 2; ++x)
+      {
+        corner[z][y][x] = value(at[0][x] + at[1][y] + at[2][z]);
+      }
+    }
+  }
+  bool wide[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    wide[a] = cell.I1[a] == cell.I0[a] + 1;
+  }
   float g[3] = { 0.0f, 0.0f, 0.0f };
   for (int z = 0; z < 2; ++z)
   {
@@ -238,12 +256,15 @@ inline Vec3 TrilinearGradient(const VolumeView<T>& view, const TrilinearCell& ce
           continue;
         }
         const std::ptrdiff_t ox = at[0][x], oy = at[1][y], oz = at[2][z];
-        g[0] +=
-          weight * (value(hi[0][x] + oy + oz) - value(lo[0][x] + oy + oz)) * inverseSpan[0][x];
-        g[1] +=
-          weight * (value(ox + hi[1][y] + oz) - value(ox + lo[1][y] + oz)) * inverseSpan[1][y];
-        g[2] +=
-          weight * (value(ox + oy + hi[2][z]) - value(ox + oy + lo[2][z])) * inverseSpan[2][z];
+        const float gxHi = wide[0] && x == 0 ? corner[z][y][1] : value(hi[0][x] + oy + oz);
+        const float gxLo = wide[0] && x == 1 ? corner[z][y][0] : value(lo[0][x] + oy + oz);
+        const float gyHi = wide[1] && y == 0 ? corner[z][1][x] : value(ox + hi[1][y] + oz);
+        const float gyLo = wide[1] && y == 1 ? corner[z][0][x] : value(ox + lo[1][y] + oz);
+        const float gzHi = wide[2] && z == 0 ? corner[1][y][x] : value(ox + oy + hi[2][z]);
+        const float gzLo = wide[2] && z == 1 ? corner[0][y][x] : value(ox + oy + lo[2][z]);
+        g[0] += weight * (gxHi - gxLo) * inverseSpan[0][x];
+        g[1] += weight * (gyHi - gyLo) * inverseSpan[1][y];
+        g[2] += weight * (gzHi - gzLo) * inverseSpan[2][z];
       }
     }
   }

@@ -754,8 +754,8 @@ private:
       }
       else if (d < 0.0 && lo > 0)
       {
-        exitTime = std::min(
-          exitTime, this->Ray.T0 + (lo - this->Ray.Entry[a]) * this->InverseDirection[a]);
+        exitTime =
+          std::min(exitTime, this->Ray.T0 + (lo - this->Ray.Entry[a]) * this->InverseDirection[a]);
       }
     }
     double estimate = std::ceil((exitTime - this->Ray.T0) * this->InverseStep - 0.5);

@@ -202,6 +202,71 @@ TEST(RayCastSampler, NormalisationTrilinearAndGradients)
   EXPECT_EQ(ValueScale::FromRange(5.0, 5.0)(5.5f), 1.0f);
 }
 
+// The trilinear gradient is its definition: the trilinear blend of the eq. 13 gradients
+// (VoxelGradient, one-sided on the border) at the cell's corners, for random cells of a random
+// volume, on and off the voxel planes (zero weights), in the border half-voxel and along an
+// axis of one voxel.
+TEST(RayCastSampler, TrilinearGradientBlendsTheCornersGradients)
+{
+  std::mt19937 rng(7);
+  for (const int nz : { 4, 1 })
+  {
+    const int dims[3] = { 7, 5, nz };
+    std::vector<unsigned short> data(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+    for (unsigned short& v : data)
+    {
+      v = static_cast<unsigned short>(rng() % 4096);
+    }
+    VolumeView<unsigned short> view;
+    view.Data = data.data();
+    for (int a = 0; a < 3; ++a)
+    {
+      view.Dims[a] = dims[a];
+    }
+    view.Inc[0] = 1;
+    view.Inc[1] = dims[0];
+    view.Inc[2] = dims[0] * dims[1];
+    view.Scales[0] = ValueScale::FromRange(0.0, 4095.0);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int n = 0; n < 2000; ++n)
+    {
+      double p[3];
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = -0.5 + dims[a] * u(rng);
+        if (rng() % 4 == 0)
+        {
+          p[a] = static_cast<double>(rng() % dims[a]); // on a voxel plane: weights 0 and 1
+        }
+      }
+      const TrilinearCell cell = LocateCell(dims, p);
+      double expected[3] = { 0.0, 0.0, 0.0 };
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        int ijk[3];
+        double weight = 1.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const bool high = (corner >> a) & 1;
+          ijk[a] = high ? cell.I1[a] : cell.I0[a];
+          weight *= high ? cell.W[a] : 1.0 - cell.W[a];
+        }
+        const Vec3 g = VoxelGradient(view, ijk[0], ijk[1], ijk[2], 0);
+        for (int a = 0; a < 3; ++a)
+        {
+          expected[a] += weight * g[a];
+        }
+      }
+      const Vec3 g = TrilinearGradient(view, cell, 0);
+      for (int a = 0; a < 3; ++a)
+      {
+        EXPECT_NEAR(g[a], expected[a], 1e-6)
+          << "axis " << a << " at " << p[0] << ", " << p[1] << ", " << p[2] << " (nz " << nz << ")";
+      }
+    }
+  }
+}
+
 TEST(RayCastGeometry, WorldAndIndexSpace)
 {
   const int dims[3] = { 10, 20, 5 };
