@@ -243,7 +243,11 @@ private:
           Traversal traversal;
           this->SetupTraversal(traversal, ray, context);
           Integrator integrator(context, typename Integrator::EvaluatorType(this->View, context));
-          traversal.Walk(integrator, layout);
+          // A ray that meets no block its samples could change skips them all at once.
+          if (!layout || RayMayMeetBox(ray, integrator.ContributingBox()))
+          {
+            traversal.Walk(integrator, layout);
+          }
           integrator.Finish(pixel);
           if (!composite)
           {

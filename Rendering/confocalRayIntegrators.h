@@ -93,6 +93,10 @@ public:
   {
     return (this->Ray.Skip->GetRegionOccupancy(region) & this->Pending) == 0;
   }
+  /// Every empty block can be skipped (whatever channels are still pending).
+  int SkipReach(int block) const { return this->Ray.Skip->GetEmptyReach(block); }
+  /// Where a sample can contribute.
+  const SkipBox& ContributingBox() const { return this->Ray.Skip->GetOccupiedBox(); }
   bool Visit(const typename Evaluator::Sample& s)
   {
     float v[MaxChannels];
@@ -163,6 +167,10 @@ public:
     }
     return true;
   }
+  /// An empty block (below the threshold) can still raise the maximum: no cube of them.
+  int SkipReach(int) const { return 0; }
+  /// Where a sample can raise a maximum from 0.
+  const SkipBox& ContributingBox() const { return this->Ray.Skip->GetPositiveBox(); }
   bool Visit(const typename Evaluator::Sample& s)
   {
     float v[MaxChannels];
@@ -221,6 +229,10 @@ public:
   {
     return (this->Ray.Skip->GetRegionOccupancy(region) & this->All) == 0;
   }
+  /// Every empty block can be skipped (whatever channels are still pending).
+  int SkipReach(int block) const { return this->Ray.Skip->GetEmptyReach(block); }
+  /// Where a sample can contribute.
+  const SkipBox& ContributingBox() const { return this->Ray.Skip->GetOccupiedBox(); }
   bool Visit(const typename Evaluator::Sample& s)
   {
     float v[MaxChannels];
@@ -295,6 +307,10 @@ public:
   {
     return (this->Ray.Skip->GetRegionOccupancy(region) & this->Active) == 0;
   }
+  /// Every empty block can be skipped (whatever channels are still pending).
+  int SkipReach(int block) const { return this->Ray.Skip->GetEmptyReach(block); }
+  /// Where a sample can contribute.
+  const SkipBox& ContributingBox() const { return this->Ray.Skip->GetOccupiedBox(); }
 
   bool Visit(const typename Evaluator::Sample& s)
   {

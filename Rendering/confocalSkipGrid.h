@@ -24,6 +24,94 @@ namespace confocal::rendering
 {
 
 /**
+ * Per block of a grid of dims blocks, the reach of the empty space around it: the largest r
+ * such that every block within r blocks along each axis (the cube of (2r + 1)^3 blocks, clipped
+ * to the grid) has occupancy 0; 0 for an occupied block and for an empty one beside one; at most
+ * 254. It is the chessboard distance to the nearest occupied block less 1, by two raster passes
+ * over the 26 neighbours, which are exact for this metric: a shortest path of steps to neighbours
+ * can take all its steps forward in raster order first and then all those backward.
+ */
+inline void EmptyReach(
+  const std::vector<std::uint8_t>& occupancy, const int dims[3], std::vector<std::uint8_t>& reach)
+{
+  // The distances on a grid padded by one block on every side (the padding far from anything).
+  constexpr std::uint8_t Far = 255;
+  const int px = dims[0] + 2, py = dims[1] + 2, pz = dims[2] + 2;
+  const std::ptrdiff_t sy = px, sz = static_cast<std::ptrdiff_t>(px) * py;
+  std::vector<std::uint8_t> d(static_cast<std::size_t>(sz) * pz, Far);
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const std::size_t b = static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k));
+        d[static_cast<std::size_t>((k + 1) * sz + (j + 1) * sy + i + 1)] = occupancy[b] ? 0 : Far;
+      }
+    }
+  }
+  // The 13 neighbours before a block in raster order (z, then y, then x).
+  std::ptrdiff_t before[13];
+  int n = 0;
+  for (int dz = -1; dz <= 0; ++dz)
+  {
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        if (dz < 0 || (dz == 0 && (dy < 0 || (dy == 0 && dx < 0))))
+        {
+          before[n++] = dz * sz + dy * sy + dx;
+        }
+      }
+    }
+  }
+  auto relax = [&d, &before](std::ptrdiff_t at, int sign)
+  {
+    int best = d[static_cast<std::size_t>(at)];
+    for (const std::ptrdiff_t offset : before)
+    {
+      best = std::min(best, d[static_cast<std::size_t>(at + sign * offset)] + 1);
+    }
+    d[static_cast<std::size_t>(at)] = static_cast<std::uint8_t>(std::min<int>(best, Far));
+  };
+  for (int k = 1; k <= dims[2]; ++k)
+  {
+    for (int j = 1; j <= dims[1]; ++j)
+    {
+      for (int i = 1; i <= dims[0]; ++i)
+      {
+        relax(k * sz + j * sy + i, 1);
+      }
+    }
+  }
+  for (int k = dims[2]; k >= 1; --k)
+  {
+    for (int j = dims[1]; j >= 1; --j)
+    {
+      for (int i = dims[0]; i >= 1; --i)
+      {
+        relax(k * sz + j * sy + i, -1);
+      }
+    }
+  }
+  reach.resize(occupancy.size());
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        const std::uint8_t distance =
+          d[static_cast<std::size_t>((k + 1) * sz + (j + 1) * sy + i + 1)];
+        reach[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))] =
+          static_cast<std::uint8_t>(distance > 0 ? std::min(distance - 1, 254) : 0);
+      }
+    }
+  }
+}
+
+/**
  * The block grid seen by one rendering: per block and channel the normalised range, and a bit
  * per channel saying whether a sample in the block can contribute in this mode: above the
  * threshold (FIP, transparency model), non-zero (SIP, AIP), with some opacity (transfer-function
@@ -91,6 +179,8 @@ public:
       this->Occupancy[static_cast<std::size_t>(b)] = bits;
     }
     this->BuildRegions();
+    EmptyReach(this->Occupancy, this->Layout.Dims, this->Reach);
+    this->BuildBoxes();
   }
 
   const BlockLayout& GetLayout() const { return this->Layout; }
@@ -103,6 +193,15 @@ public:
   {
     return this->NormalisedMax[static_cast<std::size_t>(block) * this->Channels + c];
   }
+  /// How many blocks around the block along each axis are empty as well (EmptyReach()): when a
+  /// ray may skip every empty block, it jumps past that cube.
+  int GetEmptyReach(int block) const { return this->Reach[static_cast<std::size_t>(block)]; }
+  /// The box of the blocks with some occupancy bit (voxels, block-aligned; empty if none): a ray
+  /// that cannot meet it skips all its blocks whatever its channels.
+  const SkipBox& GetOccupiedBox() const { return this->Occupied; }
+  /// The box of the blocks with a normalised maximum above 0 in some channel (MIP's: no other
+  /// block can raise a maximum from 0).
+  const SkipBox& GetPositiveBox() const { return this->Positive; }
   /// The union of the occupancy bits of a region's blocks (BlockLayout::RegionShift).
   std::uint8_t GetRegionOccupancy(int region) const
   {
@@ -153,12 +252,63 @@ private:
     }
   }
 
+  void BuildBoxes()
+  {
+    const BlockLayout& l = this->Layout;
+    const int nc = this->Channels;
+    int first[2][3], last[2][3];
+    for (int box = 0; box < 2; ++box)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        first[box][a] = l.Dims[a];
+        last[box][a] = -1;
+      }
+    }
+    int b[3];
+    for (b[2] = 0; b[2] < l.Dims[2]; ++b[2])
+    {
+      for (b[1] = 0; b[1] < l.Dims[1]; ++b[1])
+      {
+        for (b[0] = 0; b[0] < l.Dims[0]; ++b[0])
+        {
+          const std::size_t block = static_cast<std::size_t>(l.Index(b));
+          bool positive = false;
+          for (int c = 0; c < nc; ++c)
+          {
+            positive = positive || this->NormalisedMax[block * nc + c] > 0.0f;
+          }
+          const bool in[2] = { this->Occupancy[block] != 0, positive };
+          for (int box = 0; box < 2; ++box)
+          {
+            for (int a = 0; a < 3 && in[box]; ++a)
+            {
+              first[box][a] = std::min(first[box][a], b[a]);
+              last[box][a] = std::max(last[box][a], b[a]);
+            }
+          }
+        }
+      }
+    }
+    SkipBox* boxes[2] = { &this->Occupied, &this->Positive };
+    for (int box = 0; box < 2; ++box)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        boxes[box]->Lo[a] = last[box][a] < 0 ? 0 : first[box][a] << l.Shift;
+        boxes[box]->End[a] = last[box][a] < 0 ? 0 : (last[box][a] + 1) << l.Shift;
+      }
+    }
+  }
+
   BlockLayout Layout;
+  SkipBox Occupied{}, Positive{};
   int Channels = 0;
   std::vector<float> NormalisedMax;
   std::vector<std::uint8_t> Occupancy;
   std::vector<float> RegionMax;
   std::vector<std::uint8_t> RegionOccupancy;
+  std::vector<std::uint8_t> Reach;
 };
 
 /**

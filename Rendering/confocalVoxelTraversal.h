@@ -16,15 +16,19 @@
  *     the walk jumps to the first sample outside the block. The jump lands exactly where the
  *     unskipped walk would be (it is computed in closed form and then verified sample by sample
  *     with the same formulas that generate the samples), so skipping changes nothing;
- *   bool CanSkipRegion(int region)  -- asked, when the layout has regions, once per region of
- *     blocks the walk enters, at its first skippable block; true must imply CanSkipBlock() of
- *     every block of the region, and the walk then jumps past the whole region at once (most of
- *     a ray is often empty space: one jump instead of one per block).
+ *   int SkipReach(int block)  -- asked when the walk enters a skippable block: r > 0 says
+ *     that every block within r blocks of it along each axis can be skipped too, and the walk
+ *     jumps past that cube of (2r + 1)^3 blocks at once;
+ *   bool CanSkipRegion(int region)  -- else, when the layout has regions, asked once per region
+ *     of blocks the walk enters, at its first skippable block; true must imply CanSkipBlock()
+ *     of every block of the region, and the walk then jumps past the whole region at once.
+ *   (Most of a ray is often empty space: one jump instead of one per block.)
  * Visitors are templates: no virtual call or std::function per sample. VTK-free.
  */
 #ifndef confocalVoxelTraversal_h
 #define confocalVoxelTraversal_h
 
+#include "confocalRayBox.h"
 #include "confocalVec3.h"
 #include "confocalVolumeSampler.h"
 
@@ -95,16 +99,69 @@ struct BlockLayout
   }
 };
 
+/// A box of whole blocks a walk jumps past: voxels (cells for trilinear samples) Lo[a] <= i <
+/// End[a], not clipped to the volume (each walk clips as its samples do).
+struct SkipBox
+{
+  int Lo[3];
+  int End[3];
+  bool Contains(const int ijk[3]) const
+  {
+    return ijk[0] >= this->Lo[0] && ijk[0] < this->End[0] && ijk[1] >= this->Lo[1] &&
+      ijk[1] < this->End[1] && ijk[2] >= this->Lo[2] && ijk[2] < this->End[2];
+  }
+};
+
 /**
- * Asked when a walk enters a skippable block b (block coordinates): the box to jump past, the
- * block's own or, when its region was not asked before and can be skipped, the region's. The box
- * is returned as its coordinates at `shift` (block or region coordinates with the voxel shift of
- * blocks or of regions), the form the walks' exits take.
+ * Whether a walk of the ray can visit a voxel (a cell for trilinear samples) of the box: false
+ * means that every sample of the ray is outside it. Conservative by a voxel and more on each
+ * side, which covers the half-voxel of a voxel's extent, the Bresenham line's distance from the
+ * ray (within one voxel, with its clamped ends), a cell's extent and the rounding of the test.
+ * For a piece, the whole ray's part in the whole volume counts too (the walks of pieces follow
+ * the whole ray).
+ */
+inline bool RayMayMeetBox(const IndexRay& ray, const SkipBox& box)
+{
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    if (box.End[a] <= box.Lo[a])
+    {
+      return false;
+    }
+    lo[a] = box.Lo[a] - 2.0;
+    hi[a] = box.End[a] + 1.5;
+  }
+  double t0 = ray.T0, t1 = ray.T1;
+  if (ray.Piece)
+  {
+    t0 = std::min(t0, ray.WholeT0);
+    t1 = std::max(t1, ray.WholeT1);
+  }
+  const Vec3 origin = ray.Entry - ray.T0 * ray.Direction;
+  return ClipRayToBox(origin.V, ray.Direction.V, lo, hi, t0, t1);
+}
+
+/**
+ * Asked when a walk enters a skippable block `block` at b (block coordinates): the box to jump
+ * past. The cube of blocks around b that the visitor says are all skippable
+ * (SkipReach(block) > 0: that many blocks on each side), or else b's region when it was not
+ * asked before and can be skipped, or else the block itself.
  */
 template <class Visitor>
-int SkippedBox(Visitor& visitor, const BlockLayout& blocks, int b[3], int& lastRegion)
+SkipBox SkippedBox(
+  Visitor& visitor, const BlockLayout& blocks, int block, const int b[3], int& lastRegion)
 {
-  if (blocks.RegionShift > 0)
+  int first[3] = { b[0], b[1], b[2] }, last[3] = { b[0], b[1], b[2] };
+  if (const int reach = visitor.SkipReach(block))
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = std::max(b[a] - reach, 0);
+      last[a] = std::min(b[a] + reach, blocks.Dims[a] - 1);
+    }
+  }
+  else if (blocks.RegionShift > 0)
   {
     const int r[3] = { b[0] >> blocks.RegionShift, b[1] >> blocks.RegionShift,
       b[2] >> blocks.RegionShift };
@@ -114,12 +171,21 @@ int SkippedBox(Visitor& visitor, const BlockLayout& blocks, int b[3], int& lastR
       lastRegion = region;
       if (visitor.CanSkipRegion(region))
       {
-        std::copy(r, r + 3, b);
-        return blocks.Shift + blocks.RegionShift;
+        for (int a = 0; a < 3; ++a)
+        {
+          first[a] = r[a] << blocks.RegionShift;
+          last[a] = std::min(((r[a] + 1) << blocks.RegionShift) - 1, blocks.Dims[a] - 1);
+        }
       }
     }
   }
-  return blocks.Shift;
+  SkipBox box;
+  for (int a = 0; a < 3; ++a)
+  {
+    box.Lo[a] = first[a] << blocks.Shift;
+    box.End[a] = (last[a] + 1) << blocks.Shift;
+  }
+  return box;
 }
 
 /**
@@ -295,8 +361,7 @@ private:
             b[this->A] = ia >> shift;
             b[this->Minor[0]] = ib >> shift;
             b[this->Minor[1]] = ic >> shift;
-            const int boxShift = SkippedBox(visitor, *blocks, b, lastRegion);
-            k = this->ExitStep(k, b, boxShift);
+            k = this->ExitStep(k, SkippedBox(visitor, *blocks, block, b, lastRegion));
             y[0] = this->Y0[0] + k * this->M[0];
             y[1] = this->Y0[1] + k * this->M[1];
             continue;
@@ -329,30 +394,30 @@ private:
       ijk[1] <= this->OwnHi[1] && ijk[2] >= this->OwnLo[2] && ijk[2] <= this->OwnHi[2];
   }
 
-  bool InBlock(std::int64_t k, const int b[3], int shift) const
+  bool InBox(std::int64_t k, const SkipBox& box) const
   {
     int ijk[3];
     this->Voxel(k, ijk);
-    return (ijk[0] >> shift) == b[0] && (ijk[1] >> shift) == b[1] && (ijk[2] >> shift) == b[2];
+    return box.Contains(ijk);
   }
 
-  /// The first step after k whose voxel is outside block b of (1 << shift)^3 voxels (or Steps).
-  std::int64_t ExitStep(std::int64_t k, const int b[3], int shift) const
+  /// The first step after k whose voxel is outside the box (or Steps).
+  std::int64_t ExitStep(std::int64_t k, const SkipBox& box) const
   {
     const std::int64_t never = std::numeric_limits<std::int64_t>::max();
     int ijk[3];
     this->Voxel(k, ijk);
-    // Driving axis: the block's last voxel in the direction of the walk.
+    // Driving axis: the box's last voxel in the direction of the walk.
     const int a = this->A;
-    const int lo = b[a] << shift, hi = std::min(((b[a] + 1) << shift) - 1, this->Dims[a] - 1);
+    const int lo = box.Lo[a], hi = std::min(box.End[a] - 1, this->Dims[a] - 1);
     std::int64_t exit = k + 1 + (this->SA > 0 ? hi - ijk[a] : ijk[a] - lo);
     // Minor axes: the first step at which floor(y_k) leaves [lo, hi] (never through a face
     // of the volume: the clamp keeps the walk in the border block).
     for (int m = 0; m < 2; ++m)
     {
       const int axis = this->Minor[m];
-      const int mlo = b[axis] << shift;
-      const int mhi = std::min(((b[axis] + 1) << shift) - 1, this->Dims[axis] - 1);
+      const int mlo = box.Lo[axis];
+      const int mhi = std::min(box.End[axis] - 1, this->Dims[axis] - 1);
       std::int64_t km = never;
       if (this->M[m] > 0 && mhi < this->Dims[axis] - 1)
       {
@@ -367,12 +432,12 @@ private:
       exit = std::min(exit, km);
     }
     exit = std::min(std::max(exit, k + 1), this->Steps);
-    // Verify with the generating formula: the skipped steps are exactly those in the block.
-    while (exit - 1 > k && !this->InBlock(exit - 1, b, shift))
+    // Verify with the generating formula: the skipped steps are exactly those in the box.
+    while (exit - 1 > k && !this->InBox(exit - 1, box))
     {
       --exit;
     }
-    while (exit < this->Steps && this->InBlock(exit, b, shift))
+    while (exit < this->Steps && this->InBox(exit, box))
     {
       ++exit;
     }
@@ -486,8 +551,7 @@ public:
           lastBlock = block;
           if (visitor.CanSkipBlock(block))
           {
-            const int boxShift = SkippedBox(visitor, *blocks, b, lastRegion);
-            if (!this->SkipBlock(b, boxShift, k, ijk, t))
+            if (!this->JumpPast(SkippedBox(visitor, *blocks, block, b, lastRegion), k, ijk, t))
             {
               return;
             }
@@ -526,9 +590,9 @@ public:
 private:
   static int Clamp(int i, int n) { return std::min(std::max(i, 0), n - 1); }
 
-  /// Moves the walk state past block b of (1 << shift)^3 voxels: every crossing up to the
-  /// block's exit is done at once. Returns false when the ray ends inside the block.
-  bool SkipBlock(const int b[3], int shift, std::int64_t k[3], int ijk[3], double& t) const
+  /// Moves the walk state past the box: every crossing up to the box's exit is done at once.
+  /// Returns false when the ray ends inside the box.
+  bool JumpPast(const SkipBox& box, std::int64_t k[3], int ijk[3], double& t) const
   {
     double exitTime = this->T1;
     for (int a = 0; a < 3; ++a)
@@ -537,7 +601,7 @@ private:
       {
         continue;
       }
-      const int lo = b[a] << shift, hi = std::min(((b[a] + 1) << shift) - 1, this->Dims[a] - 1);
+      const int lo = box.Lo[a], hi = std::min(box.End[a] - 1, this->Dims[a] - 1);
       const int crossings = this->S[a] > 0 ? hi - ijk[a] + 1 : ijk[a] - lo + 1;
       exitTime = std::min(exitTime, this->Crossing(a, k[a] + crossings - 1));
     }
@@ -686,8 +750,7 @@ public:
           lastBlock = block;
           if (visitor.CanSkipBlock(block))
           {
-            const int boxShift = SkippedBox(visitor, *blocks, b, lastRegion);
-            k = this->ExitSample(k, b, boxShift);
+            k = this->ExitSample(k, SkippedBox(visitor, *blocks, block, b, lastRegion));
             continue;
           }
         }
@@ -723,16 +786,17 @@ private:
     }
   }
 
-  /// Whether sample k's cell is in block b: the position by Sample()'s formula, the cell by
+  /// Whether sample k's cell is in the box: the position by Sample()'s formula, the cell by
   /// LocateCell()'s (CellIndex), without the rest of the sample.
-  bool InBlock(std::int64_t k, const int b[3], int shift) const
+  bool InBox(std::int64_t k, const SkipBox& box) const
   {
     double length;
     const double s = this->Midpoint(k, length);
     for (int a = 0; a < 3; ++a)
     {
       const double p = this->Ray.Entry[a] + s * this->Ray.Direction[a];
-      if ((CellIndex(p, this->Dims[a]) >> shift) != b[a])
+      const int cell = CellIndex(p, this->Dims[a]);
+      if (cell < box.Lo[a] || cell >= box.End[a])
       {
         return false;
       }
@@ -740,13 +804,14 @@ private:
     return true;
   }
 
-  std::int64_t ExitSample(std::int64_t k, const int b[3], int shift) const
+  /// The first sample after k whose cell is outside the box (or End).
+  std::int64_t ExitSample(std::int64_t k, const SkipBox& box) const
   {
     double exitTime = this->Ray.T1;
     for (int a = 0; a < 3; ++a)
     {
       const double d = this->Ray.Direction[a];
-      const int lo = b[a] << shift, hiEnd = (b[a] + 1) << shift;
+      const int lo = box.Lo[a], hiEnd = box.End[a];
       if (d > 0.0 && hiEnd <= this->Dims[a] - 1)
       {
         exitTime = std::min(
@@ -762,11 +827,11 @@ private:
     estimate =
       std::min(std::max(estimate, static_cast<double>(k + 1)), static_cast<double>(this->End));
     std::int64_t exit = static_cast<std::int64_t>(estimate);
-    while (exit - 1 > k && !this->InBlock(exit - 1, b, shift))
+    while (exit - 1 > k && !this->InBox(exit - 1, box))
     {
       --exit;
     }
-    while (exit < this->End && this->InBlock(exit, b, shift))
+    while (exit < this->End && this->InBox(exit, box))
     {
       ++exit;
     }

@@ -66,6 +66,7 @@ struct FirstVoxel
   confocal::Vec3 Voxel;
   bool CanSkipBlock(int) { return false; }
   bool CanSkipRegion(int) { return false; }
+  int SkipReach(int) { return 0; }
   bool Visit(const confocal::rendering::VoxelSample& s)
   {
     this->Voxel = confocal::Vec3(s.Index[0], s.Index[1], s.Index[2]);

@@ -133,6 +133,82 @@ TEST(ConfocalRayCastRobustness, BackToFrontEqualsFrontToBack)
   }
 }
 
+// A small object in a large empty volume: most rays meet no block that could change them and
+// skip the walk at once, the others jump past cubes and regions of empty blocks; none of it
+// changes a bit, in every mode and traversal, parallel and central, from outside and from inside
+// the volume, for one and two channels (a dark second channel: its own boxes).
+TEST(ConfocalRayCastRobustness, SkippingRaysThatMeetNothingChangesNothing)
+{
+  const int dims[3] = { 72, 64, 40 };
+  const double spacing[3] = { 1.0, 1.0, 2.0 };
+  for (const int nc : { 1, 2 })
+  {
+    // A blob near a corner and, for MIP and SIP (which see any value above 0), faint values in a
+    // slab at low x only.
+    auto volume = MakeVolume<unsigned char>(dims, spacing, Zero, nc,
+      [](int i, int j, int k, int c)
+      {
+        if (c == 1)
+        {
+          return i > 60 && j > 50 ? 90.0 : 0.0;
+        }
+        const double d2 =
+          ((i - 50) * (i - 50) + (j - 44) * (j - 44) + 4.0 * (k - 28) * (k - 28)) / 36.0;
+        const double faint = i < 10 ? static_cast<double>((i * 7 + j * 3 + k) % 20) : 0.0;
+        return d2 < 1.0 ? 250.0 * (1.0 - d2) : faint;
+      });
+    vtkNew<vtkConfocalRayCastFilter> filter;
+    filter->SetThreshold(0.2);
+    filter->SetTransparency(0.6);
+    filter->SetBackgroundIntensity(0.3);
+    filter->ComputeDepthOn();
+    filter->EarlyRayTerminationOff();
+    int cameras = 0, nonEmpty = 0;
+    for (const int camera : { 0, 1, 2 })
+    {
+      const double c[3] = { 35.5, 31.5, 39.0 };
+      filter->SetOutputSize(40, 36);
+      filter->SetViewUp(0.0, 1.0, 0.0);
+      filter->SetViewAngle(40.0);
+      filter->SetFocalPoint(c[0] + 10.0, c[1] + 8.0, c[2] + 6.0);
+      filter->SetParallelProjection(camera == 1);
+      filter->SetParallelScale(45.0);
+      if (camera == 2)
+      {
+        filter->SetPosition(c[0] - 15.0, c[1] - 10.0, c[2]); // inside, looking at the blob
+      }
+      else
+      {
+        filter->SetPosition(c[0] - 60.0, c[1] - 40.0, c[2] + 150.0);
+      }
+      ++cameras;
+      for (int mode = 0; mode <= 5; ++mode)
+      {
+        for (int traversal = 0; traversal < 3; ++traversal)
+        {
+          filter->SetMode(mode);
+          filter->SetTraversal(traversal);
+          filter->SetShade(mode >= 4);
+          filter->EmptySpaceSkippingOn();
+          const Image skipped = Render(filter, volume);
+          filter->EmptySpaceSkippingOff();
+          const Image walked = Render(filter, volume);
+          ASSERT_TRUE(skipped.Ok && walked.Ok);
+          std::ostringstream what;
+          what << nc << " channels, camera " << camera << ", mode " << mode << ", traversal "
+               << traversal;
+          EXPECT_EQ(skipped.Intensity, walked.Intensity) << what.str();
+          EXPECT_EQ(skipped.Rgba, walked.Rgba) << what.str();
+          EXPECT_EQ(skipped.Depth, walked.Depth) << what.str();
+          nonEmpty += *std::max_element(walked.Intensity.begin(), walked.Intensity.end()) > 0.35f;
+        }
+      }
+    }
+    EXPECT_EQ(cameras, 3);
+    EXPECT_GT(nonEmpty, 2 * 18); // the blob is in the pictures
+  }
+}
+
 // Skipping empty blocks changes nothing, bit for bit, for every traversal and scalar type;
 // early termination changes nothing beyond its tolerance.
 TEST(ConfocalRayCastRobustness, SkippingAndTerminationChangeNothing)

@@ -256,6 +256,7 @@ struct Collector
   std::vector<confocal::rendering::VoxelSample> Samples;
   bool CanSkipBlock(int) const { return false; }
   bool CanSkipRegion(int) const { return false; }
+  int SkipReach(int) const { return 0; }
   bool Visit(const confocal::rendering::VoxelSample& s)
   {
     this->Samples.push_back(s);

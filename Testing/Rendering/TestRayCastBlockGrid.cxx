@@ -2,12 +2,14 @@
 // minima and maxima, confocal::rendering::TransferTable against its definition, the sampler's
 // normalisation, trilinear interpolation and gradients (eq. 13) against closed forms.
 #include "confocalBlockGrid.h"
+#include "confocalSkipGrid.h"
 #include "confocalTransferTable.h"
 #include "confocalVolumeGeometry.h"
 #include "confocalVolumeSampler.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -86,6 +88,61 @@ TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
       }
     }
   }
+}
+
+// The reach of empty space: the largest cube of empty blocks around a block, against a brute
+// force that looks at every block, on random grids from nearly full to nearly empty.
+TEST(RayCastBlockGrid, EmptyReachIsTheLargestEmptyCube)
+{
+  std::mt19937 rng(11);
+  int large = 0;
+  for (int n = 0; n < 60; ++n)
+  {
+    const int dims[3] = { 1 + static_cast<int>(rng() % 17), 1 + static_cast<int>(rng() % 13),
+      1 + static_cast<int>(rng() % 9) };
+    const std::size_t count = static_cast<std::size_t>(dims[0] * dims[1] * dims[2]);
+    const double fill = n % 3 == 0 ? 0.3 : n % 3 == 1 ? 0.01 : 0.0005;
+    std::bernoulli_distribution occupied(fill);
+    std::vector<std::uint8_t> occupancy(count);
+    for (std::uint8_t& o : occupancy)
+    {
+      o = occupied(rng) ? static_cast<std::uint8_t>(1 + rng() % 3) : 0;
+    }
+    std::vector<std::uint8_t> reach;
+    EmptyReach(occupancy, dims, reach);
+    ASSERT_EQ(reach.size(), count);
+    for (int k = 0; k < dims[2]; ++k)
+    {
+      for (int j = 0; j < dims[1]; ++j)
+      {
+        for (int i = 0; i < dims[0]; ++i)
+        {
+          // Brute force: the nearest occupied block's chessboard distance, less 1.
+          int nearest = 255;
+          for (int z = 0; z < dims[2]; ++z)
+          {
+            for (int y = 0; y < dims[1]; ++y)
+            {
+              for (int x = 0; x < dims[0]; ++x)
+              {
+                if (occupancy[static_cast<std::size_t>(x + dims[0] * (y + dims[1] * z))])
+                {
+                  nearest = std::min(
+                    nearest, std::max({ std::abs(x - i), std::abs(y - j), std::abs(z - k) }));
+                }
+              }
+            }
+          }
+          const int expected = nearest == 0 ? 0 : std::min(nearest - 1, 254);
+          const int got = reach[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))];
+          ASSERT_EQ(got, expected) << "block " << i << ", " << j << ", " << k << " of " << dims[0]
+                                   << " x " << dims[1] << " x " << dims[2];
+          large += got >= 3;
+        }
+      }
+    }
+  }
+  EXPECT_GT(large, 100);
 }
 
 TEST(RayCastBlockGrid, NaNReadsAsZero)
@@ -249,7 +306,8 @@ TEST(RayCastSampler, TrilinearGradientBlendsTheCornersGradients)
         {
           const bool high = (corner >> a) & 1;
           ijk[a] = high ? cell.I1[a] : cell.I0[a];
-          weight *= high ? cell.W[a] : 1.0 - cell.W[a];
+          const double w = static_cast<double>(cell.W[a]);
+          weight *= high ? w : 1.0 - w;
         }
         const Vec3 g = VoxelGradient(view, ijk[0], ijk[1], ijk[2], 0);
         for (int a = 0; a < 3; ++a)

@@ -36,13 +36,52 @@ struct Recorder
   /// With regions: the mask of regions whose blocks are all in SkipMask (brute force), or a
   /// mask that never skips a region.
   const std::vector<bool>* RegionMask = nullptr;
+  /// With cubes: the layout whose SkipMask gives the reach of a block (brute force), or none.
+  const BlockLayout* CubesOf = nullptr;
   int Asked = 0;
   int RegionsSkipped = 0;
+  int CubesSkipped = 0;
 
   bool CanSkipBlock(int block)
   {
     ++this->Asked;
     return this->SkipMask && (*this->SkipMask)[static_cast<std::size_t>(block)];
+  }
+  /// The largest r (up to 5) such that every block within r blocks of `block` along each axis
+  /// is in SkipMask, by looking at them.
+  int SkipReach(int block)
+  {
+    if (!this->CubesOf)
+    {
+      return 0;
+    }
+    const BlockLayout& l = *this->CubesOf;
+    const int b[3] = { block % l.Dims[0], (block / l.Dims[0]) % l.Dims[1],
+      block / (l.Dims[0] * l.Dims[1]) };
+    int r = 0;
+    for (; r < 5; ++r)
+    {
+      const int next = r + 1;
+      bool empty = true;
+      int q[3];
+      for (q[2] = std::max(b[2] - next, 0); q[2] <= std::min(b[2] + next, l.Dims[2] - 1); ++q[2])
+      {
+        for (q[1] = std::max(b[1] - next, 0); q[1] <= std::min(b[1] + next, l.Dims[1] - 1); ++q[1])
+        {
+          for (q[0] = std::max(b[0] - next, 0); q[0] <= std::min(b[0] + next, l.Dims[0] - 1);
+               ++q[0])
+          {
+            empty = empty && (*this->SkipMask)[static_cast<std::size_t>(l.Index(q))];
+          }
+        }
+      }
+      if (!empty)
+      {
+        break;
+      }
+    }
+    this->CubesSkipped += r > 0;
+    return r;
   }
   bool CanSkipRegion(int region)
   {
@@ -499,12 +538,13 @@ TEST(RayCastTraversal, BlockSkippingVisitsExactlyTheUnskippedSamples)
   EXPECT_GT(skippedSomething, 1000);
 }
 
-// Regions: jumping past a region whose blocks can all be skipped visits exactly the samples of
-// the walk that skips block by block (and so of the unskipped walk, by the test above).
-TEST(RayCastTraversal, RegionSkippingVisitsExactlyTheBlockSkippedSamples)
+// Regions and cubes: jumping past a region whose blocks can all be skipped, or past the cube of
+// skippable blocks around a block, visits exactly the samples of the walk that skips block by
+// block (and so of the unskipped walk, by the test above).
+TEST(RayCastTraversal, RegionAndCubeSkippingVisitExactlyTheBlockSkippedSamples)
 {
   std::mt19937 rng(5);
-  int regionSkips = 0, rays = 0;
+  int regionSkips = 0, cubeSkips = 0, rays = 0;
   for (int n = 0; n < 3000; ++n)
   {
     const int dims[3] = { 1 + static_cast<int>(rng() % 90), 1 + static_cast<int>(rng() % 90),
@@ -553,21 +593,27 @@ TEST(RayCastTraversal, RegionSkippingVisitsExactlyTheBlockSkippedSamples)
     }
     auto check = [&](auto& walk)
     {
-      Recorder byBlock, byRegion;
-      byBlock.SkipMask = byRegion.SkipMask = &mask;
-      byRegion.RegionMask = &regionMask;
+      Recorder byBlock, byRegion, byCube;
+      byBlock.SkipMask = byRegion.SkipMask = byCube.SkipMask = &mask;
+      byRegion.RegionMask = byCube.RegionMask = &regionMask;
+      byCube.CubesOf = &blocks;
       walk.Walk(byBlock, &blocks);
       walk.Walk(byRegion, &regions);
+      walk.Walk(byCube, &regions);
       regionSkips += byRegion.RegionsSkipped;
-      ASSERT_EQ(byRegion.Samples.size(), byBlock.Samples.size());
-      for (std::size_t k = 0; k < byBlock.Samples.size(); ++k)
+      cubeSkips += byCube.CubesSkipped;
+      for (const Recorder* jumps : { &byRegion, &byCube })
       {
-        EXPECT_EQ(byRegion.Samples[k].Voxel, byBlock.Samples[k].Voxel);
-        EXPECT_EQ(byRegion.Samples[k].Length, byBlock.Samples[k].Length); // bit for bit
-        EXPECT_EQ(byRegion.Samples[k].Distance, byBlock.Samples[k].Distance);
+        ASSERT_EQ(jumps->Samples.size(), byBlock.Samples.size());
+        for (std::size_t k = 0; k < byBlock.Samples.size(); ++k)
+        {
+          EXPECT_EQ(jumps->Samples[k].Voxel, byBlock.Samples[k].Voxel);
+          EXPECT_EQ(jumps->Samples[k].Length, byBlock.Samples[k].Length); // bit for bit
+          EXPECT_EQ(jumps->Samples[k].Distance, byBlock.Samples[k].Distance);
+        }
+        ASSERT_EQ(jumps->Points, byBlock.Points);
+        EXPECT_LE(jumps->Asked, byBlock.Asked);
       }
-      ASSERT_EQ(byRegion.Points, byBlock.Points);
-      EXPECT_LE(byRegion.Asked, byBlock.Asked);
     };
     BresenhamTraversal bresenham;
     bresenham.Setup(ray, dims);
@@ -581,6 +627,7 @@ TEST(RayCastTraversal, RegionSkippingVisitsExactlyTheBlockSkippedSamples)
   }
   EXPECT_GT(rays, 1000);
   EXPECT_GT(regionSkips, 2000);
+  EXPECT_GT(cubeSkips, 800);
 }
 
 TEST(RayCastTraversal, LongRaysAndSlivers)
