@@ -133,11 +133,16 @@ class SkipGrid
 public:
   void Build(const BlockGrid& grid, const ValueScale* scales, const RenderSettings& settings)
   {
+    const BlockLayout previousLayout = this->Layout;
     this->Layout = grid.GetLayout();
     const int nb = grid.GetNumberOfBlocks(), nc = grid.GetNumberOfChannels();
     this->Channels = nc;
     const bool trilinear = settings.Traversal == TraversalMethod::Trilinear;
     this->NormalisedMax.resize(static_cast<std::size_t>(nb) * nc);
+    // The reach of empty space depends on the occupancy alone: kept while it is the same (a
+    // new camera), as computing it took 5-7 ms on 280 000 blocks.
+    std::vector<std::uint8_t> previous;
+    previous.swap(this->Occupancy);
     this->Occupancy.assign(static_cast<std::size_t>(nb), 0);
     const bool transferFunction = settings.Opacity == OpacityModel::TransferFunction &&
       (settings.Mode == ProjectionMode::BackToFront ||
@@ -179,7 +184,12 @@ public:
       this->Occupancy[static_cast<std::size_t>(b)] = bits;
     }
     this->BuildRegions();
-    EmptyReach(this->Occupancy, this->Layout.Dims, this->Reach);
+    const bool sameBlocks = std::equal(previousLayout.Dims, previousLayout.Dims + 3,
+      this->Layout.Dims) && previous == this->Occupancy && this->Reach.size() == previous.size();
+    if (!sameBlocks)
+    {
+      EmptyReach(this->Occupancy, this->Layout.Dims, this->Reach);
+    }
     this->BuildBoxes();
   }
 

@@ -133,6 +133,9 @@ struct vtkConfocalRayCastEngine::Internals
   confocal::rendering::engine::FilteredVolumeCache Filtered;
   confocal::rendering::engine::ConvertedVolumeCache Converted;
   confocal::rendering::engine::ChannelRangeCache Ranges;
+  /// The last rendering's skip grid, built again for every rendering (it depends on its
+  /// settings) but keeping what its occupancy alone determines while that stays the same.
+  confocal::rendering::SkipGrid Skip;
   /// The most bytes the filtered volume's bricks keep between bands (0: no limit), the engine's
   /// setting for the rendering under way.
   std::size_t FilteredMemoryLimit = 0;

@@ -130,7 +130,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
     ? cr::CoarseAxes(volume.Geometry)
     : 0u;
   const int apron = !hanning.Active() ? 0 : interpolated ? hanning.N + 1 : hanning.N;
-  cr::SkipGrid skip;
+  cr::SkipGrid& skip = this->Skip;
   if (settings.SkipEmptySpace)
   {
     cr::engine::BlockGridCache& cache = this->Grid;

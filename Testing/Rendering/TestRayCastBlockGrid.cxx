@@ -145,6 +145,79 @@ TEST(RayCastBlockGrid, EmptyReachIsTheLargestEmptyCube)
   EXPECT_GT(large, 100);
 }
 
+// A skip grid built again for another rendering (the engine keeps one) has the reach and the
+// boxes of its new occupancy, as a new one does: the same settings again, then thresholds that
+// change the occupancy, then the first again; and the regions' bounds are their blocks'.
+TEST(RayCastBlockGrid, SkipGridBuiltAgainEqualsANewOne)
+{
+  std::mt19937 rng(12);
+  const int dims[3] = { 70, 45, 30 };
+  std::vector<unsigned char> data(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]));
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        // Two bright blobs of different brightness in faint noise.
+        const double a = ((i - 15) * (i - 15) + (j - 12) * (j - 12) + (k - 8) * (k - 8)) / 40.0;
+        const double b = ((i - 55) * (i - 55) + (j - 30) * (j - 30) + (k - 22) * (k - 22)) / 60.0;
+        const double v = (a < 1.0 ? 250.0 * (1.0 - a) : 0.0) + (b < 1.0 ? 120.0 * (1.0 - b) : 0.0);
+        data[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))] =
+          static_cast<unsigned char>(std::min(255.0, v + static_cast<double>(rng() % 20)));
+      }
+    }
+  }
+  const std::ptrdiff_t inc[3] = { 1, dims[0], dims[0] * dims[1] };
+  BlockGrid grid;
+  grid.Allocate(dims, 1);
+  grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
+  const ValueScale scales[1] = { ValueScale::FromRange(0.0, 255.0) };
+  RenderSettings settings;
+  settings.Channels = 1;
+  SkipGrid kept;
+  int distinct = 0;
+  std::vector<std::uint8_t> lastReach;
+  for (const float threshold : { 0.1f, 0.1f, 0.3f, 0.6f, 0.95f, 0.1f })
+  {
+    settings.Threshold = threshold;
+    kept.Build(grid, scales, settings);
+    SkipGrid fresh;
+    fresh.Build(grid, scales, settings);
+    const BlockLayout& l = fresh.GetLayout();
+    std::vector<std::uint8_t> reach;
+    for (int b = 0; b < l.Dims[0] * l.Dims[1] * l.Dims[2]; ++b)
+    {
+      ASSERT_EQ(kept.GetOccupancy(b), fresh.GetOccupancy(b));
+      ASSERT_EQ(kept.GetEmptyReach(b), fresh.GetEmptyReach(b)) << "threshold " << threshold;
+      reach.push_back(static_cast<std::uint8_t>(fresh.GetEmptyReach(b)));
+    }
+    distinct += reach != lastReach;
+    lastReach = reach;
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_EQ(kept.GetOccupiedBox().Lo[a], fresh.GetOccupiedBox().Lo[a]);
+      EXPECT_EQ(kept.GetOccupiedBox().End[a], fresh.GetOccupiedBox().End[a]);
+    }
+    // The regions bound their blocks.
+    int b[3];
+    for (b[2] = 0; b[2] < l.Dims[2]; ++b[2])
+    {
+      for (b[1] = 0; b[1] < l.Dims[1]; ++b[1])
+      {
+        for (b[0] = 0; b[0] < l.Dims[0]; ++b[0])
+        {
+          const int r[3] = { b[0] >> l.RegionShift, b[1] >> l.RegionShift, b[2] >> l.RegionShift };
+          const int block = l.Index(b), region = l.RegionIndex(r);
+          EXPECT_EQ(kept.GetOccupancy(block) & ~kept.GetRegionOccupancy(region), 0);
+          EXPECT_LE(kept.GetMaximum(block, 0), kept.GetRegionMaximum(region, 0));
+        }
+      }
+    }
+  }
+  EXPECT_GE(distinct, 4); // the thresholds changed the reach
+}
+
 TEST(RayCastBlockGrid, NaNReadsAsZero)
 {
   const int dims[3] = { 4, 4, 4 };
