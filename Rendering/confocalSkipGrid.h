@@ -184,8 +184,9 @@ public:
       this->Occupancy[static_cast<std::size_t>(b)] = bits;
     }
     this->BuildRegions();
-    const bool sameBlocks = std::equal(previousLayout.Dims, previousLayout.Dims + 3,
-      this->Layout.Dims) && previous == this->Occupancy && this->Reach.size() == previous.size();
+    const bool sameBlocks =
+      std::equal(previousLayout.Dims, previousLayout.Dims + 3, this->Layout.Dims) &&
+      previous == this->Occupancy && this->Reach.size() == previous.size();
     if (!sameBlocks)
     {
       EmptyReach(this->Occupancy, this->Layout.Dims, this->Reach);
