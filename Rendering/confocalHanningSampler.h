@@ -197,12 +197,12 @@ public:
   }
   /// Cell() when a is the one interpolated axis (SingleAxis()), with the same arithmetic: small
   /// enough to be inlined in the voxel loop (Cell() was not, and took 8 % of the fast path's
-  /// read at the ray's point).
-  TrilinearCell AxisCell(const int P[3], int a) const
+  /// read at the ray's point). Written in place: a cell returned and copied was read back as
+  /// vectors from its scalar stores, which the processor cannot forward.
+  void AxisCell(const int P[3], int a, TrilinearCell& cell) const
   {
     const Vec3 offset = Vec3(P[0], P[1], P[2]) - this->Origin;
     const double t = Dot(offset, this->Direction) * this->InverseSquare;
-    TrilinearCell cell;
     for (int b = 0; b < 3; ++b)
     {
       cell.I0[b] = cell.I1[b] = P[b];
@@ -213,7 +213,6 @@ public:
     cell.I0[a] = std::min(static_cast<int>(x), this->Dims[a] - 1);
     cell.I1[a] = std::min(cell.I0[a] + 1, this->Dims[a] - 1);
     cell.W[a] = static_cast<float>(x - cell.I0[a]);
-    return cell;
   }
   /// The one interpolated axis, or -1 when there are none or several.
   int SingleAxis() const

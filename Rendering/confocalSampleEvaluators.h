@@ -227,7 +227,7 @@ public:
     }
     if (this->Axis >= 0)
     {
-      this->Cell = this->Points.AxisCell(s.Index, this->Axis);
+      this->Points.AxisCell(s.Index, this->Axis, this->Cell);
       this->Reader.AxisValues(this->Cell, this->Axis, values);
       return;
     }
