@@ -87,6 +87,9 @@ public:
   /// from frame to frame (fresh buffers cost a 512^2 rendering 0.1 s of page faults on rank 0).
   vtkConfocalDistributedRendering::Partial Partial;
   std::vector<float> PieceRgba;
+  /// The last output's arrays (intensity, RGBA, depth), written again by the next rendering
+  /// when no one else holds them (see Output).
+  vtkSmartPointer<vtkFloatArray> Kept[3];
 
   /// The transfer-function model's tables of the channels, into `settings`.
   void MakeTransferTables(cr::RenderSettings& settings);
@@ -530,30 +533,41 @@ void MakeValueScales(vtkConfocalRayCastFilter* f, vtkConfocalRayCastEngine& engi
 /// The output image: its arrays and the target the engine writes into.
 struct Output
 {
-  vtkNew<vtkFloatArray> Intensity;
-  vtkNew<vtkFloatArray> Rgba;
-  vtkNew<vtkFloatArray> Depth;
+  vtkSmartPointer<vtkFloatArray> Intensity;
+  vtkSmartPointer<vtkFloatArray> Rgba;
+  vtkSmartPointer<vtkFloatArray> Depth;
   cr::RenderTarget Target;
 
-  Output(int width, int height, int channels, bool depth)
+  /// The arrays of the last output (`kept`, which the filter holds) are written again when they
+  /// have the size and no one else holds them any more (the pipeline released the old output
+  /// before this execution; a consumer that kept a shallow copy keeps its picture): fresh
+  /// pages for every picture cost their page faults.
+  Output(int width, int height, int channels, bool depth, vtkSmartPointer<vtkFloatArray> kept[3])
   {
     const vtkIdType pixels = static_cast<vtkIdType>(width) * height;
-    this->Intensity->SetName(vtkConfocalStackMetadata::IntensityArrayName);
-    this->Intensity->SetNumberOfComponents(channels);
-    this->Intensity->SetNumberOfTuples(pixels);
-    this->Rgba->SetName("RGBA");
-    this->Rgba->SetNumberOfComponents(4);
-    this->Rgba->SetNumberOfTuples(pixels);
-    this->Depth->SetName("Depth");
-    if (depth)
-    {
-      this->Depth->SetNumberOfTuples(pixels);
-    }
+    this->Intensity =
+      Array(kept[0], vtkConfocalStackMetadata::IntensityArrayName, channels, pixels);
+    this->Rgba = Array(kept[1], "RGBA", 4, pixels);
+    this->Depth = Array(kept[2], "Depth", 1, depth ? pixels : 0);
     this->Target.Width = width;
     this->Target.Height = height;
     this->Target.Intensity = this->Intensity->GetPointer(0);
     this->Target.Rgba = this->Rgba->GetPointer(0);
     this->Target.Depth = depth ? this->Depth->GetPointer(0) : nullptr;
+  }
+
+  static vtkSmartPointer<vtkFloatArray> Array(
+    vtkSmartPointer<vtkFloatArray>& kept, const char* name, int components, vtkIdType tuples)
+  {
+    if (!(kept && kept->GetReferenceCount() == 1 && kept->GetNumberOfComponents() == components &&
+          kept->GetNumberOfTuples() == tuples))
+    {
+      kept = vtkSmartPointer<vtkFloatArray>::New();
+      kept->SetName(name);
+      kept->SetNumberOfComponents(components);
+      kept->SetNumberOfTuples(tuples);
+    }
+    return kept;
   }
 };
 } // namespace
@@ -657,7 +671,8 @@ int vtkConfocalRayCastFilter::RequestData(
   std::unique_ptr<Output> image;
   if (root)
   {
-    image.reset(new Output(width, height, settings.Channels, this->ComputeDepth != 0));
+    image.reset(
+      new Output(width, height, settings.Channels, this->ComputeDepth != 0, internals.Kept));
   }
   if (!controller)
   {

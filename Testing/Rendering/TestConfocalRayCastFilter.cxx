@@ -9,8 +9,11 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 
 #include <gtest/gtest.h>
 
@@ -801,4 +804,49 @@ TEST(ConfocalRayCastFilter, FirstIntensityAndDepthAlongObliqueRays)
       EXPECT_NEAR(image.D(i, j), depth, 1e-4);
     }
   }
+}
+
+// The output arrays are written again when no one else holds them (no fresh pages per picture),
+// and never under someone who does: a held picture stays as it was. Every pixel is written
+// again: the pictures equal those of a new filter.
+TEST(ConfocalRayCastFilter, OutputArraysAreReusedOnlyWhenNotHeld)
+{
+  const int dims[3] = { 12, 10, 8 };
+  auto f = [](int i, int j, int k, int) { return ((i * 7 + j * 3 + k * 11) % 17) * 12.0; };
+  auto volume = MakeVolume<unsigned char>(dims, Unit, Zero, 1, f);
+  vtkNew<vtkConfocalRayCastFilter> filter;
+  filter->SetMode(vtkConfocalRayCastFilter::BACK_TO_FRONT);
+  filter->SetThreshold(0.2);
+  filter->ComputeDepthOn();
+  ObliqueCamera(filter, volume, 0.2, 0.6, 1.0, 50.0, 16);
+  auto rgba = [&filter]()
+  { return vtkFloatArray::SafeDownCast(filter->GetOutput()->GetPointData()->GetArray("RGBA")); };
+  const Image first = Render(filter, volume);
+  ASSERT_TRUE(first.Ok);
+  vtkFloatArray* unheld = rgba();
+  // Another camera: the same arrays, every pixel of the new picture.
+  ObliqueCamera(filter, volume, -0.5, 0.3, 1.0, 50.0, 16);
+  const Image second = Render(filter, volume);
+  ASSERT_TRUE(second.Ok);
+  EXPECT_EQ(rgba(), unheld);
+  vtkNew<vtkConfocalRayCastFilter> fresh;
+  fresh->SetMode(vtkConfocalRayCastFilter::BACK_TO_FRONT);
+  fresh->SetThreshold(0.2);
+  fresh->ComputeDepthOn();
+  ObliqueCamera(fresh, volume, -0.5, 0.3, 1.0, 50.0, 16);
+  const Image reference = Render(fresh, volume);
+  ASSERT_TRUE(reference.Ok);
+  EXPECT_EQ(second.Intensity, reference.Intensity);
+  EXPECT_EQ(second.Rgba, reference.Rgba);
+  EXPECT_EQ(second.Depth, reference.Depth);
+  ASSERT_GT(MaxAbsDifference(first.Rgba, second.Rgba), 0.01);
+  // Held by someone else (a shallow copy downstream): a new array, the held one unchanged.
+  vtkNew<vtkImageData> held;
+  held->ShallowCopy(filter->GetOutput());
+  ObliqueCamera(filter, volume, 0.2, 0.6, 1.0, 50.0, 16);
+  const Image third = Render(filter, volume);
+  ASSERT_TRUE(third.Ok);
+  EXPECT_NE(rgba(), vtkFloatArray::SafeDownCast(held->GetPointData()->GetArray("RGBA")));
+  EXPECT_EQ(Copy(held->GetPointData()->GetArray("RGBA")), second.Rgba);
+  EXPECT_EQ(third.Rgba, first.Rgba);
 }
