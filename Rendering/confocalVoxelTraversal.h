@@ -336,10 +336,14 @@ private:
       const int ia = this->First + this->SA * static_cast<int>(k);
       const int ib = this->MinorIndex(0, y[0]);
       const int ic = this->MinorIndex(1, y[1]);
+      // Stored at fixed positions (selects: A, Minor[0], Minor[1] are a permutation of the
+      // axes), so that the evaluators' loads of the indices are forwarded from these stores:
+      // stored at run-time positions, a read of two of them at once stalled the fast Hanning
+      // path's read at the ray's point.
       int* ijk = sample.Index;
-      ijk[this->A] = ia;
-      ijk[this->Minor[0]] = ib;
-      ijk[this->Minor[1]] = ic;
+      ijk[0] = this->A == 0 ? ia : this->Minor[0] == 0 ? ib : ic;
+      ijk[1] = this->A == 1 ? ia : this->Minor[0] == 1 ? ib : ic;
+      ijk[2] = this->A == 2 ? ia : this->Minor[0] == 2 ? ib : ic;
       // Another piece's voxel is outside this piece's block layout: step over it first.
       if (OfAPiece && !this->Own(ijk))
       {
