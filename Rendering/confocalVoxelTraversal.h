@@ -589,7 +589,11 @@ public:
       t = next;
       ++k[axis];
       c[axis] = this->Crossing(axis, k[axis]);
-      ijk[axis] += this->S[axis];
+      // The indices stepped at fixed positions (see the Bresenham walk: loads of indices stored
+      // at run-time positions are not forwarded).
+      ijk[0] += axis == 0 ? this->S[0] : 0;
+      ijk[1] += axis == 1 ? this->S[1] : 0;
+      ijk[2] += axis == 2 ? this->S[2] : 0;
       if (ijk[axis] < 0 || ijk[axis] >= this->Dims[axis])
       {
         return;
