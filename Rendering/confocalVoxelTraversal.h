@@ -543,8 +543,6 @@ public:
       ijk[a] = this->I0[a];
     }
     double t = this->T0;
-    // The next crossing along each axis, Crossing(a, k[a]): only the axis crossed changes.
-    double c[3] = { this->Crossing(0, 0), this->Crossing(1, 0), this->Crossing(2, 0) };
     int lastBlock = -1, lastRegion = -1;
     while (true)
     {
@@ -561,15 +559,12 @@ public:
             {
               return;
             }
-            for (int a = 0; a < 3; ++a)
-            {
-              c[a] = this->Crossing(a, k[a]);
-            }
             continue;
           }
         }
       }
-      const double c0 = c[0], c1 = c[1], c2 = c[2];
+      const double c0 = this->Crossing(0, k[0]), c1 = this->Crossing(1, k[1]),
+                   c2 = this->Crossing(2, k[2]);
       const int axis = c0 <= c1 ? (c0 <= c2 ? 0 : 2) : (c1 <= c2 ? 1 : 2);
       const double next = std::min(std::min(std::min(c0, c1), c2), this->T1);
       const double length = next - t;
@@ -588,7 +583,6 @@ public:
       }
       t = next;
       ++k[axis];
-      c[axis] = this->Crossing(axis, k[axis]);
       // The indices stepped at fixed positions (see the Bresenham walk: loads of indices stored
       // at run-time positions are not forwarded).
       ijk[0] += axis == 0 ? this->S[0] : 0;
