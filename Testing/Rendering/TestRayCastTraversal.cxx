@@ -196,6 +196,44 @@ int BlockOf(const Key& v, const BlockLayout& layout)
     std::get<2>(v) >> layout.Shift };
   return layout.Index(b);
 }
+
+/// `tries` random volumes of at most `largest` voxels per axis, block shifts and rays (a third
+/// of them from inside): visit(dims, shift, ray) for those whose ray meets the volume, whose
+/// number it returns.
+template <class Visit>
+int ForRandomRays(std::mt19937& rng, int tries, int largest, Visit visit)
+{
+  int rays = 0;
+  for (int n = 0; n < tries; ++n)
+  {
+    const int dims[3] = { 1 + static_cast<int>(rng() % largest),
+      1 + static_cast<int>(rng() % largest), 1 + static_cast<int>(rng() % largest) };
+    const int shift = 1 + static_cast<int>(rng() % 3);
+    IndexRay ray;
+    if (!RandomRay(rng, dims, ray, n % 3 == 0))
+    {
+      continue;
+    }
+    ++rays;
+    visit(dims, shift, ray);
+  }
+  return rays;
+}
+
+/// The three walks of the ray, each handed to check (the uniform one with a random step).
+template <class Check>
+void ForEachWalk(std::mt19937& rng, const IndexRay& ray, const int dims[3], Check check)
+{
+  BresenhamTraversal bresenham;
+  bresenham.Setup(ray, dims);
+  check(bresenham);
+  ExactTraversal exact;
+  exact.Setup(ray, dims);
+  check(exact);
+  UniformTraversal uniform;
+  uniform.Setup(ray, 0.1 + (rng() % 100) / 50.0, dims);
+  check(uniform);
+}
 } // namespace
 
 TEST(RayCastBox, ClipsLikeDensePointSampling)
@@ -475,65 +513,49 @@ TEST(RayCastTraversal, UniformSamplesAreMidpointsOfEqualSteps)
 TEST(RayCastTraversal, BlockSkippingVisitsExactlyTheUnskippedSamples)
 {
   std::mt19937 rng(4);
-  int skippedSomething = 0, rays = 0;
-  for (int n = 0; n < 4000; ++n)
-  {
-    const int dims[3] = { 1 + static_cast<int>(rng() % 50), 1 + static_cast<int>(rng() % 50),
-      1 + static_cast<int>(rng() % 50) };
-    const int shift = 1 + static_cast<int>(rng() % 3);
-    IndexRay ray;
-    if (!RandomRay(rng, dims, ray, n % 3 == 0))
+  int skippedSomething = 0;
+  const int rays = ForRandomRays(rng, 4000, 50,
+    [&](const int dims[3], int shift, const IndexRay& ray)
     {
-      continue;
-    }
-    ++rays;
-    const BlockLayout layout = Layout(dims, shift);
-    const std::vector<bool> mask = RandomMask(rng, layout, 0.6);
-    auto check = [&](auto& walk)
-    {
-      Recorder all, some;
-      some.SkipMask = &mask;
-      walk.Walk(all, nullptr);
-      walk.Walk(some, &layout);
-      std::vector<Visited> expected;
-      std::vector<std::vector<double>> expectedPoints;
-      for (const Visited& v : all.Samples)
+      const BlockLayout layout = Layout(dims, shift);
+      const std::vector<bool> mask = RandomMask(rng, layout, 0.6);
+      auto check = [&](auto& walk)
       {
-        if (!mask[static_cast<std::size_t>(BlockOf(v.Voxel, layout))])
+        Recorder all, some;
+        some.SkipMask = &mask;
+        walk.Walk(all, nullptr);
+        walk.Walk(some, &layout);
+        std::vector<Visited> expected;
+        std::vector<std::vector<double>> expectedPoints;
+        for (const Visited& v : all.Samples)
         {
-          expected.push_back(v);
+          if (!mask[static_cast<std::size_t>(BlockOf(v.Voxel, layout))])
+          {
+            expected.push_back(v);
+          }
         }
-      }
-      for (const auto& p : all.Points)
-      {
-        const Key cell(
-          CellIndex(p[0], dims[0]), CellIndex(p[1], dims[1]), CellIndex(p[2], dims[2]));
-        if (!mask[static_cast<std::size_t>(BlockOf(cell, layout))])
+        for (const auto& p : all.Points)
         {
-          expectedPoints.push_back(p);
+          const Key cell(
+            CellIndex(p[0], dims[0]), CellIndex(p[1], dims[1]), CellIndex(p[2], dims[2]));
+          if (!mask[static_cast<std::size_t>(BlockOf(cell, layout))])
+          {
+            expectedPoints.push_back(p);
+          }
         }
-      }
-      skippedSomething +=
-        (expected.size() < all.Samples.size() || expectedPoints.size() < all.Points.size());
-      ASSERT_EQ(some.Samples.size(), expected.size());
-      for (std::size_t k = 0; k < expected.size(); ++k)
-      {
-        EXPECT_EQ(some.Samples[k].Voxel, expected[k].Voxel);
-        EXPECT_EQ(some.Samples[k].Length, expected[k].Length); // bit for bit
-        EXPECT_EQ(some.Samples[k].Distance, expected[k].Distance);
-      }
-      ASSERT_EQ(some.Points, expectedPoints);
-    };
-    BresenhamTraversal bresenham;
-    bresenham.Setup(ray, dims);
-    check(bresenham);
-    ExactTraversal exact;
-    exact.Setup(ray, dims);
-    check(exact);
-    UniformTraversal uniform;
-    uniform.Setup(ray, 0.1 + (rng() % 100) / 50.0, dims);
-    check(uniform);
-  }
+        skippedSomething +=
+          (expected.size() < all.Samples.size() || expectedPoints.size() < all.Points.size());
+        ASSERT_EQ(some.Samples.size(), expected.size());
+        for (std::size_t k = 0; k < expected.size(); ++k)
+        {
+          EXPECT_EQ(some.Samples[k].Voxel, expected[k].Voxel);
+          EXPECT_EQ(some.Samples[k].Length, expected[k].Length); // bit for bit
+          EXPECT_EQ(some.Samples[k].Distance, expected[k].Distance);
+        }
+        ASSERT_EQ(some.Points, expectedPoints);
+      };
+      ForEachWalk(rng, ray, dims, check);
+    });
   EXPECT_GT(rays, 1500);
   EXPECT_GT(skippedSomething, 1000);
 }
@@ -544,87 +566,71 @@ TEST(RayCastTraversal, BlockSkippingVisitsExactlyTheUnskippedSamples)
 TEST(RayCastTraversal, RegionAndCubeSkippingVisitExactlyTheBlockSkippedSamples)
 {
   std::mt19937 rng(5);
-  int regionSkips = 0, cubeSkips = 0, rays = 0;
-  for (int n = 0; n < 3000; ++n)
-  {
-    const int dims[3] = { 1 + static_cast<int>(rng() % 90), 1 + static_cast<int>(rng() % 90),
-      1 + static_cast<int>(rng() % 90) };
-    const int shift = 1 + static_cast<int>(rng() % 3);
-    IndexRay ray;
-    if (!RandomRay(rng, dims, ray, n % 3 == 0))
+  int regionSkips = 0, cubeSkips = 0;
+  const int rays = ForRandomRays(rng, 3000, 90,
+    [&](const int dims[3], int shift, const IndexRay& ray)
     {
-      continue;
-    }
-    ++rays;
-    const BlockLayout blocks = Layout(dims, shift);
-    BlockLayout regions = blocks;
-    regions.SetRegions(1 + static_cast<int>(rng() % 2));
-    // Half of the regions empty, the others' blocks skippable at random.
-    const std::size_t regionCount = static_cast<std::size_t>(
-      regions.RegionDims[0] * regions.RegionDims[1] * regions.RegionDims[2]);
-    std::vector<bool> emptyRegion(regionCount);
-    for (std::size_t r = 0; r < regionCount; ++r)
-    {
-      emptyRegion[r] = rng() % 2 == 0;
-    }
-    std::vector<bool> mask = RandomMask(rng, blocks, 0.6);
-    std::vector<bool> regionMask(regionCount, true);
-    int b[3];
-    for (b[2] = 0; b[2] < blocks.Dims[2]; ++b[2])
-    {
-      for (b[1] = 0; b[1] < blocks.Dims[1]; ++b[1])
+      const BlockLayout blocks = Layout(dims, shift);
+      BlockLayout regions = blocks;
+      regions.SetRegions(1 + static_cast<int>(rng() % 2));
+      // Half of the regions empty, the others' blocks skippable at random.
+      const std::size_t regionCount = static_cast<std::size_t>(
+        regions.RegionDims[0] * regions.RegionDims[1] * regions.RegionDims[2]);
+      std::vector<bool> emptyRegion(regionCount);
+      for (std::size_t r = 0; r < regionCount; ++r)
       {
-        for (b[0] = 0; b[0] < blocks.Dims[0]; ++b[0])
+        emptyRegion[r] = rng() % 2 == 0;
+      }
+      std::vector<bool> mask = RandomMask(rng, blocks, 0.6);
+      std::vector<bool> regionMask(regionCount, true);
+      int b[3];
+      for (b[2] = 0; b[2] < blocks.Dims[2]; ++b[2])
+      {
+        for (b[1] = 0; b[1] < blocks.Dims[1]; ++b[1])
         {
-          const int r[3] = { b[0] >> regions.RegionShift, b[1] >> regions.RegionShift,
-            b[2] >> regions.RegionShift };
-          const std::size_t region = static_cast<std::size_t>(regions.RegionIndex(r));
-          const std::size_t block = static_cast<std::size_t>(blocks.Index(b));
-          if (emptyRegion[region])
+          for (b[0] = 0; b[0] < blocks.Dims[0]; ++b[0])
           {
-            mask[block] = true;
-          }
-          if (!mask[block])
-          {
-            regionMask[region] = false; // brute force: skippable when all its blocks are
+            const int r[3] = { b[0] >> regions.RegionShift, b[1] >> regions.RegionShift,
+              b[2] >> regions.RegionShift };
+            const std::size_t region = static_cast<std::size_t>(regions.RegionIndex(r));
+            const std::size_t block = static_cast<std::size_t>(blocks.Index(b));
+            if (emptyRegion[region])
+            {
+              mask[block] = true;
+            }
+            if (!mask[block])
+            {
+              regionMask[region] = false; // brute force: skippable when all its blocks are
+            }
           }
         }
       }
-    }
-    auto check = [&](auto& walk)
-    {
-      Recorder byBlock, byRegion, byCube;
-      byBlock.SkipMask = byRegion.SkipMask = byCube.SkipMask = &mask;
-      byRegion.RegionMask = byCube.RegionMask = &regionMask;
-      byCube.CubesOf = &blocks;
-      walk.Walk(byBlock, &blocks);
-      walk.Walk(byRegion, &regions);
-      walk.Walk(byCube, &regions);
-      regionSkips += byRegion.RegionsSkipped;
-      cubeSkips += byCube.CubesSkipped;
-      for (const Recorder* jumps : { &byRegion, &byCube })
+      auto check = [&](auto& walk)
       {
-        ASSERT_EQ(jumps->Samples.size(), byBlock.Samples.size());
-        for (std::size_t k = 0; k < byBlock.Samples.size(); ++k)
+        Recorder byBlock, byRegion, byCube;
+        byBlock.SkipMask = byRegion.SkipMask = byCube.SkipMask = &mask;
+        byRegion.RegionMask = byCube.RegionMask = &regionMask;
+        byCube.CubesOf = &blocks;
+        walk.Walk(byBlock, &blocks);
+        walk.Walk(byRegion, &regions);
+        walk.Walk(byCube, &regions);
+        regionSkips += byRegion.RegionsSkipped;
+        cubeSkips += byCube.CubesSkipped;
+        for (const Recorder* jumps : { &byRegion, &byCube })
         {
-          EXPECT_EQ(jumps->Samples[k].Voxel, byBlock.Samples[k].Voxel);
-          EXPECT_EQ(jumps->Samples[k].Length, byBlock.Samples[k].Length); // bit for bit
-          EXPECT_EQ(jumps->Samples[k].Distance, byBlock.Samples[k].Distance);
+          ASSERT_EQ(jumps->Samples.size(), byBlock.Samples.size());
+          for (std::size_t k = 0; k < byBlock.Samples.size(); ++k)
+          {
+            EXPECT_EQ(jumps->Samples[k].Voxel, byBlock.Samples[k].Voxel);
+            EXPECT_EQ(jumps->Samples[k].Length, byBlock.Samples[k].Length); // bit for bit
+            EXPECT_EQ(jumps->Samples[k].Distance, byBlock.Samples[k].Distance);
+          }
+          ASSERT_EQ(jumps->Points, byBlock.Points);
+          EXPECT_LE(jumps->Asked, byBlock.Asked);
         }
-        ASSERT_EQ(jumps->Points, byBlock.Points);
-        EXPECT_LE(jumps->Asked, byBlock.Asked);
-      }
-    };
-    BresenhamTraversal bresenham;
-    bresenham.Setup(ray, dims);
-    check(bresenham);
-    ExactTraversal exact;
-    exact.Setup(ray, dims);
-    check(exact);
-    UniformTraversal uniform;
-    uniform.Setup(ray, 0.1 + (rng() % 100) / 50.0, dims);
-    check(uniform);
-  }
+      };
+      ForEachWalk(rng, ray, dims, check);
+    });
   EXPECT_GT(rays, 1000);
   EXPECT_GT(regionSkips, 2000);
   EXPECT_GT(cubeSkips, 800);
