@@ -1,6 +1,7 @@
 #include "confocalHanningFilter.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -306,6 +307,27 @@ void HanningKernel::Build(int n, const double* window)
     sum += w * box;
   }
   this->InteriorWeightSum = sum;
+  for (auto& reach : this->Reach)
+  {
+    reach[0] = reach[1] = 0;
+  }
+  for (const Row& row : this->Rows)
+  {
+    const int offsets[3][2] = { { this->Dx[row.Begin], this->Dx[row.End - 1] }, { row.Dy, row.Dy },
+      { row.Dz, row.Dz } };
+    for (int b = 0; b < 3; ++b)
+    {
+      this->Reach[b][0] = std::min(this->Reach[b][0], offsets[b][0]);
+      this->Reach[b][1] = std::max(this->Reach[b][1], offsets[b][1]);
+    }
+  }
+  if (a >= 0)
+  {
+    this->Reach[a][0] = -n;
+    this->Reach[a][1] = n;
+  }
+  static std::atomic<unsigned long long> built{ 0 };
+  this->Id = ++built;
 }
 
 //------------------------------------------------------------------------------
@@ -412,10 +434,12 @@ void HanningBrickFilter::WeightSums(
   const HanningKernel& kernel, const int origin[3], const int b0[3], const int b1[3], float* sums)
 {
   const int n = this->N, side = HanningBrick + 2 * n;
+  // Inside when the taps' reach stays in the volume: every neighbour read is a one.
   bool inside = true;
   for (int a = 0; a < 3; ++a)
   {
-    inside = inside && origin[a] + b0[a] - n >= 0 && origin[a] + b1[a] + n <= this->Dims[a];
+    inside = inside && origin[a] + b0[a] + kernel.Reach[a][0] >= 0 &&
+      origin[a] + b1[a] + kernel.Reach[a][1] <= this->Dims[a];
   }
   if (inside)
   {
@@ -429,38 +453,67 @@ void HanningBrickFilter::WeightSums(
     }
     return;
   }
-  // Near a face: the same sums over the indicator of the volume.
-  float* field = this->Ones.data();
-  for (int z = 0; z < side; ++z)
+  // Near a face: the same sums over the indicator of the volume, which depend on the box and on
+  // the points of the neighbourhood cube inside the volume only.
+  int key[12];
+  for (int a = 0; a < 3; ++a)
   {
-    const int Z = origin[2] - n + z;
-    for (int y = 0; y < side; ++y)
+    key[a] = b0[a];
+    key[3 + a] = b1[a];
+    key[6 + a] = std::min(std::max(n - origin[a], 0), side);
+    key[9 + a] = std::min(std::max(this->Dims[a] - origin[a] + n, 0), side);
+  }
+  const auto box = [&](const float* from)
+  {
+    for (int z = b0[2]; z < b1[2]; ++z)
     {
-      const int Y = origin[1] - n + y;
-      const bool row = Z >= 0 && Z < this->Dims[2] && Y >= 0 && Y < this->Dims[1];
-      for (int x = 0; x < side; ++x)
+      for (int y = b0[1]; y < b1[1]; ++y)
       {
-        const int X = origin[0] - n + x;
-        *field++ = row && X >= 0 && X < this->Dims[0] ? 1.0f : 0.0f;
+        const int row = (z * HanningBrick + y) * HanningBrick;
+        std::copy(from + row + b0[0], from + row + b1[0], sums + row + b0[0]);
+      }
+    }
+  };
+  for (const CachedSums& cached : this->SumsCache)
+  {
+    if (cached.Kernel == kernel.Id && std::equal(key, key + 12, cached.Key))
+    {
+      box(cached.Sums);
+      return;
+    }
+  }
+  // (only the part of the cube the kernel reads)
+  float* field = this->Ones.data();
+  for (int z = n + kernel.Reach[2][0]; z < n + HanningBrick + kernel.Reach[2][1]; ++z)
+  {
+    for (int y = n + kernel.Reach[1][0]; y < n + HanningBrick + kernel.Reach[1][1]; ++y)
+    {
+      const bool row = z >= key[8] && z < key[11] && y >= key[7] && y < key[10];
+      float* o = field + (static_cast<std::ptrdiff_t>(z) * side + y) * side;
+      for (int x = n + kernel.Reach[0][0]; x < n + HanningBrick + kernel.Reach[0][1]; ++x)
+      {
+        o[x] = row && x >= key[6] && x < key[9] ? 1.0f : 0.0f;
       }
     }
   }
-  const float* s = this->Ones.data();
+  const float* s = field;
   if (kernel.SeparableAxis >= 0)
   {
     HanningSumAlongAxis(n, kernel.SeparableAxis, s, this->Sums.data());
     s = this->Sums.data();
   }
   HanningAccumulate(kernel, s, b0, b1, this->Accumulator.data());
-  for (int z = b0[2]; z < b1[2]; ++z)
+  box(this->Accumulator.data());
+  constexpr std::size_t cacheSize = 64; // a few kernels' worth of faces, edges and corners
+  if (this->SumsCache.size() >= cacheSize)
   {
-    for (int y = b0[1]; y < b1[1]; ++y)
-    {
-      const int row = (z * HanningBrick + y) * HanningBrick;
-      std::copy(this->Accumulator.data() + row + b0[0], this->Accumulator.data() + row + b1[0],
-        sums + row + b0[0]);
-    }
+    this->SumsCache.clear();
   }
+  this->SumsCache.emplace_back();
+  CachedSums& cached = this->SumsCache.back();
+  cached.Kernel = kernel.Id;
+  std::copy(key, key + 12, cached.Key);
+  std::copy(this->Accumulator.data(), this->Accumulator.data() + HanningBrickVoxels, cached.Sums);
 }
 
 void HanningBrickFilter::GradientField(int axis, const int origin[3])

@@ -144,6 +144,13 @@ public:
   std::vector<float> W;
   /// The weight sum of a neighbourhood inside the volume, in the arithmetic of the sums.
   float InteriorWeightSum = 0.0f;
+  /// The offsets the sums read along each axis, [Reach[a][0], Reach[a][1]] within [-n, n] (the
+  /// centre included; the separable axis' box sums all of [-n, n]): of a brick's neighbourhood
+  /// cube only the brick grown by these is read. A line oblique to anisotropic voxels reaches
+  /// one slice on either side where the cube has n.
+  int Reach[3][2] = { { 0, 0 }, { 0, 0 }, { 0, 0 } };
+  /// Tells kernels apart (every Build gives a new one): the key of the cached weight sums.
+  unsigned long long Id = 0;
 };
 
 /// out[(z * 8 + y) * 8 + x] = sum over the taps of w_t s(P + o_t) for the voxels (x, y, z) of
@@ -222,7 +229,7 @@ public:
     const int origin[3], const int b0[3], const int b1[3], const float* sums, float lo, float hi,
     float* out)
   {
-    this->GatherValues(volume, c, map, origin);
+    this->GatherValues(volume, c, map, origin, kernel.Reach);
     this->FinishValues(kernel, b0, b1, sums, lo, hi, out);
   }
 
@@ -236,14 +243,22 @@ public:
 
   ///@{
   /// Values and Gradient in two steps, for boxes of one brick with kernels of their own (central
-  /// projection): the Gather step reads the brick's neighbourhood once, then each box's Finish
-  /// step filters it with the box's kernel. WeightSums may be called in between.
+  /// projection): the Gather step reads the brick's neighbourhood once (the part of it within
+  /// `reach`, HanningKernel::Reach or the union of the boxes' kernels' reaches), then each box's
+  /// Finish step filters it with the box's kernel. WeightSums may be called in between.
   template <typename T, class Map>
-  void GatherValues(const HanningSource<T>& volume, int c, const Map& map, const int origin[3])
+  void GatherValues(const HanningSource<T>& volume, int c, const Map& map, const int origin[3],
+    const int reach[3][2])
   {
     const int n = this->N, side = HanningBrick + 2 * n;
     const int lower[3] = { origin[0] - n, origin[1] - n, origin[2] - n };
-    Gather(volume, c, map, lower, side, this->Field.data());
+    int first[3], count[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      first[a] = n + reach[a][0];
+      count[a] = HanningBrick + reach[a][1] - reach[a][0];
+    }
+    Gather(volume, c, map, lower, side, first, count, this->Field.data());
   }
   void FinishValues(const HanningKernel& kernel, const int b0[3], const int b1[3],
     const float* sums, float lo, float hi, float* out)
@@ -256,7 +271,8 @@ public:
   {
     const int n = this->N, side = HanningBrick + 2 * n, wide = side + 2;
     const int lower[3] = { origin[0] - n - 1, origin[1] - n - 1, origin[2] - n - 1 };
-    Gather(volume, c, map, lower, wide, this->Wide.data());
+    const int first[3] = { 0, 0, 0 }, count[3] = { wide, wide, wide };
+    Gather(volume, c, map, lower, wide, first, count, this->Wide.data());
     this->GradientField(axis, origin);
   }
   void FinishGradient(
@@ -267,14 +283,16 @@ public:
   }
   ///@}
 
-  /// Channel c of the box [lower, lower + side)^3 through `map`, zero outside the volume.
+  /// Channel c of the cube [lower, lower + side)^3 through `map`, zero outside the volume, at
+  /// the points [first, first + count) of the cube (the others are left as they are).
   template <typename T, class Map>
-  static void Gather(
-    const HanningSource<T>& volume, int c, const Map& map, const int lower[3], int side, float* out)
+  static void Gather(const HanningSource<T>& volume, int c, const Map& map, const int lower[3],
+    int side, const int first[3], const int count[3], float* out)
   {
     const int* dims = volume.Dims;
-    const int x0 = std::min(std::max(-lower[0], 0), side);
-    const int x1 = std::max(std::min(dims[0] - lower[0], side), x0);
+    const int begin = first[0], end = first[0] + count[0];
+    const int x0 = std::min(std::max(-lower[0], begin), end);
+    const int x1 = std::max(std::min(dims[0] - lower[0], end), x0);
     // 8-bit voxels: the map of all 256 values once (the same floats, fewer operations).
     constexpr bool bytes = sizeof(T) == 1 && std::is_integral<T>::value;
     float table[bytes ? 256 : 1];
@@ -285,32 +303,33 @@ public:
         table[v] = map(static_cast<float>(static_cast<T>(v)));
       }
     }
-    for (int z = 0; z < side; ++z)
+    const std::ptrdiff_t inc = volume.Inc[0];
+    for (int z = first[2]; z < first[2] + count[2]; ++z)
     {
       const int Z = lower[2] + z;
-      for (int y = 0; y < side; ++y)
+      for (int y = first[1]; y < first[1] + count[1]; ++y)
       {
         const int Y = lower[1] + y;
         float* o = out + (static_cast<std::ptrdiff_t>(z) * side + y) * side;
         if (Z < 0 || Z >= dims[2] || Y < 0 || Y >= dims[1])
         {
-          std::fill(o, o + side, 0.0f);
+          std::fill(o + begin, o + end, 0.0f);
           continue;
         }
         const T* row = volume.Data + Y * volume.Inc[1] + Z * volume.Inc[2] + c;
-        std::fill(o, o + x0, 0.0f);
+        std::fill(o + begin, o + x0, 0.0f);
         for (int x = x0; x < x1; ++x)
         {
           if constexpr (bytes)
           {
-            o[x] = table[static_cast<unsigned char>(row[(lower[0] + x) * volume.Inc[0]])];
+            o[x] = table[static_cast<unsigned char>(row[(lower[0] + x) * inc])];
           }
           else
           {
-            o[x] = map(static_cast<float>(row[(lower[0] + x) * volume.Inc[0]]));
+            o[x] = map(static_cast<float>(row[(lower[0] + x) * inc]));
           }
         }
-        std::fill(o + x1, o + side, 0.0f);
+        std::fill(o + x1, o + end, 0.0f);
       }
     }
   }
@@ -327,6 +346,15 @@ private:
   std::vector<float> Wide;  ///< (side + 2)^3: values for the gradient field
   std::vector<float> Sums;  ///< side^3: sums along the separable axis
   std::vector<float> Accumulator;
+  /// WeightSums of bricks near a face, by kernel and by how the faces clip the neighbourhood:
+  /// the bricks along a face share them (the same bits as computing them again).
+  struct CachedSums
+  {
+    unsigned long long Kernel;
+    int Key[12]; ///< b0, b1, and per axis the cube's points inside the volume
+    float Sums[HanningBrickVoxels];
+  };
+  std::vector<CachedSums> SumsCache;
 };
 
 } // namespace confocal::filters

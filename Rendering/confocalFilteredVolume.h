@@ -420,9 +420,17 @@ private:
     { return box.Kernel < 0 ? this->Shared : ws.BoxKernels[static_cast<std::size_t>(box.Kernel)]; };
     // Each box's weight sums, then per channel (and shell axis) one read of the brick's
     // neighbourhood filtered box by box.
+    // (and the part of the neighbourhood their taps read)
+    int reach[3][2] = { { 0, 0 }, { 0, 0 }, { 0, 0 } };
     for (const BrickBox& box : ws.Boxes)
     {
-      ws.Filter.WeightSums(kernel(box), origin, box.B0, box.B1, ws.Sums);
+      const filters::HanningKernel& k = kernel(box);
+      ws.Filter.WeightSums(k, origin, box.B0, box.B1, ws.Sums);
+      for (int a = 0; a < 3; ++a)
+      {
+        reach[a][0] = std::min(reach[a][0], k.Reach[a][0]);
+        reach[a][1] = std::max(reach[a][1], k.Reach[a][1]);
+      }
     }
     const std::size_t size = static_cast<std::size_t>(filters::HanningBrickVoxels) * this->Stored;
     std::size_t arrays = 0;
@@ -461,7 +469,7 @@ private:
       }
       if (values)
       {
-        ws.Filter.GatherValues(source, c, view.Scales[c], origin);
+        ws.Filter.GatherValues(source, c, view.Scales[c], origin, reach);
         for (const BrickBox& box : ws.Boxes)
         {
           ws.Filter.FinishValues(kernel(box), box.B0, box.B1, ws.Sums, 0.0f, 1.0f, ws.Scratch);

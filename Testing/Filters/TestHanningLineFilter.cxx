@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <random>
 #include <sstream>
 #include <string>
@@ -225,6 +226,148 @@ TEST(HanningKernel, SeparableOnlyAlongTheLine)
   }
   EXPECT_EQ(kernel.W.size(), nonZero);
   EXPECT_NEAR(kernel.InteriorWeightSum, total, 1e-5 * total);
+}
+
+// The taps' reach is the extent of the window's non-zero weights (all of [-n, n] along a
+// separable axis): a line oblique to 1 x 1 x 6 voxels reaches fewer slices than the cube has.
+TEST(HanningKernel, ReachIsTheExtentOfTheTaps)
+{
+  const double spacing[3] = { 1.0, 1.0, 6.0 };
+  double m[3][3];
+  Matrix(spacing, nullptr, m);
+  const int n = 3;
+  const int side = 2 * n + 1;
+  std::vector<double> window(side * side * side);
+  const double lines[3][3] = { { 1.0, 0.5, 0.25 }, { 0.0, 0.0, 1.0 }, { 0.6, -0.8, 0.0 } };
+  for (const auto& line : lines)
+  {
+    confocal::filters::HanningWindow(n, 3.0, line, m, window.data());
+    confocal::filters::HanningKernel kernel;
+    kernel.Build(n, window.data());
+    int lo[3] = { 0, 0, 0 }, hi[3] = { 0, 0, 0 };
+    for (int k = -n; k <= n; ++k)
+    {
+      for (int j = -n; j <= n; ++j)
+      {
+        for (int i = -n; i <= n; ++i)
+        {
+          if (static_cast<float>(window[confocal::filters::HanningWindowIndex(n, i, j, k)]) > 0.0f)
+          {
+            const int o[3] = { i, j, k };
+            for (int a = 0; a < 3; ++a)
+            {
+              lo[a] = std::min(lo[a], o[a]);
+              hi[a] = std::max(hi[a], o[a]);
+            }
+          }
+        }
+      }
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      const bool separable = a == kernel.SeparableAxis;
+      EXPECT_EQ(kernel.Reach[a][0], separable ? -n : lo[a]) << a;
+      EXPECT_EQ(kernel.Reach[a][1], separable ? n : hi[a]) << a;
+    }
+  }
+  confocal::filters::HanningWindow(n, 3.0, lines[0], m, window.data());
+  confocal::filters::HanningKernel oblique;
+  oblique.Build(n, window.data());
+  EXPECT_LT(oblique.Reach[2][1] - oblique.Reach[2][0], 2 * n);
+  confocal::filters::HanningKernel again;
+  again.Build(n, window.data());
+  EXPECT_NE(again.Id, oblique.Id);
+}
+
+// The weight sums near the faces (the clipped neighbourhoods, renormalised in eq. 16) are the
+// sums of the taps inside the volume, for every brick and sub-box of a volume whose sizes are
+// not multiples of 8; asked again, with other kernels in between, they are the same bits.
+TEST(HanningBrickFilter, WeightSumsAreTheTapsInsideTheVolume)
+{
+  const double spacing[3] = { 1.0, 1.0, 3.0 };
+  double m[3][3];
+  Matrix(spacing, nullptr, m);
+  const int n = 2, side = 2 * n + 1;
+  const int dims[3] = { 13, 10, 9 };
+  const double lines[2][3] = { { 1.0, 0.5, 0.25 }, { 0.0, 1.0, 0.0 } };
+  std::vector<std::vector<double>> windows;
+  std::vector<confocal::filters::HanningKernel> kernels(2);
+  for (int l = 0; l < 2; ++l)
+  {
+    windows.emplace_back(side * side * side);
+    confocal::filters::HanningWindow(n, 2.5, lines[l], m, windows[l].data());
+    kernels[l].Build(n, windows[l].data());
+  }
+  ASSERT_EQ(kernels[1].SeparableAxis, 1);
+  confocal::filters::HanningBrickFilter filter;
+  filter.Configure(dims, n);
+  const int boxes[2][2][3] = { { { 0, 0, 0 }, { 8, 8, 8 } }, { { 1, 2, 0 }, { 5, 8, 3 } } };
+  std::map<std::vector<int>, std::vector<float>> first;
+  for (int pass = 0; pass < 2; ++pass)
+  {
+    for (int bz = 0; bz < 2; ++bz)
+    {
+      for (int by = 0; by < 2; ++by)
+      {
+        for (int bx = 0; bx < 2; ++bx)
+        {
+          for (int l = 0; l < 2; ++l)
+          {
+            for (const auto& box : boxes)
+            {
+              const int origin[3] = { 8 * bx, 8 * by, 8 * bz };
+              int b1[3];
+              for (int a = 0; a < 3; ++a)
+              {
+                b1[a] = std::min(box[1][a], dims[a] - origin[a]);
+              }
+              std::vector<float> sums(confocal::filters::HanningBrickVoxels, -1.0f);
+              filter.WeightSums(kernels[l], origin, box[0], b1, sums.data());
+              for (int z = box[0][2]; z < b1[2]; ++z)
+              {
+                for (int y = box[0][1]; y < b1[1]; ++y)
+                {
+                  for (int x = box[0][0]; x < b1[0]; ++x)
+                  {
+                    double expected = 0.0;
+                    for (int k = -n; k <= n; ++k)
+                    {
+                      for (int j = -n; j <= n; ++j)
+                      {
+                        for (int i = -n; i <= n; ++i)
+                        {
+                          const int q[3] = { origin[0] + x + i, origin[1] + y + j,
+                            origin[2] + z + k };
+                          if (q[0] >= 0 && q[0] < dims[0] && q[1] >= 0 && q[1] < dims[1] &&
+                            q[2] >= 0 && q[2] < dims[2])
+                          {
+                            expected += static_cast<double>(static_cast<float>(
+                              windows[l][confocal::filters::HanningWindowIndex(n, i, j, k)]));
+                          }
+                        }
+                      }
+                    }
+                    const float got = sums[(z * 8 + y) * 8 + x];
+                    ASSERT_NEAR(static_cast<double>(got), expected, 1e-5 * expected)
+                      << "brick " << bx << by << bz << " kernel " << l << " voxel " << x << y << z;
+                  }
+                }
+              }
+              const std::vector<int> key = { bx, by, bz, l, box[0][0], box[1][0] };
+              if (pass == 0)
+              {
+                first[key] = sums;
+              }
+              else
+              {
+                EXPECT_EQ(first[key], sums);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
 }
 
 // The direction error bound holds: for lines p turned from u by up to the angle, and values
