@@ -202,40 +202,41 @@ double HanningWindowAndBound(
   // The arithmetic of HanningDistance and HanningWeight, with what does not change from one
   // neighbour to the next computed once: the same weights, bit for bit.
   const double pn = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+  // The neighbours at o and -o are as far from the line (the arithmetic is odd in o, bit for
+  // bit): half the window is computed, up to the centre, and mirrored (HanningWindowIndex(-o) =
+  // side^3 - 1 - HanningWindowIndex(o)); their terms of the bound count twice.
+  const int side = 2 * n + 1, last = side * side * side - 1;
   double changes = 0.0, weights = 0.0;
-  for (int k = -n; k <= n; ++k)
+  for (int index = 0; 2 * index <= last; ++index)
   {
-    for (int j = -n; j <= n; ++j)
+    const int i = index % side - n, j = index / side % side - n, k = index / (side * side) - n;
+    const double twice = 2 * index == last ? 1.0 : 2.0; // (the centre counts once)
+    double v[3];
+    IndexToWorld(m, i, j, k, v);
+    const double c3[3] = { q[1] * v[2] - q[2] * v[1], q[2] * v[0] - q[0] * v[2],
+      q[0] * v[1] - q[1] * v[0] };
+    const double distance = std::sqrt(c3[0] * c3[0] + c3[1] * c3[1] + c3[2] * c3[2]) / pn;
+    const double weight = HanningWeight(distance, radius);
+    w[index] = weight;
+    w[last - index] = weight;
+    if (!bound)
     {
-      for (int i = -n; i <= n; ++i)
-      {
-        double v[3];
-        IndexToWorld(m, i, j, k, v);
-        const double c3[3] = { q[1] * v[2] - q[2] * v[1], q[2] * v[0] - q[0] * v[2],
-          q[0] * v[1] - q[1] * v[0] };
-        const double distance = std::sqrt(c3[0] * c3[0] + c3[1] * c3[1] + c3[2] * c3[2]) / pn;
-        const double weight = HanningWeight(distance, radius);
-        w[HanningWindowIndex(n, i, j, k)] = weight;
-        if (!bound)
-        {
-          continue;
-        }
-        // As HanningDirectionErrorBound.
-        const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-        const double d = std::min(distance, length);
-        const double c = d == distance ? weight : HanningWeight(d, radius);
-        weights += c;
-        const double along = std::sqrt(std::max(length * length - d * d, 0.0));
-        const double nearest = d <= length * sine ? 0.0 : d * cosine - along * sine;
-        const double farthest = along * cosine <= d * sine ? length : d * cosine + along * sine;
-        if (nearest >= radius)
-        {
-          continue;
-        }
-        changes +=
-          std::max(HanningWeight(nearest, radius) - c, c - HanningWeight(farthest, radius));
-      }
+      continue;
     }
+    // As HanningDirectionErrorBound.
+    const double length = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double d = std::min(distance, length);
+    const double c = d == distance ? weight : HanningWeight(d, radius);
+    weights += twice * c;
+    const double along = std::sqrt(std::max(length * length - d * d, 0.0));
+    const double nearest = d <= length * sine ? 0.0 : d * cosine - along * sine;
+    const double farthest = along * cosine <= d * sine ? length : d * cosine + along * sine;
+    if (nearest >= radius)
+    {
+      continue;
+    }
+    changes +=
+      twice * std::max(HanningWeight(nearest, radius) - c, c - HanningWeight(farthest, radius));
   }
   return weights > 0.0 ? changes / weights : 0.0;
 }

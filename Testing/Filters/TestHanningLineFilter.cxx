@@ -279,6 +279,58 @@ TEST(HanningKernel, ReachIsTheExtentOfTheTaps)
   EXPECT_NE(again.Id, oblique.Id);
 }
 
+// The central projection's kernels come from HanningWindowAndBound (one pass, half the window
+// mirrored): the window of HanningWindow bit for bit, and HanningDirectionErrorBound's bound (to
+// the rounding of the sums' order), in both units, for random directions and angles.
+TEST(HanningKernel, WindowAndBoundInOnePass)
+{
+  std::mt19937 random(17);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  const double spacing[3] = { 0.25, 0.3, 1.5 };
+  double m[3][3], inverse[3][3] = {};
+  Matrix(spacing, Rotation, m);
+  // m = R diag(s): m^-1 = diag(1/s) R^T
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      inverse[r][c] = Rotation[3 * c + r] / spacing[r];
+    }
+  }
+  for (const auto units :
+    { confocal::filters::HanningUnits::Physical, confocal::filters::HanningUnits::Voxel })
+  {
+    const auto metric = confocal::filters::HanningMetric::Make(units, m, inverse);
+    const double radius = units == confocal::filters::HanningUnits::Physical ? 0.75 : 3.0;
+    for (int n = 1; n <= 3; ++n)
+    {
+      const int side = 2 * n + 1;
+      std::vector<double> window(side * side * side), reference(window.size());
+      for (int trial = 0; trial < 20; ++trial)
+      {
+        double p[3] = { uniform(random), uniform(random), uniform(random) };
+        const double norm = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        for (double& x : p)
+        {
+          x /= norm;
+        }
+        const double angle = trial % 4 == 0 ? 0.0 : 0.001 * trial;
+        const double bound =
+          confocal::filters::HanningWindowAndBound(n, radius, metric, p, angle, window.data());
+        confocal::filters::HanningWindow(n, radius, metric, p, reference.data());
+        ASSERT_EQ(window, reference) << "n " << n << " trial " << trial;
+        const double expected =
+          confocal::filters::HanningDirectionErrorBound(n, radius, metric, p, angle);
+        EXPECT_NEAR(bound, expected, 1e-12 * expected) << "n " << n << " trial " << trial;
+        if (angle > 0.0)
+        {
+          EXPECT_GT(bound, 0.0);
+        }
+      }
+    }
+  }
+}
+
 // The weight sums near the faces (the clipped neighbourhoods, renormalised in eq. 16) are the
 // sums of the taps inside the volume, for every brick and sub-box of a volume whose sizes are
 // not multiples of 8; asked again, with other kernels in between, they are the same bits.
