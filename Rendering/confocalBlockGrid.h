@@ -19,6 +19,7 @@
 #include "confocalVoxelTraversal.h" // for BlockLayout
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -37,6 +38,11 @@ public:
   /// Sizes the grid for a volume of dims points and `channels` channels, blocks widened by
   /// `apron` points on every side.
   void Allocate(const int dims[3], int channels, int apron = 0)
+  {
+    this->Allocate(dims, channels, std::array<int, 3>{ apron, apron, apron });
+  }
+  /// The same with an apron of its own along each axis.
+  void Allocate(const int dims[3], int channels, const std::array<int, 3>& apron)
   {
     this->Channels = channels;
     this->Apron = apron;
@@ -78,7 +84,7 @@ public:
   {
     const int nx = this->VolumeDims[0], ny = this->VolumeDims[1], nz = this->VolumeDims[2];
     const int nbx = this->Layout.Dims[0], nby = this->Layout.Dims[1], nc = this->Channels;
-    const int apron = this->Apron;
+    const std::array<int, 3> apron = this->Apron;
     const std::size_t rowLength = static_cast<std::size_t>(nbx) * nc;
     ws.SegmentMin.resize(rowLength);
     ws.SegmentMax.resize(rowLength);
@@ -86,8 +92,8 @@ public:
     ws.BlockMax.resize(rowLength * nby);
     for (int bz = zBegin; bz < zEnd; ++bz)
     {
-      const int z0 = std::max(bz * Size - apron, 0);
-      const int z1 = std::min(bz * Size + Size + apron, nz - 1);
+      const int z0 = std::max(bz * Size - apron[2], 0);
+      const int z1 = std::min(bz * Size + Size + apron[2], nz - 1);
       std::fill(ws.BlockMin.begin(), ws.BlockMin.end(), std::numeric_limits<float>::infinity());
       std::fill(ws.BlockMax.begin(), ws.BlockMax.end(), -std::numeric_limits<float>::infinity());
       for (int z = z0; z <= z1; ++z)
@@ -98,8 +104,8 @@ public:
           std::size_t r = 0;
           for (int bx = 0; bx < nbx; ++bx)
           {
-            const int x0 = std::max(bx * Size - apron, 0);
-            const int x1 = std::min(bx * Size + Size + apron, nx - 1);
+            const int x0 = std::max(bx * Size - apron[0], 0);
+            const int x1 = std::min(bx * Size + Size + apron[0], nx - 1);
             for (int c = 0; c < nc; ++c, ++r)
             {
               SegmentRange(
@@ -107,9 +113,9 @@ public:
             }
           }
           // The rows of blocks by with by 8 - apron <= y <= by 8 + 8 + apron.
-          const int low = y - Size - apron;
+          const int low = y - Size - apron[1];
           const int byLow = low <= 0 ? 0 : (low + Size - 1) / Size;
-          const int byHigh = std::min((y + apron) / Size, nby - 1);
+          const int byHigh = std::min((y + apron[1]) / Size, nby - 1);
           for (int by = byLow; by <= byHigh; ++by)
           {
             float* blockMin = ws.BlockMin.data() + by * rowLength;
@@ -134,7 +140,7 @@ public:
     return this->Layout.Dims[0] * this->Layout.Dims[1] * this->Layout.Dims[2];
   }
   int GetNumberOfChannels() const { return this->Channels; }
-  int GetApron() const { return this->Apron; }
+  const std::array<int, 3>& GetApron() const { return this->Apron; }
   const BlockLayout& GetLayout() const { return this->Layout; }
   float GetMin(int block, int c) const
   {
@@ -185,7 +191,7 @@ private:
   BlockLayout Layout;
   int VolumeDims[3] = { 0, 0, 0 };
   int Channels = 0;
-  int Apron = 0;
+  std::array<int, 3> Apron = { 0, 0, 0 };
   std::vector<float> Min, Max;
 };
 

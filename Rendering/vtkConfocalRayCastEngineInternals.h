@@ -18,6 +18,7 @@
 #include "vtkImageData.h"
 
 #include <algorithm>
+#include <array>
 #include <vector>
 
 namespace confocal::rendering::engine
@@ -60,7 +61,7 @@ struct BlockGridCache
   cr::BlockGrid Grid;
   bool Valid = false;
   VolumeKey Key;
-  int Apron = 0;
+  std::array<int, 3> Apron = { 0, 0, 0 };
 };
 
 /// What the fast path's bricks depend on besides the voxels: the geometry, n, r, the value

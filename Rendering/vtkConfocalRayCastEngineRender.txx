@@ -123,13 +123,18 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
   auto aborted = [&control] { return control.PollAbort && control.PollAbort(); };
 
   // Empty-space skipping over the cached block grid (with an apron of n voxels for the filter,
-  // n + 1 when voxel samples interpolate: they read the filtered values of a cell around them).
+  // n + 1 along the axes voxel samples interpolate along: they read the filtered values of the
+  // slices on either side of the ray's point).
   const cr::HanningSettings& hanning = settings.Hanning;
   const unsigned interpolated =
     hanning.Active() && hanning.Interpolate && settings.Traversal != cr::TraversalMethod::Trilinear
     ? cr::CoarseAxes(volume.Geometry)
     : 0u;
-  const int apron = !hanning.Active() ? 0 : interpolated ? hanning.N + 1 : hanning.N;
+  std::array<int, 3> apron = { 0, 0, 0 };
+  for (int a = 0; a < 3; ++a)
+  {
+    apron[a] = !hanning.Active() ? 0 : hanning.N + static_cast<int>(interpolated >> a & 1u);
+  }
   cr::SkipGrid& skip = this->Skip;
   if (settings.SkipEmptySpace)
   {

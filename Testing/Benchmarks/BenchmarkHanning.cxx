@@ -460,9 +460,9 @@ int main(int argc, char** argv)
                 << ratio(exact) << " | " << ratio(centres) << " | " << ratio(fast) << " | "
                 << std::setprecision(2) << (centres > 0.0 ? fast / centres : 0.0) << " | "
                 << ratio(cached) << " | " << std::scientific << std::setprecision(1) << rms << " | "
-                << max << " | " << std::fixed << std::setprecision(0) << f.Bytes / 1048576.0
+                << max << " | " << std::fixed << std::setprecision(1) << f.Bytes / 1048576.0
                 << " MB (" << f.Freed << ") | " << ratio(unlimited) << " | " << std::fixed
-                << std::setprecision(0) << u.Bytes / 1048576.0 << " MB | " << std::scientific
+                << std::setprecision(1) << u.Bytes / 1048576.0 << " MB | " << std::scientific
                 << std::setprecision(1) << f.Bound << " |\n";
     }
   }

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -29,10 +30,14 @@ TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
     v = static_cast<short>(static_cast<int>(rng() % 2000) - 1000);
   }
   const std::ptrdiff_t inc[3] = { nc, nc * dims[0], nc * dims[0] * dims[1] };
-  // Without an apron, and with the aprons of the Hanning filter (n, n + 1 voxels).
-  for (int apron : { 0, 1, 4 })
+  // Without an apron, and with the aprons of the Hanning filter (n, n + 1 voxels, and n + 1
+  // along the axis voxel samples interpolate along only).
+  const std::array<int, 3> aprons[] = { { 0, 0, 0 }, { 1, 1, 1 }, { 4, 4, 4 }, { 3, 3, 4 },
+    { 2, 3, 2 } };
+  for (const std::array<int, 3>& apron : aprons)
   {
-    SCOPED_TRACE("apron " + std::to_string(apron));
+    SCOPED_TRACE(
+      "apron " + std::to_string(apron[0]) + std::to_string(apron[1]) + std::to_string(apron[2]));
     BlockGrid grid, split;
     grid.Allocate(dims, nc, apron);
     grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
@@ -51,8 +56,8 @@ TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
     EXPECT_EQ(layout.Dims[0], 3);
     EXPECT_EQ(layout.Dims[1], 2);
     EXPECT_EQ(layout.Dims[2], 3);
-    auto first = [apron](int b) { return std::max(8 * b - apron, 0); };
-    auto last = [apron](int b, int n) { return std::min(8 * b + 8 + apron, n - 1); };
+    auto first = [&apron](int b, int a) { return std::max(8 * b - apron[a], 0); };
+    auto last = [&apron](int b, int a, int n) { return std::min(8 * b + 8 + apron[a], n - 1); };
     for (int bz = 0; bz < layout.Dims[2]; ++bz)
     {
       for (int by = 0; by < layout.Dims[1]; ++by)
@@ -64,11 +69,11 @@ TEST(RayCastBlockGrid, MinMaxOverEachBlockAndItsApron)
           for (int c = 0; c < nc; ++c)
           {
             float lo = 1e9f, hi = -1e9f;
-            for (int z = first(bz); z <= last(bz, dims[2]); ++z)
+            for (int z = first(bz, 2); z <= last(bz, 2, dims[2]); ++z)
             {
-              for (int y = first(by); y <= last(by, dims[1]); ++y)
+              for (int y = first(by, 1); y <= last(by, 1, dims[1]); ++y)
               {
-                for (int x = first(bx); x <= last(bx, dims[0]); ++x)
+                for (int x = first(bx, 0); x <= last(bx, 0, dims[0]); ++x)
                 {
                   const float v =
                     data[static_cast<std::size_t>(x * inc[0] + y * inc[1] + z * inc[2] + c)];
