@@ -69,8 +69,9 @@ enum class Variant
   Exact,
   FastCold,
   FastCached,
-  FastCentres,  ///< cold, FilterInterpolation off: the filtered field read at the voxels' centres
-  FastUnlimited ///< cold, no memory limit
+  FastCentres,   ///< cold, FilterInterpolation off: the filtered field read at the voxels' centres
+  FastUnlimited, ///< cold, no memory limit
+  FastTurned     ///< the camera turned by 1 degree before each rendering: a user turning the view
 };
 const char* Name(Variant v)
 {
@@ -86,6 +87,8 @@ const char* Name(Variant v)
       return "fast-centres";
     case Variant::FastUnlimited:
       return "fast-unlimited";
+    case Variant::FastTurned:
+      return "fast-turned";
     default:
       return "fast-cached";
   }
@@ -193,6 +196,7 @@ void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
   vtkNew<ErrorCounter> errors;
   filter->AddObserver(vtkCommand::ErrorEvent, errors);
   filter->Update(); // warm-up: block grid (and, cached, the filtered volume)
+  double turn = 1.0;
   for (auto _ : state)
   {
     if (variant == Variant::FastCold || variant == Variant::FastCentres ||
@@ -200,6 +204,15 @@ void Render(benchmark::State& state, const Scene* scene, int n, Variant variant)
     {
       state.PauseTiming();
       filter->ReleaseFilteredVolume();
+      state.ResumeTiming();
+    }
+    if (variant == Variant::FastTurned)
+    {
+      // A new direction (and eye): the filtered volume starts again, as when a user turns the
+      // view; back and forth, so that every rendering has the scene of the others.
+      state.PauseTiming();
+      camera->Azimuth(turn);
+      turn = -turn;
       state.ResumeTiming();
     }
     filter->Modified();
@@ -403,6 +416,7 @@ int main(int argc, char** argv)
       add(n, Variant::FastCold);
       add(n, Variant::FastCached);
       add(n, Variant::FastUnlimited);
+      add(n, Variant::FastTurned);
     }
   }
 
@@ -430,9 +444,9 @@ int main(int argc, char** argv)
     << "| preset | projection | n | unfiltered | Exact | Fast at voxel centres "
        "| Fast (filtering + rendering) | Fast / at centres | Fast, cached | Fast error RMS "
        "| Fast error max | filtered volume (bricks freed) | Fast, no memory limit | no limit: "
-       "filtered volume | bound |\n"
+       "filtered volume | bound | Fast, view turned by 1 degree |\n"
     << "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- "
-       "| --- |\n";
+       "| --- | --- |\n";
   for (const Scene& scene : scenes)
   {
     const double plain = seconds[Key(scene, 0, Variant::Plain)];
@@ -443,6 +457,7 @@ int main(int argc, char** argv)
       const double centres = seconds[Key(scene, n, Variant::FastCentres)];
       const double cached = seconds[Key(scene, n, Variant::FastCached)];
       const double unlimited = seconds[Key(scene, n, Variant::FastUnlimited)];
+      const double turned = seconds[Key(scene, n, Variant::FastTurned)];
       const Result& u = Results()[Key(scene, n, Variant::FastUnlimited)];
       const Result& e = Results()[Key(scene, n, Variant::Exact)];
       const Result& f = Results()[Key(scene, n, Variant::FastCold)];
@@ -463,7 +478,7 @@ int main(int argc, char** argv)
                 << max << " | " << std::fixed << std::setprecision(1) << f.Bytes / 1048576.0
                 << " MB (" << f.Freed << ") | " << ratio(unlimited) << " | " << std::fixed
                 << std::setprecision(1) << u.Bytes / 1048576.0 << " MB | " << std::scientific
-                << std::setprecision(1) << f.Bound << " |\n";
+                << std::setprecision(1) << f.Bound << " | " << ratio(turned) << " |\n";
     }
   }
   for (const std::string& failure : Failures())
