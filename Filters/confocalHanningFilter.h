@@ -318,16 +318,33 @@ public:
         }
         const T* row = volume.Data + Y * volume.Inc[1] + Z * volume.Inc[2] + c;
         std::fill(o + begin, o + x0, 0.0f);
-        for (int x = x0; x < x1; ++x)
+        // (a stride known at compile time for one and two channels: the loop is vectorised)
+        const auto convert = [&](auto stride)
         {
-          if constexpr (bytes)
+          const std::ptrdiff_t step = decltype(stride)::value ? decltype(stride)::value : inc;
+          for (int x = x0; x < x1; ++x)
           {
-            o[x] = table[static_cast<unsigned char>(row[(lower[0] + x) * inc])];
+            if constexpr (bytes)
+            {
+              o[x] = table[static_cast<unsigned char>(row[(lower[0] + x) * step])];
+            }
+            else
+            {
+              o[x] = map(static_cast<float>(row[(lower[0] + x) * step]));
+            }
           }
-          else
-          {
-            o[x] = map(static_cast<float>(row[(lower[0] + x) * inc]));
-          }
+        };
+        if (inc == 1)
+        {
+          convert(std::integral_constant<std::ptrdiff_t, 1>());
+        }
+        else if (inc == 2)
+        {
+          convert(std::integral_constant<std::ptrdiff_t, 2>());
+        }
+        else
+        {
+          convert(std::integral_constant<std::ptrdiff_t, 0>());
         }
         std::fill(o + x1, o + end, 0.0f);
       }
