@@ -353,68 +353,68 @@ TEST(HanningBrickFilter, WeightSumsAreTheTapsInsideTheVolume)
   ASSERT_EQ(kernels[1].SeparableAxis, 1);
   confocal::filters::HanningBrickFilter filter;
   filter.Configure(dims, n);
+  // The brute force: the sum of kernel l's (float) weights over the neighbours of p inside.
+  const auto insideSum = [&](int l, const int p[3])
+  {
+    double sum = 0.0;
+    for (int k = -n; k <= n; ++k)
+    {
+      for (int j = -n; j <= n; ++j)
+      {
+        for (int i = -n; i <= n; ++i)
+        {
+          const int q[3] = { p[0] + i, p[1] + j, p[2] + k };
+          if (q[0] >= 0 && q[0] < dims[0] && q[1] >= 0 && q[1] < dims[1] && q[2] >= 0 &&
+            q[2] < dims[2])
+          {
+            sum += static_cast<double>(
+              static_cast<float>(windows[l][confocal::filters::HanningWindowIndex(n, i, j, k)]));
+          }
+        }
+      }
+    }
+    return sum;
+  };
   const int boxes[2][2][3] = { { { 0, 0, 0 }, { 8, 8, 8 } }, { { 1, 2, 0 }, { 5, 8, 3 } } };
   std::map<std::vector<int>, std::vector<float>> first;
   for (int pass = 0; pass < 2; ++pass)
   {
-    for (int bz = 0; bz < 2; ++bz)
+    for (int brick = 0; brick < 8; ++brick) // the 2 x 2 x 2 bricks
     {
-      for (int by = 0; by < 2; ++by)
+      const int origin[3] = { 8 * (brick & 1), 8 * (brick >> 1 & 1), 8 * (brick >> 2) };
+      for (int l = 0; l < 2; ++l)
       {
-        for (int bx = 0; bx < 2; ++bx)
+        for (const auto& box : boxes)
         {
-          for (int l = 0; l < 2; ++l)
+          int b1[3];
+          for (int a = 0; a < 3; ++a)
           {
-            for (const auto& box : boxes)
+            b1[a] = std::min(box[1][a], dims[a] - origin[a]);
+          }
+          std::vector<float> sums(confocal::filters::HanningBrickVoxels, -1.0f);
+          filter.WeightSums(kernels[l], origin, box[0], b1, sums.data());
+          for (int z = box[0][2]; z < b1[2]; ++z)
+          {
+            for (int y = box[0][1]; y < b1[1]; ++y)
             {
-              const int origin[3] = { 8 * bx, 8 * by, 8 * bz };
-              int b1[3];
-              for (int a = 0; a < 3; ++a)
+              for (int x = box[0][0]; x < b1[0]; ++x)
               {
-                b1[a] = std::min(box[1][a], dims[a] - origin[a]);
-              }
-              std::vector<float> sums(confocal::filters::HanningBrickVoxels, -1.0f);
-              filter.WeightSums(kernels[l], origin, box[0], b1, sums.data());
-              for (int z = box[0][2]; z < b1[2]; ++z)
-              {
-                for (int y = box[0][1]; y < b1[1]; ++y)
-                {
-                  for (int x = box[0][0]; x < b1[0]; ++x)
-                  {
-                    double expected = 0.0;
-                    for (int k = -n; k <= n; ++k)
-                    {
-                      for (int j = -n; j <= n; ++j)
-                      {
-                        for (int i = -n; i <= n; ++i)
-                        {
-                          const int q[3] = { origin[0] + x + i, origin[1] + y + j,
-                            origin[2] + z + k };
-                          if (q[0] >= 0 && q[0] < dims[0] && q[1] >= 0 && q[1] < dims[1] &&
-                            q[2] >= 0 && q[2] < dims[2])
-                          {
-                            expected += static_cast<double>(static_cast<float>(
-                              windows[l][confocal::filters::HanningWindowIndex(n, i, j, k)]));
-                          }
-                        }
-                      }
-                    }
-                    const float got = sums[(z * 8 + y) * 8 + x];
-                    ASSERT_NEAR(static_cast<double>(got), expected, 1e-5 * expected)
-                      << "brick " << bx << by << bz << " kernel " << l << " voxel " << x << y << z;
-                  }
-                }
-              }
-              const std::vector<int> key = { bx, by, bz, l, box[0][0], box[1][0] };
-              if (pass == 0)
-              {
-                first[key] = sums;
-              }
-              else
-              {
-                EXPECT_EQ(first[key], sums);
+                const int p[3] = { origin[0] + x, origin[1] + y, origin[2] + z };
+                const double expected = insideSum(l, p);
+                const float got = sums[(z * 8 + y) * 8 + x];
+                ASSERT_NEAR(static_cast<double>(got), expected, 1e-5 * expected)
+                  << "brick " << brick << " kernel " << l << " voxel " << x << y << z;
               }
             }
+          }
+          const std::vector<int> key = { brick, l, box[0][0], box[1][0] };
+          if (pass == 0)
+          {
+            first[key] = sums;
+          }
+          else
+          {
+            EXPECT_EQ(first[key], sums);
           }
         }
       }
