@@ -31,6 +31,78 @@
 namespace confocal::rendering
 {
 
+/**
+ * The non-zero weights of a window, in the order the exact path sums the neighbours (k, then j,
+ * then i ascending), and their extent. A line's window is mostly zeros (the rays of fig18 weight
+ * a few dozen of the 343 neighbours of n = 3): the sums visit only these taps, in the same
+ * order, so they have the bits of sums over the whole window that skip the zeros; and a voxel
+ * whose taps are all inside the volume is summed without testing the faces.
+ */
+struct HanningTaps
+{
+  struct Tap
+  {
+    int Offset[3];
+    double Weight;
+  };
+  std::vector<Tap> Taps;
+  int Low[3] = { 0, 0, 0 }, High[3] = { 0, 0, 0 }; ///< the offsets' range per axis
+
+  /// The taps of the window w of size n (HanningWindowIndex order).
+  void Build(int n, const double* w)
+  {
+    this->Taps.clear();
+    std::fill(this->Low, this->Low + 3, 0);
+    std::fill(this->High, this->High + 3, 0);
+    for (int k = -n; k <= n; ++k)
+    {
+      for (int j = -n; j <= n; ++j)
+      {
+        for (int i = -n; i <= n; ++i)
+        {
+          const double c = w[filters::HanningWindowIndex(n, i, j, k)];
+          if (c == 0.0)
+          {
+            continue;
+          }
+          const Tap tap = { { i, j, k }, c };
+          this->Taps.push_back(tap);
+          for (int a = 0; a < 3; ++a)
+          {
+            this->Low[a] = std::min(this->Low[a], tap.Offset[a]);
+            this->High[a] = std::max(this->High[a], tap.Offset[a]);
+          }
+        }
+      }
+    }
+  }
+  /// Whether every tap of voxel P and the taps' neighbours along every axis (eq. 13's central
+  /// differences) are inside a volume of `dims` voxels.
+  bool InsideWithNeighbours(const int dims[3], const int P[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (P[a] + this->Low[a] < 1 || P[a] + this->High[a] + 1 >= dims[a])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  /// Whether every tap of voxel P is inside a volume of `dims` voxels.
+  bool Inside(const int dims[3], const int P[3]) const
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      if (P[a] + this->Low[a] < 0 || P[a] + this->High[a] >= dims[a])
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+};
+
 /// What the filtered evaluators of one rendering share.
 struct HanningContext
 {
@@ -40,23 +112,27 @@ struct HanningContext
   /// Voxel samples read the filtered field at the ray's point along these axes (bit per axis;
   /// RayPoints), not at the voxel's centre. 0: at the centre.
   unsigned Axes = 0;
-  /// Parallel projection: the window of the view direction, shared by every ray (else null).
-  const double* SharedWindow = nullptr;
+  /// Parallel projection: the taps of the view direction's window, shared by every ray (else
+  /// null).
+  const HanningTaps* SharedTaps = nullptr;
   /// The fast path's pre-filtered volume (null for the exact path), its bricks computed as the
   /// rays need them.
   FilteredVolume* Fast = nullptr;
 
-  /// The window of a ray of world direction `direction`: the shared one, or built in `scratch`.
-  const double* Window(const Vec3& direction, std::vector<double>& scratch) const
+  /// The taps of a ray of world direction `direction`: the shared ones, or built in `taps`
+  /// (its window in `window`).
+  const HanningTaps& Taps(
+    const Vec3& direction, std::vector<double>& window, HanningTaps& taps) const
   {
-    if (this->SharedWindow)
+    if (this->SharedTaps)
     {
-      return this->SharedWindow;
+      return *this->SharedTaps;
     }
     const int side = 2 * this->N + 1;
-    scratch.resize(static_cast<std::size_t>(side * side * side));
-    filters::HanningWindow(this->N, this->Radius, this->Metric, direction.V, scratch.data());
-    return scratch.data();
+    window.resize(static_cast<std::size_t>(side * side * side));
+    filters::HanningWindow(this->N, this->Radius, this->Metric, direction.V, window.data());
+    taps.Build(this->N, window.data());
+    return taps;
   }
 };
 
@@ -68,43 +144,30 @@ inline float UnitClamp(float v)
   return v < 1.0f ? v : 1.0f;
 }
 
-/// Eq. 14-16 at voxel P with the window w: the weighted means of every channel's normalised
-/// values over the neighbours inside the volume (sums in double); the voxel's own values when
-/// the weights sum to zero.
+/// Eq. 14-16 at voxel P with the window's taps: the weighted means of every channel's
+/// normalised values over the neighbours inside the volume (sums in double); the voxel's own
+/// values when the weights sum to zero.
 template <typename T>
 void HanningVoxelValues(
-  const VolumeView<T>& view, int n, const double* w, const int P[3], float* values)
+  const VolumeView<T>& view, const HanningTaps& taps, const int P[3], float* values)
 {
   double sum[MaxChannels] = {};
   double weights = 0.0;
-  for (int k = -n; k <= n; ++k)
+  const bool inside = taps.Inside(view.Dims, P);
+  for (const HanningTaps::Tap& tap : taps.Taps)
   {
-    const int z = P[2] + k;
-    if (z < 0 || z >= view.Dims[2])
+    const int x = P[0] + tap.Offset[0], y = P[1] + tap.Offset[1], z = P[2] + tap.Offset[2];
+    if (!inside &&
+      (x < 0 || x >= view.Dims[0] || y < 0 || y >= view.Dims[1] || z < 0 || z >= view.Dims[2]))
     {
       continue;
     }
-    for (int j = -n; j <= n; ++j)
+    const double c = tap.Weight;
+    weights += c;
+    const std::ptrdiff_t at = view.Offset(x, y, z);
+    for (int ch = 0; ch < view.Channels; ++ch)
     {
-      const int y = P[1] + j;
-      if (y < 0 || y >= view.Dims[1])
-      {
-        continue;
-      }
-      for (int i = -n; i <= n; ++i)
-      {
-        const int x = P[0] + i;
-        const double c = w[filters::HanningWindowIndex(n, i, j, k)];
-        if (x < 0 || x >= view.Dims[0] || c == 0.0)
-        {
-          continue;
-        }
-        weights += c;
-        for (int ch = 0; ch < view.Channels; ++ch)
-        {
-          sum[ch] += c * static_cast<double>(view.Value(x, y, z, ch));
-        }
-      }
+      sum[ch] += c * static_cast<double>(view.Normalised(at + ch, ch));
     }
   }
   if (!(weights > 0.0))
@@ -121,26 +184,40 @@ void HanningVoxelValues(
 /// Eq. 16's normal before normalisation: the weighted mean of the neighbours' eq. 13 gradients
 /// (VoxelGradient, value per index step) of channel c; the voxel's own gradient for zero weights.
 template <typename T>
-Vec3 HanningVoxelGradient(const VolumeView<T>& view, int n, const double* w, const int P[3], int c)
+Vec3 HanningVoxelGradient(const VolumeView<T>& view, const HanningTaps& taps, const int P[3], int c)
 {
   Vec3 sum;
   double weights = 0.0;
-  for (int k = -n; k <= n; ++k)
+  if (taps.InsideWithNeighbours(view.Dims, P))
   {
-    for (int j = -n; j <= n; ++j)
+    // Every tap's neighbours are inside: VoxelGradient's central differences, inline (the call
+    // and its result through memory were half of fig18's time).
+    const std::ptrdiff_t* inc = view.Inc;
+    for (const HanningTaps::Tap& tap : taps.Taps)
     {
-      for (int i = -n; i <= n; ++i)
+      const std::ptrdiff_t at =
+        view.Offset(P[0] + tap.Offset[0], P[1] + tap.Offset[1], P[2] + tap.Offset[2]) + c;
+      weights += tap.Weight;
+      for (int a = 0; a < 3; ++a)
       {
-        const int x = P[0] + i, y = P[1] + j, z = P[2] + k;
-        const double weight = w[filters::HanningWindowIndex(n, i, j, k)];
-        if (x < 0 || x >= view.Dims[0] || y < 0 || y >= view.Dims[1] || z < 0 ||
-          z >= view.Dims[2] || weight == 0.0)
-        {
-          continue;
-        }
-        weights += weight;
-        sum += weight * VoxelGradient(view, x, y, z, c);
+        const float difference = view.Normalised(at + inc[a], c) - view.Normalised(at - inc[a], c);
+        sum[a] += tap.Weight * (static_cast<double>(difference) / 2);
       }
+    }
+  }
+  else
+  {
+    const bool inside = taps.Inside(view.Dims, P);
+    for (const HanningTaps::Tap& tap : taps.Taps)
+    {
+      const int x = P[0] + tap.Offset[0], y = P[1] + tap.Offset[1], z = P[2] + tap.Offset[2];
+      if (!inside &&
+        (x < 0 || x >= view.Dims[0] || y < 0 || y >= view.Dims[1] || z < 0 || z >= view.Dims[2]))
+      {
+        continue;
+      }
+      weights += tap.Weight;
+      sum += tap.Weight * VoxelGradient(view, x, y, z, c);
     }
   }
   if (!(weights > 0.0))
@@ -281,14 +358,14 @@ inline float CornerWeight(const TrilinearCell& cell, int corner)
 /// The exact path at a trilinear sample: the blend of the eight filtered corner values.
 template <typename T>
 void HanningTrilinearValues(
-  const VolumeView<T>& view, int n, const double* w, const TrilinearCell& cell, float* values)
+  const VolumeView<T>& view, const HanningTaps& taps, const TrilinearCell& cell, float* values)
 {
   float corners[8][MaxChannels];
   for (int corner = 0; corner < 8; ++corner)
   {
     int ijk[3];
     CellCorner(cell, corner, ijk);
-    HanningVoxelValues(view, n, w, ijk, corners[corner]);
+    HanningVoxelValues(view, taps, ijk, corners[corner]);
   }
   for (int c = 0; c < view.Channels; ++c)
   {
@@ -301,7 +378,7 @@ void HanningTrilinearValues(
 /// The exact path's gradient at a trilinear sample: the blend of the filtered corner gradients.
 template <typename T>
 Vec3 HanningTrilinearGradient(
-  const VolumeView<T>& view, int n, const double* w, const TrilinearCell& cell, int c)
+  const VolumeView<T>& view, const HanningTaps& taps, const TrilinearCell& cell, int c)
 {
   Vec3 g;
   for (int corner = 0; corner < 8; ++corner)
@@ -313,7 +390,7 @@ Vec3 HanningTrilinearGradient(
     }
     int ijk[3];
     CellCorner(cell, corner, ijk);
-    g += static_cast<double>(weight) * HanningVoxelGradient(view, n, w, ijk, c);
+    g += static_cast<double>(weight) * HanningVoxelGradient(view, taps, ijk, c);
   }
   return g;
 }
@@ -330,15 +407,15 @@ inline void AxisCorner(const TrilinearCell& cell, int a, int high, int ijk[3])
 /// The exact path at a cell interpolated along one axis a only (the others degenerate): the
 /// blend of its two filtered corners, the same arithmetic (and bits) as HanningTrilinearValues.
 template <typename T>
-void HanningAxisValues(const VolumeView<T>& view, int n, const double* w, const TrilinearCell& cell,
-  int a, float* values)
+void HanningAxisValues(const VolumeView<T>& view, const HanningTaps& taps,
+  const TrilinearCell& cell, int a, float* values)
 {
   float v0[MaxChannels], v1[MaxChannels];
   int ijk[3];
   AxisCorner(cell, a, 0, ijk);
-  HanningVoxelValues(view, n, w, ijk, v0);
+  HanningVoxelValues(view, taps, ijk, v0);
   AxisCorner(cell, a, 1, ijk);
-  HanningVoxelValues(view, n, w, ijk, v1);
+  HanningVoxelValues(view, taps, ijk, v1);
   for (int c = 0; c < view.Channels; ++c)
   {
     values[c] = UnitClamp(v0[c] + cell.W[a] * (v1[c] - v0[c]));
@@ -348,7 +425,7 @@ void HanningAxisValues(const VolumeView<T>& view, int n, const double* w, const 
 /// The gradient at such a cell, as HanningTrilinearGradient.
 template <typename T>
 Vec3 HanningAxisGradient(
-  const VolumeView<T>& view, int n, const double* w, const TrilinearCell& cell, int a, int c)
+  const VolumeView<T>& view, const HanningTaps& taps, const TrilinearCell& cell, int a, int c)
 {
   Vec3 g;
   for (int high = 0; high < 2; ++high)
@@ -358,7 +435,7 @@ Vec3 HanningAxisGradient(
     {
       int ijk[3];
       AxisCorner(cell, a, high, ijk);
-      g += static_cast<double>(weight) * HanningVoxelGradient(view, n, w, ijk, c);
+      g += static_cast<double>(weight) * HanningVoxelGradient(view, taps, ijk, c);
     }
   }
   return g;
@@ -376,12 +453,13 @@ class FastHanningReader
 {
 public:
   FastHanningReader(const VolumeView<T>& view, const HanningContext& context, const Vec3& direction,
-    std::vector<double>* scratch, FilteredBrickWorkspace* workspace)
+    std::vector<double>* window, HanningTaps* taps, FilteredBrickWorkspace* workspace)
     : View(view)
     , Context(context)
     , Store(*context.Fast)
     , Direction(direction)
-    , Scratch(scratch)
+    , WindowScratch(window)
+    , TapsScratch(taps)
     , Workspace(workspace)
   {
     const std::ptrdiff_t stored = this->Store.GetStoredChannels();
@@ -396,7 +474,7 @@ public:
     const float* tuple = this->Store.Tuple(P[0], P[1], P[2], this->View, *this->Workspace);
     if (!tuple)
     {
-      HanningVoxelValues(this->View, this->Context.N, this->Window(), P, values);
+      HanningVoxelValues(this->View, this->Taps(), P, values);
       return;
     }
     if (this->Store.AreAllChannelsStored())
@@ -427,7 +505,7 @@ public:
     }
     float values[MaxChannels];
     const int P[3] = { i, j, k };
-    HanningVoxelValues(this->View, this->Context.N, this->Window(), P, values);
+    HanningVoxelValues(this->View, this->Taps(), P, values);
     return values[c];
   }
 
@@ -458,7 +536,7 @@ public:
         }
         else
         {
-          g[a] = HanningVoxelGradient(this->View, this->Context.N, this->Window(), P, c)[a];
+          g[a] = HanningVoxelGradient(this->View, this->Taps(), P, c)[a];
         }
         continue;
       }
@@ -815,22 +893,24 @@ private:
       : nullptr;
   }
 
-  const double* Window()
+  const HanningTaps& Taps()
   {
-    if (!this->RayWindow)
+    if (!this->RayTaps)
     {
-      this->RayWindow = this->Context.Window(this->Direction, *this->Scratch);
+      this->RayTaps =
+        &this->Context.Taps(this->Direction, *this->WindowScratch, *this->TapsScratch);
     }
-    return this->RayWindow;
+    return *this->RayTaps;
   }
 
   const VolumeView<T>& View;
   const HanningContext& Context;
   FilteredVolume& Store;
   Vec3 Direction;
-  std::vector<double>* Scratch;
+  std::vector<double>* WindowScratch;
+  HanningTaps* TapsScratch;
   FilteredBrickWorkspace* Workspace;
-  const double* RayWindow = nullptr;
+  const HanningTaps* RayTaps = nullptr; ///< the ray's taps, built on first need
   // The loaded cell (LoadCell): its corners' tuples and the bricks around it.
   bool Loaded = false;
   int I0[3] = { 0, 0, 0 }, I1[3] = { 0, 0, 0 };

@@ -211,6 +211,7 @@ private:
     context.Record = &scratch.Record;
     context.Hanning = this->Hanning;
     context.Window = &scratch.Window;
+    context.Taps = &scratch.Taps;
     context.Bricks = &scratch.Bricks;
     const bool composite = this->Settings.Mode == ProjectionMode::BackToFront ||
       this->Settings.Mode == ProjectionMode::FrontToBack;

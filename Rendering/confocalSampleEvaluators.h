@@ -52,6 +52,7 @@ struct RayContext
   std::vector<float>* Record = nullptr;     ///< back-to-front samples, the thread's buffer
   const HanningContext* Hanning = nullptr;  ///< the neighbourhood filter, when on
   std::vector<double>* Window = nullptr;    ///< the thread's buffer for a ray's Hanning window
+  HanningTaps* Taps = nullptr;              ///< and for its taps
   FilteredBrickWorkspace* Bricks = nullptr; ///< the thread's workspace for the fast path's bricks
 };
 
@@ -60,6 +61,7 @@ struct RayScratch
 {
   std::vector<float> Record;     ///< back-to-front samples
   std::vector<double> Window;    ///< a ray's Hanning window (central projection)
+  HanningTaps Taps;              ///< its taps
   FilteredBrickWorkspace Bricks; ///< computing the fast path's bricks
 };
 
@@ -117,10 +119,10 @@ private:
 
 /**
  * The exact path of the Hanning filter at voxel samples: eq. 14-16 summed over the (2n+1)^3
- * neighbours, with the window of the ray's direction (shared in parallel projection, built per
- * ray in central projection). Along the axes HanningContext::Axes the filtered field is read at
- * the ray's point (RayPoints): the blend of the cell's filtered corners (two for one axis). The
- * reference: clear rather than fast.
+ * neighbours (those of non-zero weight: HanningTaps), with the window of the ray's direction
+ * (shared in parallel projection, built per ray in central projection). Along the axes
+ * HanningContext::Axes the filtered field is read at the ray's point (RayPoints): the blend of the
+ * cell's filtered corners (two for one axis). The reference: clear rather than fast.
  */
 template <typename T>
 class HanningExactVoxelEvaluator
@@ -132,37 +134,36 @@ public:
     , Points(*ray.Geometry, ray.Origin, ray.Direction, ray.Hanning->Axes)
     , Axes(ray.Hanning->Axes)
     , Axis(Points.SingleAxis())
-    , N(ray.Hanning->N)
-    , Window(ray.Hanning->Window(ray.Direction, *ray.Window))
+    , Taps(ray.Hanning->Taps(ray.Direction, *ray.Window, *ray.Taps))
   {
   }
   void Values(const VoxelSample& s, float* values)
   {
     if (!this->Axes)
     {
-      HanningVoxelValues(this->View, this->N, this->Window, s.Index, values);
+      HanningVoxelValues(this->View, this->Taps, s.Index, values);
       return;
     }
     this->Cell = this->Points.Cell(s.Index);
     if (this->Axis >= 0)
     {
-      HanningAxisValues(this->View, this->N, this->Window, this->Cell, this->Axis, values);
+      HanningAxisValues(this->View, this->Taps, this->Cell, this->Axis, values);
       return;
     }
-    HanningTrilinearValues(this->View, this->N, this->Window, this->Cell, values);
+    HanningTrilinearValues(this->View, this->Taps, this->Cell, values);
   }
   /// Call after Values() for the same sample.
   Vec3 Gradient(const VoxelSample& s, int c) const
   {
     if (!this->Axes)
     {
-      return HanningVoxelGradient(this->View, this->N, this->Window, s.Index, c);
+      return HanningVoxelGradient(this->View, this->Taps, s.Index, c);
     }
     if (this->Axis >= 0)
     {
-      return HanningAxisGradient(this->View, this->N, this->Window, this->Cell, this->Axis, c);
+      return HanningAxisGradient(this->View, this->Taps, this->Cell, this->Axis, c);
     }
-    return HanningTrilinearGradient(this->View, this->N, this->Window, this->Cell, c);
+    return HanningTrilinearGradient(this->View, this->Taps, this->Cell, c);
   }
   static Vec3 IndexPoint(const VoxelSample& s) { return Vec3(s.Index[0], s.Index[1], s.Index[2]); }
 
@@ -171,8 +172,7 @@ private:
   RayPoints Points;
   unsigned Axes;
   int Axis;
-  int N;
-  const double* Window;
+  const HanningTaps& Taps;
   TrilinearCell Cell;
 };
 
@@ -184,24 +184,22 @@ public:
   using Sample = PointSample;
   HanningExactTrilinearEvaluator(const VolumeView<T>& view, const RayContext& ray)
     : View(view)
-    , N(ray.Hanning->N)
-    , Window(ray.Hanning->Window(ray.Direction, *ray.Window))
+    , Taps(ray.Hanning->Taps(ray.Direction, *ray.Window, *ray.Taps))
   {
   }
   void Values(const PointSample& s, float* values)
   {
-    HanningTrilinearValues(this->View, this->N, this->Window, s.Cell, values);
+    HanningTrilinearValues(this->View, this->Taps, s.Cell, values);
   }
   Vec3 Gradient(const PointSample& s, int c) const
   {
-    return HanningTrilinearGradient(this->View, this->N, this->Window, s.Cell, c);
+    return HanningTrilinearGradient(this->View, this->Taps, s.Cell, c);
   }
   static Vec3 IndexPoint(const PointSample& s) { return Vec3(s.Position); }
 
 private:
   const VolumeView<T>& View;
-  int N;
-  const double* Window;
+  const HanningTaps& Taps;
 };
 
 /// The fast path at voxel samples: the pre-filtered volume (FilteredVolume), read as the exact
@@ -215,7 +213,7 @@ public:
     : Points(*ray.Geometry, ray.Origin, ray.Direction, ray.Hanning->Axes)
     , Axes(ray.Hanning->Axes)
     , Axis(Points.SingleAxis())
-    , Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Bricks)
+    , Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Taps, ray.Bricks)
   {
   }
   void Values(const VoxelSample& s, float* values)
@@ -264,7 +262,7 @@ class HanningFastTrilinearEvaluator
 public:
   using Sample = PointSample;
   HanningFastTrilinearEvaluator(const VolumeView<T>& view, const RayContext& ray)
-    : Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Bricks)
+    : Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Taps, ray.Bricks)
   {
   }
   void Values(const PointSample& s, float* values) { this->Reader.TrilinearValues(s.Cell, values); }

@@ -160,7 +160,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
   // The neighbourhood filter: the window of the view direction in parallel projection (every
   // ray's), and for the fast path the filtered volume.
   cr::HanningContext context;
-  std::vector<double> window;
+  cr::HanningTaps taps;
   if (hanning.Active())
   {
     context.N = hanning.N;
@@ -171,10 +171,11 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
     if (camera.IsParallel())
     {
       const int side = 2 * hanning.N + 1;
-      window.resize(static_cast<std::size_t>(side * side * side));
+      std::vector<double> window(static_cast<std::size_t>(side * side * side));
       confocal::filters::HanningWindow(
         hanning.N, hanning.Radius, context.Metric, camera.GetForward().V, window.data());
-      context.SharedWindow = window.data();
+      taps.Build(hanning.N, window.data());
+      context.SharedTaps = &taps;
     }
     if (hanning.Fast)
     {

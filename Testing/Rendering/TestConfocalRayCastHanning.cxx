@@ -285,6 +285,7 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
       const confocal::filters::HanningMetric metric = confocal::filters::HanningMetric::Make(
         voxel ? confocal::filters::HanningUnits::Voxel : confocal::filters::HanningUnits::Physical,
         setup.Geometry.IndexToWorld, setup.Geometry.WorldToIndex);
+      int interior = 0; // samples whose taps and their neighbours are all inside (no face tests)
       for (int trial = 0; trial < 30; ++trial)
       {
         const int n = 1 + trial % 3;
@@ -295,19 +296,22 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
         const int side = 2 * n + 1;
         std::vector<double> w(static_cast<std::size_t>(side * side * side));
         confocal::filters::HanningWindow(n, brute.R, metric, world.V, w.data());
+        confocal::rendering::HanningTaps taps;
+        taps.Build(n, w.data());
         const int* d = setup.View.Dims;
         const int P[3] = { trial % 3 == 0 ? 0
                                           : static_cast<int>((u(random) + 1) * 0.5 * (d[0] - 1)),
           trial % 4 == 0 ? d[1] - 1 : static_cast<int>((u(random) + 1) * 0.5 * (d[1] - 1)),
           trial % 5 < 2 ? trial % 2 * (d[2] - 1)
                         : static_cast<int>((u(random) + 1) * 0.5 * (d[2] - 1)) };
+        interior += taps.InsideWithNeighbours(d, P);
         float values[confocal::rendering::MaxChannels];
-        confocal::rendering::HanningVoxelValues(setup.View, n, w.data(), P, values);
+        confocal::rendering::HanningVoxelValues(setup.View, taps, P, values);
         for (int c = 0; c < 2; ++c)
         {
           EXPECT_NEAR(values[c], brute.Filtered(p, P, c), 1e-6);
           const confocal::Vec3 g =
-            confocal::rendering::HanningVoxelGradient(setup.View, n, w.data(), P, c);
+            confocal::rendering::HanningVoxelGradient(setup.View, taps, P, c);
           for (int a = 0; a < 3; ++a)
           {
             EXPECT_NEAR(g[a], brute.Filtered(p, P, c, a), 1e-6); // eq. 13 in float, as unfiltered
@@ -317,7 +321,7 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
         const double position[3] = { P[0] * 0.9 + 0.3, P[1] * 0.8 + 0.45, P[2] * 0.7 + 0.2 };
         const confocal::rendering::TrilinearCell cell =
           confocal::rendering::LocateCell(d, position);
-        confocal::rendering::HanningTrilinearValues(setup.View, n, w.data(), cell, values);
+        confocal::rendering::HanningTrilinearValues(setup.View, taps, cell, values);
         for (int c = 0; c < 2; ++c)
         {
           double expected = 0.0;
@@ -341,13 +345,16 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
           }
           EXPECT_NEAR(values[c], expected, 2e-6);
           const confocal::Vec3 g =
-            confocal::rendering::HanningTrilinearGradient(setup.View, n, w.data(), cell, c);
+            confocal::rendering::HanningTrilinearGradient(setup.View, taps, cell, c);
           for (int a = 0; a < 3; ++a)
           {
             EXPECT_NEAR(g[a], gradient[a], 1e-6);
           }
         }
       }
+      // Both ways of summing were checked: the one without face tests and the other.
+      EXPECT_GT(interior, 0);
+      EXPECT_LT(interior, 30);
     }
   }
 }
@@ -705,13 +712,16 @@ TEST(ConfocalRayCastHanning, ZeroRadiusIsUnfiltered)
   // The kernel on its own: zero weights give the voxel's own values and gradient.
   TestVolume setup(volume, 0.0, 255.0);
   std::vector<double> w(343, 0.0);
+  confocal::rendering::HanningTaps taps;
+  taps.Build(3, w.data());
+  EXPECT_TRUE(taps.Taps.empty());
   const int P[3] = { 3, 4, 5 };
   float filtered[confocal::rendering::MaxChannels], plain[confocal::rendering::MaxChannels];
-  confocal::rendering::HanningVoxelValues(setup.View, 3, w.data(), P, filtered);
+  confocal::rendering::HanningVoxelValues(setup.View, taps, P, filtered);
   confocal::rendering::VoxelValues(setup.View, P, plain);
   EXPECT_EQ(filtered[0], plain[0]);
   EXPECT_EQ(filtered[1], plain[1]);
-  const confocal::Vec3 g = confocal::rendering::HanningVoxelGradient(setup.View, 3, w.data(), P, 1);
+  const confocal::Vec3 g = confocal::rendering::HanningVoxelGradient(setup.View, taps, P, 1);
   const confocal::Vec3 h = confocal::rendering::VoxelGradient(setup.View, 3, 4, 5, 1);
   EXPECT_TRUE(g[0] == h[0] && g[1] == h[1] && g[2] == h[2]);
 }
