@@ -25,6 +25,7 @@
 #include "confocalVolumeSampler.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cstdlib>
 #include <vector>
 
@@ -43,14 +44,18 @@ struct HanningTaps
   struct Tap
   {
     int Offset[3];
+    std::ptrdiff_t Element; ///< the offset in the volume's elements (Inc)
     double Weight;
   };
   std::vector<Tap> Taps;
   int Low[3] = { 0, 0, 0 }, High[3] = { 0, 0, 0 }; ///< the offsets' range per axis
+  std::ptrdiff_t Inc[3] = { 0, 0, 0 };             ///< the element strides of the volume
 
-  /// The taps of the window w of size n (HanningWindowIndex order).
-  void Build(int n, const double* w)
+  /// The taps of the window w of size n (HanningWindowIndex order) in a volume of element
+  /// strides `inc` (VolumeView::Inc).
+  void Build(int n, const double* w, const std::ptrdiff_t inc[3])
   {
+    std::copy(inc, inc + 3, this->Inc);
     this->Taps.clear();
     std::fill(this->Low, this->Low + 3, 0);
     std::fill(this->High, this->High + 3, 0);
@@ -65,7 +70,7 @@ struct HanningTaps
           {
             continue;
           }
-          const Tap tap = { { i, j, k }, c };
+          const Tap tap = { { i, j, k }, i * inc[0] + j * inc[1] + k * inc[2], c };
           this->Taps.push_back(tap);
           for (int a = 0; a < 3; ++a)
           {
@@ -109,6 +114,7 @@ struct HanningContext
   int N = 0;
   double Radius = 0.0;           ///< r_max, in the units of Metric
   filters::HanningMetric Metric; ///< where eq. 14 measures distances (physical or voxel units)
+  std::ptrdiff_t Inc[3] = { 0, 0, 0 }; ///< the volume's element strides (VolumeView::Inc)
   /// Voxel samples read the filtered field at the ray's point along these axes (bit per axis;
   /// RayPoints), not at the voxel's centre. 0: at the centre.
   unsigned Axes = 0;
@@ -131,7 +137,7 @@ struct HanningContext
     const int side = 2 * this->N + 1;
     window.resize(static_cast<std::size_t>(side * side * side));
     filters::HanningWindow(this->N, this->Radius, this->Metric, direction.V, window.data());
-    taps.Build(this->N, window.data());
+    taps.Build(this->N, window.data(), this->Inc);
     return taps;
   }
 };
@@ -151,9 +157,11 @@ template <typename T>
 void HanningVoxelValues(
   const VolumeView<T>& view, const HanningTaps& taps, const int P[3], float* values)
 {
+  assert(std::equal(view.Inc, view.Inc + 3, taps.Inc));
   double sum[MaxChannels] = {};
   double weights = 0.0;
   const bool inside = taps.Inside(view.Dims, P);
+  const std::ptrdiff_t centre = view.Offset(P[0], P[1], P[2]);
   for (const HanningTaps::Tap& tap : taps.Taps)
   {
     const int x = P[0] + tap.Offset[0], y = P[1] + tap.Offset[1], z = P[2] + tap.Offset[2];
@@ -164,7 +172,7 @@ void HanningVoxelValues(
     }
     const double c = tap.Weight;
     weights += c;
-    const std::ptrdiff_t at = view.Offset(x, y, z);
+    const std::ptrdiff_t at = centre + tap.Element;
     for (int ch = 0; ch < view.Channels; ++ch)
     {
       sum[ch] += c * static_cast<double>(view.Normalised(at + ch, ch));
@@ -192,11 +200,12 @@ Vec3 HanningVoxelGradient(const VolumeView<T>& view, const HanningTaps& taps, co
   {
     // Every tap's neighbours are inside: VoxelGradient's central differences, inline (the call
     // and its result through memory were half of fig18's time).
+    assert(std::equal(view.Inc, view.Inc + 3, taps.Inc));
     const std::ptrdiff_t* inc = view.Inc;
+    const std::ptrdiff_t centre = view.Offset(P[0], P[1], P[2]) + c;
     for (const HanningTaps::Tap& tap : taps.Taps)
     {
-      const std::ptrdiff_t at =
-        view.Offset(P[0] + tap.Offset[0], P[1] + tap.Offset[1], P[2] + tap.Offset[2]) + c;
+      const std::ptrdiff_t at = centre + tap.Element;
       weights += tap.Weight;
       for (int a = 0; a < 3; ++a)
       {

@@ -168,13 +168,14 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
     context.Metric = confocal::filters::HanningMetric::Make(
       hanning.Units, volume.Geometry.IndexToWorld, volume.Geometry.WorldToIndex);
     context.Axes = interpolated;
+    std::copy(view.Inc, view.Inc + 3, context.Inc);
     if (camera.IsParallel())
     {
       const int side = 2 * hanning.N + 1;
       std::vector<double> window(static_cast<std::size_t>(side * side * side));
       confocal::filters::HanningWindow(
         hanning.N, hanning.Radius, context.Metric, camera.GetForward().V, window.data());
-      taps.Build(hanning.N, window.data());
+      taps.Build(hanning.N, window.data(), view.Inc);
       context.SharedTaps = &taps;
     }
     if (hanning.Fast)

@@ -297,7 +297,7 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
         std::vector<double> w(static_cast<std::size_t>(side * side * side));
         confocal::filters::HanningWindow(n, brute.R, metric, world.V, w.data());
         confocal::rendering::HanningTaps taps;
-        taps.Build(n, w.data());
+        taps.Build(n, w.data(), setup.View.Inc);
         const int* d = setup.View.Dims;
         const int P[3] = { trial % 3 == 0 ? 0
                                           : static_cast<int>((u(random) + 1) * 0.5 * (d[0] - 1)),
@@ -713,7 +713,7 @@ TEST(ConfocalRayCastHanning, ZeroRadiusIsUnfiltered)
   TestVolume setup(volume, 0.0, 255.0);
   std::vector<double> w(343, 0.0);
   confocal::rendering::HanningTaps taps;
-  taps.Build(3, w.data());
+  taps.Build(3, w.data(), setup.View.Inc);
   EXPECT_TRUE(taps.Taps.empty());
   const int P[3] = { 3, 4, 5 };
   float filtered[confocal::rendering::MaxChannels], plain[confocal::rendering::MaxChannels];
