@@ -1,8 +1,8 @@
 /**
  * @file confocalHanningSampler.h
  * @brief Sample evaluation with the paper's neighbourhood filter (§3.2, eq. 14-16): the exact
- * path, summing the (2n+1)^3 neighbours of every sample, and the fast path, reading the
- * pre-filtered volume (confocalFilteredVolume.h).
+ * path, summing the (2n+1)^3 neighbours of every sample (those of non-zero weight: HanningTaps),
+ * and the fast path, reading the pre-filtered volume (confocalFilteredVolume.h).
  *
  * The neighbourhood of a voxel sample P (Bresenham, exact walk) is the (2n+1)^3 voxels around
  * P; each neighbour V is weighted by the Hanning window of its distance from the line through P
@@ -81,25 +81,13 @@ struct HanningTaps
       }
     }
   }
-  /// Whether every tap of voxel P and the taps' neighbours along every axis (eq. 13's central
-  /// differences) are inside a volume of `dims` voxels.
-  bool InsideWithNeighbours(const int dims[3], const int P[3]) const
+  /// Whether every tap of voxel P is inside a volume of `dims` voxels, and their neighbours
+  /// up to `margin` voxels away along each axis (1: eq. 13's central differences).
+  bool Inside(const int dims[3], const int P[3], int margin = 0) const
   {
     for (int a = 0; a < 3; ++a)
     {
-      if (P[a] + this->Low[a] < 1 || P[a] + this->High[a] + 1 >= dims[a])
-      {
-        return false;
-      }
-    }
-    return true;
-  }
-  /// Whether every tap of voxel P is inside a volume of `dims` voxels.
-  bool Inside(const int dims[3], const int P[3]) const
-  {
-    for (int a = 0; a < 3; ++a)
-    {
-      if (P[a] + this->Low[a] < 0 || P[a] + this->High[a] >= dims[a])
+      if (P[a] + this->Low[a] < margin || P[a] + this->High[a] + margin >= dims[a])
       {
         return false;
       }
@@ -196,7 +184,7 @@ Vec3 HanningVoxelGradient(const VolumeView<T>& view, const HanningTaps& taps, co
 {
   Vec3 sum;
   double weights = 0.0;
-  if (taps.InsideWithNeighbours(view.Dims, P))
+  if (taps.Inside(view.Dims, P, 1))
   {
     // Every tap's neighbours are inside: VoxelGradient's central differences, inline (the call
     // and its result through memory were half of fig18's time).

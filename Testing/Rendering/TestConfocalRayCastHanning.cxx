@@ -304,7 +304,7 @@ TEST(ConfocalRayCastHanning, ExactSamplesMatchBruteForce)
           trial % 4 == 0 ? d[1] - 1 : static_cast<int>((u(random) + 1) * 0.5 * (d[1] - 1)),
           trial % 5 < 2 ? trial % 2 * (d[2] - 1)
                         : static_cast<int>((u(random) + 1) * 0.5 * (d[2] - 1)) };
-        interior += taps.InsideWithNeighbours(d, P);
+        interior += taps.Inside(d, P, 1);
         float values[confocal::rendering::MaxChannels];
         confocal::rendering::HanningVoxelValues(setup.View, taps, P, values);
         for (int c = 0; c < 2; ++c)
