@@ -85,6 +85,8 @@ struct FilterDirections
   Vec3 Eye;               ///< central: the eye
   double Tolerance = 0.0; ///< central: the largest angle allowed, radians
   double Reach = 0.0;     ///< central: how far from a voxel's centre a ray sampling it passes
+  /// central: a brick with a voxel nearer the eye than this (world, at least Reach) is exact
+  double ExactDistance = 0.0;
 };
 
 /// The largest world length of a voxel's diagonal, max |M (+-1, +-1, +-1)|.
@@ -349,7 +351,7 @@ public:
   }
   /// The largest direction error bound (filters::HanningDirectionErrorBound) of the bricks
   /// computed: 0 in parallel projection.
-  double GetErrorBound() const { return this->ErrorBound; }
+  double GetErrorBound() const { return std::min(this->ErrorBound, 1.0); } // (values in [0, 1])
   void MergeErrorBound(double bound) { this->ErrorBound = std::max(this->ErrorBound, bound); }
 
   /**
@@ -673,7 +675,7 @@ private:
     centre = this->Geometry.IndexToPoint(index);
     const double distance = Norm(centre - this->Directions.Eye);
     const double rho = this->HalfDiagonal(spread), reach = this->Directions.Reach;
-    if (!(rho + reach < distance))
+    if (!(rho + std::max(reach, this->Directions.ExactDistance) < distance))
     {
       return false;
     }

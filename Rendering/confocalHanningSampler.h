@@ -96,6 +96,25 @@ struct HanningTaps
   }
 };
 
+/// FastHanningReader::Bound: HanningDirectionErrorBound per radian of the rays' spread, as
+/// measured for n = 3 at the default tolerance (2.6e-2 at 0.5 degrees on euplotes-2x27; less
+/// for smaller n).
+constexpr double HanningBoundPerRadian = 3.0;
+/// HanningContext::RefineShare of the fast path in central projection: the share of a value's
+/// direction error bound (a worst case, FastHanningReader::Bound) within which it is taken as
+/// near the threshold. The measured errors stay 80-840 times below the bound far from the eye,
+/// but approach it next to the eye on noisy data, where the rays through a voxel spread widely
+/// (docs/hanning.md).
+constexpr float HanningRefineShare = 1.0f / 16.0f;
+/// HanningContext::NormalShare and NormalMargin: a normal is refined where |N . V| is below
+/// the brick's bound times NormalShare, at most NormalMargin (within 3 degrees of the
+/// silhouette), where the fast normals' errors can turn N round (fig18: 0.78 -> 0.28 % RMS;
+/// far from the eye, where the bound is small, few normals are refined).
+constexpr double HanningNormalShare = 0.5;
+constexpr double HanningNormalMargin = 0.05;
+/// HanningContext::ExactNormalDistance in voxel diagonals.
+constexpr double HanningExactNormalDiagonals = 8.0;
+
 /// What the filtered evaluators of one rendering share.
 struct HanningContext
 {
@@ -112,6 +131,25 @@ struct HanningContext
   /// The fast path's pre-filtered volume (null for the exact path), its bricks computed as the
   /// rays need them.
   FilteredVolume* Fast = nullptr;
+  /// Central projection, the fast path, a picture that classifies samples by a threshold (FIP,
+  /// the transparency model): a sample with a filtered channel nearer RefineThreshold than
+  /// RefineShare times its direction error bound (FastHanningReader::Bound) is
+  /// evaluated exactly (the ray's own window). The bricks' direction errors then do not move
+  /// samples across the threshold, which would change a pixel by a whole sample's light. 0:
+  /// never.
+  float RefineShare = 0.0f;
+  float RefineThreshold = 0.0f;
+  /// Central projection, the fast path, shading with two-sided lighting: a normal with |N . V|
+  /// below its bound times NormalShare, at most NormalMargin, is computed from the
+  /// exact path's gradient. Two-sided lighting turns N towards the eye, so a small error there
+  /// can turn it round and, with a light away from the eye, change the sample's light by a
+  /// whole diffuse term. 0: never.
+  double NormalShare = 0.0;
+  double NormalMargin = 0.0;
+  /// Central projection, the fast path, shading: a normal at a sample nearer the eye than this
+  /// (world) is computed from the exact path's gradient: a voxel there is seen large and by
+  /// rays of widely different directions (HanningExactNormalDiagonals). 0: never.
+  double ExactNormalDistance = 0.0;
 
   /// The taps of a ray of world direction `direction`: the shared ones, or built in `taps`
   /// (its window in `window`).
@@ -506,8 +544,109 @@ public:
     return values[c];
   }
 
+  /**
+   * An estimate of the direction error bound of a value at `distance` (world) from the eye
+   * along the ray (central projection): the rays through a voxel there are within the tolerance
+   * plus about Reach / distance of the direction it was filtered with, and
+   * HanningDirectionErrorBound grows about HanningBoundPerRadian times that angle (at most 1).
+   * It depends on the sample's place alone, not on the bricks or pieces the volume is cut into.
+   * Without `tolerance`: the part of the spread that grows towards the eye alone.
+   */
+  float Bound(double distance, bool tolerance = true) const
+  {
+    const FilterDirections& d = this->Store.GetDirections();
+    const double spread = (tolerance ? d.Tolerance : 0.0) + d.Reach / std::max(distance, d.Reach);
+    return static_cast<float>(std::min(1.0, HanningBoundPerRadian * spread));
+  }
+
+  ///@{
+  /// Refinement near the threshold (HanningContext::RefineShare): whether a stored channel of
+  /// the `values` of a sample at `distance` from the eye is that near it, and the exact path's
+  /// values of the stored channels at a voxel, an axis cell or a trilinear cell.
+  bool NearThreshold(const float* values, double distance) const
+  {
+    const float margin = this->Bound(distance) * this->Context.RefineShare;
+    const float threshold = this->Context.RefineThreshold;
+    bool near = false;
+    for (int c = 0; c < this->View.Channels; ++c)
+    {
+      near = near || (this->Store.GetSlot(c) >= 0 && std::abs(values[c] - threshold) <= margin);
+    }
+    return near;
+  }
+  void ExactValues(const int P[3], float* values)
+  {
+    float exact[MaxChannels];
+    HanningVoxelValues(this->View, this->Taps(), P, exact);
+    this->KeepStored(exact, values);
+  }
+  void ExactAxisValues(const TrilinearCell& cell, int a, float* values)
+  {
+    float exact[MaxChannels];
+    HanningAxisValues(this->View, this->Taps(), cell, a, exact);
+    this->KeepStored(exact, values);
+  }
+  void ExactTrilinearValues(const TrilinearCell& cell, float* values)
+  {
+    float exact[MaxChannels];
+    HanningTrilinearValues(this->View, this->Taps(), cell, exact);
+    this->KeepStored(exact, values);
+  }
+  ///@}
+
+  ///@{
+  /// The exact path's gradient of channel c (refinement of normals near a two-sided flip,
+  /// HanningContext::NormalMargin); a channel read unfiltered keeps its unfiltered gradient.
+  Vec3 ExactGradient(const int P[3], int c)
+  {
+    return this->Store.GetSlot(c) < 0 ? VoxelGradient(this->View, P[0], P[1], P[2], c)
+                                      : this->ExactVoxelGradient(P, c);
+  }
+  /// (HanningAxisGradient's blend of the corners' gradients)
+  Vec3 ExactAxisGradient(const TrilinearCell& cell, int a, int c)
+  {
+    if (this->Store.GetSlot(c) < 0)
+    {
+      return confocal::rendering::TrilinearGradient(this->View, cell, c);
+    }
+    Vec3 g;
+    for (int high = 0; high < 2; ++high)
+    {
+      const float weight = CornerWeight(cell, high << a);
+      if (weight != 0.0f)
+      {
+        int ijk[3];
+        AxisCorner(cell, a, high, ijk);
+        g += static_cast<double>(weight) * this->ExactVoxelGradient(ijk, c);
+      }
+    }
+    return g;
+  }
+  /// (HanningTrilinearGradient's blend)
+  Vec3 ExactTrilinearGradient(const TrilinearCell& cell, int c)
+  {
+    if (this->Store.GetSlot(c) < 0)
+    {
+      return confocal::rendering::TrilinearGradient(this->View, cell, c);
+    }
+    Vec3 g;
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const float weight = CornerWeight(cell, corner);
+      if (weight != 0.0f)
+      {
+        int ijk[3];
+        CellCorner(cell, corner, ijk);
+        g += static_cast<double>(weight) * this->ExactVoxelGradient(ijk, c);
+      }
+    }
+    return g;
+  }
+  ///@}
+
   /// Eq. 16's gradient of channel c at voxel P (value per index step): per axis the central
-  /// difference of F, or in the axis' shell the stored filtered component.
+  /// difference of F, or in the axis' shell the stored filtered component; in an exact brick
+  /// the exact path's.
   Vec3 Gradient(const int P[3], int c)
   {
     const int slot = this->Store.GetSlot(c);
@@ -516,6 +655,11 @@ public:
       return VoxelGradient(this->View, P[0], P[1], P[2], c);
     }
     const float* centre = this->Store.Tuple(P[0], P[1], P[2], this->View, *this->Workspace);
+    if (!centre)
+    {
+      // (one filtered gradient, not the filtered values of six neighbours)
+      return this->ExactVoxelGradient(P, c);
+    }
     const int stored = this->Store.GetStoredChannels();
     Vec3 g;
     for (int a = 0; a < 3; ++a)
@@ -546,11 +690,11 @@ public:
       int lo[3] = { P[0], P[1], P[2] }, hi[3] = { P[0], P[1], P[2] };
       --lo[a];
       ++hi[a];
-      const float high = centre && within < filters::HanningBrick - 1
+      const float high = within < filters::HanningBrick - 1
         ? centre[step + slot]
         : this->Value(hi[0], hi[1], hi[2], slot, c);
       const float low =
-        centre && within > 0 ? centre[slot - step] : this->Value(lo[0], lo[1], lo[2], slot, c);
+        within > 0 ? centre[slot - step] : this->Value(lo[0], lo[1], lo[2], slot, c);
       g[a] = static_cast<double>((high - low) * 0.5f);
     }
     return g;
@@ -888,6 +1032,21 @@ private:
     return brick
       ? brick + FilteredVolume::Local(ijk[0], ijk[1], ijk[2]) * this->Store.GetStoredChannels()
       : nullptr;
+  }
+
+  /// Eq. 16's gradient of channel c at voxel P with the ray's window.
+  Vec3 ExactVoxelGradient(const int P[3], int c)
+  {
+    return HanningVoxelGradient(this->View, this->Taps(), P, c);
+  }
+
+  /// The stored channels of `exact` into `values` (the others are read unfiltered).
+  void KeepStored(const float* exact, float* values) const
+  {
+    for (int c = 0; c < this->View.Channels; ++c)
+    {
+      values[c] = this->Store.GetSlot(c) >= 0 ? exact[c] : values[c];
+    }
   }
 
   const HanningTaps& Taps()

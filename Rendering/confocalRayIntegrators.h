@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace confocal::rendering
@@ -273,6 +274,18 @@ private:
  * back accumulates as it goes and may stop early, back to front records the samples that
  * contribute (per thread, reused from ray to ray) and runs eq. 5's recursion from the far end.
  */
+/// Whether an evaluator approximates gradients that it can also give exactly (ExactGradient():
+/// the Hanning fast path).
+template <class Evaluator, class = void>
+struct HasExactGradient : std::false_type
+{
+};
+template <class Evaluator>
+struct HasExactGradient<Evaluator, std::void_t<decltype(&Evaluator::ExactGradient)>>
+  : std::true_type
+{
+};
+
 template <class Evaluator>
 class CompositeIntegrator
 {
@@ -529,10 +542,34 @@ private:
   double Shade(const typename Evaluator::Sample& s, int c) const
   {
     const RenderSettings& settings = *this->Ray.Settings;
-    const Vec3 g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
-    const double g2 = Dot(g, g);
-    const Vec3 n = g2 > 1e-30 ? g * (-1.0 / std::sqrt(g2)) : Vec3();
     const Vec3 view = -this->Ray.Direction;
+    Vec3 g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
+    double g2 = Dot(g, g);
+    if constexpr (HasExactGradient<Evaluator>::value)
+    {
+      // A normal near the two-sided flip or near the eye from the exact path
+      // (HanningContext::NormalMargin, ExactNormalDistance).
+      const HanningContext& h = *this->Ray.Hanning;
+      bool exact = false;
+      if (h.NormalMargin > 0.0)
+      {
+        const double margin = std::min(h.NormalMargin, h.NormalShare * this->Eval.Bound(s));
+        const double along = Dot(g, view);
+        exact = along * along < margin * margin * g2;
+      }
+      if (!exact && h.ExactNormalDistance > 0.0)
+      {
+        const Vec3 offset =
+          this->Ray.Geometry->IndexToPoint(Evaluator::IndexPoint(s)) - this->Ray.Origin;
+        exact = Dot(offset, offset) < h.ExactNormalDistance * h.ExactNormalDistance;
+      }
+      if (exact)
+      {
+        g = this->Ray.Geometry->GradientToWorld(this->Eval.ExactGradient(s, c));
+        g2 = Dot(g, g);
+      }
+    }
+    const Vec3 n = g2 > 1e-30 ? g * (-1.0 / std::sqrt(g2)) : Vec3();
     const int nl = static_cast<int>(settings.Lights.size());
     if (this->K.AllDirectional)
     {

@@ -214,6 +214,7 @@ public:
     , Axes(ray.Hanning->Axes)
     , Axis(Points.SingleAxis())
     , Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Taps, ray.Bricks)
+    , Refine(ray.Hanning->RefineShare > 0.0f)
   {
   }
   void Values(const VoxelSample& s, float* values)
@@ -221,16 +222,28 @@ public:
     if (!this->Axes)
     {
       this->Reader.Values(s.Index, values);
+      if (this->Refine && this->Reader.NearThreshold(values, s.Distance))
+      {
+        this->Reader.ExactValues(s.Index, values);
+      }
       return;
     }
     if (this->Axis >= 0)
     {
       this->Points.AxisCell(s.Index, this->Axis, this->Cell);
       this->Reader.AxisValues(this->Cell, this->Axis, values);
+      if (this->Refine && this->Reader.NearThreshold(values, s.Distance))
+      {
+        this->Reader.ExactAxisValues(this->Cell, this->Axis, values);
+      }
       return;
     }
     this->Cell = this->Points.Cell(s.Index);
     this->Reader.TrilinearValues(this->Cell, values);
+    if (this->Refine && this->Reader.NearThreshold(values, s.Distance))
+    {
+      this->Reader.ExactTrilinearValues(this->Cell, values);
+    }
   }
   /// Call after Values() for the same sample.
   Vec3 Gradient(const VoxelSample& s, int c) const
@@ -245,6 +258,23 @@ public:
     }
     return this->Reader.TrilinearGradient(this->Cell, c);
   }
+  /// The exact path's gradient at the sample, for normals near a two-sided flip
+  /// (HanningContext::NormalMargin). Call after Gradient() for the same sample.
+  Vec3 ExactGradient(const VoxelSample& s, int c) const
+  {
+    if (!this->Axes)
+    {
+      return this->Reader.ExactGradient(s.Index, c);
+    }
+    if (this->Axis >= 0)
+    {
+      return this->Reader.ExactAxisGradient(this->Cell, this->Axis, c);
+    }
+    return this->Reader.ExactTrilinearGradient(this->Cell, c);
+  }
+  /// The estimated direction error bound of the sample's value from the rays' spread near the
+  /// eye (FastHanningReader::Bound without the tolerance).
+  double Bound(const VoxelSample& s) const { return this->Reader.Bound(s.Distance, false); }
   static Vec3 IndexPoint(const VoxelSample& s) { return Vec3(s.Index[0], s.Index[1], s.Index[2]); }
 
 private:
@@ -252,6 +282,7 @@ private:
   unsigned Axes;
   int Axis;
   mutable FastHanningReader<T> Reader; // builds the ray's window on first need
+  bool Refine;                         // near the threshold, the exact path's values
   TrilinearCell Cell;
 };
 
@@ -263,17 +294,32 @@ public:
   using Sample = PointSample;
   HanningFastTrilinearEvaluator(const VolumeView<T>& view, const RayContext& ray)
     : Reader(view, *ray.Hanning, ray.Direction, ray.Window, ray.Taps, ray.Bricks)
+    , Refine(ray.Hanning->RefineShare > 0.0f)
   {
   }
-  void Values(const PointSample& s, float* values) { this->Reader.TrilinearValues(s.Cell, values); }
+  void Values(const PointSample& s, float* values)
+  {
+    this->Reader.TrilinearValues(s.Cell, values);
+    if (this->Refine && this->Reader.NearThreshold(values, s.Distance))
+    {
+      this->Reader.ExactTrilinearValues(s.Cell, values);
+    }
+  }
   Vec3 Gradient(const PointSample& s, int c) const
   {
     return this->Reader.TrilinearGradient(s.Cell, c);
   }
+  /// As HanningFastVoxelEvaluator's.
+  Vec3 ExactGradient(const PointSample& s, int c) const
+  {
+    return this->Reader.ExactTrilinearGradient(s.Cell, c);
+  }
+  double Bound(const PointSample& s) const { return this->Reader.Bound(s.Distance, false); }
   static Vec3 IndexPoint(const PointSample& s) { return Vec3(s.Position); }
 
 private:
   mutable FastHanningReader<T> Reader;
+  bool Refine; // near the threshold, the exact path's values
 };
 
 } // namespace confocal::rendering

@@ -24,8 +24,13 @@ using confocal::rendering::engine::VolumeKey;
 
 namespace
 {
-/// Voxels around the volume within which an eye makes the fast Hanning path fall back to exact.
-constexpr double HanningBrickMargin = 16.0;
+/// The fast Hanning path in central projection: a brick with a voxel within this many voxel
+/// diagonals of the eye is evaluated exactly. The rays through a voxel spread over
+/// asin(diagonal / D) about the direction to its centre, a voxel's filtered values are off by
+/// that much, and next to the eye the bricks would be refined at nearly every sample (fig18:
+/// 0.44 % RMS of the exact picture at 2, 2.9 % at 1, 0.29 % at 3 for 8 % more time;
+/// docs/hanning.md).
+constexpr double HanningExactDiagonals = 2.0;
 } // namespace
 
 namespace confocal::rendering::engine
@@ -59,6 +64,7 @@ void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
     // A voxel sample is within half a diagonal of its ray, a trilinear corner within one (and a
     // Bresenham voxel clamped at a face within one): one diagonal for all.
     d.Reach = cr::VoxelDiagonal(volume.Geometry);
+    d.ExactDistance = HanningExactDiagonals * d.Reach;
   }
   const cr::BlockLayout layout = cr::FilteredVolume::LayoutOf(volume.Geometry);
   const std::uint8_t channels =
@@ -227,24 +233,6 @@ void vtkConfocalRayCastEngine::FillTransferTable(cr::TransferTable& table,
   {
     table.SetColor(nullptr);
   }
-}
-
-bool vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(
-  const cr::VolumeGeometry& geometry, const cr::RayCamera& camera)
-{
-  if (camera.IsParallel())
-  {
-    return false;
-  }
-  const confocal::Vec3 eye = geometry.PointToIndex(camera.GetEye());
-  bool near = true;
-  for (int a = 0; a < 3; ++a)
-  {
-    // (The whole volume's box: every piece of a distributed volume decides alike.)
-    near = near && eye[a] > geometry.Whole[2 * a] + 0.5 - HanningBrickMargin &&
-      eye[a] < geometry.Whole[2 * a + 1] - 0.5 + HanningBrickMargin;
-  }
-  return near;
 }
 
 bool vtkConfocalRayCastEngine::Render(const Volume& volume, const cr::RayCamera& camera,

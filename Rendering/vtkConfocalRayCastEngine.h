@@ -100,15 +100,6 @@ public:
     vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color, double low, double high,
     double unitDistance = 1.0);
 
-  /**
-   * The Hanning fast path filters boxes of voxels with the direction from the eye to their
-   * centre. With the eye in or within 16 voxels of the volume (the paper's Fig. 18) the boxes
-   * around it are too close for any grouping, and the fast path would do the exact path's work
-   * and more (measured: twice the time): true when the exact path should be used instead.
-   */
-  static bool EyeTooCloseForFastFilter(
-    const confocal::rendering::VolumeGeometry& geometry, const confocal::rendering::RayCamera& c);
-
   /// How a rendering is watched and stopped (see the class comment). Both may be empty.
   struct RenderControl
   {

@@ -81,7 +81,8 @@ struct FilteredVolumeKey
     bool equal = this->Voxels == o.Voxels && same(this->Geometry.Origin, o.Geometry.Origin) &&
       d.N == e.N && d.Radius == e.Radius && d.Units == e.Units && d.Parallel == e.Parallel &&
       (d.Parallel ? same(d.Direction, e.Direction)
-                  : same(d.Eye, e.Eye) && d.Tolerance == e.Tolerance && d.Reach == e.Reach);
+                  : same(d.Eye, e.Eye) && d.Tolerance == e.Tolerance && d.Reach == e.Reach &&
+            d.ExactDistance == e.ExactDistance);
     for (int a = 0; a < 3 && equal; ++a)
     {
       for (int b = 0; b < 3 && equal; ++b)

@@ -183,6 +183,28 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
       cr::engine::UpdateFilteredVolume(
         volume, camera, settings, scales, fastTolerance, keepDirections, skipGrid, this->Filtered);
       context.Fast = &this->Filtered.Store;
+      // Central projection: what the bricks' direction errors would change most is taken from
+      // the exact path (HanningContext): samples near the threshold, normals near the
+      // silhouette or the eye.
+      if (!camera.IsParallel())
+      {
+        if (settings.Mode == cr::ProjectionMode::FirstIntensity ||
+          (settings.IsCompositing() && settings.Opacity == cr::OpacityModel::Transparency))
+        {
+          context.RefineShare = cr::HanningRefineShare;
+          context.RefineThreshold = settings.Threshold;
+        }
+        if (settings.Shade && settings.TwoSidedLighting)
+        {
+          context.NormalShare = cr::HanningNormalShare;
+          context.NormalMargin = cr::HanningNormalMargin;
+        }
+        if (settings.Shade)
+        {
+          context.ExactNormalDistance =
+            cr::HanningExactNormalDiagonals * cr::VoxelDiagonal(volume.Geometry);
+        }
+      }
     }
   }
 

@@ -499,8 +499,7 @@ cr::RenderSettings MakeSettings(vtkConfocalRayCastFilter* f,
   s.Hanning.Interpolate = f->GetFilterInterpolation() != 0;
   s.Hanning.Radius = f->GetActivityRadius() *
     (s.Hanning.Units == confocal::filters::HanningUnits::Voxel ? 1.0 : unit);
-  s.Hanning.Fast = f->GetFilterMethod() == vtkConfocalRayCastFilter::FAST_FILTER &&
-    !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
+  s.Hanning.Fast = f->GetFilterMethod() == vtkConfocalRayCastFilter::FAST_FILTER;
   s.Channels = volume.Channels;
   return s;
 }

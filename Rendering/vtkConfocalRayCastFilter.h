@@ -451,10 +451,9 @@ public:
   ///@}
 
   /**
-   * The filter method the last rendering used: FilterMethod, except that FAST_FILTER becomes
-   * EXACT_FILTER in central projection with the eye in or within 16 voxels of the volume
-   * (vtkConfocalRayCastEngine::EyeTooCloseForFastFilter: the fast path would be slower there);
-   * -1 before a rendering with the filter on (NeighbourhoodSize and ActivityRadius > 0).
+   * The filter method the last rendering used: FilterMethod (the fast path serves every camera,
+   * the eye inside the volume too, docs/hanning.md); -1 before a rendering with the filter on
+   * (NeighbourhoodSize and ActivityRadius > 0).
    */
   int GetFilterMethodUsed() const { return this->FilterMethodUsed; }
 

@@ -663,8 +663,7 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                                      : confocal::filters::HanningUnits::Physical;
   s.Hanning.Interpolate = this->FilterInterpolation != 0;
   s.Hanning.Radius = this->ActivityRadius * (this->FilterUnits == VOXEL_UNITS ? 1.0 : unit);
-  s.Hanning.Fast = this->FilterMethod == FAST_FILTER &&
-    !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera);
+  s.Hanning.Fast = this->FilterMethod == FAST_FILTER;
   s.Channels = nc;
   const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(nc);
   cr::ValueScale scales[MaxChannels];

@@ -396,7 +396,7 @@ void DescribeRenderer(
         { { "n", Json::Number(o.Hanning) },
           { "r_max", Json::Number(r.Caster->GetActivityRadius()) },
           { "filter", Json::String(o.FilterMethod) },
-          // What was used: fast becomes exact with the eye in or next to the volume.
+          // What was used (the method asked for, since the fast path serves every camera).
           { "filter_used",
             Json::String(r.Caster->GetFilterMethodUsed() == vtkConfocalRayCastFilter::FAST_FILTER
                 ? "fast"

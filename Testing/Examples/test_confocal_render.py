@@ -142,11 +142,12 @@ class VolumeRendering(unittest.TestCase):
                                    "units": "physical", "filter_memory_limit_mib": 256,
                                    "filtered_bricks_freed": 0})
         self.assertEqual(report["camera"]["view_angle"], 15)
-        # The camera inside (fig18): fast becomes exact, and the report says so.
+        # The camera inside (fig18): the fast path serves it too (exact bricks next to the eye).
         report = json.loads(run("--preset", "fig18", "--size", "12x10", "--json",
                                 "-o", temp("fig18.png")).stdout)
         self.assertEqual((report["hanning"]["filter"], report["hanning"]["filter_used"]),
-                         ("fast", "exact"))
+                         ("fast", "fast"))
+        self.assertGreater(report["hanning"]["filtered_volume_bytes"], 0)
         image = tifffile.imread(temp("fig17.tif"))
         self.assertEqual(image.shape, (40, 48, 2))
         self.assertTrue(np.isfinite(image).all())

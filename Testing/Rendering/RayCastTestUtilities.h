@@ -188,6 +188,24 @@ inline double MaxAbsDifference(const std::vector<float>& a, const std::vector<fl
   return d;
 }
 
+/// The RMS of a - b relative to the RMS of b (b the reference; 0 for a zero reference equal
+/// to a).
+inline double RelativeRms(const std::vector<float>& a, const std::vector<float>& b)
+{
+  if (a.size() != b.size() || a.empty())
+  {
+    return HUGE_VAL;
+  }
+  double difference = 0.0, reference = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    const double d = static_cast<double>(a[i]) - static_cast<double>(b[i]);
+    difference += d * d;
+    reference += static_cast<double>(b[i]) * static_cast<double>(b[i]);
+  }
+  return difference == 0.0 ? 0.0 : std::sqrt(difference / reference);
+}
+
 } // namespace raycasttest
 
 #endif

@@ -575,14 +575,14 @@ TEST(ConfocalRayCastHanning, FastPathIsTheLineFilterVolume)
 
 // Central projection: bricks filtered with the direction from the eye to their centre; the
 // error stays within the bound the filter reports (MIP and AIP are means and maxima of samples,
-// so a bound on the samples bounds them). With the camera inside the volume (or within 16
-// voxels of it) the fast path is the exact path: the same bits.
+// so a bound on the samples bounds them). With the camera inside the volume the bound is
+// vacuous next to the eye, and the error is held to what was measured.
 TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
 {
   auto volume = NoisyCells();
   // Far: whole bricks; near: sub-bricks and exact bricks; near with a tolerance that no 2^3
   // sub-brick meets: the loose boxes down to single voxels (BoxPasses), where the exact path
-  // used to be; inside: the exact path.
+  // used to be; inside: exact bricks within two voxel diagonals of the eye, loose boxes beyond.
   const double distances[4][2] = { { 10.0, 2.0 }, { 3.0, 5.0 }, { 3.0, 0.1 }, { 0.0, 15.0 } };
   int approximated = 0;
   for (const auto& setting : distances)
@@ -617,7 +617,7 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
         ASSERT_TRUE(exact.Ok && fast.Ok);
         // Bricks either approximated (bound > 0) or all exact (bound 0: rounding only).
         const double bound = filter->GetFastErrorBound();
-        EXPECT_LT(bound, 1.0);
+        EXPECT_LE(bound, 1.0);
         approximated += bound > 0.0;
         const double error = MaxAbsDifference(fast.Intensity, exact.Intensity);
         EXPECT_LE(error, bound + 1e-5)
@@ -633,14 +633,15 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
           EXPECT_LE(bound, 1500.0 * error)
             << "distance " << distance << " mode " << mode << " traversal " << traversal;
         }
-        // The eye inside: the exact path instead, and the filter says so.
-        EXPECT_EQ(filter->GetFilterMethodUsed(),
-          distance == 0.0 ? vtkConfocalRayCastFilter::EXACT_FILTER
-                          : vtkConfocalRayCastFilter::FAST_FILTER);
+        EXPECT_EQ(filter->GetFilterMethodUsed(), vtkConfocalRayCastFilter::FAST_FILTER);
         if (distance == 0.0)
         {
-          EXPECT_TRUE(fast == exact);
-          EXPECT_EQ(filter->GetNumberOfFilteredBricks(), 0);
+          // The eye inside: next to it the rays through a voxel spread over more than the
+          // worst case can bear (the bound is 1, vacuous). Measured: RMS 0.26-0.65 % of the
+          // exact image's, the largest 0.007-0.03 of the value range.
+          EXPECT_LE(RelativeRms(fast.Intensity, exact.Intensity), 0.01)
+            << "mode " << mode << " traversal " << traversal;
+          EXPECT_LE(error, 0.05) << "mode " << mode << " traversal " << traversal;
         }
         if (setting[1] < 1.0)
         {
@@ -652,6 +653,53 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
     }
   }
   EXPECT_GE(approximated, 8);
+}
+
+// The eye inside, the pictures that classify samples by a threshold (compositing with the
+// transparency model, FIP) and shade them with a light away from the eye (two-sided lighting):
+// the fast path's small errors next to the eye would move samples across the threshold and
+// turn normals round; the samples near the threshold and the normals near the silhouette or
+// the eye take the exact path, so the pictures stay close to the exact ones (measured: RMS
+// 0-0.09 % of the exact picture's; 4.2 % for FIP with a margin of 1/255 alone, the brick's
+// bound not counted), and do not depend on the number of threads.
+TEST(ConfocalRayCastHanning, FastInsideFollowsExact)
+{
+  auto volume = NoisyCells();
+  for (const int index : { 3, 5, 6, 7 })
+  {
+    vtkNew<vtkConfocalRayCastFilter> filter;
+    Camera(filter, volume, 0.3, 0.2, 1.0, false, 0.0, 40);
+    filter->SetPosition(6.0, 5.0, 4.0); // inside, looking at the centre
+    filter->SetViewAngle(70.0);
+    Apply(filter, Configs[index]);
+    if (index == 3)
+    {
+      filter->SetThreshold(0.6); // (FIP: beyond the exact bricks around the eye)
+    }
+    filter->AddDirectionalLight(1.0, 1.0, 1.0, 1.0);
+    filter->SetNeighbourhoodSize(3);
+    filter->SetActivityRadius(3.0);
+    filter->SetFilterMethodToExact();
+    const Image exact = Render(filter, volume);
+    filter->SetFilterMethodToFast();
+    Image fast[2];
+    const int threads[2] = { 1, 2 };
+    for (int t = 0; t < 2; ++t)
+    {
+      filter->ReleaseFilteredVolume();
+      vtkSMPTools::LocalScope(
+        vtkSMPTools::Config{ threads[t] }, [&]() { fast[t] = Render(filter, volume); });
+    }
+    ASSERT_TRUE(exact.Ok && fast[0].Ok && fast[1].Ok);
+    EXPECT_GT(filter->GetNumberOfFilteredBricks(), 0);
+    const double rms = RelativeRms(fast[0].Intensity, exact.Intensity);
+    if (index != 3)
+    {
+      EXPECT_GT(rms, 0.0) << "config " << index; // (FIP: its first samples were all refined)
+    }
+    EXPECT_LE(rms, 0.003) << "config " << index;
+    EXPECT_TRUE(fast[0] == fast[1]) << "config " << index;
+  }
 }
 
 TEST(ConfocalRayCastHanning, ConstantVolumeIsUnchanged)

@@ -83,11 +83,9 @@ struct Result
   }
 };
 
-/// Renders `volume` (a piece if `own` is given) into a W x H image. The fast Hanning path gives
-/// way to the exact one next to the eye as the filter's does, unless `forceFast`.
-Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettings settings,
-  const cr::ValueScale* scales, const int* own = nullptr, const int* whole = nullptr,
-  bool forceFast = false)
+/// Renders `volume` (a piece if `own` is given) into a W x H image.
+Result Render(vtkImageData* image, const cr::RayCamera& camera, const cr::RenderSettings& settings,
+  const cr::ValueScale* scales, const int* own = nullptr, const int* whole = nullptr)
 {
   vtkConfocalRayCastEngine engine;
   vtkConfocalRayCastEngine::Volume volume;
@@ -98,8 +96,6 @@ Result Render(vtkImageData* image, const cr::RayCamera& camera, cr::RenderSettin
   {
     EXPECT_EQ(vtkConfocalRayCastEngine::SetPiece(volume, own, whole), "");
   }
-  settings.Hanning.Fast = settings.Hanning.Fast &&
-    (forceFast || !vtkConfocalRayCastEngine::EyeTooCloseForFastFilter(volume.Geometry, camera));
   const int nc = volume.Channels;
   Result r;
   r.Intensity.assign(static_cast<std::size_t>(W) * H * nc, -1.0f);
@@ -128,7 +124,7 @@ void DataScales(vtkImageData* image, cr::ValueScale scales[])
 /// Renders the piece of `image` whose own voxels are `own` (extent), with the ghost voxels the
 /// settings need around it, as an MPI rank holds it.
 Result RenderPiece(vtkImageData* image, const int own[6], const cr::RayCamera& camera,
-  const cr::RenderSettings& settings, const cr::ValueScale* scales, bool forceFast = false)
+  const cr::RenderSettings& settings, const cr::ValueScale* scales)
 {
   int whole[6], extent[6];
   image->GetExtent(whole);
@@ -142,7 +138,7 @@ Result RenderPiece(vtkImageData* image, const int own[6], const cr::RayCamera& c
   voi->SetInputData(image);
   voi->SetVOI(extent);
   voi->Update();
-  return Render(voi->GetOutput(), camera, settings, scales, own, whole, forceFast);
+  return Render(voi->GetOutput(), camera, settings, scales, own, whole);
 }
 
 /// `image` rendered piece by piece, one piece per box of own voxels of `cut` (extents), and
@@ -325,10 +321,10 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
   }
 }
 
-// The fast path with the eye inside the volume, which the filter and the mapper hand to the
-// exact path: bricks with a voxel within a voxel diagonal of the eye are evaluated exactly, the
-// others filtered in boxes down to single voxels. AIP's values, means of filtered values, are
-// within the fast path's bound of the exact path's (exact bricks add no error).
+// The fast path with the eye inside the volume: bricks with a voxel within two voxel diagonals
+// of the eye are evaluated exactly, the others filtered in boxes down to single voxels. AIP's
+// values, means of filtered values, are within the fast path's bound of the exact path's (a
+// vacuous 1 next to the eye) and near what was measured.
 TEST(RayCastPieces, FastPathWithTheEyeInside)
 {
   vtkSmartPointer<vtkImageData> image = Cell();
@@ -347,23 +343,27 @@ TEST(RayCastPieces, FastPathWithTheEyeInside)
   s.Channels = 2;
   s.Hanning.N = 2;
   s.Hanning.Radius = 1.5;
+  s.Hanning.Fast = false;
   const Result exact = Render(image, camera, s, scales);
   s.Hanning.Fast = true;
-  const Result fast = Render(image, camera, s, scales, nullptr, nullptr, true);
+  const Result fast = Render(image, camera, s, scales);
   EXPECT_GT(fast.FilteredBricks, 0);
   EXPECT_GT(fast.FastErrorBound, 0.0);
-  double largest = 0.0;
+  double largest = 0.0, difference = 0.0, reference = 0.0;
   for (std::size_t k = 0; k < exact.Intensity.size(); ++k)
   {
-    largest =
-      std::max(largest, static_cast<double>(std::abs(fast.Intensity[k] - exact.Intensity[k])));
+    const double d = static_cast<double>(fast.Intensity[k]) - exact.Intensity[k];
+    largest = std::max(largest, std::abs(d));
+    difference += d * d;
+    reference += static_cast<double>(exact.Intensity[k]) * exact.Intensity[k];
   }
   EXPECT_GT(largest, 0.0) << "filtered bricks, yet the exact image";
   EXPECT_LE(largest, fast.FastErrorBound + 1e-5);
+  EXPECT_LE(std::sqrt(difference / reference), 3e-4); // (measured 6.0e-5)
   // A piece that holds the eye (the middle z slab) renders too: its exact bricks and boxes on
   // the whole volume's grid of bricks.
   const int own[6] = { 0, 47, 0, 39, 10, 19 };
-  const Result piece = RenderPiece(image, own, camera, s, scales, true);
+  const Result piece = RenderPiece(image, own, camera, s, scales);
   EXPECT_GT(piece.FilteredBricks, 0);
 }
 
