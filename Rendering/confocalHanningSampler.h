@@ -102,15 +102,17 @@ struct HanningTaps
 constexpr double HanningBoundPerRadian = 3.0;
 /// HanningContext::RefineShare of the fast path in central projection: the share of a value's
 /// direction error bound (a worst case, FastHanningReader::Bound) within which it is taken as
-/// near the threshold. The measured errors stay 80-840 times below the bound far from the eye,
-/// but approach it next to the eye on noisy data, where the rays through a voxel spread widely
-/// (docs/hanning.md).
-constexpr float HanningRefineShare = 1.0f / 16.0f;
+/// near the threshold. The measured errors stay 80-840 times below the bound far from the eye
+/// (fig18: at most 8e-4 where the bound is 0.1-1), nearer it next to the eye on noisy data,
+/// where the rays through a voxel spread widely (1/16: fig18 as accurate, a small stack's
+/// frame in ParaView 0.51 s instead of 0.40 s; docs/hanning.md).
+constexpr float HanningRefineShare = 1.0f / 64.0f;
 /// HanningContext::NormalShare and NormalMargin: a normal is refined where |N . V| is below
-/// the brick's bound times NormalShare, at most NormalMargin (within 3 degrees of the
-/// silhouette), where the fast normals' errors can turn N round (fig18: 0.78 -> 0.28 % RMS;
-/// far from the eye, where the bound is small, few normals are refined).
-constexpr double HanningNormalShare = 0.5;
+/// the part of its bound that grows towards the eye times NormalShare, at most NormalMargin
+/// (within 3 degrees of the silhouette), where the fast normals' errors can turn N round
+/// (fig18: 0.78 -> 0.32 % RMS; 0.28 % with a share of 0.5, which made a small stack's frame
+/// in ParaView 1.3 times slower).
+constexpr double HanningNormalShare = 0.1;
 constexpr double HanningNormalMargin = 0.05;
 /// HanningContext::ExactNormalDistance in voxel diagonals.
 constexpr double HanningExactNormalDiagonals = 8.0;

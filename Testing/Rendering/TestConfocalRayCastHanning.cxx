@@ -660,8 +660,9 @@ TEST(ConfocalRayCastHanning, FastCentralWithinItsBound)
 // the fast path's small errors next to the eye would move samples across the threshold and
 // turn normals round; the samples near the threshold and the normals near the silhouette or
 // the eye take the exact path, so the pictures stay close to the exact ones (measured: RMS
-// 0-0.09 % of the exact picture's; 4.2 % for FIP with a margin of 1/255 alone, the brick's
-// bound not counted), and do not depend on the number of threads.
+// 0.005 % FIP, 0.14 % BtF, 0.21 % FtB, 0.02 % with a transfer function, of the exact
+// picture's; FIP 4.2 % with a fixed margin of 1/255 around the threshold), and do not depend on
+// the number of threads.
 TEST(ConfocalRayCastHanning, FastInsideFollowsExact)
 {
   auto volume = NoisyCells();
@@ -693,11 +694,8 @@ TEST(ConfocalRayCastHanning, FastInsideFollowsExact)
     ASSERT_TRUE(exact.Ok && fast[0].Ok && fast[1].Ok);
     EXPECT_GT(filter->GetNumberOfFilteredBricks(), 0);
     const double rms = RelativeRms(fast[0].Intensity, exact.Intensity);
-    if (index != 3)
-    {
-      EXPECT_GT(rms, 0.0) << "config " << index; // (FIP: its first samples were all refined)
-    }
-    EXPECT_LE(rms, 0.003) << "config " << index;
+    EXPECT_GT(rms, 0.0) << "config " << index;
+    EXPECT_LE(rms, 0.004) << "config " << index;
     EXPECT_TRUE(fast[0] == fast[1]) << "config " << index;
   }
 }
