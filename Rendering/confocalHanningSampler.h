@@ -602,47 +602,17 @@ public:
   Vec3 ExactGradient(const int P[3], int c)
   {
     return this->Store.GetSlot(c) < 0 ? VoxelGradient(this->View, P[0], P[1], P[2], c)
-                                      : this->ExactVoxelGradient(P, c);
+                                      : HanningVoxelGradient(this->View, this->Taps(), P, c);
   }
-  /// (HanningAxisGradient's blend of the corners' gradients)
   Vec3 ExactAxisGradient(const TrilinearCell& cell, int a, int c)
   {
-    if (this->Store.GetSlot(c) < 0)
-    {
-      return confocal::rendering::TrilinearGradient(this->View, cell, c);
-    }
-    Vec3 g;
-    for (int high = 0; high < 2; ++high)
-    {
-      const float weight = CornerWeight(cell, high << a);
-      if (weight != 0.0f)
-      {
-        int ijk[3];
-        AxisCorner(cell, a, high, ijk);
-        g += static_cast<double>(weight) * this->ExactVoxelGradient(ijk, c);
-      }
-    }
-    return g;
+    return this->Store.GetSlot(c) < 0 ? confocal::rendering::TrilinearGradient(this->View, cell, c)
+                                      : HanningAxisGradient(this->View, this->Taps(), cell, a, c);
   }
-  /// (HanningTrilinearGradient's blend)
   Vec3 ExactTrilinearGradient(const TrilinearCell& cell, int c)
   {
-    if (this->Store.GetSlot(c) < 0)
-    {
-      return confocal::rendering::TrilinearGradient(this->View, cell, c);
-    }
-    Vec3 g;
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const float weight = CornerWeight(cell, corner);
-      if (weight != 0.0f)
-      {
-        int ijk[3];
-        CellCorner(cell, corner, ijk);
-        g += static_cast<double>(weight) * this->ExactVoxelGradient(ijk, c);
-      }
-    }
-    return g;
+    return this->Store.GetSlot(c) < 0 ? confocal::rendering::TrilinearGradient(this->View, cell, c)
+                                      : HanningTrilinearGradient(this->View, this->Taps(), cell, c);
   }
   ///@}
 
@@ -660,7 +630,7 @@ public:
     if (!centre)
     {
       // (one filtered gradient, not the filtered values of six neighbours)
-      return this->ExactVoxelGradient(P, c);
+      return HanningVoxelGradient(this->View, this->Taps(), P, c);
     }
     const int stored = this->Store.GetStoredChannels();
     Vec3 g;
@@ -1034,12 +1004,6 @@ private:
     return brick
       ? brick + FilteredVolume::Local(ijk[0], ijk[1], ijk[2]) * this->Store.GetStoredChannels()
       : nullptr;
-  }
-
-  /// Eq. 16's gradient of channel c at voxel P with the ray's window.
-  Vec3 ExactVoxelGradient(const int P[3], int c)
-  {
-    return HanningVoxelGradient(this->View, this->Taps(), P, c);
   }
 
   /// The stored channels of `exact` into `values` (the others are read unfiltered).
