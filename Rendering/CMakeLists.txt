@@ -10,6 +10,7 @@ set(colour_kernel_headers
 set(raycast_classes
   vtkConfocalRayCastFilter)
 set(raycast_kernels
+  confocalHanningDerivative
   confocalPieceCompositing
   confocalRayCamera
   confocalVolumeGeometry)

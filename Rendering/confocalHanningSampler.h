@@ -20,6 +20,7 @@
 #define confocalHanningSampler_h
 
 #include "confocalFilteredVolume.h"
+#include "confocalHanningDerivative.h"
 #include "confocalHanningFilter.h"
 #include "confocalVec3.h"
 #include "confocalVolumeSampler.h"
@@ -50,6 +51,7 @@ struct HanningTaps
   std::vector<Tap> Taps;
   int Low[3] = { 0, 0, 0 }, High[3] = { 0, 0, 0 }; ///< the offsets' range per axis
   std::ptrdiff_t Inc[3] = { 0, 0, 0 };             ///< the element strides of the volume
+  double WeightSum = 0.0;                          ///< of the taps, in their order
 
   /// The taps of the window w of size n (HanningWindowIndex order) in a volume of element
   /// strides `inc` (VolumeView::Inc).
@@ -57,6 +59,9 @@ struct HanningTaps
   {
     std::copy(inc, inc + 3, this->Inc);
     this->Taps.clear();
+    this->DerivativeWeights.Clear();
+    this->HasDerivative = false;
+    this->WeightSum = 0.0;
     std::fill(this->Low, this->Low + 3, 0);
     std::fill(this->High, this->High + 3, 0);
     for (int k = -n; k <= n; ++k)
@@ -72,6 +77,7 @@ struct HanningTaps
           }
           const Tap tap = { { i, j, k }, i * inc[0] + j * inc[1] + k * inc[2], c };
           this->Taps.push_back(tap);
+          this->WeightSum += c;
           for (int a = 0; a < 3; ++a)
           {
             this->Low[a] = std::min(this->Low[a], tap.Offset[a]);
@@ -80,6 +86,17 @@ struct HanningTaps
         }
       }
     }
+  }
+  /// Eq. 13's central differences folded into the window (HanningDerivative), over its support
+  /// grown by one voxel in k, j, i order; built on first use, so taps that threads share build
+  /// it before.
+  const HanningDerivative& Derivative() const
+  {
+    if (!this->HasDerivative)
+    {
+      this->BuildDerivative();
+    }
+    return this->DerivativeWeights;
   }
   /// Whether every tap of voxel P is inside a volume of `dims` voxels, and their neighbours
   /// up to `margin` voxels away along each axis (1: eq. 13's central differences).
@@ -94,6 +111,60 @@ struct HanningTaps
     }
     return true;
   }
+
+private:
+  void BuildDerivative() const
+  {
+    // The weights on a dense grid with a zero border, then their differences around each
+    // offset of the grown support.
+    int size[3], grid[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      size[a] = this->High[a] - this->Low[a] + 5; // the support, grown by 1, and a zero border
+      grid[a] = this->Low[a] - 2;                 // the offset of the grid's first voxel
+    }
+    std::vector<double> w(static_cast<std::size_t>(size[0] * size[1] * size[2]), 0.0);
+    const auto at = [&](int i, int j, int k)
+    { return ((k - grid[2]) * size[1] + (j - grid[1])) * size[0] + (i - grid[0]); };
+    for (const Tap& tap : this->Taps)
+    {
+      w[static_cast<std::size_t>(at(tap.Offset[0], tap.Offset[1], tap.Offset[2]))] = tap.Weight;
+    }
+    this->DerivativeWeights.Clear();
+    if (!this->Taps.empty())
+    {
+      const int step[3] = { 1, size[0], size[0] * size[1] };
+      for (int k = this->Low[2] - 1; k <= this->High[2] + 1; ++k)
+      {
+        for (int j = this->Low[1] - 1; j <= this->High[1] + 1; ++j)
+        {
+          for (int i = this->Low[0] - 1; i <= this->High[0] + 1; ++i)
+          {
+            const int o = at(i, j, k);
+            double d[3];
+            bool zero = true;
+            for (int a = 0; a < 3; ++a)
+            {
+              d[a] = (w[static_cast<std::size_t>(o - step[a])] -
+                       w[static_cast<std::size_t>(o + step[a])]) /
+                2;
+              zero = zero && d[a] == 0.0;
+            }
+            if (!zero)
+            {
+              this->DerivativeWeights.Add(
+                i * this->Inc[0] + j * this->Inc[1] + k * this->Inc[2], d);
+            }
+          }
+        }
+      }
+      this->DerivativeWeights.Pad();
+    }
+    this->HasDerivative = true;
+  }
+
+  mutable HanningDerivative DerivativeWeights;
+  mutable bool HasDerivative = false;
 };
 
 /// FastHanningReader::Bound: HanningDirectionErrorBound per radian of the rays' spread, as
@@ -226,21 +297,11 @@ Vec3 HanningVoxelGradient(const VolumeView<T>& view, const HanningTaps& taps, co
   double weights = 0.0;
   if (taps.Inside(view.Dims, P, 1))
   {
-    // Every tap's neighbours are inside: VoxelGradient's central differences, inline (the call
-    // and its result through memory were half of fig18's time).
+    // Every tap's neighbours are inside: the central differences folded into the window, one
+    // read per voxel of its support (six per tap were 41 % of fig18's time).
     assert(std::equal(view.Inc, view.Inc + 3, taps.Inc));
-    const std::ptrdiff_t* inc = view.Inc;
-    const std::ptrdiff_t centre = view.Offset(P[0], P[1], P[2]) + c;
-    for (const HanningTaps::Tap& tap : taps.Taps)
-    {
-      const std::ptrdiff_t at = centre + tap.Element;
-      weights += tap.Weight;
-      for (int a = 0; a < 3; ++a)
-      {
-        const float difference = view.Normalised(at + inc[a], c) - view.Normalised(at - inc[a], c);
-        sum[a] += tap.Weight * (static_cast<double>(difference) / 2);
-      }
-    }
+    sum = HanningDerivativeSum(taps.Derivative(), view, view.Offset(P[0], P[1], P[2]) + c, c);
+    weights = taps.WeightSum;
   }
   else
   {

@@ -176,6 +176,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
       confocal::filters::HanningWindow(
         hanning.N, hanning.Radius, context.Metric, camera.GetForward().V, window.data());
       taps.Build(hanning.N, window.data(), view.Inc);
+      taps.Derivative(); // built before the threads share it
       context.SharedTaps = &taps;
     }
     if (hanning.Fast)
