@@ -543,31 +543,41 @@ private:
   {
     const RenderSettings& settings = *this->Ray.Settings;
     const Vec3 view = -this->Ray.Direction;
-    Vec3 g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
-    double g2 = Dot(g, g);
+    Vec3 g;
+    double g2 = 0.0;
     if constexpr (HasExactGradient<Evaluator>::value)
     {
-      // A normal near the two-sided flip or near the eye from the exact path
-      // (HanningContext::NormalMargin, ExactNormalDistance).
+      // A normal near the eye or near the two-sided flip from the exact path
+      // (HanningContext::ExactNormalDistance, NormalMargin); near the eye without the fast one.
       const HanningContext& h = *this->Ray.Hanning;
       bool exact = false;
-      if (h.NormalMargin > 0.0)
-      {
-        const double margin = std::min(h.NormalMargin, h.NormalShare * this->Eval.Bound(s));
-        const double along = Dot(g, view);
-        exact = along * along < margin * margin * g2;
-      }
-      if (!exact && h.ExactNormalDistance > 0.0)
+      if (h.ExactNormalDistance > 0.0)
       {
         const Vec3 offset =
           this->Ray.Geometry->IndexToPoint(Evaluator::IndexPoint(s)) - this->Ray.Origin;
         exact = Dot(offset, offset) < h.ExactNormalDistance * h.ExactNormalDistance;
+      }
+      if (!exact)
+      {
+        g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
+        g2 = Dot(g, g);
+        if (h.NormalMargin > 0.0)
+        {
+          const double margin = std::min(h.NormalMargin, h.NormalShare * this->Eval.Bound(s));
+          const double along = Dot(g, view);
+          exact = along * along < margin * margin * g2;
+        }
       }
       if (exact)
       {
         g = this->Ray.Geometry->GradientToWorld(this->Eval.ExactGradient(s, c));
         g2 = Dot(g, g);
       }
+    }
+    else
+    {
+      g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
+      g2 = Dot(g, g);
     }
     const Vec3 n = g2 > 1e-30 ? g * (-1.0 / std::sqrt(g2)) : Vec3();
     const int nl = static_cast<int>(settings.Lights.size());
