@@ -10,7 +10,7 @@ set(colour_kernel_headers
 set(raycast_classes
   vtkConfocalRayCastFilter)
 set(raycast_kernels
-  confocalHanningDerivative
+  confocalHanningSums
   confocalPieceCompositing
   confocalRayCamera
   confocalVolumeGeometry)

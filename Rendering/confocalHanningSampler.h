@@ -20,8 +20,8 @@
 #define confocalHanningSampler_h
 
 #include "confocalFilteredVolume.h"
-#include "confocalHanningDerivative.h"
 #include "confocalHanningFilter.h"
+#include "confocalHanningSums.h"
 #include "confocalVec3.h"
 #include "confocalVolumeSampler.h"
 
@@ -49,6 +49,7 @@ struct HanningTaps
     double Weight;
   };
   std::vector<Tap> Taps;
+  HanningValueWeights Weights;                     ///< the taps' weights, for the lanes' sums
   int Low[3] = { 0, 0, 0 }, High[3] = { 0, 0, 0 }; ///< the offsets' range per axis
   std::ptrdiff_t Inc[3] = { 0, 0, 0 };             ///< the element strides of the volume
   double WeightSum = 0.0;                          ///< of the taps, in their order
@@ -59,6 +60,7 @@ struct HanningTaps
   {
     std::copy(inc, inc + 3, this->Inc);
     this->Taps.clear();
+    this->Weights.Clear();
     this->DerivativeWeights.Clear();
     this->HasDerivative = false;
     this->WeightSum = 0.0;
@@ -77,6 +79,7 @@ struct HanningTaps
           }
           const Tap tap = { { i, j, k }, i * inc[0] + j * inc[1] + k * inc[2], c };
           this->Taps.push_back(tap);
+          this->Weights.Add(tap.Element, &c);
           this->WeightSum += c;
           for (int a = 0; a < 3; ++a)
           {
@@ -86,6 +89,7 @@ struct HanningTaps
         }
       }
     }
+    this->Weights.Pad();
   }
   /// Eq. 13's central differences folded into the window (HanningDerivative), over its support
   /// grown by one voxel in k, j, i order; built on first use, so taps that threads share build
@@ -259,13 +263,21 @@ void HanningVoxelValues(
   assert(std::equal(view.Inc, view.Inc + 3, taps.Inc));
   double sum[MaxChannels] = {};
   double weights = 0.0;
-  const bool inside = taps.Inside(view.Dims, P);
   const std::ptrdiff_t centre = view.Offset(P[0], P[1], P[2]);
+  if (taps.Inside(view.Dims, P) && taps.WeightSum > 0.0)
+  {
+    // Every tap inside: the lanes' sums, channel by channel.
+    for (int ch = 0; ch < view.Channels; ++ch)
+    {
+      values[ch] = UnitClamp(static_cast<float>(
+        HanningWeightedSum(taps.Weights, view, centre + ch, ch) / taps.WeightSum));
+    }
+    return;
+  }
   for (const HanningTaps::Tap& tap : taps.Taps)
   {
     const int x = P[0] + tap.Offset[0], y = P[1] + tap.Offset[1], z = P[2] + tap.Offset[2];
-    if (!inside &&
-      (x < 0 || x >= view.Dims[0] || y < 0 || y >= view.Dims[1] || z < 0 || z >= view.Dims[2]))
+    if (x < 0 || x >= view.Dims[0] || y < 0 || y >= view.Dims[1] || z < 0 || z >= view.Dims[2])
     {
       continue;
     }
