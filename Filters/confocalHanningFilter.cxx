@@ -137,9 +137,9 @@ void HanningWindow(int n, double radius, const double p[3], const double m[3][3]
 
 void HanningWindow(int n, double radius, const HanningMetric& metric, const double p[3], double* w)
 {
-  double q[3];
-  metric.Direction(p, q);
-  HanningWindow(n, radius, q, metric.Matrix, w);
+  // (the same weights as HanningWindow of the metric's direction and matrix, in half the work:
+  // the exact path builds a window per ray in central projection)
+  HanningWindowAndBound(n, radius, metric, p, 0.0, w);
 }
 
 double HanningDirectionErrorBound(
