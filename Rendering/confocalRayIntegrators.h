@@ -309,6 +309,7 @@ public:
     {
       this->Acc[c] = FrontToBack();
       this->RgbI[c][0] = this->RgbI[c][1] = this->RgbI[c][2] = 0.0;
+      this->FrontT[c] = 1.0;
     }
   }
 
@@ -426,13 +427,13 @@ private:
         continue;
       }
       any = true;
+      const double T = this->Acc[c].T;
       float factor = 1.0f;
       if (settings.Shade)
       {
-        factor = static_cast<float>(this->Shade(s, c));
+        factor = static_cast<float>(this->Shade(s, c, T * Influence(slab)));
         slab.Emission *= factor;
       }
-      const double T = this->Acc[c].T;
       if (this->K.Colored[c])
       {
         float rgb[3];
@@ -477,9 +478,10 @@ private:
       float factor = 1.0f;
       if (settings.Shade)
       {
-        factor = static_cast<float>(this->Shade(s, c));
+        factor = static_cast<float>(this->Shade(s, c, this->FrontT[c] * Influence(slab[c])));
         slab[c].Emission *= factor;
       }
+      this->FrontT[c] *= static_cast<double>(slab[c].Transparency);
       if (this->K.Colored[c])
       {
         settings.Tables[c]->GetColor(v[c], rgb[c]);
@@ -537,9 +539,17 @@ private:
     return true;
   }
 
+  /// How much a sample's light factor moves its pixel, per unit of transmittance in front of
+  /// it: its emission (grey) or opacity (colour), whichever is larger.
+  static double Influence(const SlabSample& slab)
+  {
+    return std::max(
+      static_cast<double>(slab.Emission), 1.0 - static_cast<double>(slab.Transparency));
+  }
+
   /// Eq. 1 at the sample, with N = -grad G / |grad G| in world units (pointing out of bright
-  /// structures), V towards the eye.
-  double Shade(const typename Evaluator::Sample& s, int c) const
+  /// structures), V towards the eye. `influence`: how much the light factor moves the pixel.
+  double Shade(const typename Evaluator::Sample& s, int c, double influence) const
   {
     const RenderSettings& settings = *this->Ray.Settings;
     const Vec3 view = -this->Ray.Direction;
@@ -547,23 +557,19 @@ private:
     double g2 = 0.0;
     if constexpr (HasExactGradient<Evaluator>::value)
     {
-      // A normal near the eye or near the two-sided flip from the exact path
-      // (HanningContext::ExactNormalDistance, NormalMargin); near the eye without the fast one.
+      // The exact path's normal where the fast one could move the pixel by more than
+      // NormalInfluence, or near the two-sided flip (HanningContext); the former without the
+      // fast one.
       const HanningContext& h = *this->Ray.Hanning;
-      bool exact = false;
-      if (h.ExactNormalDistance > 0.0)
-      {
-        const Vec3 offset =
-          this->Ray.Geometry->IndexToPoint(Evaluator::IndexPoint(s)) - this->Ray.Origin;
-        exact = Dot(offset, offset) < h.ExactNormalDistance * h.ExactNormalDistance;
-      }
+      const double bound = this->Eval.Bound(s);
+      bool exact = influence * bound > h.NormalInfluence && h.NormalInfluence > 0.0;
       if (!exact)
       {
         g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
         g2 = Dot(g, g);
         if (h.NormalMargin > 0.0)
         {
-          const double margin = std::min(h.NormalMargin, h.NormalShare * this->Eval.Bound(s));
+          const double margin = std::min(h.NormalMargin, h.NormalShare * bound);
           const double along = Dot(g, view);
           exact = along * along < margin * margin * g2;
         }
@@ -576,6 +582,7 @@ private:
     }
     else
     {
+      (void)influence;
       g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
       g2 = Dot(g, g);
     }
@@ -612,6 +619,7 @@ private:
   std::vector<float>* Record;
   FrontToBack Acc[MaxChannels];
   double RgbI[MaxChannels][3];
+  double FrontT[MaxChannels]; ///< back to front: the transmittance in front of the sample
   double Depth = -1.0;
   std::uint8_t Active = 0;
   int Stride = 2;

@@ -202,8 +202,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
         }
         if (settings.Shade)
         {
-          context.ExactNormalDistance =
-            cr::HanningExactNormalDiagonals * cr::VoxelDiagonal(volume.Geometry);
+          context.NormalInfluence = cr::HanningNormalInfluence;
         }
       }
     }
