@@ -67,6 +67,14 @@ add_test(NAME benchmark.memory.smoke
     --render "$<TARGET_FILE:confocal-render>" --smoke)
 set_tests_properties(benchmark.memory.smoke PROPERTIES LABELS benchmark)
 
+# The Hanning filter with the eye in and near the cell: fig18 and a path through the cell, fast
+# against exact and unfiltered (docs/hanning.md, "The eye inside: measured"); the full run is
+# `hanning_orbit.py --render confocal-render` (512 x 512, eleven cameras).
+add_test(NAME benchmark.hanning-orbit.smoke
+  COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/hanning_orbit.py"
+    --render "$<TARGET_FILE:confocal-render>" --smoke)
+set_tests_properties(benchmark.hanning-orbit.smoke PROPERTIES LABELS benchmark)
+
 # vtkConfocalVolumeMapper in a render window: frames per second while turning, still frames
 # against the filter (docs/benchmarks.md, "The volume mapper").
 add_executable(BenchmarkVolumeMapper BenchmarkVolumeMapper.cxx)
