@@ -127,7 +127,8 @@ private:
       size[a] = this->High[a] - this->Low[a] + 5; // the support, grown by 1, and a zero border
       grid[a] = this->Low[a] - 2;                 // the offset of the grid's first voxel
     }
-    std::vector<double> w(static_cast<std::size_t>(size[0] * size[1] * size[2]), 0.0);
+    std::vector<double>& w = this->DerivativeGrid; // (kept: a thread builds one per ray)
+    w.assign(static_cast<std::size_t>(size[0] * size[1] * size[2]), 0.0);
     const auto at = [&](int i, int j, int k)
     { return ((k - grid[2]) * size[1] + (j - grid[1])) * size[0] + (i - grid[0]); };
     for (const Tap& tap : this->Taps)
@@ -168,6 +169,7 @@ private:
   }
 
   mutable HanningDerivative DerivativeWeights;
+  mutable std::vector<double> DerivativeGrid;
   mutable bool HasDerivative = false;
 };
 
