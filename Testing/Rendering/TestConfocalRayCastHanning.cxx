@@ -21,6 +21,7 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <iostream>
 #include <vector>
 
 using namespace raycasttest;
@@ -694,6 +695,7 @@ TEST(ConfocalRayCastHanning, FastInsideFollowsExact)
     ASSERT_TRUE(exact.Ok && fast[0].Ok && fast[1].Ok);
     EXPECT_GT(filter->GetNumberOfFilteredBricks(), 0);
     const double rms = RelativeRms(fast[0].Intensity, exact.Intensity);
+    std::cout << "the eye inside, config " << index << ": RMS " << rms << " of exact\n";
     EXPECT_GT(rms, 0.0) << "config " << index;
     EXPECT_LE(rms, 0.004) << "config " << index;
     EXPECT_TRUE(fast[0] == fast[1]) << "config " << index;
