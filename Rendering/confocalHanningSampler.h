@@ -192,9 +192,11 @@ constexpr float HanningRefineShare = 1.0f / 64.0f;
 constexpr double HanningNormalShare = 0.1;
 constexpr double HanningNormalMargin = 0.05;
 /// HanningContext::NormalInfluence (in the value range): fig18 and an orbit through the cell
-/// within 0.09 % RMS of exact and faster than with exact normals within 8 voxel diagonals of
-/// the eye, which erred 0.64 % RMS where a bright surface lay just beyond them
-/// (docs/hanning.md, "The eye inside: measured").
+/// within 0.1 % RMS of exact and faster than with exact normals within 8 voxel diagonals of the
+/// eye, which erred 0.64 % RMS where a bright surface lay just beyond them; the bound squared
+/// (not the bound) keeps the normals of a small stack in ParaView's view (the eye 55-75 voxel
+/// diagonals away, where the fast normals are accurate) fast: a frame 0.45 s, 1.69 s with the
+/// bound (docs/hanning.md, "The eye inside: measured").
 constexpr double HanningNormalInfluence = 1.0 / 1024.0;
 
 /// What the filtered evaluators of one rendering share.
@@ -230,11 +232,11 @@ struct HanningContext
   double NormalMargin = 0.0;
   /// Central projection, the fast path, shading: a normal is computed from the exact path's
   /// gradient where its sample's influence on the pixel (the transmittance in front of it times
-  /// its emission or opacity, CompositeIntegrator::Influence) times its direction error bound
-  /// near the eye (FastHanningReader::Bound without the tolerance) exceeds this: a fast normal
-  /// errs with the spread of the rays through its brick, and a wrong normal moves the pixel by
-  /// the sample's influence times the change of its light. Next to the eye (bound 1) that is
-  /// every sample that can move the pixel by more than this. 0: never.
+  /// its emission or opacity, CompositeIntegrator::Influence) times the square of its direction
+  /// error bound near the eye (FastHanningReader::Bound without the tolerance) exceeds this: a
+  /// fast normal errs with the spread of the rays through its brick, and a wrong normal moves
+  /// the pixel by the sample's influence times the change of its light. Next to the eye (bound
+  /// 1) that is every sample that can move the pixel by more than this. 0: never.
   double NormalInfluence = 0.0;
 
   /// The taps of a ray of world direction `direction`: the shared ones, or built in `taps`

@@ -562,7 +562,7 @@ private:
       // fast one.
       const HanningContext& h = *this->Ray.Hanning;
       const double bound = this->Eval.Bound(s);
-      bool exact = influence * bound > h.NormalInfluence && h.NormalInfluence > 0.0;
+      bool exact = influence * bound * bound > h.NormalInfluence && h.NormalInfluence > 0.0;
       if (!exact)
       {
         g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));
