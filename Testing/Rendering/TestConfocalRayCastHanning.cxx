@@ -19,9 +19,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 #include <sstream>
-#include <iostream>
 #include <vector>
 
 using namespace raycasttest;
