@@ -82,32 +82,35 @@ CONFOCAL_HANNING_SUMS(double, const ValueScale&)
 #undef CONFOCAL_HANNING_SUMS
 ///@}
 
-/// The sums for channel c of a view (through its table when it has one).
-template <typename T>
-double HanningWeightedSum(
-  const HanningValueWeights& w, const VolumeView<T>& view, std::ptrdiff_t centre, int c)
+/// How channel c of a view is normalised: through its table when it has one, else its scale;
+/// `sum` is called with the one or the other.
+template <typename T, typename Sum>
+auto HanningViewSum(const VolumeView<T>& view, int c, Sum sum)
 {
   if constexpr (HasNormalTable<T>)
   {
     if (view.Table)
     {
-      return HanningWeightedSum(w, view.Data, centre, view.Table->Values[c]);
+      return sum(static_cast<const float*>(view.Table->Values[c]));
     }
   }
-  return HanningWeightedSum(w, view.Data, centre, view.Scales[c]);
+  return sum(view.Scales[c]);
+}
+
+/// The sums for channel c of a view.
+template <typename T>
+double HanningWeightedSum(
+  const HanningValueWeights& w, const VolumeView<T>& view, std::ptrdiff_t centre, int c)
+{
+  return HanningViewSum(
+    view, c, [&](const auto& how) { return HanningWeightedSum(w, view.Data, centre, how); });
 }
 template <typename T>
 Vec3 HanningDerivativeSum(
   const HanningDerivative& d, const VolumeView<T>& view, std::ptrdiff_t centre, int c)
 {
-  if constexpr (HasNormalTable<T>)
-  {
-    if (view.Table)
-    {
-      return HanningDerivativeSum(d, view.Data, centre, view.Table->Values[c]);
-    }
-  }
-  return HanningDerivativeSum(d, view.Data, centre, view.Scales[c]);
+  return HanningViewSum(
+    view, c, [&](const auto& how) { return HanningDerivativeSum(d, view.Data, centre, how); });
 }
 
 } // namespace confocal::rendering
