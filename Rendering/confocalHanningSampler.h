@@ -191,13 +191,16 @@ constexpr float HanningRefineShare = 1.0f / 64.0f;
 /// in ParaView 1.3 times slower).
 constexpr double HanningNormalShare = 0.1;
 constexpr double HanningNormalMargin = 0.05;
-/// HanningContext::NormalInfluence (in the value range): fig18 and an orbit through the cell
-/// within 0.1 % RMS of exact and faster than with exact normals within 8 voxel diagonals of the
-/// eye, which erred 0.64 % RMS where a bright surface lay just beyond them; the bound squared
-/// (not the bound) keeps the normals of a small stack in ParaView's view (the eye 55-75 voxel
-/// diagonals away, where the fast normals are accurate) fast: a frame 0.45 s, 1.69 s with the
-/// bound (docs/hanning.md, "The eye inside: measured").
+/// HanningContext::NormalInfluence (in the value range) and NormalNearBound: fig18 and an orbit
+/// through the cell within 0.06 % RMS of exact and faster than with exact normals within 8
+/// voxel diagonals of the eye, which erred 0.64 % RMS where a bright surface lay just beyond
+/// them. Without the near zone a small stack in ParaView's view (the eye 55-75 voxel diagonals
+/// away, where the fast normals are accurate) refined most of its normals (a frame 1.69 s
+/// instead of 0.40 s), and the ranks of a distributed volume, which do not know the
+/// transmittance in front of them, refined other normals than one rank (docs/hanning.md, "The
+/// eye inside: measured").
 constexpr double HanningNormalInfluence = 1.0 / 1024.0;
+constexpr double HanningNormalNearBound = 0.1;
 
 /// What the filtered evaluators of one rendering share.
 struct HanningContext
@@ -230,14 +233,17 @@ struct HanningContext
   /// whole diffuse term. 0: never.
   double NormalShare = 0.0;
   double NormalMargin = 0.0;
-  /// Central projection, the fast path, shading: a normal is computed from the exact path's
+  /// Central projection, the fast path, shading: near the eye (where the bound of the values'
+  /// direction error, FastHanningReader::Bound without the tolerance, is at least
+  /// NormalNearBound: within about 30 reaches), a normal is computed from the exact path's
   /// gradient where its sample's influence on the pixel (the transmittance in front of it times
-  /// its emission or opacity, CompositeIntegrator::Influence) times the square of its direction
-  /// error bound near the eye (FastHanningReader::Bound without the tolerance) exceeds this: a
-  /// fast normal errs with the spread of the rays through its brick, and a wrong normal moves
-  /// the pixel by the sample's influence times the change of its light. Next to the eye (bound
-  /// 1) that is every sample that can move the pixel by more than this. 0: never.
+  /// its emission or opacity, CompositeIntegrator::Influence) times that bound exceeds
+  /// NormalInfluence: a fast normal errs with the spread of the rays through its brick, and a
+  /// wrong normal moves the pixel by the sample's influence times the change of its light. Next
+  /// to the eye (bound 1) that is every sample that can move the pixel by more than
+  /// NormalInfluence. 0: never.
   double NormalInfluence = 0.0;
+  double NormalNearBound = 1.0;
 
   /// The taps of a ray of world direction `direction`: the shared ones, or built in `taps`
   /// (its window in `window`).

@@ -557,12 +557,13 @@ private:
     double g2 = 0.0;
     if constexpr (HasExactGradient<Evaluator>::value)
     {
-      // The exact path's normal where the fast one could move the pixel by more than
-      // NormalInfluence, or near the two-sided flip (HanningContext); the former without the
-      // fast one.
+      // The exact path's normal near the eye where the fast one could move the pixel by more
+      // than NormalInfluence, or near the two-sided flip (HanningContext); the former without
+      // the fast one.
       const HanningContext& h = *this->Ray.Hanning;
       const double bound = this->Eval.Bound(s);
-      bool exact = influence * bound * bound > h.NormalInfluence && h.NormalInfluence > 0.0;
+      bool exact = h.NormalInfluence > 0.0 && bound >= h.NormalNearBound &&
+        influence * bound > h.NormalInfluence;
       if (!exact)
       {
         g = this->Ray.Geometry->GradientToWorld(this->Eval.Gradient(s, c));

@@ -203,6 +203,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
         if (settings.Shade)
         {
           context.NormalInfluence = cr::HanningNormalInfluence;
+          context.NormalNearBound = cr::HanningNormalNearBound;
         }
       }
     }

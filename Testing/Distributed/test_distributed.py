@@ -193,14 +193,9 @@ for n in (2, 3):
         ia, ib = one[key + ".intensity"], many[key + ".intensity"]
         rel = np.abs(ia - ib).max() / max(np.abs(ia).max(), 1e-30)
         lit = (a8[:, :3].max(axis=1) > 20).sum()
-        # The fast filter with shading in central projection: a rank does not know the
-        # transmittance in front of its slab, so it takes at least the exact normals the whole
-        # takes (HanningContext::NormalInfluence) and the float intensity may differ by what those
-        # normals change (measured 2.3e-3 to 4.9e-3 of the largest); the 8-bit criteria hold.
-        refined = "fast" in key and "shaded" in key
         check(f"np {n} {key}: RGBA RMS {rms * 1:.3f}/255, largest {largest}/255, "
               f"intensity {rel:.1e} relative, {lit} lit pixels",
-              rms <= 1.0 and largest <= 4 and rel <= (1e-2 if refined else 2e-3) and lit > 150,
+              rms <= 1.0 and largest <= 4 and rel <= 2e-3 and lit > 150,
               f"rms {rms}, largest {largest}, rel {rel}, lit {lit}")
 
 def screenshot(path):

@@ -20,7 +20,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -292,18 +291,6 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
     s.Hanning.Radius = 1.5 * geometry.VoxelUnit;
     s.Hanning.Fast = k.Fast;
     const Result reference = Render(image, camera, s, scales);
-    // Central projection, the fast path, shading: a piece does not know the transmittance in
-    // front of it, so it takes at least the exact normals the whole takes
-    // (HanningContext::NormalInfluence); the composed picture may differ from the whole by what
-    // those normals change, at most as much as the whole differs from the exact path.
-    double refined = 0.0;
-    if (k.Fast && !k.Parallel && k.Shade && k.Hanning > 0)
-    {
-      cr::RenderSettings exact = s;
-      exact.Hanning.Fast = false;
-      refined = Relative(reference.Rgba, Render(image, camera, exact, scales).Rgba);
-      std::cout << k.Name << ": the fast path within " << refined << " of the exact path\n";
-    }
     // The z slabs also as a tree of ranks composes them: the first two merged, then the third.
     for (std::size_t cut = 0; cut <= cuts.size(); ++cut)
     {
@@ -317,7 +304,7 @@ TEST(RayCastPieces, ComposedPiecesAreTheWholeRendering)
       // Float sums in another order, and Bresenham samples whose lengths depend on the piece
       // (the transparency model is independent of them).
       const double tolerance =
-        std::max(s.Mode == M::SumIntensity || s.Mode == M::AverageIntensity ? 2e-3 : 1e-4, refined);
+        s.Mode == M::SumIntensity || s.Mode == M::AverageIntensity ? 2e-3 : 1e-4;
       EXPECT_LE(Relative(reference.Intensity, composed.Intensity), tolerance) << what;
       EXPECT_LE(Relative(reference.Rgba, composed.Rgba), tolerance) << what;
       if (s.Mode != M::MaximumIntensity)
