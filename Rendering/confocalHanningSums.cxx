@@ -2,10 +2,11 @@
 
 #include <type_traits>
 
-// These sums are the inner loops of the exact path (fig18's normals near the eye: 35 million
-// derivative sums at 512²): with GCC on x86-64 they are also compiled for AVX2 and chosen at load
-// time. Both versions do the same IEEE operations in the same order (the lanes are independent
-// sums; AVX2 has no FMA for GCC to contract to, AVX-512 would), so they give the same bits.
+// These sums are the inner loops of the exact path (with the eye inside, the exact normals near
+// it are a fifth of the fast path's time): with GCC on x86-64 they are also compiled for AVX2 and
+// chosen at load time. Both versions do the same IEEE operations in the same order (the lanes are
+// independent sums; AVX2 has no FMA for GCC to contract to, AVX-512 would), so they give the same
+// bits.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define CONFOCAL_SUM_CLONES __attribute__((target_clones("avx2", "default")))
 #else
