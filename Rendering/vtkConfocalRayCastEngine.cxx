@@ -2,8 +2,11 @@
 
 #include "vtkConfocalRayCastEngineInternals.h"
 
+#include "confocalPseudocolor.h"
+
 #include "vtkColorTransferFunction.h"
 #include "vtkConfocalChannelRanges.h"
+#include "vtkConfocalStackMetadata.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix3x3.h"
@@ -195,6 +198,31 @@ void vtkConfocalRayCastEngine::AutomaticRanges(const Volume& volume, double* ran
     cache.Valid = true;
   }
   std::copy(cache.Ranges, cache.Ranges + 2 * volume.Channels, ranges);
+}
+
+void vtkConfocalRayCastEngine::ChooseChannelColors(
+  vtkImageData* image, int channels, const bool set[], const cr::Rgb colours[], cr::Rgb chosen[])
+{
+  const vtkConfocalStackMetadata stack = vtkConfocalStackMetadata::ReadFrom(image, channels);
+  const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(channels);
+  for (int c = 0; c < channels; ++c)
+  {
+    const std::size_t k = static_cast<std::size_t>(c);
+    if (set[c])
+    {
+      chosen[c] = colours[c];
+    }
+    else if (stack.HasChannelColor(c))
+    {
+      const auto& rgb = stack.ChannelColors[k];
+      chosen[c] = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+        static_cast<float>(rgb[2]) };
+    }
+    else
+    {
+      chosen[c] = defaults[k];
+    }
+  }
 }
 
 void vtkConfocalRayCastEngine::FillTransferTable(cr::TransferTable& table,

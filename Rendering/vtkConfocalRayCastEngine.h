@@ -90,6 +90,15 @@ public:
   void AutomaticRanges(const Volume& volume, double* ranges);
 
   /**
+   * The colour of each of `channels` channels of `image`: `colours[c]` where `set[c]` (the
+   * caller's SetChannelColor), else the stack's colour of the channel (field data
+   * "ChannelColors": an ImageJ LUT, a palette, LSM or OME colour), else
+   * confocal::rendering::DefaultChannelColors.
+   */
+  static void ChooseChannelColors(vtkImageData* image, int channels, const bool set[],
+    const confocal::rendering::Rgb colours[], confocal::rendering::Rgb chosen[]);
+
+  /**
    * Fills a channel's transfer table from VTK's functions tabulated over the raw values
    * [low, high] (the channel's value range, which the table's [0, 1] stands for). The opacity
    * function gives the opacity of a length `unitDistance` (world units; vtkVolumeProperty's

@@ -649,12 +649,8 @@ int vtkConfocalRayCastFilter::RequestData(
     : -1;
   cr::ValueScale scales[MaxChannels];
   MakeValueScales(this, internals.Engine, volume, controller, settings.Channels, scales);
-  const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(settings.Channels);
-  for (int c = 0; c < settings.Channels; ++c)
-  {
-    settings.ChannelColors[c] =
-      internals.ColorSet[c] ? internals.Colors[c] : defaults[static_cast<std::size_t>(c)];
-  }
+  vtkConfocalRayCastEngine::ChooseChannelColors(
+    input, settings.Channels, internals.ColorSet, internals.Colors, settings.ChannelColors);
   internals.MakeTransferTables(settings);
 
   vtkConfocalRayCastEngine::RenderControl control;

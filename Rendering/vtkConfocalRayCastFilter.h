@@ -12,8 +12,9 @@
  * - "Intensity" (float, one component per channel; the active scalars): the value of the mode,
  *   in units of the value range (see ValueRange);
  * - "RGBA" (float, 4 components): RGB = sum over channels of colour_c * Intensity_c (colours of
- *   confocal::rendering::DefaultChannelColors unless set with SetChannelColor; a colour transfer
- * function replaces the colour of its channel), not windowed; alpha = 1 - prod_c T_c (T_c the
+ *   SetChannelColor, else the stack's (field data "ChannelColors": an ImageJ LUT, a palette, an
+ *   LSM or OME colour), else confocal::rendering::DefaultChannelColors; a colour transfer
+ *   function replaces the colour of its channel), not windowed; alpha = 1 - prod_c T_c (T_c the
  *   transmittance of channel c) for compositing, 1 for the projections;
  * - "Depth" (float, when ComputeDepth is on): world distance from the eye (from the camera plane
  *   in parallel projection) along the ray to the first contributing sample, -1 when there is
@@ -270,9 +271,9 @@ public:
   ///@}
 
   ///@{
-  /// The colour of a channel in RGBA (components clamped to [0, 1]). Unset channels use
-  /// confocal::rendering::DefaultChannelColors. GetChannelColor returns false (rgb untouched) for
-  /// an unset channel.
+  /// The colour of a channel in RGBA (components clamped to [0, 1]). Unset channels use the
+  /// stack's colour (field data "ChannelColors"), else confocal::rendering::DefaultChannelColors.
+  /// GetChannelColor returns false (rgb untouched) for an unset channel.
   void SetChannelColor(int channel, double r, double g, double b);
   bool GetChannelColor(int channel, double rgb[3]);
   void RemoveAllChannelColors();

@@ -665,16 +665,22 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   s.Hanning.Radius = this->ActivityRadius * (this->FilterUnits == VOXEL_UNITS ? 1.0 : unit);
   s.Hanning.Fast = this->FilterMethod == FAST_FILTER;
   s.Channels = nc;
-  const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(nc);
+  vtkConfocalRayCastEngine::ChooseChannelColors(
+    input, nc, internals.ColorSet, internals.Colors, s.ChannelColors);
   cr::ValueScale scales[MaxChannels];
   double ranges[MaxChannels][2];
   double automatic[2 * MaxChannels];
   bool automaticFound = false;
   const bool independent = property->GetIndependentComponents() != 0;
+  // RGB functions set with SetColor (GetRGBTransferFunction would make a default one). ParaView
+  // sets component 0's only, so its multichannel stacks keep their channel colours.
+  bool componentColours = property->GetColorChannels(0) == 3;
+  for (int c = 1; c < nc; ++c)
+  {
+    componentColours = componentColours && independent && property->GetColorChannels(c) == 3;
+  }
   for (int c = 0; c < nc; ++c)
   {
-    s.ChannelColors[c] =
-      internals.ColorSet[c] ? internals.Colors[c] : defaults[static_cast<std::size_t>(c)];
     double* range = ranges[c];
     range[0] = this->ValueRange[0];
     range[1] = this->ValueRange[1];
@@ -694,14 +700,15 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       range[1] = automatic[2 * c + 1];
     }
     scales[c] = cr::ValueScale::FromRange(range[0], range[1]);
-    // One channel: the property's colour map (and opacity); several: the channel colours.
+    // One channel: the property's colour map (and opacity); several: the channel colours, or
+    // the property's colour maps per component when every shown component has one.
     const int component = independent ? c : 0;
     const bool transfer = s.IsCompositing() && s.Opacity == cr::OpacityModel::TransferFunction;
-    // (An RGB function set with SetColor; GetRGBTransferFunction would make a default one.)
-    vtkColorTransferFunction* colour =
-      nc == 1 && this->UseColorTransferFunction && property->GetColorChannels(0) == 3
-      ? property->GetRGBTransferFunction(0)
-      : nullptr;
+    vtkColorTransferFunction* colour = nullptr;
+    if (this->UseColorTransferFunction && componentColours)
+    {
+      colour = property->GetRGBTransferFunction(c);
+    }
     if (transfer || colour)
     {
       vtkConfocalRayCastEngine::FillTransferTable(internals.Tables[c],

@@ -25,8 +25,11 @@
  *   value), and with OpacityModel TRANSFER_FUNCTION_MODEL the scalar opacity gives its opacity
  *   per ScalarOpacityUnitDistance;
  * - several channels: each channel in its colour (SetChannelColor, else the stack's channel
- *   colours, else red, green, blue, ...), opacities per component with IndependentComponents
- *   (component 0's function for all channels otherwise).
+ *   colours, field data "ChannelColors", else red, green, blue, ...), or through the property's
+ *   colour function of its component when IndependentComponents is on and every channel's
+ *   component has an RGB function set (vtkVolumeProperty::SetColor(c, f); ParaView sets
+ *   component 0's alone, so its stacks keep their channel colours); opacities per component with
+ *   IndependentComponents (component 0's function for all channels otherwise).
  * Its own settings are the paper's model, as the filter's: Mode (FIP, MIP, SIP, AIP, BtF, FtB;
  * SetBlendMode maps VTK's COMPOSITE, MAXIMUM_INTENSITY, AVERAGE_INTENSITY and ADDITIVE blend
  * modes to BtF, MIP, AIP and SIP and refuses the others), Traversal, SampleDistance, the

@@ -93,7 +93,7 @@ ViewOptions Parse(int argc, char* argv[])
   cl.AddFlag("--help", "-h", "print this help",
     [&cl]()
     {
-      std::cout << cl.Help() << "\n" << Keys;
+      std::cout << cl.Help(); // (the keys are its epilog)
       std::exit(0);
     });
   cl.SetEpilog(Keys);

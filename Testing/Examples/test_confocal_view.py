@@ -1,6 +1,7 @@
 """confocal-view as its user runs it: a window on an Xvfb this script starts, keys typed with
 xdotool. 'p' saves a screenshot, 'm' switches the mode (BtF to FtB: the same picture to
-rounding), 'm' again... 'h' the Hanning filter, 'q' quits. Checks: the keys are printed at start;
+rounding; FIP; round to BtF again), 's' shading, 'h' the Hanning filter, 'f' fast/exact, 't' the
+traversal, '+' and '-' the exposure, 'r' resets the view, 'q' quits. Checks: the keys are printed at start;
 each 'p' writes confocal-view-NNN.png of the window's size showing the cell (lit middle, black
 corners); a mode change changes the picture (BtF -> FtB -> FIP); --screenshot renders one still
 frame without a window; bad options exit 2 with a message.
@@ -93,6 +94,19 @@ try:
         check("'p' again", key("p", "confocal-view-002.png"))
         key("m")  # FtB -> FIP
         check("and again", key("p", "confocal-view-003.png"))
+        for _ in range(4):
+            key("m")  # FIP -> MIP -> SIP -> AIP -> BtF
+        check("BtF again", key("p", "confocal-view-004.png"))
+        key("s")  # shading off
+        check("without shading", key("p", "confocal-view-005.png"))
+        key("s")
+        key("h")  # the Hanning filter on (n = 3, fast)
+        check("with the Hanning filter", key("p", "confocal-view-006.png"))
+        key("f")  # exact
+        key("t")  # exact traversal
+        key("plus")
+        key("minus")
+        key("r")
         xdotool("key", "--window", window, "q")
     try:
         output, _ = view.communicate(timeout=30)
@@ -102,13 +116,31 @@ try:
     check("'q' quits with status 0", view.returncode == 0, f"status {view.returncode}")
     check("the keys are printed at start", "m  next mode" in output and "q  quit" in output)
     check("each key says what it did", "mode FtB" in output and "mode FIP" in output, output[-500:])
-    shots = [os.path.join(temp, f"confocal-view-00{k}.png") for k in (1, 2, 3)]
+    lines = [line for line in output.splitlines() if line.startswith("mode ")]
+    said = "\n".join(lines)
+    for mode in ("MIP", "SIP", "AIP"):
+        check(f"'m' reaches {mode}", f"mode {mode}," in said, said)
+    check("'s' turns shading off and on", "shading off" in said and said.count("shading on") >= 2,
+          said)
+    check("'h' turns the Hanning filter on (n = 3, fast)", "Hanning n = 3 (fast)" in said, said)
+    check("'f' makes it exact", "Hanning n = 3 (exact)" in said, said)
+    check("'t' goes to the next traversal", "mode BtF, exact, Hanning n = 3 (exact)" in said, said)
+    exposures = [float(line.rsplit("exposure ", 1)[1]) for line in lines[-4:-1]]  # t, +, -
+    check("'+' brightens by 1.25 and '-' darkens back",
+          len(exposures) == 3 and abs(exposures[1] / exposures[0] - 1.25) < 1e-3
+          and abs(exposures[2] - exposures[0]) < 1e-3 * exposures[0], str(exposures))
+    shots = [os.path.join(temp, f"confocal-view-00{k}.png") for k in range(1, 7)]
     if all(os.path.exists(s) for s in shots):
-        btf, ftb, fip = (picture(s) for s in shots)
+        btf, ftb, fip, btf2, flat, hanning = (picture(s) for s in shots)
         looks_like_the_cell("the BtF screenshot", btf, size)
         d = np.abs(btf - ftb).max()
         check(f"BtF and FtB give the same picture to rounding (largest difference {d})", d <= 2)
         check("FIP gives another picture", np.abs(btf - fip).max() > 30)
+        check("six modes later, BtF's picture again", np.abs(btf - btf2).max() <= 2)
+        check("shading off changes the picture", np.abs(btf - flat).max() > 16)
+        check("the Hanning filter changes the picture", np.abs(btf - hanning).max() > 4)
+    else:
+        check("six screenshots", False, str([os.path.exists(s) for s in shots]))
 
     still = os.path.join(temp, "still.png")
     run = subprocess.run([program, "--phantom", "sphere", "--size", "200x160", "--mode", "mip",

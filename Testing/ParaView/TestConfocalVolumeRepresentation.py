@@ -136,7 +136,7 @@ changes = [("ConfocalMode", 1), ("ConfocalTraversal", 2), ("ConfocalOpacityModel
            ("ConfocalBackgroundIntensity", 0.5), ("ConfocalExposure", 0.8),
            ("ConfocalNeighbourhoodSize", 2), ("ConfocalShade", 0)]
 for prop, value in changes:
-    old = getattr(display, prop)
+    old = display.GetProperty(prop).GetData()  # (a value: getattr gives a live enumeration)
     setattr(display, prop, value)
     Render(view)
     shot = os.path.join(temp, f"changed-{prop}.png")
@@ -190,7 +190,49 @@ check("a memory limit gives the same picture", np.abs(limited - filtered).max() 
       f"largest change {np.abs(limited - filtered).max()}")
 print(f"note memory limit 0.01 MiB: {freed.group(1) if freed else '?'} bricks freed")
 display.ConfocalFilteredVolumeMemoryLimit = 256
+
+# The filter's radius changes the picture; its method changes it by little (the central
+# camera: fast within a small error of exact), the largest interactive sample distance not at
+# all in a still frame: the mapper's printed state says they arrived.
+display.ConfocalActivityRadius = 1
+d = np.abs(screenshot("hanning-radius-1") - filtered)
+check("ConfocalActivityRadius = 1 reaches the mapper", d.max() > 2 and (d > 0).sum() > 100,
+      f"largest change {d.max()}, {(d > 0).sum()} values changed")
+display.ConfocalActivityRadius = 3
+display.ConfocalFilterMethod = 0
+display.ConfocalMaximumImageSampleDistance = 3
+exact = screenshot("hanning-exact")
+printed = str(display.GetClientSideObject().GetActiveRepresentation())
+check("ConfocalFilterMethod = 0 reaches the mapper", "FilterMethod: Exact" in printed,
+      "printed: " + " ".join(line.strip() for line in printed.splitlines() if "Method" in line))
+check("ConfocalMaximumImageSampleDistance = 3 reaches the mapper",
+      "MaximumImageSampleDistance: 3" in printed,
+      " ".join(line.strip() for line in printed.splitlines() if "ImageSampleDistance" in line))
+d = np.abs(exact - filtered)
+rms = float(np.sqrt(np.mean(d.astype(float) ** 2)))
+check("the fast path is close to the exact one", rms <= 1.0, f"RMS {rms:.3f}/255")
+print(f"note fast against exact (central camera): RMS {rms:.3f}/255, largest {d.max()}/255")
+display.ConfocalFilterMethod = 1
+display.ConfocalMaximumImageSampleDistance = 8
 display.ConfocalNeighbourhoodSize = 0
+
+# The trilinear traversal's step, and the specular power of ParaView's own property.
+display.ConfocalTraversal = 2
+trilinear = screenshot("trilinear")
+display.ConfocalSampleDistance = 3
+d = np.abs(screenshot("trilinear-step-3") - trilinear)
+check("ConfocalSampleDistance = 3 reaches the mapper", d.max() > 8, f"largest change {d.max()}")
+display.ConfocalSampleDistance = 1
+display.ConfocalTraversal = 0
+display.Specular = 0.8
+glossy = screenshot("specular")
+power = display.SpecularPower
+display.SpecularPower = 4 if power > 20 else 80
+d = np.abs(screenshot("specular-power") - glossy)
+check(f"SpecularPower = {display.SpecularPower} reaches the mapper", d.max() > 8,
+      f"largest change {d.max()}")
+display.SpecularPower = power
+display.Specular = 0.2
 
 # One channel: ParaView's colour map colours it (a red-only map gives a red picture).
 one = ExtractComponent(Input=reader, Component=0)
@@ -209,6 +251,39 @@ pixels = read_png(red)
 check("one channel through the colour map: red, no green or blue",
       pixels[..., 0].max() > 100 and pixels[..., 1:].max() <= 1)
 Hide(one, view)
+
+# The stack's own colours: the same voxels saved by tifffile with ImageJ LUTs (magenta, cyan)
+# are drawn in them, as the filter draws the plain stack with those colours set.
+ramp = np.arange(256, dtype=np.uint8)
+zero = np.zeros(256, dtype=np.uint8)
+luts = [np.stack([ramp, zero, ramp]), np.stack([zero, ramp, ramp])]
+coloured_path = os.path.join(temp, "cell-luts.tif")
+tifffile.imwrite(coloured_path, stack, imagej=True, resolution=(2.0, 2.0),
+                 metadata={"spacing": 1.0, "unit": "um", "axes": "ZCYX", "LUTs": luts})
+coloured = ConfocalStackReader(FileName=coloured_path)
+shown = Show(coloured, view)
+shown.SetRepresentationType("Confocal Volume")
+ColorBy(shown, ("POINTS", "Intensity"))
+for key, value in dict(ConfocalExposure=0.4, ConfocalThreshold=0.1, ConfocalTransparency=0.9,
+                       Shade=1, Ambient=0.2, Diffuse=0.7, Specular=0.2).items():
+    setattr(shown, key, value)
+luts_picture = screenshot("stack-colours")
+Hide(coloured, view)
+cam = view.GetActiveCamera()
+dvr = ConfocalVolumeRendering(Input=reader, OutputSize=SIZE, AutomaticCamera=0,
+                              Position=list(cam.GetPosition()),
+                              FocalPoint=list(cam.GetFocalPoint()), ViewUp=list(cam.GetViewUp()),
+                              ViewAngle=cam.GetViewAngle(), ParallelScale=cam.GetParallelScale(),
+                              ParallelProjection=cam.GetParallelProjection(),
+                              ChannelColors=[1, 0, 1, 0, 1, 1], **settings)
+image = servermanager.Fetch(dvr)
+rgba = vtk_to_numpy(image.GetPointData().GetArray("RGBA")).reshape(SIZE[1], SIZE[0], 4)
+expected = np.floor(np.clip(rgba[..., :3] * 0.4, 0, 1) * 255.0 + 0.5).astype(np.int32)
+compare("the stack's ImageJ LUTs colour its channels (the filter with magenta and cyan set)",
+        luts_picture, expected)
+check("magenta and cyan: blue where the channels are, no more red than blue",
+      luts_picture[..., 2].max() > 100 and (luts_picture[..., 0] <= luts_picture[..., 2] + 1).all())
+Delete(dvr)
 
 # The filter's output is shown as the picture: Confocal Picture, confocal-render's picture.
 dvr = ConfocalVolumeRendering(Input=reader, OutputSize=SIZE, AutomaticCamera=1, Mode=1)

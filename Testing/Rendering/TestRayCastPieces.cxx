@@ -352,10 +352,12 @@ TEST(RayCastPieces, FastPathWithTheEyeInside)
   double largest = 0.0, difference = 0.0, reference = 0.0;
   for (std::size_t k = 0; k < exact.Intensity.size(); ++k)
   {
-    const double d = static_cast<double>(fast.Intensity[k]) - exact.Intensity[k];
+    const double d =
+      static_cast<double>(fast.Intensity[k]) - static_cast<double>(exact.Intensity[k]);
     largest = std::max(largest, std::abs(d));
     difference += d * d;
-    reference += static_cast<double>(exact.Intensity[k]) * exact.Intensity[k];
+    const double e = static_cast<double>(exact.Intensity[k]);
+    reference += e * e;
   }
   EXPECT_GT(largest, 0.0) << "filtered bricks, yet the exact image";
   EXPECT_LE(largest, fast.FastErrorBound + 1e-5);

@@ -1,19 +1,25 @@
 // Tests of vtkConfocalVolumeMapper in a real (Xvfb) render window: its still image against
 // vtkConfocalRayCastFilter's for the same camera and settings (parallel, central, inside the
 // cell; several modes; the Hanning filter), opaque geometry in front of and behind the volume
-// against the premultiplied "over" of the two pictures, interactive frames, errors.
+// against the premultiplied "over" of the two pictures, interactive frames, errors; the
+// colours (the stack's, the property's per component), the array chosen by name, VTK's blend
+// modes, the transfer-function model's unit distance against its closed form, an aborted frame.
 #include "vtkConfocalPhantomSource.h"
 #include "vtkConfocalRayCastFilter.h"
+#include "vtkConfocalStackMetadata.h"
 #include "vtkConfocalVolumeMapper.h"
 
 #include "vtkActor.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkColorTransferFunction.h"
 #include "vtkCommand.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
@@ -29,11 +35,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace
@@ -594,4 +602,275 @@ TEST(ConfocalVolumeMapper, AutomaticExposureWhitensThe999thPercentileAndHoldsWhi
   scene.Mapper->SetExposure(2.5);
   scene.Shot();
   EXPECT_EQ(scene.Mapper->GetEffectiveExposure(), 2.5);
+}
+
+namespace
+{
+/// The filter's picture of `image` with the scene's settings, colours set per channel.
+Picture FilteredWithColours(Scene& scene, vtkImageData* image, const double (*colours)[3])
+{
+  vtkNew<vtkImageData> plain; // (the same voxels without the stack's colours)
+  plain->ShallowCopy(image);
+  plain->GetFieldData()->RemoveArray(vtkConfocalStackMetadata::ChannelColorsArrayName);
+  const int nc = image->GetPointData()->GetScalars()->GetNumberOfComponents();
+  vtkConfocalVolumeMapper* m = scene.Mapper;
+  for (int c = 0; c < nc; ++c)
+  {
+    m->SetChannelColor(c, colours[c][0], colours[c][1], colours[c][2]);
+  }
+  scene.Mapper->SetInputData(plain);
+  const Picture shot = scene.Shot();
+  m->RemoveAllChannelColors();
+  scene.Mapper->SetInputData(image);
+  return shot;
+}
+
+int Lit(const Picture& p)
+{
+  int lit = 0;
+  for (int v : p.Rgb)
+  {
+    lit += v > 16 ? 1 : 0;
+  }
+  return lit;
+}
+} // namespace
+
+TEST(ConfocalVolumeMapper, ChannelsTakeTheStacksColoursAndThePropertysPerComponent)
+{
+  vtkSmartPointer<vtkImageData> image = Cell(2);
+  double c[3];
+  image->GetCenter(c);
+  Scene scene(image);
+  const double position[3] = { c[0] - 40, c[1] - 50, c[2] + 100 };
+  Aim(scene.Renderer->GetActiveCamera(), position, c, false, 35.0, 40.0);
+  scene.Renderer->ResetCameraClippingRange();
+  scene.Mapper->SetThreshold(0.1);
+  scene.Mapper->SetTransparency(0.93);
+  scene.Mapper->SetExposure(0.3);
+  const Picture defaults = scene.Shot();
+
+  // The stack's colours (as the reader writes them from a LUT or an LSM record) replace the
+  // defaults, and equal the same colours set by hand on the stack without them.
+  const double stackColours[2][3] = { { 1, 0, 1 }, { 0, 1, 1 } };
+  vtkConfocalStackMetadata metadata = vtkConfocalStackMetadata::ReadFrom(image, 2);
+  metadata.ChannelColors = { { 1, 0, 1 }, { 0, 1, 1 } };
+  metadata.WriteTo(image);
+  image->Modified();
+  const Picture fromStack = scene.Shot();
+  const Picture byHand = FilteredWithColours(scene, image, stackColours);
+  const Comparison same = Compare(fromStack, byHand);
+  EXPECT_EQ(same.Largest, 0) << "RMS " << same.Rms;
+  EXPECT_GT(Compare(fromStack, defaults).Rms, 5.0);
+  // Where the filter sees the same colours (its own copy of the core).
+  scene.Mapper->SetInputData(image);
+  const Comparison filter = Compare(fromStack, Filtered(scene, image).Eight);
+  EXPECT_LE(filter.Rms, 1.0) << "largest " << filter.Largest;
+  // SetChannelColor wins over the stack's.
+  scene.Mapper->SetChannelColor(0, 1, 1, 0);
+  EXPECT_GT(Compare(scene.Shot(), fromStack).Rms, 5.0);
+  scene.Mapper->RemoveAllChannelColors();
+
+  // The property's colour maps: component 0's alone (as ParaView sets it) leaves the channel
+  // colours; one per component (independent components) colours each channel, in the
+  // transfer-function model as the filter's per-channel functions over the same values.
+  vtkNew<vtkColorTransferFunction> first, second;
+  first->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+  first->AddRGBPoint(4000.0, 1.0, 0.5, 0.0);
+  second->AddRGBPoint(0.0, 0.0, 0.2, 0.0);
+  second->AddRGBPoint(4000.0, 0.0, 0.4, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.0);
+  opacity->AddPoint(4000.0, 0.2);
+  scene.Mapper->SetValueRange(0.0, 4000.0);
+  scene.Mapper->SetExposure(1.0);
+  const Picture unmapped = scene.Shot();
+  scene.Property->SetColor(0, first);
+  EXPECT_EQ(Compare(scene.Shot(), unmapped).Largest, 0);
+  scene.Property->SetColor(1, second);
+  scene.Property->SetScalarOpacity(0, opacity);
+  scene.Property->SetScalarOpacity(1, opacity);
+  scene.Mapper->SetOpacityModel(vtkConfocalVolumeMapper::TRANSFER_FUNCTION_MODEL);
+  const Picture mapped = scene.Shot();
+  EXPECT_GT(Lit(mapped), 300);
+  vtkNew<vtkColorTransferFunction> firstV, secondV; // (the filter's are over v = raw / 4000)
+  firstV->AddRGBPoint(0.0, 0.0, 0.0, 0.0);
+  firstV->AddRGBPoint(1.0, 1.0, 0.5, 0.0);
+  secondV->AddRGBPoint(0.0, 0.0, 0.2, 0.0);
+  secondV->AddRGBPoint(1.0, 0.0, 0.4, 1.0);
+  vtkNew<vtkPiecewiseFunction> opacityV;
+  opacityV->AddPoint(0.0, 0.0);
+  opacityV->AddPoint(1.0, 0.2);
+  vtkNew<vtkConfocalRayCastFilter> f;
+  f->SetInputData(image);
+  f->SetCamera(scene.Renderer->GetActiveCamera());
+  f->SetOutputSize(Size, Size);
+  f->SetMode(vtkConfocalRayCastFilter::BACK_TO_FRONT);
+  f->SetValueRange(0.0, 4000.0);
+  f->SetOpacityModelToTransferFunction();
+  f->SetColorTransferFunction(0, firstV);
+  f->SetColorTransferFunction(1, secondV);
+  f->SetOpacityTransferFunction(0, opacityV);
+  f->SetOpacityTransferFunction(1, opacityV);
+  f->Update();
+  vtkFloatArray* rgba =
+    vtkFloatArray::SafeDownCast(f->GetOutput()->GetPointData()->GetArray("RGBA"));
+  ASSERT_NE(rgba, nullptr);
+  Picture expected;
+  for (vtkIdType k = 0; k < rgba->GetNumberOfTuples(); ++k)
+  {
+    for (int q = 0; q < 3; ++q)
+    {
+      const float x = std::min(std::max(rgba->GetComponent(k, q), 0.0), 1.0);
+      expected.Rgb.push_back(static_cast<int>(x * 255.0f + 0.5f));
+    }
+  }
+  const Comparison d = Compare(mapped, expected);
+  EXPECT_LE(d.Rms, 1.0) << "largest " << d.Largest;
+  EXPECT_LE(d.Largest, 8);
+  EXPECT_GT(Compare(mapped, unmapped).Rms, 5.0);
+}
+
+TEST(ConfocalVolumeMapper, TheArrayChosenByNameIsTheOneDrawn)
+{
+  vtkSmartPointer<vtkImageData> image = Cell(1);
+  vtkSmartPointer<vtkImageData> other = Cell(2); // (its scalars differ: two channels)
+  vtkNew<vtkUnsignedShortArray> second;
+  second->DeepCopy(other->GetPointData()->GetScalars());
+  second->SetName("Second");
+  image->GetPointData()->AddArray(second);
+  Scene scene(image);
+  scene.Mapper->SetExposure(0.3);
+  const Picture scalars = scene.Shot();
+  scene.Mapper->SetScalarModeToUsePointFieldData();
+  scene.Mapper->SelectScalarArray("Second");
+  const Picture chosen = scene.Shot();
+  Scene reference(other);
+  reference.Mapper->SetExposure(0.3);
+  const Comparison d = Compare(chosen, reference.Shot());
+  EXPECT_EQ(d.Largest, 0) << "RMS " << d.Rms;
+  EXPECT_GT(Compare(chosen, scalars).Rms, 5.0);
+  // Cell data is refused, once, and draws nothing.
+  vtkNew<vtkImageData> cells;
+  cells->SetDimensions(8, 8, 8);
+  vtkNew<vtkUnsignedShortArray> values;
+  values->SetName("OnCells");
+  values->SetNumberOfTuples(7 * 7 * 7);
+  values->Fill(1000);
+  cells->GetCellData()->SetScalars(values);
+  Scene refused(cells);
+  refused.Mapper->SetScalarModeToUseCellData();
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&errors);
+  count->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  refused.Mapper->AddObserver(vtkCommand::ErrorEvent, count);
+  const Picture none = refused.Shot();
+  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(*std::max_element(none.Rgb.begin(), none.Rgb.end()), 0);
+}
+
+TEST(ConfocalVolumeMapper, BlendModesMapToTheProjections)
+{
+  vtkNew<vtkConfocalVolumeMapper> m;
+  const struct
+  {
+    int Blend;
+    int Mode;
+  } pairs[] = {
+    { vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND, vtkConfocalVolumeMapper::MAXIMUM_INTENSITY },
+    { vtkVolumeMapper::AVERAGE_INTENSITY_BLEND, vtkConfocalVolumeMapper::AVERAGE_INTENSITY },
+    { vtkVolumeMapper::ADDITIVE_BLEND, vtkConfocalVolumeMapper::SUM_INTENSITY },
+    { vtkVolumeMapper::COMPOSITE_BLEND, vtkConfocalVolumeMapper::BACK_TO_FRONT },
+  };
+  for (const auto& p : pairs)
+  {
+    m->SetBlendMode(p.Blend);
+    EXPECT_EQ(m->GetMode(), p.Mode) << p.Blend;
+  }
+  m->SetMode(vtkConfocalVolumeMapper::FRONT_TO_BACK);
+  m->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
+  EXPECT_EQ(m->GetMode(), vtkConfocalVolumeMapper::FRONT_TO_BACK) << "COMPOSITE keeps FtB";
+  int errors = 0;
+  vtkNew<vtkCallbackCommand> count;
+  count->SetClientData(&errors);
+  count->SetCallback(
+    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+  m->AddObserver(vtkCommand::ErrorEvent, count);
+  m->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
+  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(m->GetMode(), vtkConfocalVolumeMapper::FRONT_TO_BACK);
+}
+
+TEST(ConfocalVolumeMapper, UnitDistanceScalesOpacityAsItsClosedForm)
+{
+  // A uniform slab, 24 voxels thick along the view (parallel, axis-aligned): its picture in the
+  // transfer-function model is v (1 - (1 - alpha)^(L / u)) for opacity alpha per unit distance u
+  // and thickness L (the cells: 24 spacings), whatever the samples (the sum telescopes).
+  vtkNew<vtkImageData> slab;
+  slab->SetDimensions(20, 20, 24);
+  vtkNew<vtkUnsignedShortArray> values;
+  values->SetName("Intensity");
+  values->SetNumberOfTuples(20 * 20 * 24);
+  values->Fill(3000);
+  slab->GetPointData()->SetScalars(values);
+  Scene scene(slab);
+  double c[3];
+  slab->GetCenter(c);
+  const double position[3] = { c[0], c[1], c[2] + 200.0 };
+  Aim(scene.Renderer->GetActiveCamera(), position, c, true, 30.0, 15.0);
+  scene.Renderer->ResetCameraClippingRange();
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(0.0, 0.05);
+  opacity->AddPoint(3000.0, 0.05);
+  scene.Property->SetScalarOpacity(opacity);
+  scene.Mapper->SetOpacityModel(vtkConfocalVolumeMapper::TRANSFER_FUNCTION_MODEL);
+  scene.Mapper->SetValueRange(0.0, 3000.0); // (v = 1)
+  scene.Mapper->SetExposure(1.0);
+  for (const int traversal : { vtkConfocalVolumeMapper::BRESENHAM, vtkConfocalVolumeMapper::EXACT,
+         vtkConfocalVolumeMapper::TRILINEAR })
+  {
+    for (const double unit : { 1.0, 4.0 })
+    {
+      scene.Mapper->SetTraversal(traversal);
+      scene.Property->SetScalarOpacityUnitDistance(unit);
+      const Picture p = scene.Shot();
+      const double expected = 255.0 * (1.0 - std::pow(0.95, 24.0 / unit));
+      const int centre = p.At(Size / 2, Size / 2, 0);
+      EXPECT_NEAR(centre, expected, 1.0) << "traversal " << traversal << ", unit " << unit;
+    }
+  }
+}
+
+TEST(ConfocalVolumeMapper, AnAbortedFrameDrawsNothingAndTheNextOneIsWhole)
+{
+  vtkSmartPointer<vtkImageData> image = Cell(1);
+  Scene scene(image);
+  const Picture whole = scene.Shot();
+  const double exposure = scene.Mapper->GetEffectiveExposure();
+  ASSERT_GT(Lit(whole), 300);
+  scene.Renderer->GetActiveCamera()->Azimuth(40.0);
+  // The window asks its observers whether to stop (the interactor's abort check does this
+  // when events wait); this one says yes at the first band of rows.
+  int asked = 0;
+  vtkNew<vtkCallbackCommand> abort;
+  abort->SetClientData(&asked);
+  abort->SetCallback(
+    [](vtkObject* caller, unsigned long, void* data, void*)
+    {
+      ++*static_cast<int*>(data);
+      static_cast<vtkRenderWindow*>(caller)->SetAbortRender(1);
+    });
+  const unsigned long tag = scene.Window->AddObserver(vtkCommand::AbortCheckEvent, abort);
+  // (The window asks at most every 0.2 s.)
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  scene.Window->Render();
+  scene.Window->RemoveObserver(tag);
+  EXPECT_GE(asked, 1);
+  // No automatic exposure was taken from the abandoned frame.
+  EXPECT_EQ(scene.Mapper->GetEffectiveExposure(), exposure);
+  const Picture turned = scene.Shot();
+  EXPECT_GT(Lit(turned), 300);
+  EXPECT_NE(scene.Mapper->GetEffectiveExposure(), exposure);
 }

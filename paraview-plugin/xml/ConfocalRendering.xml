@@ -11,10 +11,12 @@
         ParallelProjection, or AutomaticCamera, the default view from +z framing the whole
         stack). The output is a 2D image: "Intensity" (one component per channel, normalised
         units), "RGBA" (the channels mixed in their colours, alpha the opacity) and, with
-        ComputeDepth, "Depth". Show it in a render view as a Slice coloured by RGBA with Map
-        Scalars off, or by Intensity; the Python module confocaldvr (embedded in the plugin)
-        copies a view's camera to the renderer (confocaldvr.set_camera_from_view) and shows
-        the image pixel for pixel (confocaldvr.show_image). Values are normalised per channel
+        ComputeDepth, "Depth". Shown in a render view it is drawn as the picture (the
+        representation Confocal Picture, its default: the channels windowed and mixed in their
+        colours as confocal-render's PNG, no colour map, 2D interaction); the Python module
+        confocaldvr (embedded in the plugin) copies a view's camera to the renderer
+        (confocaldvr.set_camera_from_view) and shows the RGBA array itself pixel for pixel
+        (confocaldvr.paraview.show_image). Values are normalised per channel
         by ValueRange (empty: each channel's data range) to [0, 1]; Threshold, the background
         light and the transfer functions are in these units.
       </Documentation>
@@ -187,8 +189,9 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
         <Documentation>
           The RGB colour (0 to 1) of channels 0, 1, ... in the RGBA output, three numbers per
-          channel. Channels without one use the defaults: grey for one channel; red, green for
-          two; red, green, blue for three.
+          channel. Channels without one use the stack's colours (an ImageJ LUT, a palette, an LSM
+          or OME colour), else the defaults: grey for one channel; red, green for two; red,
+          green, blue for three.
         </Documentation>
       </DoubleVectorProperty>
 
