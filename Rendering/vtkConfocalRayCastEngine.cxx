@@ -85,6 +85,7 @@ void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
     cache.Valid = true;
     cache.Key = key;
     store.Reset(cache.Key.Geometry, s.Channels, stored, cache.Key.Directions);
+    ++cache.Starts;
   }
 }
 } // namespace confocal::rendering::engine
@@ -318,6 +319,16 @@ std::size_t vtkConfocalRayCastEngine::GetFilteredVolumeBytes() const
 {
   const FilteredVolumeCache& cache = this->Caches->Filtered;
   return cache.Valid ? cache.Store.GetBytes() : 0;
+}
+
+int vtkConfocalRayCastEngine::GetNumberOfBlockGridBuilds() const
+{
+  return this->Caches->Grid.Builds;
+}
+
+int vtkConfocalRayCastEngine::GetNumberOfFilteredVolumeStarts() const
+{
+  return this->Caches->Filtered.Starts;
 }
 
 int vtkConfocalRayCastEngine::GetNumberOfFilteredBricks() const

@@ -164,6 +164,13 @@ public:
   /// Frees every cache (block grid, filtered volume, the copy of a volume of another type).
   void ReleaseCaches();
 
+  ///@{
+  /// How many times the block grid was built and the filtered volume started since the engine
+  /// was made or ReleaseCaches(): what the caches save (a rendering that keeps them adds nothing).
+  int GetNumberOfBlockGridBuilds() const;
+  int GetNumberOfFilteredVolumeStarts() const;
+  ///@}
+
 private:
   struct Internals;
   std::unique_ptr<Internals> Caches;

@@ -62,6 +62,7 @@ struct BlockGridCache
   bool Valid = false;
   VolumeKey Key;
   std::array<int, 3> Apron = { 0, 0, 0 };
+  int Builds = 0; ///< since the engine was made (a diagnostic: what the cache saves)
 };
 
 /// What the fast path's bricks depend on besides the voxels: the geometry, n, r, the value
@@ -105,6 +106,7 @@ struct FilteredVolumeCache
   bool Valid = false;
   FilteredVolumeKey Key;
   cr::FilteredVolume Store;
+  int Starts = 0; ///< since the engine was made (a diagnostic: what the cache saves)
 };
 
 /// Voxels of a type the kernels are not compiled for, as double (vtkConfocalRayCastEngine.cxx).

@@ -152,6 +152,7 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
       }
       cache.Key = key;
       cache.Apron = apron;
+      ++cache.Builds;
     }
     skip.Build(cache.Grid, view.Scales, settings);
   }

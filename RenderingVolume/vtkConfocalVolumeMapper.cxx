@@ -323,6 +323,16 @@ vtkIdType vtkConfocalVolumeMapper::GetNumberOfFreedFilteredBricks()
   return static_cast<vtkIdType>(this->Internals->Engine.GetNumberOfFreedFilteredBricks());
 }
 
+int vtkConfocalVolumeMapper::GetNumberOfBlockGridBuilds()
+{
+  return this->Internals->Engine.GetNumberOfBlockGridBuilds();
+}
+
+int vtkConfocalVolumeMapper::GetNumberOfFilteredVolumeStarts()
+{
+  return this->Internals->Engine.GetNumberOfFilteredVolumeStarts();
+}
+
 void vtkConfocalVolumeMapper::ReleaseFilteredVolume()
 {
   this->Internals->Engine.ReleaseFilteredVolume();

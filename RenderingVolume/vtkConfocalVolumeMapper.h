@@ -303,6 +303,11 @@ public:
   vtkIdType GetFilteredVolumeBytes();
   void ReleaseFilteredVolume();
   vtkIdType GetNumberOfFreedFilteredBricks();
+  /// How many times the block grid was built and the fast path's filtered volume started since
+  /// the mapper was made: each frame that keeps its caches adds nothing (a new view direction
+  /// starts the filtered volume again, except while the camera moves; new voxels rebuild both).
+  int GetNumberOfBlockGridBuilds();
+  int GetNumberOfFilteredVolumeStarts();
   ///@}
 
 protected:

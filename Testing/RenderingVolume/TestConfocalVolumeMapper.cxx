@@ -874,3 +874,41 @@ TEST(ConfocalVolumeMapper, AnAbortedFrameDrawsNothingAndTheNextOneIsWhole)
   EXPECT_GT(Lit(turned), 300);
   EXPECT_NE(scene.Mapper->GetEffectiveExposure(), exposure);
 }
+
+TEST(ConfocalVolumeMapper, CachesAreKeptAcrossFramesUntilTheyChange)
+{
+  vtkSmartPointer<vtkImageData> image = Cell(1);
+  double c[3];
+  image->GetCenter(c);
+  Scene scene(image);
+  const double position[3] = { c[0] + 60, c[1] + 40, c[2] + 120 };
+  Aim(scene.Renderer->GetActiveCamera(), position, c, true, 30.0, 40.0);
+  scene.Renderer->ResetCameraClippingRange();
+  vtkConfocalVolumeMapper* m = scene.Mapper;
+  m->SetNeighbourhoodSize(2); // (fast, parallel: one filtered volume per view direction)
+  const Picture first = scene.Shot();
+  EXPECT_EQ(m->GetNumberOfBlockGridBuilds(), 1);
+  EXPECT_EQ(m->GetNumberOfFilteredVolumeStarts(), 1);
+  // The same view again: both kept, the same picture.
+  EXPECT_EQ(Compare(scene.Shot(), first).Largest, 0);
+  EXPECT_EQ(m->GetNumberOfBlockGridBuilds(), 1);
+  EXPECT_EQ(m->GetNumberOfFilteredVolumeStarts(), 1);
+  // Turning, interactive: the preview reads the volume filtered for the last still direction.
+  scene.Renderer->GetActiveCamera()->Azimuth(20.0);
+  scene.Window->SetDesiredUpdateRate(1000.0);
+  scene.Shot();
+  ASSERT_TRUE(m->GetLastFrameInteractive());
+  EXPECT_EQ(m->GetNumberOfBlockGridBuilds(), 1);
+  EXPECT_EQ(m->GetNumberOfFilteredVolumeStarts(), 1);
+  // Still at the new direction: filtered for it; the grid is the voxels' and stays.
+  scene.Window->SetDesiredUpdateRate(0.0001);
+  scene.Shot();
+  EXPECT_FALSE(m->GetLastFrameInteractive());
+  EXPECT_EQ(m->GetNumberOfBlockGridBuilds(), 1);
+  EXPECT_EQ(m->GetNumberOfFilteredVolumeStarts(), 2);
+  // New voxels: both again.
+  image->GetPointData()->GetScalars()->Modified();
+  scene.Shot();
+  EXPECT_EQ(m->GetNumberOfBlockGridBuilds(), 2);
+  EXPECT_EQ(m->GetNumberOfFilteredVolumeStarts(), 3);
+}
