@@ -507,6 +507,50 @@ def write_lsm(filename, tzcyx, scan_type=0, voxel=(0.2e-6, 0.2e-6, 1e-6), interv
         f.write(out)
 
 
+def write_lsm_tiffwriter(filename, tzcyx, scan_type=0, voxel=(0.2e-6, 0.2e-6, 1e-6),
+                         interval=0.0, data_type=1, colors=None, names=None, thumbnail=(8, 6)):
+    """An LSM file written by tifffile's TiffWriter (where it can: one channel, or three as an
+    RGB-photometric planar page; not two): for every (t, z), in the order of `scan_type`, a
+    full-resolution page, then an 8-bit planar RGB thumbnail (subfiletype 1); CZ_LSMINFO (the
+    bytes of tifffile.TIFF.CZ_LSMINFO) as tag 34412 of the first page. A ChannelColors block,
+    when `colors` are given, cannot go through TiffWriter (its offset is a file offset inside
+    the record): it is appended to the written file and its offset patched into the record."""
+    nt, nz, nc, ny, nx = tzcyx.shape
+    assert nc in (1, 3), 'TiffWriter cannot write a two-sample page without ExtraSamples'
+    order = tifffile.TIFF.CZ_LSMINFO_SCANTYPE[scan_type].replace('C', '')[2:]  # 'ZT' or 'TZ'
+    planes = [(t, z) for t in range(nt) for z in range(nz)] if order == 'ZT' else \
+        [(t, z) for z in range(nz) for t in range(nt)]
+    info = lsm_record(DimensionX=nx, DimensionY=ny, DimensionZ=nz, DimensionChannels=nc,
+                      DimensionTime=nt, DataType=data_type, ThumbnailX=thumbnail[0],
+                      ThumbnailY=thumbnail[1], VoxelSizeX=voxel[0], VoxelSizeY=voxel[1],
+                      VoxelSizeZ=voxel[2], ScanType=scan_type, TimeIntervall=interval)
+    with tifffile.TiffWriter(filename) as w:
+        for k, (t, z) in enumerate(planes):
+            plane = tzcyx[t, z]
+            extra = [(34412, 'B', info.nbytes, info.tobytes(), True)] if k == 0 else []
+            if nc == 1:
+                w.write(plane[0], photometric='minisblack', metadata=None, contiguous=False,
+                        extratags=extra)
+            else:
+                w.write(plane, photometric='rgb', planarconfig='separate', metadata=None,
+                        contiguous=False, extratags=extra)
+            thumb = (plane.astype(np.float64).mean(axis=0) % 256).astype(np.uint8)
+            thumb = np.resize(thumb, (thumbnail[1], thumbnail[0]))
+            w.write(np.stack([thumb] * 3), photometric='rgb', planarconfig='separate',
+                    subfiletype=1, metadata=None, contiguous=False)
+    if colors is not None:
+        with tifffile.TiffFile(filename) as t:
+            record_at = t.pages[0].tags[34412].valueoffset
+        with open(filename, 'r+b') as f:
+            f.seek(0, os.SEEK_END)
+            if f.tell() % 2:
+                f.write(b'\0')
+            colors_at = f.tell()
+            f.write(lsm_channel_colors(colors, names or []))
+            f.seek(record_at + info.dtype.fields['OffsetChannelColors'][1])
+            f.write(struct.pack('<I', colors_at))
+
+
 def check_lsm(name, tzcyx):
     """Asserts that tifffile's LSM parser reads the file as an LSM series of these voxels
     (its axes, e.g. TZCYX, ZCYX, TCYX), and returns its CZ_LSMINFO as tifffile parses it."""
@@ -556,6 +600,29 @@ def lsm_fixtures():
     colors = [tuple(v / 255 for v in c[:3]) for c in meta['ChannelColors']['Colors']]
     expect('lsm_rgb_tz', a, [meta[f'VoxelSize{x}'] / um for x in 'XYZ'], 'um', ['A', 'B', 'C'],
            8, 'LSM', colors=colors, interval=meta['TimeIntervall'])
+
+    # The same kinds of file written by tifffile's TiffWriter (pages, thumbnail pages and
+    # CZ_LSMINFO; see write_lsm_tiffwriter): one 16-bit channel of 12-bit data, 4 time points
+    # of 3 slices (ScanType 6: z fastest), 1.25 s apart; three 8-bit channels with colours and
+    # names, 4 slices.
+    a = rand((4, 3, 1, 11, 13), np.uint16, high=4095)
+    write_lsm_tiffwriter(path('lsm_tw_time.lsm'), a, scan_type=6, data_type=2, interval=1.25,
+                         voxel=(0.15 * um, 0.15 * um, 0.6 * um), thumbnail=(10, 8))
+    meta = check_lsm('lsm_tw_time', a)
+    expect('lsm_tw_time', a, [meta[f'VoxelSize{x}'] / um for x in 'XYZ'], 'um', ['channel 0'],
+           12, 'LSM', interval=meta['TimeIntervall'])
+    a = rand((1, 4, 3, 9, 14), np.uint8)
+    write_lsm_tiffwriter(path('lsm_tw_3ch.lsm'), a, voxel=(0.05 * um, 0.05 * um, 0.3 * um),
+                         colors=[(255, 0, 255), (0, 255, 255), (255, 255, 0)],
+                         names=['Cy5', 'FITC', 'TRITC'])
+    meta = check_lsm('lsm_tw_3ch', a)
+    colors = [tuple(v / 255 for v in c[:3]) for c in meta['ChannelColors']['Colors']]
+    expect('lsm_tw_3ch', a, [meta[f'VoxelSize{x}'] / um for x in 'XYZ'], 'um',
+           meta['ChannelColors']['ColorNames'], 8, 'LSM', colors=colors)
+    with tifffile.TiffFile(path('lsm_tw_3ch.lsm')) as t:
+        assert [p.is_reduced for p in t.pages[:4]] == [False, True, False, True]
+        assert t.pages[0].photometric == tifffile.PHOTOMETRIC.RGB
+        assert t.pages[0].planarconfig == tifffile.PLANARCONFIG.SEPARATE
 
     # Bad LSM files: records that disagree with the pages, a truncated thumbnail.
     a = rand((1, 4, 2, 12, 10), np.uint8)

@@ -115,6 +115,15 @@ TEST(ConfocalStackReaderFixtures, ZeissLsm)
   CheckFile(Fixture("lsm_rgb_tz.lsm"), "lsm_rgb_tz", 1);
 }
 
+TEST(ConfocalStackReaderFixtures, ZeissLsmWrittenByTiffWriter)
+{
+  // The same layouts written by tifffile's TiffWriter (a page per plane, a thumbnail page after
+  // each, CZ_LSMINFO as a tag): one 12-bit channel over 4 time points, three 8-bit channels
+  // (RGB-photometric planar pages) with a ChannelColors block.
+  CheckFixtures({ "lsm_tw_time", "lsm_tw_3ch" }, ".lsm");
+  CheckFile(Fixture("lsm_tw_time.lsm"), "lsm_tw_time", 3);
+}
+
 TEST(ConfocalStackReaderFixtures, TimeColoursAndHonestMetadata)
 {
   // OME TimeIncrement in ms, ImageJ finterval in min, ImageJ channel LUTs, OME Channel Color
@@ -188,11 +197,11 @@ TEST(ConfocalStackReader, TimeStepsAndTheTimeRequested)
 {
   // Seconds when the file gives the interval (LSM TimeIntervall 2.5 s, OME 250 ms, ImageJ
   // 1.5 min), frame numbers when it does not, none for a single time point.
-  const std::pair<const char*, std::vector<double>> cases[] = {
-    { "lsm_time.lsm", { 0.0, 2.5, 5.0 } }, { "ome_time_ms.ome.tif", { 0.0, 0.25, 0.5 } },
+  const std::pair<const char*, std::vector<double>> cases[] = { { "lsm_time.lsm",
+                                                                  { 0.0, 2.5, 5.0 } },
+    { "lsm_tw_time.lsm", { 0.0, 1.25, 2.5, 3.75 } }, { "ome_time_ms.ome.tif", { 0.0, 0.25, 0.5 } },
     { "ij_time_min.tif", { 0.0, 90.0, 180.0, 270.0 } }, { "ij_hyperstack.tif", { 0.0, 1.0 } },
-    { "plain_none.tif", {} }
-  };
+    { "plain_none.tif", {} } };
   for (const auto& c : cases)
   {
     SCOPED_TRACE(c.first);
