@@ -1,9 +1,12 @@
 #include "vtkConfocalPseudocolorFilter.h"
 
 #include "confocalPseudocolor.h"
+#include "vtkConfocalStackMetadata.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -142,6 +145,16 @@ int vtkConfocalPseudocolorFilter::RequestData(
 
   const std::vector<confocal::rendering::Rgb> defaults =
     confocal::rendering::DefaultChannelColors(channels);
+  // The colours the stack's file gives its channels (field data "ChannelColors", written by the
+  // reader: a palette's or LUT's brightest entry, LSM or OME colours; NaN for none), used only
+  // when that array has one colour per component of the array coloured (else its channels are
+  // not these components).
+  vtkAbstractArray* given = input->GetFieldData()
+    ? input->GetFieldData()->GetAbstractArray(vtkConfocalStackMetadata::ChannelColorsArrayName)
+    : nullptr;
+  const vtkConfocalStackMetadata stack = given && given->GetNumberOfTuples() == channels
+    ? vtkConfocalStackMetadata::ReadFrom(input, channels)
+    : vtkConfocalStackMetadata();
   std::vector<confocal::rendering::Rgb> colours(static_cast<size_t>(channels));
   std::vector<confocal::rendering::Window> windows(static_cast<size_t>(channels));
   this->UsedWindows.assign(static_cast<size_t>(channels), { 0, 0 });
@@ -150,8 +163,18 @@ int vtkConfocalPseudocolorFilter::RequestData(
     const size_t k = static_cast<size_t>(c);
     const ChannelStyle style =
       c < static_cast<int>(this->Styles.size()) ? this->Styles[k] : ChannelStyle();
-    colours[k] = style.Visible ? (style.HasColor ? style.Color : defaults[k])
-                               : confocal::rendering::Rgb{ 0, 0, 0 };
+    confocal::rendering::Rgb colour = defaults[k];
+    if (style.HasColor)
+    {
+      colour = style.Color;
+    }
+    else if (stack.HasChannelColor(c))
+    {
+      const std::array<double, 3>& rgb = stack.ChannelColors[k];
+      colour = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
+        static_cast<float>(rgb[2]) };
+    }
+    colours[k] = style.Visible ? colour : confocal::rendering::Rgb{ 0, 0, 0 };
     if (this->AutoWindow)
     {
       windows[k] =

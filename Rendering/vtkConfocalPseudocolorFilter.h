@@ -12,8 +12,13 @@
  * HighPercentile-th percentile of the channel's finite values (0.1 and 99.9 by default), so
  * that background and the brightest outliers do not set the contrast. SetChannelWindow fixes a
  * channel's window; SetAutoWindow(false) then uses the fixed windows (channels without one use
- * the data's min–max). Colours default to confocal::rendering::DefaultChannelColors (grey for one
- * channel, red/green for two, red/green/blue for three).
+ * the data's min–max). A channel's colour is the one SetChannelColor gave it; else the colour
+ * its file gives it, when the input's field data carries them (vtkConfocalStackMetadata's
+ * "ChannelColors", one tuple per component of the array coloured, as vtkConfocalStackReader
+ * writes it: a non-grey palette's or ImageJ LUT's brightest entry, an LSM or OME colour); else,
+ * for a channel without one (NaN there, or no such array), its default of
+ * confocal::rendering::DefaultChannelColors (grey for one channel, red/green for two,
+ * red/green/blue for three), as confocal-render's --colors auto does.
  */
 #ifndef vtkConfocalPseudocolorFilter_h
 #define vtkConfocalPseudocolorFilter_h
@@ -32,7 +37,8 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /// The colour (linear RGB in [0, 1]) of channel c; channels without one use the defaults.
+  /// The colour (linear RGB in [0, 1]) of channel c; channels without one use the input's
+  /// "ChannelColors", else the defaults.
   void SetChannelColor(int channel, double r, double g, double b);
   void RemoveAllChannelColors();
   ///@}

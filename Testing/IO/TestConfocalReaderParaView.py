@@ -47,6 +47,13 @@ def oracle(base):
     return data, spacing, channels
 
 
+def oracle_colours(base):
+    """The channel colours of NAME.expect (tifffile's reading): RGB lists, None for none."""
+    with open(os.path.join(FIXTURES, base + '.expect'), encoding='utf-8') as f:
+        return [None if line.split()[1] == 'none' else [float(v) for v in line.split()[1:]]
+                for line in f if line.startswith('color ')]
+
+
 def voxels(image):
     """The Intensity array as (Z, C, Y, X) with Y in file order (the reader flips rows)."""
     nx, ny, nz = image.GetDimensions()
@@ -131,6 +138,29 @@ for name in ('pal_green16', 'pal_grey_ij'):
     check(f'{name} voxels', np.array_equal(voxels(image), data[0]))
     check(f'{name} spacing', np.allclose(image.GetSpacing(), spacing, rtol=1e-9))
     Delete(pal)
+
+# The channel colours the reader finds (field data "ChannelColors") are the plugin's
+# ConfocalPseudocolor colours when ChannelColors is not set: with each channel windowed to its
+# min-max and shown alone, the RGB maximum is the colour tifffile's reading gives it (a
+# scrambled palette's brightest entry, an LSM ChannelColors block); ChannelColors overrides.
+for name, suffix in (('pal_scrambled', '.tif'), ('lsm_tw_3ch', '.lsm')):
+    colours = oracle_colours(name)
+    src = ConfocalStackReader(FileName=os.path.join(FIXTURES, name + suffix))
+    pc = ConfocalPseudocolor(Input=src, AutoWindow=0)
+    for c, want in enumerate(colours):
+        pc.ChannelVisibility = [int(k == c) for k in range(len(colours))]
+        pc.UpdatePipeline()
+        rgb = vtk_to_numpy(servermanager.Fetch(pc).GetPointData().GetArray('RGB'))
+        check(f'{name} channel {c} in its file colour', np.allclose(rgb.max(axis=0), want,
+                                                                    atol=1e-6),
+              (rgb.max(axis=0), want))
+    pc.ChannelColors = [1, 0.5, 0] * len(colours)
+    pc.UpdatePipeline()
+    rgb = vtk_to_numpy(servermanager.Fetch(pc).GetPointData().GetArray('RGB'))
+    check(f'{name}: ChannelColors replaces the file colour',
+          np.allclose(rgb.max(axis=0), [1, 0.5, 0]), rgb.max(axis=0))
+    Delete(pc)
+    Delete(src)
 
 # A channel without a finite value says so in the reader's information.
 data, spacing, names = oracle('ij_nan')

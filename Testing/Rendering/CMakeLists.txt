@@ -1,7 +1,22 @@
-# Pseudocolour and windowing.
+# Pseudocolour and windowing; the channel colours of the fixtures (tifffile's, and ImageJ's
+# palettes when ImageJ writes them at test time: Testing/IO/CMakeLists.txt; imagej_fixtures
+# requires tiff_fixtures). A label, because confocal_add_gtest drops FIXTURES when LABELS is
+# empty (the empty LABELS value shifts the property list).
+set(pseudocolor_fixtures tiff_fixtures)
+if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
+  set(pseudocolor_fixtures imagej_fixtures)
+endif ()
 confocal_add_gtest(TestConfocalPseudocolorFilter
   SOURCES   TestConfocalPseudocolorFilter.cxx
-  LIBRARIES ConfocalDVR::Rendering ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel)
+  LIBRARIES ConfocalDVR::Rendering ConfocalDVR::IO VTK::CommonCore VTK::CommonDataModel
+            VTK::CommonExecutionModel
+  FIXTURES  ${pseudocolor_fixtures}
+  LABELS    pseudocolor)
+target_include_directories(TestConfocalPseudocolorFilter PRIVATE
+  "${PROJECT_SOURCE_DIR}/Testing/IO")
+if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
+  target_compile_definitions(TestConfocalPseudocolorFilter PRIVATE CONFOCAL_IMAGEJ_FIXTURES)
+endif ()
 
 # The ray caster: VTK-free kernels tested directly, then vtkConfocalRayCastFilter.
 foreach (kernel_test IN ITEMS Camera Traversal Compositing Phong BlockGrid)
