@@ -48,6 +48,17 @@ add_test(NAME confocal-render.stacks
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_reader_cli.py"
     "$<TARGET_FILE:confocal-render>" "${CONFOCAL_FIXTURES_DIR}" "${CONFOCAL_TEST_TEMP_DIR}/stacks")
 set_tests_properties(confocal-render.stacks PROPERTIES FIXTURES_REQUIRED tiff_fixtures COST 35)
+# The palette stacks ImageJ saves (fixtures.imagej) through confocal-render.
+if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
+  add_test(NAME confocal-render.imagej-palettes
+    COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/test_reader_cli.py"
+      "$<TARGET_FILE:confocal-render>" "${CONFOCAL_FIXTURES_DIR}"
+      "${CONFOCAL_TEST_TEMP_DIR}/stacks-imagej" imagej)
+  set_tests_properties(confocal-render.imagej-palettes PROPERTIES
+    FIXTURES_REQUIRED imagej_fixtures LABELS imagej)
+else ()
+  confocal_skip_test(confocal-render.imagej-palettes imagej "xvfb-run, java and ImageJ (ij.jar)")
+endif ()
 
 confocal_add_gtest(TestConfocalStackMetadata
   SOURCES   TestConfocalStackMetadata.cxx

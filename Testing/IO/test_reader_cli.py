@@ -1,10 +1,13 @@
 """The stacks microscopes and ImageJ write, through confocal-render: --info (time points and
 interval, channel colours, the range of channels without finite values), --colors auto (the
-file's channel colours), and side projections written with the physical aspect ratio. Every
-value is checked against tifffile's reading of the fixture (write_fixtures.py) and numpy/PIL
-computations on it.
+file's channel colours), side projections written with the physical aspect ratio, and bad input
+(an LSM whose record disagrees with its pages, a short palette, a truncated thumbnail) refused
+with a message naming the file and the problem. Every value is checked against tifffile's
+reading of the fixture (write_fixtures.py) and numpy/PIL computations on it.
 
-Run by CTest as: python3 test_reader_cli.py CONFOCAL_RENDER FIXTURES_DIR TEMP_DIR
+Run by CTest as: python3 test_reader_cli.py CONFOCAL_RENDER FIXTURES_DIR TEMP_DIR [imagej]
+With "imagej", only the palette stacks ImageJ saved (write_imagej_fixtures.py, FIXTURES_DIR/
+imagej); without, everything else.
 """
 import json
 import os
@@ -20,8 +23,9 @@ RENDER = FIXTURES = TEMP = None
 
 
 def run(*args, expect=0):
+    """Runs confocal-render; `expect`: its exit status, or None for any failure (not 0)."""
     result = subprocess.run([RENDER, *args], capture_output=True, text=True, timeout=120)
-    if result.returncode != expect:
+    if (result.returncode == 0) if expect is None else (result.returncode != expect):
         raise AssertionError(
             f"confocal-render {' '.join(args)} exited {result.returncode}, expected {expect}\n"
             f"stdout: {result.stdout}\nstderr: {result.stderr}")
@@ -53,6 +57,15 @@ def tczyx(name):
 
 def picture(path):
     return np.asarray(PIL.Image.open(path).convert('RGB'), dtype=np.float64)
+
+
+def expected_mip(name, colours, window):
+    """The z MIP of frame 0 in the given colours, windowed, as an 8-bit RGB picture."""
+    data, _, _ = tczyx(name)
+    mip = data[0].astype(np.float64).max(axis=0)  # (C, Y, X)
+    values = np.clip((mip - window[0]) / (window[1] - window[0]), 0, 1)
+    rgb = np.einsum('cyx,ck->yxk', values, np.asarray(colours, dtype=np.float64))
+    return np.round(np.clip(rgb, 0, 1) * 255)
 
 
 class Info(unittest.TestCase):
@@ -104,12 +117,7 @@ class Info(unittest.TestCase):
 
 class Colours(unittest.TestCase):
     def expected_mip(self, name, colours, window):
-        """The z MIP of frame 0 in the given colours, windowed, as an 8-bit RGB picture."""
-        data, _, _ = tczyx(name)
-        mip = data[0].astype(np.float64).max(axis=0)  # (C, Y, X)
-        values = np.clip((mip - window[0]) / (window[1] - window[0]), 0, 1)
-        rgb = np.einsum('cyx,ck->yxk', values, np.asarray(colours, dtype=np.float64))
-        return np.round(np.clip(rgb, 0, 1) * 255)
+        return expected_mip(name, colours, window)
 
     def test_auto_uses_the_files_colours(self):
         for name, suffix in (('lsm_2ch', '.lsm'), ('pal_green16', '.tif')):
@@ -138,6 +146,69 @@ class Colours(unittest.TestCase):
             '--colors', 'red,auto', '-o', out)
         expected = self.expected_mip('lsm_2ch', [(1, 0, 0), (1, 0, 1)], (0, 255))
         np.testing.assert_allclose(picture(out), expected, atol=1)
+
+
+class BadInput(unittest.TestCase):
+    """Refused: a nonzero exit, "confocal-render: <file>: <problem>" on stderr, nothing on
+    stdout, no picture written (the messages of the C++ reader tests)."""
+    CASES = (
+        ('bad_lsm_slices.lsm', 'its CZ_LSMINFO record (tag 34412) describes 5 x 1 images '
+         '(DimensionZ x DimensionTime) but the file has 4 full-resolution pages'),
+        ('bad_lsm_size.lsm',
+         'its CZ_LSMINFO record (tag 34412) says the images are 11x12, page 0 is 10x12'),
+        ('bad_lsm_channels.lsm', 'its CZ_LSMINFO record (tag 34412) says DimensionChannels=3 '
+         'but page 0 has 2 samples per pixel'),
+        ('bad_lsm_thumbnail.lsm', "'s pixel data (a thumbnail) ends at byte"),
+        ('bad_palette_short.tif',
+         'page 0: its palette (ColorMap) has 16 entries, but 8-bit samples need 256'),
+    )
+
+    def test_info_and_render_refuse_with_the_file_and_the_problem(self):
+        for name, problem in self.CASES:
+            path = fixture(name)
+            out = temp('bad_' + name + '.png')
+            if os.path.exists(out):
+                os.remove(out)
+            for args in (['--info'], ['--axis', 'z', '--mode', 'mip', '-o', out]):
+                result = run(path, *args, expect=None)
+                self.assertIn(f'confocal-render: {path}: ', result.stderr, (name, args))
+                self.assertIn(problem, result.stderr, (name, args))
+                self.assertEqual(result.stdout, '', (name, args))
+            self.assertFalse(os.path.exists(out), name)
+
+
+class ImageJPalettes(unittest.TestCase):
+    """Palette stacks ImageJ 1.53t saved (write_imagej_fixtures.py), against tifffile's reading:
+    --info's colours (the LUTs' brightest entries; none for the inverted grey), spacing, range,
+    and --colors auto pictures."""
+    NAMES = ('ij_green8', 'ij_fire8', 'ij_green16', 'ij_composite8', 'ij_inverted8')
+
+    def test_info(self):
+        for name in self.NAMES:
+            data, meta, colors = tczyx('imagej/' + name)
+            info = json.loads(run(fixture(f'imagej/{name}.tif'), '--info').stdout)
+            self.assertEqual(info['dimensions'], [data.shape[4], data.shape[3], data.shape[1]])
+            np.testing.assert_allclose(info['spacing'],
+                                       [float(v) for v in meta['spacing'].split()], rtol=1e-9)
+            self.assertEqual(info['unit'], meta['unit'], name)
+            self.assertEqual(info['range'], [[float(data[0, :, c].min()),
+                                              float(data[0, :, c].max())]
+                                             for c in range(data.shape[2])], name)
+            self.assertEqual(len(info['colors']), len(colors), name)
+            for got, want in zip(info['colors'], colors):
+                if want is None:
+                    self.assertIsNone(got, name)
+                else:
+                    np.testing.assert_allclose(got, want, atol=1e-6, err_msg=name)
+
+    def test_auto_colours(self):
+        for name in ('ij_composite8', 'ij_green8', 'ij_fire8'):
+            _, _, colors = tczyx('imagej/' + name)
+            out = temp(f'auto_{name}.png')
+            run(fixture(f'imagej/{name}.tif'), '--axis', 'z', '--mode', 'mip', '--window',
+                '0,255', '-o', out)
+            expected = expected_mip('imagej/' + name, colors, (0, 255))
+            np.testing.assert_allclose(picture(out), expected, atol=1, err_msg=name)
 
 
 class SideProjections(unittest.TestCase):
@@ -190,5 +261,10 @@ class SideProjections(unittest.TestCase):
 
 if __name__ == '__main__':
     RENDER, FIXTURES, TEMP = sys.argv[1], sys.argv[2], sys.argv[3]
+    imagej = sys.argv[4:] == ['imagej']
     os.makedirs(TEMP, exist_ok=True)
-    unittest.main(argv=[sys.argv[0], '-v'])
+    loader = unittest.defaultTestLoader
+    classes = [ImageJPalettes] if imagej else [Info, Colours, BadInput, SideProjections]
+    suite = unittest.TestSuite(loader.loadTestsFromTestCase(c) for c in classes)
+    result = unittest.TextTestRunner(verbosity=2).run(suite)
+    sys.exit(0 if result.wasSuccessful() else 1)
