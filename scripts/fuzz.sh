@@ -14,7 +14,8 @@
 #                 CONFOCAL_SANITIZE=address,undefined,fuzzer-no-link and CONFOCAL_FUZZ=ON
 #
 # The corpus grows in DIR/corpus/<target> (kept between runs), seeded from Testing/Data and the
-# test fixtures (DIR/seeds, remade when missing). Limits: -timeout=10 (a hang), -rss_limit_mb=2048
+# test fixtures, ImageJ-written palettes included when ImageJ is installed (DIR/seeds, remade
+# when missing: delete it to reseed). Limits: -timeout=10 (a hang), -rss_limit_mb=2048
 # and CONFOCAL_MEMORY_LIMIT=256M for the reader (a huge declared size must be refused before it
 # is allocated), LeakSanitizer on. A crash, hang, leak or broken promise leaves the input in
 # DIR/artifacts/<target>/ and makes the script exit 1: minimise it (the command is printed),
@@ -70,12 +71,21 @@ fi
 echo "+ cmake --build $build -j $(nproc) --target FuzzStackReader FuzzStackDescription"
 cmake --build "$build" -j "$(nproc)" --target FuzzStackReader FuzzStackDescription
 
-# 2. Seeds: Testing/Data and the fixtures (written by tifffile/oiiotool as the tests do).
+# 2. Seeds: Testing/Data and the fixtures as the tests write them: write_fixtures.py (tifffile,
+# oiiotool, by hand: plain, OME, ImageJ, palette and LSM stacks, bad files) and, when ImageJ is
+# installed (java, xvfb-run, ij.jar), the palette stacks ImageJ saves (write_imagej_fixtures.py).
 python=/usr/bin/python3
 if [ ! -d "$build/seeds/tiff" ]; then
   echo "+ writing the fixtures and the seeds into $build/seeds"
   "$python" Testing/Fixtures/write_fixtures.py --out "$build/seeds-fixtures" \
     --oiiotool "$(command -v oiiotool)" >/dev/null
+  ij_jar="${CONFOCAL_IMAGEJ_JAR:-/usr/share/java/ij.jar}"
+  if command -v java >/dev/null 2>&1 && command -v xvfb-run >/dev/null 2>&1 && [ -f "$ij_jar" ]; then
+    "$python" Testing/Fixtures/write_imagej_fixtures.py --out "$build/seeds-fixtures/imagej" \
+      --xvfb-run "$(command -v xvfb-run)" --java "$(command -v java)" --ij-jar "$ij_jar"
+  else
+    echo "fuzz.sh: no ImageJ (java, xvfb-run, $ij_jar): seeds without ImageJ-written palettes"
+  fi
   "$python" Testing/Fuzz/make_seeds.py --fixtures "$build/seeds-fixtures" --out "$build/seeds"
 fi
 

@@ -34,8 +34,13 @@ set(confocal_fuzz_seeds "${CONFOCAL_TEST_TEMP_DIR}/fuzz-seeds")
 add_test(NAME fuzz.seeds.write
   COMMAND "${CONFOCAL_PYTHON3}" "${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.py"
     --fixtures "${CONFOCAL_FIXTURES_DIR}" --out "${confocal_fuzz_seeds}")
+# (With ImageJ, after the palettes ImageJ saves into the fixtures' imagej/: seeds too.)
+set(confocal_seed_fixtures tiff_fixtures)
+if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
+  set(confocal_seed_fixtures imagej_fixtures)
+endif ()
 set_tests_properties(fuzz.seeds.write PROPERTIES FIXTURES_SETUP fuzz_seeds
-  FIXTURES_REQUIRED tiff_fixtures LABELS fuzz)
+  FIXTURES_REQUIRED ${confocal_seed_fixtures} LABELS fuzz)
 add_test(NAME fuzz.regressions.tiff
   COMMAND FuzzStackReaderReplay "${CMAKE_CURRENT_SOURCE_DIR}/regressions/tiff"
     "${confocal_fuzz_seeds}/tiff")

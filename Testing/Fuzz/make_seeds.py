@@ -3,8 +3,9 @@
 
     make_seeds.py --fixtures DIR --out DIR
 
-Writes OUT/tiff/ (every TIFF and LSM file of Testing/Data and of the fixtures directory, as they
-are: palette stacks and Zeiss LSM files among them) and
+Writes OUT/tiff/ (every TIFF and LSM file of Testing/Data and of the fixtures directory and its
+subdirectories, as they are: palette stacks, Zeiss LSM files (by hand and by TiffWriter), and
+the ImageJ-written palettes of imagej/ when write_imagej_fixtures.py wrote them) and
 OUT/description/ (for every fixture with an ImageDescription: the configuration byte of
 FuzzStackDescription.cxx that gives a TIFF of the same number of pages (at most 8), type and
 byte order, then the description with its OME SizeX/SizeY made the target's 5 x 3; plus hand-written OME-XML and ImageJ descriptions that
@@ -22,6 +23,7 @@ import tifffile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DATA = os.path.join(HERE, '..', 'Data')
+TIFF_MAX_LEN = 65536  # scripts/fuzz.sh's -max_len of the tiff target
 
 
 def config(pages, kind, big_endian=False, ijmetadata=False, resolution=False):
@@ -133,6 +135,18 @@ def main():
     for target in ('tiff', 'description'):
         n = len(os.listdir(os.path.join(args.out, target)))
         print(f'make_seeds.py: {n} seeds in {os.path.join(args.out, target)}')
+    # What the file seeds hold, and which ones scripts/fuzz.sh's -max_len cuts short.
+    names = [os.path.relpath(p, args.fixtures) if p.startswith(args.fixtures) else
+             os.path.basename(p) for p in tiffs]
+    kinds = {'palette (tifffile)': [n for n in names if n.startswith(('pal_', 'bad_palette'))],
+             'LSM': [n for n in names if n.endswith('.lsm')],
+             'ImageJ-written palettes': [n for n in names if n.startswith('imagej' + os.sep)]}
+    print('make_seeds.py: file seeds: ' + ', '.join(f'{len(v)} {k}' for k, v in kinds.items()))
+    long = [n for n, p in zip(names, tiffs) if os.path.getsize(p) > TIFF_MAX_LEN]
+    if long:
+        print(f'make_seeds.py: {len(long)} file seeds are longer than the -max_len '
+              f'{TIFF_MAX_LEN} of scripts/fuzz.sh (libFuzzer reads their first '
+              f'{TIFF_MAX_LEN} bytes): ' + ', '.join(long))
     return 0
 
 
