@@ -12,7 +12,9 @@ import sys
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (pvbatch's usual namespace)
 from paraview import servermanager
+from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.vtkConstants import VTK_STRING
 
 PLUGIN, FIXTURES = sys.argv[1], sys.argv[2]
 failures = []
@@ -173,6 +175,38 @@ check('value range of a finite channel', ranges[0] == f'{finite.min():.9g} .. {f
       ranges)
 check('value range of a channel without finite values', ranges[1] == 'no finite values', ranges)
 Delete(nan)
+
+# Bad input through the proxy: the reader reports "<file>: <problem>" (its ErrorEvent, as VTK
+# reports errors; also printed by pvbatch) and passes no data off as the stack: no points.
+bad_cases = (
+    ('bad_lsm_slices.lsm', 'its CZ_LSMINFO record (tag 34412) describes 5 x 1 images '
+     '(DimensionZ x DimensionTime) but the file has 4 full-resolution pages'),
+    ('bad_lsm_size.lsm',
+     'its CZ_LSMINFO record (tag 34412) says the images are 11x12, page 0 is 10x12'),
+    ('bad_lsm_channels.lsm', 'its CZ_LSMINFO record (tag 34412) says DimensionChannels=3 but '
+     'page 0 has 2 samples per pixel'),
+    ('bad_lsm_thumbnail.lsm', "'s pixel data (a thumbnail) ends at byte"),
+    ('bad_palette_short.tif',
+     'page 0: its palette (ColorMap) has 16 entries, but 8-bit samples need 256'),
+)
+for name, problem in bad_cases:
+    path = os.path.join(FIXTURES, name)
+    bad = ConfocalStackReader()
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(obj, event, text, messages=messages):
+        messages.append(text)
+
+    bad.GetClientSideObject().AddObserver('ErrorEvent', on_error)
+    bad.FileName = path
+    bad.UpdatePipeline()
+    reported = [m for m in messages if f'{path}: ' in m and problem in m]
+    check(f'{name}: the reader reports the file and the problem', reported, messages)
+    check(f'{name}: no points', bad.GetDataInformation().GetNumberOfPoints() == 0,
+          bad.GetDataInformation().GetNumberOfPoints())
+    check(f'{name}: an empty image fetched', servermanager.Fetch(bad).GetNumberOfPoints() == 0)
+    Delete(bad)
 
 # The reader factory knows the extensions.
 factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
