@@ -12,7 +12,9 @@ import sys
 import numpy as np
 from paraview.simple import *  # noqa: F401,F403 (pvbatch's usual namespace)
 from paraview import servermanager
+from vtkmodules.util.misc import calldata_type
 from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.util.vtkConstants import VTK_STRING
 
 PLUGIN, FIXTURES = sys.argv[1], sys.argv[2]
 failures = []
@@ -45,6 +47,13 @@ def oracle(base):
                        dtype=np.dtype(meta['dtype']).newbyteorder('<')).reshape(shape)
     spacing = [float(s) for s in meta['spacing'].split()]
     return data, spacing, channels
+
+
+def oracle_colours(base):
+    """The channel colours of NAME.expect (tifffile's reading): RGB lists, None for none."""
+    with open(os.path.join(FIXTURES, base + '.expect'), encoding='utf-8') as f:
+        return [None if line.split()[1] == 'none' else [float(v) for v in line.split()[1:]]
+                for line in f if line.startswith('color ')]
 
 
 def voxels(image):
@@ -132,6 +141,29 @@ for name in ('pal_green16', 'pal_grey_ij'):
     check(f'{name} spacing', np.allclose(image.GetSpacing(), spacing, rtol=1e-9))
     Delete(pal)
 
+# The channel colours the reader finds (field data "ChannelColors") are the plugin's
+# ConfocalPseudocolor colours when ChannelColors is not set: with each channel windowed to its
+# min-max and shown alone, the RGB maximum is the colour tifffile's reading gives it (a
+# scrambled palette's brightest entry, an LSM ChannelColors block); ChannelColors overrides.
+for name, suffix in (('pal_scrambled', '.tif'), ('lsm_tw_3ch', '.lsm')):
+    colours = oracle_colours(name)
+    src = ConfocalStackReader(FileName=os.path.join(FIXTURES, name + suffix))
+    pc = ConfocalPseudocolor(Input=src, AutoWindow=0)
+    for c, want in enumerate(colours):
+        pc.ChannelVisibility = [int(k == c) for k in range(len(colours))]
+        pc.UpdatePipeline()
+        rgb = vtk_to_numpy(servermanager.Fetch(pc).GetPointData().GetArray('RGB'))
+        check(f'{name} channel {c} in its file colour', np.allclose(rgb.max(axis=0), want,
+                                                                    atol=1e-6),
+              (rgb.max(axis=0), want))
+    pc.ChannelColors = [1, 0.5, 0] * len(colours)
+    pc.UpdatePipeline()
+    rgb = vtk_to_numpy(servermanager.Fetch(pc).GetPointData().GetArray('RGB'))
+    check(f'{name}: ChannelColors replaces the file colour',
+          np.allclose(rgb.max(axis=0), [1, 0.5, 0]), rgb.max(axis=0))
+    Delete(pc)
+    Delete(src)
+
 # A channel without a finite value says so in the reader's information.
 data, spacing, names = oracle('ij_nan')
 nan = ConfocalStackReader(FileName=os.path.join(FIXTURES, 'ij_nan.tif'))
@@ -143,6 +175,38 @@ check('value range of a finite channel', ranges[0] == f'{finite.min():.9g} .. {f
       ranges)
 check('value range of a channel without finite values', ranges[1] == 'no finite values', ranges)
 Delete(nan)
+
+# Bad input through the proxy: the reader reports "<file>: <problem>" (its ErrorEvent, as VTK
+# reports errors; also printed by pvbatch) and passes no data off as the stack: no points.
+bad_cases = (
+    ('bad_lsm_slices.lsm', 'its CZ_LSMINFO record (tag 34412) describes 5 x 1 images '
+     '(DimensionZ x DimensionTime) but the file has 4 full-resolution pages'),
+    ('bad_lsm_size.lsm',
+     'its CZ_LSMINFO record (tag 34412) says the images are 11x12, page 0 is 10x12'),
+    ('bad_lsm_channels.lsm', 'its CZ_LSMINFO record (tag 34412) says DimensionChannels=3 but '
+     'page 0 has 2 samples per pixel'),
+    ('bad_lsm_thumbnail.lsm', "'s pixel data (a thumbnail) ends at byte"),
+    ('bad_palette_short.tif',
+     'page 0: its palette (ColorMap) has 16 entries, but 8-bit samples need 256'),
+)
+for name, problem in bad_cases:
+    path = os.path.join(FIXTURES, name)
+    bad = ConfocalStackReader()
+    messages = []
+
+    @calldata_type(VTK_STRING)
+    def on_error(obj, event, text, messages=messages):
+        messages.append(text)
+
+    bad.GetClientSideObject().AddObserver('ErrorEvent', on_error)
+    bad.FileName = path
+    bad.UpdatePipeline()
+    reported = [m for m in messages if f'{path}: ' in m and problem in m]
+    check(f'{name}: the reader reports the file and the problem', reported, messages)
+    check(f'{name}: no points', bad.GetDataInformation().GetNumberOfPoints() == 0,
+          bad.GetDataInformation().GetNumberOfPoints())
+    check(f'{name}: an empty image fetched', servermanager.Fetch(bad).GetNumberOfPoints() == 0)
+    Delete(bad)
 
 # The reader factory knows the extensions.
 factory = servermanager.vtkSMProxyManager.GetProxyManager().GetReaderFactory()
