@@ -12,6 +12,21 @@
 #include <cmath>
 #include <limits>
 
+std::vector<std::array<double, 3>> vtkConfocalStackMetadata::ChannelColorsFor(
+  vtkDataObject* data, int numberOfComponents)
+{
+  vtkFieldData* fieldData = data ? data->GetFieldData() : nullptr;
+  vtkAbstractArray* given =
+    fieldData ? fieldData->GetAbstractArray(ChannelColorsArrayName) : nullptr;
+  if (given && given->GetNumberOfTuples() == numberOfComponents)
+  {
+    return ReadFrom(data, numberOfComponents).ChannelColors;
+  }
+  constexpr double none = std::numeric_limits<double>::quiet_NaN();
+  return std::vector<std::array<double, 3>>(
+    static_cast<std::size_t>(std::max(0, numberOfComponents)), { none, none, none });
+}
+
 bool vtkConfocalStackMetadata::HasChannelColor(int c) const
 {
   return c >= 0 && c < static_cast<int>(this->ChannelColors.size()) &&

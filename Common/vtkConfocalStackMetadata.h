@@ -55,6 +55,12 @@ public:
   /// Reads what WriteTo() stored. Missing entries keep their defaults; channels without a stored
   /// name are called "channel 0", "channel 1", ...; ChannelColors has one entry per channel.
   static vtkConfocalStackMetadata ReadFrom(vtkDataObject* data, int numberOfChannels);
+
+  /// The colours of an array of `numberOfComponents` channels drawn from `data` (one per
+  /// component, NaN where none): ReadFrom's when "ChannelColors" has one tuple per component,
+  /// else none (the array is not the stack's channels, e.g. one extracted component).
+  static std::vector<std::array<double, 3>> ChannelColorsFor(
+    vtkDataObject* data, int numberOfComponents);
 };
 
 #endif

@@ -3,10 +3,8 @@
 #include "confocalPseudocolor.h"
 #include "vtkConfocalStackMetadata.h"
 
-#include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -16,6 +14,8 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 
 vtkStandardNewMacro(vtkConfocalPseudocolorFilter);
 
@@ -149,12 +149,8 @@ int vtkConfocalPseudocolorFilter::RequestData(
   // reader: a palette's or LUT's brightest entry, LSM or OME colours; NaN for none), used only
   // when that array has one colour per component of the array coloured (else its channels are
   // not these components).
-  vtkAbstractArray* given = input->GetFieldData()
-    ? input->GetFieldData()->GetAbstractArray(vtkConfocalStackMetadata::ChannelColorsArrayName)
-    : nullptr;
-  const vtkConfocalStackMetadata stack = given && given->GetNumberOfTuples() == channels
-    ? vtkConfocalStackMetadata::ReadFrom(input, channels)
-    : vtkConfocalStackMetadata();
+  const std::vector<std::array<double, 3>> stack =
+    vtkConfocalStackMetadata::ChannelColorsFor(input, channels);
   std::vector<confocal::rendering::Rgb> colours(static_cast<size_t>(channels));
   std::vector<confocal::rendering::Window> windows(static_cast<size_t>(channels));
   this->UsedWindows.assign(static_cast<size_t>(channels), { 0, 0 });
@@ -168,9 +164,9 @@ int vtkConfocalPseudocolorFilter::RequestData(
     {
       colour = style.Color;
     }
-    else if (stack.HasChannelColor(c))
+    else if (!std::isnan(stack[k][0]))
     {
-      const std::array<double, 3>& rgb = stack.ChannelColors[k];
+      const std::array<double, 3>& rgb = stack[k];
       colour = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
         static_cast<float>(rgb[2]) };
     }

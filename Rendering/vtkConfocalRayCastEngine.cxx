@@ -13,6 +13,7 @@
 #include "vtkPiecewiseFunction.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -204,7 +205,8 @@ void vtkConfocalRayCastEngine::AutomaticRanges(const Volume& volume, double* ran
 void vtkConfocalRayCastEngine::ChooseChannelColors(
   vtkImageData* image, int channels, const bool set[], const cr::Rgb colours[], cr::Rgb chosen[])
 {
-  const vtkConfocalStackMetadata stack = vtkConfocalStackMetadata::ReadFrom(image, channels);
+  const std::vector<std::array<double, 3>> stack =
+    vtkConfocalStackMetadata::ChannelColorsFor(image, channels);
   const std::vector<cr::Rgb> defaults = cr::DefaultChannelColors(channels);
   for (int c = 0; c < channels; ++c)
   {
@@ -213,9 +215,9 @@ void vtkConfocalRayCastEngine::ChooseChannelColors(
     {
       chosen[c] = colours[c];
     }
-    else if (stack.HasChannelColor(c))
+    else if (!std::isnan(stack[k][0]))
     {
-      const auto& rgb = stack.ChannelColors[k];
+      const auto& rgb = stack[k];
       chosen[c] = { static_cast<float>(rgb[0]), static_cast<float>(rgb[1]),
         static_cast<float>(rgb[2]) };
     }

@@ -92,8 +92,8 @@ public:
   /**
    * The colour of each of `channels` channels of `image`: `colours[c]` where `set[c]` (the
    * caller's SetChannelColor), else the stack's colour of the channel (field data
-   * "ChannelColors": an ImageJ LUT, a palette, LSM or OME colour), else
-   * confocal::rendering::DefaultChannelColors.
+   * "ChannelColors": an ImageJ LUT, a palette, LSM or OME colour; when it has one per channel,
+   * vtkConfocalStackMetadata::ChannelColorsFor), else confocal::rendering::DefaultChannelColors.
    */
   static void ChooseChannelColors(vtkImageData* image, int channels, const bool set[],
     const confocal::rendering::Rgb colours[], confocal::rendering::Rgb chosen[]);

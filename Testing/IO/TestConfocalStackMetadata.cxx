@@ -65,6 +65,19 @@ TEST(ConfocalStackMetadata, ChannelColors)
   EXPECT_FALSE(back.HasChannelColor(2)); // more channels than stored colours
   EXPECT_FALSE(back.HasChannelColor(-1));
 
+  // For drawing an array: the colours only when there is one per component.
+  const auto drawn = vtkConfocalStackMetadata::ChannelColorsFor(image, 2);
+  ASSERT_EQ(drawn.size(), 2u);
+  EXPECT_EQ(drawn[0], (std::array<double, 3>{ 1.0, 0.0, 0.5 }));
+  EXPECT_TRUE(std::isnan(drawn[1][0]));
+  for (const int components : { 1, 3 })
+  {
+    const auto other = vtkConfocalStackMetadata::ChannelColorsFor(image, components);
+    ASSERT_EQ(other.size(), static_cast<std::size_t>(components));
+    EXPECT_TRUE(std::isnan(other[0][0])) << components << " components are not the channels";
+  }
+  EXPECT_TRUE(std::isnan(vtkConfocalStackMetadata::ChannelColorsFor(nullptr, 1)[0][0]));
+
   // Written again without colours: the earlier ones do not linger.
   metadata.ChannelColors.clear();
   metadata.WriteTo(image);

@@ -531,7 +531,8 @@
         <DoubleRangeDomain name="range" min="0 0 0" max="1 1 1"/>
         <Documentation>
           RGB (0 to 1) of channels 0, 1, ..., three numbers per channel; the others use the
-          defaults (grey; red, green; red, green, blue).
+          stack's colours (an ImageJ LUT, a palette, an LSM or OME colour), else the defaults
+          (grey; red, green; red, green, blue).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ChannelVisibility" command="SetChannelVisibility"
