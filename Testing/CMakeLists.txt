@@ -37,7 +37,11 @@ function (confocal_add_gtest name)
     "CONFOCAL_TEST_TEMP_DIR=\"${CONFOCAL_TEST_TEMP_DIR}\""
     "CONFOCAL_PYTHON3=\"${CONFOCAL_PYTHON3}\""
     "CONFOCAL_OIIOTOOL=\"${CONFOCAL_OIIOTOOL}\"")
-  set(properties LABELS "${arg_LABELS}")
+  # (An empty LABELS value would vanish from the list and shift the next property into it.)
+  set(properties)
+  if (arg_LABELS)
+    list(APPEND properties LABELS "${arg_LABELS}")
+  endif ()
   if (arg_FIXTURES)
     list(APPEND properties FIXTURES_REQUIRED "${arg_FIXTURES}")
   endif ()

@@ -1,7 +1,6 @@
 # Pseudocolour and windowing; the channel colours of the fixtures (tifffile's, and ImageJ's
 # palettes when ImageJ writes them at test time: Testing/IO/CMakeLists.txt; imagej_fixtures
-# requires tiff_fixtures). A label, because confocal_add_gtest drops FIXTURES when LABELS is
-# empty (the empty LABELS value shifts the property list).
+# requires tiff_fixtures).
 set(pseudocolor_fixtures tiff_fixtures)
 if (CONFOCAL_XVFB_RUN AND CONFOCAL_JAVA AND CONFOCAL_IMAGEJ_JAR)
   set(pseudocolor_fixtures imagej_fixtures)
