@@ -21,6 +21,7 @@ set(raycast_private_classes
 set(raycast_kernel_headers
   confocalBlockGrid.h
   confocalCompositing.h
+  confocalFilterChoice.h
   confocalFilteredVolume.h
   confocalHanningSampler.h
   confocalPhong.h

@@ -61,6 +61,9 @@ struct HanningSettings
   int N = 0;           ///< the neighbourhood is (2N + 1)^3 voxels
   double Radius = 0.0; ///< r_max: world units (Physical) or voxels (Voxel)
   bool Fast = true;    ///< pre-filtered volume (FilteredVolume) instead of per-sample sums
+  /// With Fast: the exact path instead where it costs less (confocalFilterChoice.h), unless the
+  /// filtered volume of an earlier rendering serves this one.
+  bool Automatic = false;
   /// The units of eq. 14's distances and of Radius (filters::HanningMetric).
   filters::HanningUnits Units = filters::HanningUnits::Physical;
   /// Voxel traversals (Bresenham, exact) read the filtered field by trilinear interpolation at

@@ -39,12 +39,13 @@ constexpr double HanningExactDiagonals = 2.0;
 
 namespace confocal::rendering::engine
 {
-/// Makes the cache's filtered volume the one of this rendering: kept when its key is the same
-/// and it stores every channel that can contribute, else started again (bricks are then
-/// computed as the rays need them).
-void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
+namespace
+{
+/// The key of this rendering's filtered volume, and the channels it must store.
+FilteredVolumeKey FilteredKeyOf(const vtkConfocalRayCastEngine::Volume& volume,
   const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
-  double fastTolerance, bool keepDirections, const cr::SkipGrid* skip, FilteredVolumeCache& cache)
+  double fastTolerance, bool keepDirections, const cr::SkipGrid* skip,
+  const FilteredVolumeCache& cache, std::uint8_t& channels)
 {
   FilteredVolumeKey key;
   key.Voxels = VolumeKey::Of(volume);
@@ -71,13 +72,37 @@ void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
     d.ExactDistance = HanningExactDiagonals * d.Reach;
   }
   const cr::BlockLayout layout = cr::FilteredVolume::LayoutOf(volume.Geometry);
-  const std::uint8_t channels =
-    cr::ContributingChannels(skip, layout.Dims[0] * layout.Dims[1] * layout.Dims[2], s);
-  cr::FilteredVolume& store = cache.Store;
+  channels = cr::ContributingChannels(skip, layout.Dims[0] * layout.Dims[1] * layout.Dims[2], s);
   if (keepDirections && cache.Valid && cache.Key.Directions.Parallel == d.Parallel)
   {
     key.Directions = cache.Key.Directions; // (a preview: the earlier directions will do)
   }
+  return key;
+}
+} // namespace
+
+bool FilteredVolumeServes(const vtkConfocalRayCastEngine::Volume& volume,
+  const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
+  double fastTolerance, bool keepDirections, const cr::SkipGrid* skip,
+  const FilteredVolumeCache& cache)
+{
+  std::uint8_t channels = 0;
+  const FilteredVolumeKey key =
+    FilteredKeyOf(volume, camera, s, scales, fastTolerance, keepDirections, skip, cache, channels);
+  return cache.Valid && cache.Key == key && (channels & ~cache.Store.GetStoredMask()) == 0;
+}
+
+/// Makes the cache's filtered volume the one of this rendering: kept when its key is the same
+/// and it stores every channel that can contribute, else started again (bricks are then
+/// computed as the rays need them).
+void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
+  const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
+  double fastTolerance, bool keepDirections, const cr::SkipGrid* skip, FilteredVolumeCache& cache)
+{
+  std::uint8_t channels = 0;
+  const FilteredVolumeKey key =
+    FilteredKeyOf(volume, camera, s, scales, fastTolerance, keepDirections, skip, cache, channels);
+  cr::FilteredVolume& store = cache.Store;
   const bool same = cache.Valid && cache.Key == key;
   if (!same || (channels & ~store.GetStoredMask()) != 0)
   {
@@ -321,6 +346,16 @@ std::size_t vtkConfocalRayCastEngine::GetFilteredVolumeBytes() const
 {
   const FilteredVolumeCache& cache = this->Caches->Filtered;
   return cache.Valid ? cache.Store.GetBytes() : 0;
+}
+
+bool vtkConfocalRayCastEngine::GetLastFilterWasFast() const
+{
+  return this->Caches->UsedFast;
+}
+
+cr::FilterWork vtkConfocalRayCastEngine::GetLastFilterWork() const
+{
+  return this->Caches->LastWork;
 }
 
 int vtkConfocalRayCastEngine::GetNumberOfBlockGridBuilds() const

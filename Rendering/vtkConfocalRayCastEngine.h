@@ -19,6 +19,7 @@
 #ifndef vtkConfocalRayCastEngine_h
 #define vtkConfocalRayCastEngine_h
 
+#include "confocalFilterChoice.h"   // for FilterWork
 #include "confocalRayCamera.h"      // for RayCamera
 #include "confocalRenderSettings.h" // for RenderSettings, RenderTarget
 #include "confocalVolumeGeometry.h" // for VolumeGeometry
@@ -163,6 +164,15 @@ public:
 
   /// Frees every cache (block grid, filtered volume, the copy of a volume of another type).
   void ReleaseCaches();
+
+  ///@{
+  /// The last rendering's Hanning path: true for the fast one (HanningSettings::Fast, or the
+  /// automatic choice's), false for the exact one or no filter; and the work the automatic choice
+  /// weighed (confocalFilterChoice.h; zero when it weighed none: not automatic, a filtered volume
+  /// kept, a piece of a distributed volume).
+  bool GetLastFilterWasFast() const;
+  confocal::rendering::FilterWork GetLastFilterWork() const;
+  ///@}
 
   ///@{
   /// How many times the block grid was built and the filtered volume started since the engine

@@ -11,6 +11,7 @@
 #include "vtkConfocalRayCastEngine.h"
 
 #include "confocalBlockGrid.h"
+#include "confocalFilterChoice.h"
 #include "confocalFilteredVolume.h"
 #include "confocalSkipGrid.h"
 
@@ -125,6 +126,13 @@ struct ChannelRangeCache
   double Ranges[2 * MaxChannels] = {};
 };
 
+/// Whether the cache's filtered volume serves this rendering as it is (the same key, every
+/// contributing channel stored): the fast path then costs only its reads.
+bool FilteredVolumeServes(const vtkConfocalRayCastEngine::Volume& volume,
+  const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
+  double fastTolerance, bool keepDirections, const cr::SkipGrid* skip,
+  const FilteredVolumeCache& cache);
+
 /// Makes the cache's filtered volume the one of this rendering (vtkConfocalRayCastEngine.cxx).
 void UpdateFilteredVolume(const vtkConfocalRayCastEngine::Volume& volume,
   const cr::RayCamera& camera, const cr::RenderSettings& s, const cr::ValueScale* scales,
@@ -140,6 +148,10 @@ struct vtkConfocalRayCastEngine::Internals
   /// The last rendering's skip grid, built again for every rendering (it depends on its
   /// settings) but keeping what its occupancy alone determines while that stays the same.
   confocal::rendering::SkipGrid Skip;
+  /// The last rendering's filter path (Fast of its settings, or the automatic choice) and the
+  /// work the choice weighed (zero when none was weighed).
+  bool UsedFast = false;
+  confocal::rendering::FilterWork LastWork;
   /// The most bytes the filtered volume's bricks keep between bands (0: no limit), the engine's
   /// setting for the rendering under way.
   std::size_t FilteredMemoryLimit = 0;

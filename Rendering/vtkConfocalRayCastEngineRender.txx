@@ -162,6 +162,8 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
   // ray's), and for the fast path the filtered volume.
   cr::HanningContext context;
   cr::HanningTaps taps;
+  this->UsedFast = false;
+  this->LastWork = cr::FilterWork();
   if (hanning.Active())
   {
     context.N = hanning.N;
@@ -180,7 +182,19 @@ bool vtkConfocalRayCastEngine::Internals::Render(const T* data, const Volume& vo
       taps.Derivative(); // built before the threads share it
       context.SharedTaps = &taps;
     }
-    if (hanning.Fast)
+    // The automatic choice: the exact path where it costs less than filtering the blocks the
+    // rays reach (a filtered volume kept from earlier renderings costs nothing more). Not for
+    // pieces of a distributed volume: every rank takes the same path.
+    this->UsedFast = hanning.Fast;
+    if (hanning.Fast && hanning.Automatic && skipGrid && !volume.Geometry.IsPiece() &&
+      !cr::engine::FilteredVolumeServes(
+        volume, camera, settings, scales, fastTolerance, keepDirections, skipGrid, this->Filtered))
+    {
+      this->LastWork = cr::EstimateFilterWork(
+        *skipGrid, volume.Geometry, camera, settings.Traversal, settings.SampleDistance);
+      this->UsedFast = !cr::ExactCostsLess(this->LastWork);
+    }
+    if (this->UsedFast)
     {
       cr::engine::UpdateFilteredVolume(
         volume, camera, settings, scales, fastTolerance, keepDirections, skipGrid, this->Filtered);

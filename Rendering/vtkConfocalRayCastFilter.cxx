@@ -295,7 +295,8 @@ void vtkConfocalRayCastFilter::ResetCamera(const double bounds[6])
 //------------------------------------------------------------------------------
 const char* vtkConfocalRayCastFilter::GetFilterMethodAsString() const
 {
-  return this->FilterMethod == EXACT_FILTER ? "Exact" : "Fast";
+  static const char* const names[] = { "Exact", "Fast", "Automatic" };
+  return names[this->FilterMethod];
 }
 
 const char* vtkConfocalRayCastFilter::GetFilterUnitsAsString() const
@@ -499,7 +500,8 @@ cr::RenderSettings MakeSettings(vtkConfocalRayCastFilter* f,
   s.Hanning.Interpolate = f->GetFilterInterpolation() != 0;
   s.Hanning.Radius = f->GetActivityRadius() *
     (s.Hanning.Units == confocal::filters::HanningUnits::Voxel ? 1.0 : unit);
-  s.Hanning.Fast = f->GetFilterMethod() == vtkConfocalRayCastFilter::FAST_FILTER;
+  s.Hanning.Fast = f->GetFilterMethod() != vtkConfocalRayCastFilter::EXACT_FILTER;
+  s.Hanning.Automatic = f->GetFilterMethod() == vtkConfocalRayCastFilter::AUTOMATIC_FILTER;
   s.Channels = volume.Channels;
   return s;
 }
@@ -644,6 +646,8 @@ int vtkConfocalRayCastFilter::RequestData(
   const cr::RayCamera camera(view, width, height);
 
   cr::RenderSettings settings = MakeSettings(this, internals.Lights, volume, camera);
+  // (The automatic choice, made by the engine, is read after the rendering; pieces of a
+  // distributed volume keep the method asked for.)
   this->FilterMethodUsed = settings.Hanning.N > 0 && settings.Hanning.Radius > 0.0
     ? (settings.Hanning.Fast ? FAST_FILTER : EXACT_FILTER)
     : -1;
@@ -676,6 +680,10 @@ int vtkConfocalRayCastFilter::RequestData(
     {
       output->Initialize(); // aborted: no partial image
       return 0;
+    }
+    if (this->FilterMethodUsed != -1)
+    {
+      this->FilterMethodUsed = internals.Engine.GetLastFilterWasFast() ? FAST_FILTER : EXACT_FILTER;
     }
   }
   else
@@ -725,6 +733,13 @@ int vtkConfocalRayCastFilter::RequestData(
   metadata.SpacingUnit = "pixel";
   metadata.WriteTo(output, image->Intensity);
   return 1;
+}
+
+void vtkConfocalRayCastFilter::GetLastFilterWork(double& samples, double& voxels) const
+{
+  const cr::FilterWork work = this->Internals->Engine.GetLastFilterWork();
+  samples = work.Samples;
+  voxels = work.Voxels;
 }
 
 //------------------------------------------------------------------------------

@@ -62,10 +62,11 @@
  * filtered field is read at the ray's point nearest each visited voxel, interpolated between
  * slices (FilterInterpolation, the default: what makes the filter compensate for a coarse
  * z-step, docs/hanning.md). It applies to every traversal and mode. FilterMethod EXACT_FILTER sums
- * the neighbourhood at every sample (the reference); FAST_FILTER (default) filters the volume once
- * along the view direction and samples the result (exact to rounding in parallel projection; in
+ * the neighbourhood at every sample (the reference); FAST_FILTER filters the volume once along
+ * the view direction and samples the result (exact to rounding in parallel projection; in
  * central projection per brick, within FastAngularTolerance of every ray's direction), cached
- * until the direction, n, r, the value range or the input change. See docs/hanning.md.
+ * until the direction, n, r, the value range or the input change; AUTOMATIC_FILTER (default)
+ * is the fast path, or the exact one where that costs less. See docs/hanning.md.
  *
  * Speed: empty-space skipping over a cached min-max grid of 8^3 blocks, early ray termination
  * (FIP hit, MIP at 1, FtB when what the rest of the ray can add is below TerminationTolerance),
@@ -123,7 +124,8 @@ public:
   enum FilterMethods
   {
     EXACT_FILTER = 0,
-    FAST_FILTER = 1
+    FAST_FILTER = 1,
+    AUTOMATIC_FILTER = 2 ///< fast, or exact where that costs less (confocalFilterChoice.h)
   };
   enum FilterUnitsTypes
   {
@@ -394,16 +396,20 @@ public:
   ///@{
   /**
    * EXACT_FILTER: eq. 14-16 summed at every sample with the ray's own direction (the reference:
-   * (2n+1)^3 reads per sample). FAST_FILTER (default): the volume is filtered once along the
+   * (2n+1)^3 reads per sample). FAST_FILTER: the volume is filtered once along the
    * view direction (bricks of 8^3 voxels, only those the scene can sample, only the shown
    * channels, normal components only when shading) and the rays sample it; in parallel
-   * projection this equals EXACT_FILTER up to float rounding.
+   * projection this equals EXACT_FILTER up to float rounding. AUTOMATIC_FILTER (default): fast,
+   * or the exact one where it costs less (few rays for the blocks they cross: small images,
+   * blocks far from the eye; confocalFilterChoice.h), unless the filtered volume of an earlier
+   * rendering serves this one; GetFilterMethodUsed() tells which.
    */
-  vtkSetClampMacro(FilterMethod, int, EXACT_FILTER, FAST_FILTER);
+  vtkSetClampMacro(FilterMethod, int, EXACT_FILTER, AUTOMATIC_FILTER);
   vtkGetMacro(FilterMethod, int);
   void SetFilterMethodToExact() { this->SetFilterMethod(EXACT_FILTER); }
   void SetFilterMethodToFast() { this->SetFilterMethod(FAST_FILTER); }
-  /// "Exact" or "Fast".
+  void SetFilterMethodToAutomatic() { this->SetFilterMethod(AUTOMATIC_FILTER); }
+  /// "Exact", "Fast" or "Automatic".
   const char* GetFilterMethodAsString() const;
   ///@}
 
@@ -457,6 +463,10 @@ public:
    * (NeighbourhoodSize and ActivityRadius > 0).
    */
   int GetFilterMethodUsed() const { return this->FilterMethodUsed; }
+  /// What AUTOMATIC_FILTER weighed in the last rendering: the samples the rays take in occupied
+  /// blocks (the exact path's sums) and the voxels of the occupied blocks they reach (the fast
+  /// path's); both 0 when it weighed nothing (another method, a filtered volume kept, a piece).
+  void GetLastFilterWork(double& samples, double& voxels) const;
 
   /// Includes the camera's and the transfer functions' modification times.
   vtkMTimeType GetMTime() override;
@@ -500,7 +510,7 @@ protected:
   vtkTypeBool EmptySpaceSkipping = 1;
   int NeighbourhoodSize = 0;
   double ActivityRadius = 3.0;
-  int FilterMethod = FAST_FILTER;
+  int FilterMethod = AUTOMATIC_FILTER;
   int FilterUnits = PHYSICAL_UNITS;
   vtkTypeBool FilterInterpolation = 1;
   double FastAngularTolerance = 0.5;

@@ -323,6 +323,15 @@ vtkIdType vtkConfocalVolumeMapper::GetNumberOfFreedFilteredBricks()
   return static_cast<vtkIdType>(this->Internals->Engine.GetNumberOfFreedFilteredBricks());
 }
 
+int vtkConfocalVolumeMapper::GetFilterMethodUsed()
+{
+  if (!(this->NeighbourhoodSize > 0 && this->ActivityRadius > 0.0) || this->LastCastTime <= 0.0)
+  {
+    return -1;
+  }
+  return this->Internals->Engine.GetLastFilterWasFast() ? FAST_FILTER : EXACT_FILTER;
+}
+
 int vtkConfocalVolumeMapper::GetNumberOfBlockGridBuilds()
 {
   return this->Internals->Engine.GetNumberOfBlockGridBuilds();
@@ -673,7 +682,8 @@ void vtkConfocalVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
                                                      : confocal::filters::HanningUnits::Physical;
   s.Hanning.Interpolate = this->FilterInterpolation != 0;
   s.Hanning.Radius = this->ActivityRadius * (this->FilterUnits == VOXEL_UNITS ? 1.0 : unit);
-  s.Hanning.Fast = this->FilterMethod == FAST_FILTER;
+  s.Hanning.Fast = this->FilterMethod != EXACT_FILTER;
+  s.Hanning.Automatic = this->FilterMethod == AUTOMATIC_FILTER;
   s.Channels = nc;
   vtkConfocalRayCastEngine::ChooseChannelColors(
     input, nc, internals.ColorSet, internals.Colors, s.ChannelColors);
@@ -957,8 +967,8 @@ void vtkConfocalVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FilterUnits: " << (this->FilterUnits == VOXEL_UNITS ? "Voxel" : "Physical")
      << "\n";
   os << indent << "FilterInterpolation: " << (this->FilterInterpolation ? "On" : "Off") << "\n";
-  os << indent << "FilterMethod: " << (this->FilterMethod == EXACT_FILTER ? "Exact" : "Fast")
-     << "\n";
+  static const char* const methods[] = { "Exact", "Fast", "Automatic" };
+  os << indent << "FilterMethod: " << methods[this->FilterMethod] << "\n";
   os << indent << "FastAngularTolerance: " << this->FastAngularTolerance << " degrees\n";
   os << indent << "FilteredVolumeMemoryLimit: " << this->FilteredVolumeMemoryLimit << " MiB\n";
   os << indent

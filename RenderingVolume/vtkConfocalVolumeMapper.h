@@ -102,7 +102,8 @@ public:
   enum FilterMethods
   {
     EXACT_FILTER = 0,
-    FAST_FILTER = 1
+    FAST_FILTER = 1,
+    AUTOMATIC_FILTER = 2 ///< fast, or exact where that costs less (confocalFilterChoice.h)
   };
   enum FilterUnitsTypes
   {
@@ -191,7 +192,8 @@ public:
   /// (0: off, default); r_max (default 3) in the units of FilterUnits: by default
   /// (PHYSICAL_UNITS) in units of the smallest spacing with physical distances, in voxels with
   /// VOXEL_UNITS; FilterInterpolation (on by default): voxel traversals read the filtered field
-  /// at the ray's point between coarse slices; the path (FAST_FILTER by default), the fast
+  /// at the ray's point between coarse slices; the path (AUTOMATIC_FILTER by default: the fast
+  /// one, or the exact one where that costs less; GetFilterMethodUsed() tells which), the fast
   /// path's angular tolerance in central projection (degrees, default 0.5) and the most memory its
   /// filtered volume keeps between bands of rows (MiB, default 256, 0: no limit).
   vtkSetClampMacro(NeighbourhoodSize, int, 0, 8);
@@ -205,7 +207,7 @@ public:
   vtkSetMacro(FilterInterpolation, vtkTypeBool);
   vtkGetMacro(FilterInterpolation, vtkTypeBool);
   vtkBooleanMacro(FilterInterpolation, vtkTypeBool);
-  vtkSetClampMacro(FilterMethod, int, EXACT_FILTER, FAST_FILTER);
+  vtkSetClampMacro(FilterMethod, int, EXACT_FILTER, AUTOMATIC_FILTER);
   vtkGetMacro(FilterMethod, int);
   vtkSetClampMacro(FastAngularTolerance, double, 1e-3, 45.0);
   vtkGetMacro(FastAngularTolerance, double);
@@ -307,6 +309,8 @@ public:
   /// the mapper was made: each frame that keeps its caches adds nothing (a new view direction
   /// starts the filtered volume again, except while the camera moves; new voxels rebuild both).
   int GetNumberOfBlockGridBuilds();
+  /// The last frame's filter path: EXACT_FILTER or FAST_FILTER (-1: no filter, or no frame).
+  int GetFilterMethodUsed();
   int GetNumberOfFilteredVolumeStarts();
   ///@}
 
@@ -327,7 +331,7 @@ protected:
   double ActivityRadius = 3.0;
   int FilterUnits = PHYSICAL_UNITS;
   vtkTypeBool FilterInterpolation = 1;
-  int FilterMethod = FAST_FILTER;
+  int FilterMethod = AUTOMATIC_FILTER;
   double FastAngularTolerance = 0.5;
   double FilteredVolumeMemoryLimit = 256.0; ///< MiB, 0: none
   vtkTypeBool EarlyRayTermination = 1;

@@ -366,7 +366,8 @@ void SetUpRenderer(const confocal::RenderOptions& o, vtkImageData* volume, Volum
   caster->SetNeighbourhoodSize(o.Hanning);
   caster->SetActivityRadius(o.ActivityRadius.value_or(static_cast<double>(o.Hanning)));
   caster->SetFilterMethod(o.FilterMethod == "exact" ? vtkConfocalRayCastFilter::EXACT_FILTER
-                                                    : vtkConfocalRayCastFilter::FAST_FILTER);
+      : o.FilterMethod == "fast"                    ? vtkConfocalRayCastFilter::FAST_FILTER
+                                                    : vtkConfocalRayCastFilter::AUTOMATIC_FILTER);
   caster->SetFilteredVolumeMemoryLimit(o.FilterMemory);
   if (!o.HanningUnits.empty())
   {
@@ -391,12 +392,18 @@ void DescribeRenderer(
   }
   if (o.Hanning > 0)
   {
+    double samples = 0.0, voxels = 0.0;
+    r.Caster->GetLastFilterWork(samples, voxels);
     report.emplace_back("hanning",
       Json::Object(
         { { "n", Json::Number(o.Hanning) },
           { "r_max", Json::Number(r.Caster->GetActivityRadius()) },
           { "filter", Json::String(o.FilterMethod) },
-          // What was used (the method asked for, since the fast path serves every camera).
+          // What was used (auto: fast, or exact where it costs less), and what auto weighed: the
+          // samples in occupied blocks (exact) against the voxels of the blocks reached (fast).
+          { "filter_work",
+            Json::Object(
+              { { "samples", Json::Number(samples) }, { "voxels", Json::Number(voxels) } }) },
           { "filter_used",
             Json::String(r.Caster->GetFilterMethodUsed() == vtkConfocalRayCastFilter::FAST_FILTER
                 ? "fast"

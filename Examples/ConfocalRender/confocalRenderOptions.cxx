@@ -269,12 +269,14 @@ void AddHanningOptions(CommandLine& cli, RenderOptions& o)
       ParseChoice(v, { "voxel", "physical" }, "--hanning-units");
       o.HanningUnits = v;
     });
-  cli.AddOption("--filter", "", "exact|fast",
-    "--hanning: sum the neighbourhood at every sample (exact) or filter the\n"
-    "volume once per view direction (fast, the default)",
+  cli.AddOption("--filter", "", "auto|exact|fast",
+    "--hanning: sum the neighbourhood at every sample (exact), filter the\n"
+    "volume once per view direction (fast), or fast unless exact costs less\n"
+    "(auto, the default: small images, blocks far from the eye; --json says\n"
+    "which was used)",
     [&o](const std::string& v)
     {
-      ParseChoice(v, { "exact", "fast" }, "--filter");
+      ParseChoice(v, { "auto", "exact", "fast" }, "--filter");
       o.FilterMethod = v;
     });
   cli.AddOption("--filter-memory", "", "MIB",

@@ -44,7 +44,7 @@ struct RenderOptions
   std::optional<std::array<double, 5>> Phong; // Ia, a, d, s, h
   int Hanning = 0;                            // the paper's neighbourhood n (0 = off)
   std::optional<double> ActivityRadius;       // r_max in voxels (default n)
-  std::string FilterMethod = "fast";          // exact|fast
+  std::string FilterMethod = "auto";          // auto|exact|fast
   double FilterMemory = 256.0;                // fast: the filtered volume's limit, MiB (0: none)
   std::string HanningUnits;                   // voxel|physical ("": the filter's default)
   std::string Preset;                         // a paper figure's parameters, or ""

@@ -51,12 +51,14 @@ struct ViewOptions
 
 const std::vector<std::string> ModeNames = { "fip", "mip", "sip", "aip", "btf", "ftb" };
 const char* const TraversalNames[] = { "Bresenham", "exact", "trilinear" };
+const char* const FilterNames[] = { " (exact)", " (fast)",
+  " (auto: fast, or exact where cheaper)" };
 
 const char* const Keys = "Keys (in the window):\n"
                          "  m  next mode (FIP, MIP, SIP, AIP, BtF, FtB)\n"
                          "  t  next traversal (Bresenham, exact, trilinear)\n"
                          "  h  Hanning filter on/off (n as --hanning)\n"
-                         "  f  Hanning filter fast/exact\n"
+                         "  f  Hanning filter auto/fast/exact\n"
                          "  s  Phong shading on/off\n"
                          "  +  brighter   -  darker (exposure)\n"
                          "  r  reset the view\n"
@@ -118,9 +120,7 @@ struct Viewer
               << TraversalNames[this->Mapper->GetTraversal()] << ", Hanning "
               << (this->Mapper->GetNeighbourhoodSize() > 0
                      ? "n = " + std::to_string(this->Mapper->GetNeighbourhoodSize()) +
-                       (this->Mapper->GetFilterMethod() == vtkConfocalVolumeMapper::FAST_FILTER
-                           ? " (fast)"
-                           : " (exact)")
+                       FilterNames[this->Mapper->GetFilterMethod()]
                      : std::string("off"))
               << ", shading " << (this->Property->GetShade() ? "on" : "off") << ", exposure "
               << this->Mapper->GetEffectiveExposure() << std::endl;
@@ -158,7 +158,7 @@ struct Viewer
     }
     else if (key == "f")
     {
-      m->SetFilterMethod(1 - m->GetFilterMethod());
+      m->SetFilterMethod((m->GetFilterMethod() + 2) % 3); // auto, fast, exact, auto, ...
     }
     else if (key == "s")
     {

@@ -132,22 +132,36 @@ class VolumeRendering(unittest.TestCase):
 
     def test_paper_presets_and_the_neighbourhood_filter(self):
         report = json.loads(run("--preset", "fig17", "--size", "48x40", "--json", "--float",
-                                "-o", temp("fig17.tif")).stdout)
+                                "--filter", "fast", "-o", temp("fig17.tif")).stdout)
         self.assertEqual(report["preset"], "fig17")
         self.assertEqual(report["mode"], "btf")
         hanning = dict(report["hanning"])
         self.assertGreater(hanning.pop("fast_error_bound"), 0.0)  # central projection
         self.assertGreater(hanning.pop("filtered_volume_bytes"), 0)
+        self.assertEqual(hanning.pop("filter_work"),  # (weighed by auto only)
+                         {"samples": 0, "voxels": 0})
         self.assertEqual(hanning, {"n": 3, "r_max": 3, "filter": "fast", "filter_used": "fast",
                                    "units": "physical", "filter_memory_limit_mib": 256,
                                    "filtered_bricks_freed": 0})
         self.assertEqual(report["camera"]["view_angle"], 15)
         # The camera inside (fig18): the fast path serves it too (exact bricks next to the eye).
         report = json.loads(run("--preset", "fig18", "--size", "12x10", "--json",
-                                "-o", temp("fig18.png")).stdout)
+                                "--filter", "fast", "-o", temp("fig18.png")).stdout)
         self.assertEqual((report["hanning"]["filter"], report["hanning"]["filter_used"]),
                          ("fast", "fast"))
         self.assertGreater(report["hanning"]["filtered_volume_bytes"], 0)
+        # The default, auto: at 12 x 10 the exact path costs less (its samples are few for the
+        # voxels the fast path would filter), and the picture is exact's.
+        auto = json.loads(run("--preset", "fig18", "--size", "12x10", "--json", "--float",
+                              "-o", temp("fig18_auto.tif")).stdout)["hanning"]
+        self.assertEqual((auto["filter"], auto["filter_used"]), ("auto", "exact"))
+        work = auto["filter_work"]
+        self.assertGreater(work["voxels"], 0)
+        self.assertLess(work["samples"], 1.5 * work["voxels"])
+        run("--preset", "fig18", "--size", "12x10", "--float", "--filter", "exact",
+            "-o", temp("fig18_exact.tif"))
+        np.testing.assert_array_equal(tifffile.imread(temp("fig18_auto.tif")),
+                                      tifffile.imread(temp("fig18_exact.tif")))
         image = tifffile.imread(temp("fig17.tif"))
         self.assertEqual(image.shape, (40, 48, 2))
         self.assertTrue(np.isfinite(image).all())

@@ -1,6 +1,6 @@
 """confocal-view as its user runs it: a window on an Xvfb this script starts, keys typed with
 xdotool. 'p' saves a screenshot, 'm' switches the mode (BtF to FtB: the same picture to
-rounding; FIP; round to BtF again), 's' shading, 'h' the Hanning filter, 'f' fast/exact, 't' the
+rounding; FIP; round to BtF again), 's' shading, 'h' the Hanning filter, 'f' auto/fast/exact, 't' the
 traversal, '+' and '-' the exposure, 'r' resets the view, 'q' quits. Checks: the keys are printed at start;
 each 'p' writes confocal-view-NNN.png of the window's size showing the cell (lit middle, black
 corners); a mode change changes the picture (BtF -> FtB -> FIP); --screenshot renders one still
@@ -100,8 +100,9 @@ try:
         key("s")  # shading off
         check("without shading", key("p", "confocal-view-005.png"))
         key("s")
-        key("h")  # the Hanning filter on (n = 3, fast)
+        key("h")  # the Hanning filter on (n = 3, automatic)
         check("with the Hanning filter", key("p", "confocal-view-006.png"))
+        key("f")  # fast
         key("f")  # exact
         key("t")  # exact traversal
         key("plus")
@@ -122,8 +123,10 @@ try:
         check(f"'m' reaches {mode}", f"mode {mode}," in said, said)
     check("'s' turns shading off and on", "shading off" in said and said.count("shading on") >= 2,
           said)
-    check("'h' turns the Hanning filter on (n = 3, fast)", "Hanning n = 3 (fast)" in said, said)
-    check("'f' makes it exact", "Hanning n = 3 (exact)" in said, said)
+    check("'h' turns the Hanning filter on (n = 3, automatic)", "Hanning n = 3 (auto" in said,
+          said)
+    check("'f' makes it fast, then exact",
+          "Hanning n = 3 (fast)" in said and "Hanning n = 3 (exact)" in said, said)
     check("'t' goes to the next traversal", "mode BtF, exact, Hanning n = 3 (exact)" in said, said)
     exposures = [float(line.rsplit("exposure ", 1)[1]) for line in lines[-4:-1]]  # t, +, -
     check("'+' brightens by 1.25 and '-' darkens back",

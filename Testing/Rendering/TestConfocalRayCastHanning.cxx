@@ -545,6 +545,7 @@ TEST(ConfocalRayCastHanning, FastPathIsTheLineFilterVolume)
       vtkNew<vtkConfocalRayCastFilter> filter;
       Camera(filter, volume, v[0], v[1], v[2], true);
       Apply(filter, config);
+      filter->SetFilterMethodToFast(); // (the automatic choice would sum exactly at 24 x 24)
       filter->SetNeighbourhoodSize(3);
       filter->SetActivityRadius(3.0);
       filter->SetFilterUnits(units);
@@ -700,6 +701,55 @@ TEST(ConfocalRayCastHanning, FastInsideFollowsExact)
     EXPECT_LE(rms, 0.004) << "config " << index;
     EXPECT_TRUE(fast[0] == fast[1]) << "config " << index;
   }
+}
+
+// AUTOMATIC_FILTER takes the exact path where its estimate says the exact sums cost less than
+// filtering the blocks the rays reach (a small picture), the fast one otherwise (a large one, or
+// a filtered volume that serves as it is), says which (GetFilterMethodUsed) and gives that
+// method's picture bit for bit.
+TEST(ConfocalRayCastHanning, AutomaticTakesTheCheaperPathAndSaysWhich)
+{
+  auto volume = NoisyCells();
+  vtkNew<vtkConfocalRayCastFilter> filter;
+  Apply(filter, Configs[5]); // (BtF, exact traversal, shaded)
+  filter->SetNeighbourhoodSize(3);
+  filter->SetActivityRadius(3.0);
+  struct Case
+  {
+    int Size;
+    int Expected;
+  };
+  for (const Case k : { Case{ 12, vtkConfocalRayCastFilter::EXACT_FILTER },
+         Case{ 160, vtkConfocalRayCastFilter::FAST_FILTER } })
+  {
+    Camera(filter, volume, 0.3, 0.2, 1.0, false, 2.5, k.Size);
+    filter->ReleaseFilteredVolume();
+    filter->SetFilterMethodToAutomatic();
+    const Image automatic = Render(filter, volume);
+    double samples = 0.0, voxels = 0.0;
+    filter->GetLastFilterWork(samples, voxels);
+    EXPECT_EQ(filter->GetFilterMethodUsed(), k.Expected) << k.Size;
+    EXPECT_GT(samples, 0.0);
+    EXPECT_GT(voxels, 0.0);
+    std::cout << k.Size << " x " << k.Size << ": " << samples << " samples, " << voxels
+              << " voxels: " << filter->GetFilterMethodUsed() << "\n";
+    filter->ReleaseFilteredVolume();
+    filter->SetFilterMethod(k.Expected);
+    const Image chosen = Render(filter, volume);
+    ASSERT_TRUE(automatic.Ok && chosen.Ok);
+    EXPECT_TRUE(automatic == chosen) << k.Size << ": the picture of the method used";
+  }
+  // The filtered volume of the large picture serves the small one at the same camera: fast,
+  // with nothing weighed.
+  filter->SetFilterMethodToAutomatic();
+  Camera(filter, volume, 0.3, 0.2, 1.0, false, 2.5, 12);
+  const Image kept = Render(filter, volume);
+  ASSERT_TRUE(kept.Ok);
+  double samples = 1.0, voxels = 1.0;
+  filter->GetLastFilterWork(samples, voxels);
+  EXPECT_EQ(filter->GetFilterMethodUsed(), vtkConfocalRayCastFilter::FAST_FILTER);
+  EXPECT_EQ(samples, 0.0);
+  EXPECT_EQ(voxels, 0.0);
 }
 
 TEST(ConfocalRayCastHanning, ConstantVolumeIsUnchanged)
@@ -888,9 +938,11 @@ TEST(ConfocalRayCastHanning, CacheFollowsWhatItDependsOn)
     other->SetValueRange(like->GetValueRange());
     other->SetNeighbourhoodSize(like->GetNeighbourhoodSize());
     other->SetActivityRadius(like->GetActivityRadius());
+    other->SetFilterMethod(like->GetFilterMethod());
     return Render(other, volume);
   };
   vtkNew<vtkConfocalRayCastFilter> filter;
+  filter->SetFilterMethodToFast(); // (the cache under test is the fast path's)
   Camera(filter, volume, 0.4, -0.3, 1.0, true);
   filter->SetModeToFrontToBack();
   filter->SetThreshold(0.3);
@@ -937,6 +989,7 @@ TEST(ConfocalRayCastHanning, CacheFollowsWhatItDependsOn)
     v2[i] = static_cast<unsigned char>(v2[i] / 8);
   }
   vtkNew<vtkConfocalRayCastFilter> shown;
+  shown->SetFilterMethodToFast();
   Camera(shown, twoChannels, 0.4, -0.3, 1.0, true);
   shown->SetModeToFrontToBack();
   shown->SetValueRange(0.0, 255.0);
@@ -966,6 +1019,7 @@ TEST(ConfocalRayCastHanning, MemoryLimitFreesBricksNotPixels)
   for (const bool parallel : { true, false })
   {
     vtkNew<vtkConfocalRayCastFilter> filter;
+    filter->SetFilterMethodToFast();
     Camera(filter, volume, 0.4, -0.7, 1.0, parallel, 3.0, 64); // 4 bands of 16 rows
     Apply(filter, Configs[6]);                                 // shaded front to back
     filter->SetNeighbourhoodSize(2);
@@ -1001,10 +1055,15 @@ TEST(ConfocalRayCastHanning, PropertiesAndPrintSelf)
   vtkNew<vtkConfocalRayCastFilter> filter;
   EXPECT_EQ(filter->GetNeighbourhoodSize(), 0);
   EXPECT_EQ(filter->GetActivityRadius(), 3.0);
-  EXPECT_EQ(filter->GetFilterMethod(), vtkConfocalRayCastFilter::FAST_FILTER);
+  EXPECT_EQ(filter->GetFilterMethod(), vtkConfocalRayCastFilter::AUTOMATIC_FILTER);
+  EXPECT_STREQ(filter->GetFilterMethodAsString(), "Automatic");
+  filter->SetFilterMethodToFast();
   EXPECT_STREQ(filter->GetFilterMethodAsString(), "Fast");
   filter->SetFilterMethodToExact();
   EXPECT_STREQ(filter->GetFilterMethodAsString(), "Exact");
+  filter->SetFilterMethod(7);
+  EXPECT_EQ(filter->GetFilterMethod(), vtkConfocalRayCastFilter::AUTOMATIC_FILTER);
+  filter->SetFilterMethodToExact();
   filter->SetNeighbourhoodSize(20);
   EXPECT_EQ(filter->GetNeighbourhoodSize(), 8);
   filter->SetActivityRadius(-1.0);

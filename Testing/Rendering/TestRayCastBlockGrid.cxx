@@ -2,6 +2,9 @@
 // minima and maxima, confocal::rendering::TransferTable against its definition, the sampler's
 // normalisation, trilinear interpolation and gradients (eq. 13) against closed forms.
 #include "confocalBlockGrid.h"
+#include "confocalFilterChoice.h"
+#include "confocalRayBox.h"
+#include "confocalRayCamera.h"
 #include "confocalSkipGrid.h"
 #include "confocalTransferTable.h"
 #include "confocalVolumeGeometry.h"
@@ -12,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <random>
 #include <string>
@@ -434,4 +438,159 @@ TEST(RayCastGeometry, WorldAndIndexSpace)
   EXPECT_FALSE(VolumeGeometry::Make(dims, first, zero, nullptr, g).empty());
   const int none[3] = { 0, 1, 1 };
   EXPECT_FALSE(VolumeGeometry::Make(none, first, spacing, nullptr, g).empty());
+}
+
+// The work the automatic filter choice weighs (confocalFilterChoice.h) against a brute-force
+// count: every pixel's ray marched in steps of 1/50 voxel through the volume, its length in
+// occupied blocks divided by the traversal's step (the samples), and the blocks some ray
+// touched (the voxels the fast path filters). Parallel and central cameras, the eye far, near
+// and inside the volume, images from sparse (fewer rays than blocks) to dense.
+TEST(RayCastBlockGrid, FilterWorkEstimateFollowsTheRays)
+{
+  const int dims[3] = { 60, 44, 24 };
+  const double spacing[3] = { 1.0, 1.0, 2.5 };
+  std::vector<unsigned char> data(static_cast<std::size_t>(dims[0] * dims[1] * dims[2]), 0);
+  for (int k = 0; k < dims[2]; ++k)
+  {
+    for (int j = 0; j < dims[1]; ++j)
+    {
+      for (int i = 0; i < dims[0]; ++i)
+      {
+        // An ellipsoidal shell (world units): occupied blocks around an empty middle.
+        const double x = (i - 30) / 26.0, y = (j - 22) / 19.0, z = (k - 12) * 2.5 / 28.0;
+        const double r = std::sqrt(x * x + y * y + z * z);
+        data[static_cast<std::size_t>(i + dims[0] * (j + dims[1] * k))] =
+          r > 0.7 && r < 1.0 ? 200 : 0;
+      }
+    }
+  }
+  const std::ptrdiff_t inc[3] = { 1, dims[0], dims[0] * dims[1] };
+  BlockGrid grid;
+  grid.Allocate(dims, 1);
+  grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
+  const ValueScale scales[1] = { ValueScale::FromRange(0.0, 255.0) };
+  RenderSettings settings;
+  settings.Channels = 1;
+  settings.Threshold = 0.1f;
+  SkipGrid skip;
+  skip.Build(grid, scales, settings);
+  VolumeGeometry g;
+  const double origin[3] = { 0.0, 0.0, 0.0 };
+  ASSERT_EQ(VolumeGeometry::Make(dims, origin, spacing, nullptr, g), "");
+  const BlockLayout& layout = skip.GetLayout();
+  int occupied = 0;
+  for (int b = 0; b < layout.Dims[0] * layout.Dims[1] * layout.Dims[2]; ++b)
+  {
+    occupied += skip.GetOccupancy(b) ? 1 : 0;
+  }
+  ASSERT_GT(occupied, 10);
+  ASSERT_LT(occupied, layout.Dims[0] * layout.Dims[1] * layout.Dims[2]);
+
+  const double centre[3] = { 29.5, 21.5, 28.75 };
+  struct Case
+  {
+    const char* Name;
+    double Eye[3];
+    bool Parallel;
+    int Size;
+    TraversalMethod Traversal;
+  };
+  const Case cases[] = {
+    { "parallel oblique, dense", { 110, 70, 140 }, true, 160, TraversalMethod::Bresenham },
+    { "parallel oblique, sparse", { 110, 70, 140 }, true, 12, TraversalMethod::Bresenham },
+    { "parallel along z, exact traversal", { 29.5, 21.5, 200 }, true, 96, TraversalMethod::Exact },
+    { "central far", { -60, 150, 120 }, false, 120, TraversalMethod::Bresenham },
+    { "central far, trilinear", { -60, 150, 120 }, false, 64, TraversalMethod::Trilinear },
+    { "central far, rays fewer than blocks", { -60, 150, 120 }, false, 8,
+      TraversalMethod::Bresenham },
+    { "central near", { 29.5, -30, 40 }, false, 140, TraversalMethod::Bresenham },
+    { "central, the eye inside", { 20, 21.5, 30 }, false, 140, TraversalMethod::Exact },
+  };
+  for (const Case& k : cases)
+  {
+    ViewParameters view;
+    view.Position = Vec3(k.Eye);
+    view.FocalPoint = Vec3(centre);
+    view.ViewUp = k.Eye[0] == centre[0] ? Vec3(0, 1, 0) : Vec3(0, 0, 1);
+    view.ViewAngle = 50.0;
+    view.ParallelProjection = k.Parallel;
+    view.ParallelScale = 45.0;
+    const int w = k.Size, h = k.Size * 3 / 4;
+    const RayCamera camera(view, w, h);
+    const double sampleDistance = 0.7;
+    const FilterWork estimate = EstimateFilterWork(skip, g, camera, k.Traversal, sampleDistance);
+
+    double samples = 0.0;
+    std::vector<char> reached(
+      static_cast<std::size_t>(layout.Dims[0] * layout.Dims[1] * layout.Dims[2]), 0);
+    const double lo[3] = { -0.5, -0.5, -1.25 };
+    const double hi[3] = { dims[0] - 0.5, dims[1] - 0.5, (dims[2] - 0.5) * 2.5 };
+    for (int j = 0; j < h; ++j)
+    {
+      for (int i = 0; i < w; ++i)
+      {
+        Vec3 o, d;
+        camera.PixelRay(i, j, o, d);
+        double t0 = 0.0, t1 = HUGE_VAL;
+        if (!ClipRayToBox(o.V, d.V, lo, hi, t0, t1) || !(t1 > t0))
+        {
+          continue;
+        }
+        double most = 0.0, sum = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          most = std::max(most, std::abs(d[a]) / spacing[a]);
+          sum += std::abs(d[a]) / spacing[a];
+        }
+        const double step = k.Traversal == TraversalMethod::Trilinear ? sampleDistance
+          : k.Traversal == TraversalMethod::Exact                     ? 1.0 / sum
+                                                                      : 1.0 / most;
+        const double dt = 0.02;
+        double inside = 0.0;
+        for (double t = t0 + 0.5 * dt; t < t1; t += dt)
+        {
+          int b[3];
+          for (int a = 0; a < 3; ++a)
+          {
+            const double index = (o[a] + t * d[a]) / spacing[a] + 0.5;
+            b[a] =
+              std::min(std::max(static_cast<int>(std::floor(index / 8.0)), 0), layout.Dims[a] - 1);
+          }
+          const int block = layout.Index(b);
+          if (skip.GetOccupancy(block))
+          {
+            inside += dt;
+            reached[static_cast<std::size_t>(block)] = 1;
+          }
+        }
+        samples += inside / step;
+      }
+    }
+    double voxels = 0.0;
+    int b[3];
+    for (b[2] = 0; b[2] < layout.Dims[2]; ++b[2])
+    {
+      for (b[1] = 0; b[1] < layout.Dims[1]; ++b[1])
+      {
+        for (b[0] = 0; b[0] < layout.Dims[0]; ++b[0])
+        {
+          if (reached[static_cast<std::size_t>(layout.Index(b))])
+          {
+            double n = 1.0;
+            for (int a = 0; a < 3; ++a)
+            {
+              n *= std::min(8, dims[a] - 8 * b[a]);
+            }
+            voxels += n;
+          }
+        }
+      }
+    }
+    ASSERT_GT(samples, 0.0) << k.Name;
+    ASSERT_GT(voxels, 0.0) << k.Name;
+    std::cout << k.Name << ": samples " << estimate.Samples << " (rays: " << samples << "), voxels "
+              << estimate.Voxels << " (rays: " << voxels << ")\n";
+    EXPECT_NEAR(estimate.Samples / samples, 1.0, 0.25) << k.Name;
+    EXPECT_NEAR(estimate.Voxels / voxels, 1.0, 0.35) << k.Name;
+  }
 }

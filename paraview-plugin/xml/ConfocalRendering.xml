@@ -367,10 +367,11 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FilterMethod" command="SetFilterMethod" number_of_elements="1"
-                         default_values="1">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Exact (every sample)"/>
           <Entry value="1" text="Fast (the volume filtered along the view)"/>
+          <Entry value="2" text="Automatic (fast, or exact where it costs less)"/>
         </EnumerationDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
@@ -378,9 +379,11 @@
         </Hints>
         <Documentation>
           Exact: eq. 14-16 summed at every sample along its own ray (the reference, slow).
-          Fast (default): the volume is filtered once along the view direction, brick by brick
-          where rays need it, and cached; the same image in parallel projection, within
-          FastAngularTolerance of every ray's direction in central projection.
+          Fast: the volume is filtered once along the view direction, brick by brick where rays
+          need it, and cached; the same image in parallel projection, within
+          FastAngularTolerance of every ray's direction in central projection. Automatic
+          (default): fast, or exact where the rays are too few for the blocks they cross (small
+          images, blocks far from the eye) so that the exact sums cost less.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="FastAngularTolerance" command="SetFastAngularTolerance"

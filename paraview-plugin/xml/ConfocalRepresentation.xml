@@ -115,12 +115,15 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ConfocalFilterMethod" command="SetConfocalFilterMethod"
-                         number_of_elements="1" default_values="1" label="Hanning Method">
+                         number_of_elements="1" default_values="2" label="Hanning Method">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Exact (per-sample sums)"/>
           <Entry value="1" text="Fast (volume filtered per view direction)"/>
+          <Entry value="2" text="Automatic (fast, or exact where it costs less)"/>
         </EnumerationDomain>
-        <Documentation>The filter's path (the fast one is exact in parallel projection).</Documentation>
+        <Documentation>The filter's path (the fast one is exact in parallel projection;
+          automatic takes the exact one where it costs less: few rays, as in a small view or an
+          interactive preview of a new direction).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="ConfocalFilteredVolumeMemoryLimit"
                             command="SetConfocalFilteredVolumeMemoryLimit"
