@@ -68,6 +68,16 @@ def expected_mip(name, colours, window):
     return np.round(np.clip(rgb, 0, 1) * 255)
 
 
+def assert_colours(test, got_colours, colours, name):
+    """--info's colours against tifffile's (None: the channel has none)."""
+    test.assertEqual(len(got_colours), len(colours), name)
+    for got, want in zip(got_colours, colours):
+        if want is None:
+            test.assertIsNone(got, name)
+        else:
+            np.testing.assert_allclose(got, want, atol=1e-6, err_msg=name)
+
+
 class Info(unittest.TestCase):
     def test_lsm_time_series(self):
         data, meta, _ = tczyx('lsm_time')
@@ -107,12 +117,7 @@ class Info(unittest.TestCase):
                              ('ome_colors.ome', '.tif'), ('pal_grey_ij', '.tif')):
             _, _, colors = tczyx(name)
             info = json.loads(run(fixture(name + suffix), '--info').stdout)
-            self.assertEqual(len(info['colors']), len(colors), name)
-            for got, want in zip(info['colors'], colors):
-                if want is None:
-                    self.assertIsNone(got, name)
-                else:
-                    np.testing.assert_allclose(got, want, atol=1e-6, err_msg=name)
+            assert_colours(self, info['colors'], colors, name)
 
 
 class Colours(unittest.TestCase):
@@ -194,12 +199,7 @@ class ImageJPalettes(unittest.TestCase):
             self.assertEqual(info['range'], [[float(data[0, :, c].min()),
                                               float(data[0, :, c].max())]
                                              for c in range(data.shape[2])], name)
-            self.assertEqual(len(info['colors']), len(colors), name)
-            for got, want in zip(info['colors'], colors):
-                if want is None:
-                    self.assertIsNone(got, name)
-                else:
-                    np.testing.assert_allclose(got, want, atol=1e-6, err_msg=name)
+            assert_colours(self, info['colors'], colors, name)
 
     def test_auto_colours(self):
         for name in ('ij_composite8', 'ij_green8', 'ij_fire8'):

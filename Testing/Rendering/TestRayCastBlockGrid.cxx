@@ -154,6 +154,17 @@ TEST(RayCastBlockGrid, EmptyReachIsTheLargestEmptyCube)
   EXPECT_GT(large, 100);
 }
 
+namespace
+{
+/// The block grid of one 8-bit channel.
+void BuildGrid(const std::vector<unsigned char>& data, const int dims[3], BlockGrid& grid)
+{
+  const std::ptrdiff_t inc[3] = { 1, dims[0], dims[0] * dims[1] };
+  grid.Allocate(dims, 1);
+  grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
+}
+} // namespace
+
 // A skip grid built again for another rendering (the engine keeps one) has the reach and the
 // boxes of its new occupancy, as a new one does: the same settings again, then thresholds that
 // change the occupancy, then the first again; and the regions' bounds are their blocks'.
@@ -177,10 +188,8 @@ TEST(RayCastBlockGrid, SkipGridBuiltAgainEqualsANewOne)
       }
     }
   }
-  const std::ptrdiff_t inc[3] = { 1, dims[0], dims[0] * dims[1] };
   BlockGrid grid;
-  grid.Allocate(dims, 1);
-  grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
+  BuildGrid(data, dims, grid);
   const ValueScale scales[1] = { ValueScale::FromRange(0.0, 255.0) };
   RenderSettings settings;
   settings.Channels = 1;
@@ -464,10 +473,8 @@ TEST(RayCastBlockGrid, FilterWorkEstimateFollowsTheRays)
       }
     }
   }
-  const std::ptrdiff_t inc[3] = { 1, dims[0], dims[0] * dims[1] };
   BlockGrid grid;
-  grid.Allocate(dims, 1);
-  grid.Build(data.data(), inc, 0, grid.GetLayout().Dims[2]);
+  BuildGrid(data, dims, grid);
   const ValueScale scales[1] = { ValueScale::FromRange(0.0, 255.0) };
   RenderSettings settings;
   settings.Channels = 1;
