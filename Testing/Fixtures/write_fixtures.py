@@ -427,6 +427,20 @@ def lsm_channel_colors(colors, names):
                        0) + colour_bytes + name_bytes
 
 
+def lsm_layout(tzcyx, scan_type, voxel, interval, data_type, thumbnail):
+    """The (t, z) planes of an LSM stack in the order of `scan_type`, and the CZ_LSMINFO fields
+    that describe it."""
+    nt, nz, nc, ny, nx = tzcyx.shape
+    order = tifffile.TIFF.CZ_LSMINFO_SCANTYPE[scan_type].replace('C', '')[2:]  # 'ZT' or 'TZ'
+    planes = [(t, z) for t in range(nt) for z in range(nz)] if order == 'ZT' else \
+        [(t, z) for z in range(nz) for t in range(nt)]
+    fields = dict(DimensionX=nx, DimensionY=ny, DimensionZ=nz, DimensionChannels=nc,
+                  DimensionTime=nt, DataType=data_type, ThumbnailX=thumbnail[0],
+                  ThumbnailY=thumbnail[1], VoxelSizeX=voxel[0], VoxelSizeY=voxel[1],
+                  VoxelSizeZ=voxel[2], ScanType=scan_type, TimeIntervall=interval)
+    return planes, fields
+
+
 def write_lsm(filename, tzcyx, scan_type=0, voxel=(0.2e-6, 0.2e-6, 1e-6), interval=0.0,
               data_type=1, colors=None, names=None, record=None, thumbnail=(8, 6)):
     """An LSM file laid out as Zeiss writes them, assembled by hand (tifffile's TiffWriter
@@ -439,13 +453,7 @@ def write_lsm(filename, tzcyx, scan_type=0, voxel=(0.2e-6, 0.2e-6, 1e-6), interv
     entry's value field (tifffile's _fix_lsm_bitspersample reads them so). `record` overrides
     fields of CZ_LSMINFO (for files whose record disagrees with the pages)."""
     nt, nz, nc, ny, nx = tzcyx.shape
-    order = tifffile.TIFF.CZ_LSMINFO_SCANTYPE[scan_type].replace('C', '')[2:]  # 'ZT' or 'TZ'
-    planes = [(t, z) for t in range(nt) for z in range(nz)] if order == 'ZT' else \
-        [(t, z) for z in range(nz) for t in range(nt)]
-    fields = dict(DimensionX=nx, DimensionY=ny, DimensionZ=nz, DimensionChannels=nc,
-                  DimensionTime=nt, DataType=data_type, ThumbnailX=thumbnail[0],
-                  ThumbnailY=thumbnail[1], VoxelSizeX=voxel[0], VoxelSizeY=voxel[1],
-                  VoxelSizeZ=voxel[2], ScanType=scan_type, TimeIntervall=interval)
+    planes, fields = lsm_layout(tzcyx, scan_type, voxel, interval, data_type, thumbnail)
     fields.update(record or {})
     info = lsm_record(**fields)
     item = tzcyx.dtype.itemsize
@@ -517,13 +525,8 @@ def write_lsm_tiffwriter(filename, tzcyx, scan_type=0, voxel=(0.2e-6, 0.2e-6, 1e
     the record): it is appended to the written file and its offset patched into the record."""
     nt, nz, nc, ny, nx = tzcyx.shape
     assert nc in (1, 3), 'TiffWriter cannot write a two-sample page without ExtraSamples'
-    order = tifffile.TIFF.CZ_LSMINFO_SCANTYPE[scan_type].replace('C', '')[2:]  # 'ZT' or 'TZ'
-    planes = [(t, z) for t in range(nt) for z in range(nz)] if order == 'ZT' else \
-        [(t, z) for z in range(nz) for t in range(nt)]
-    info = lsm_record(DimensionX=nx, DimensionY=ny, DimensionZ=nz, DimensionChannels=nc,
-                      DimensionTime=nt, DataType=data_type, ThumbnailX=thumbnail[0],
-                      ThumbnailY=thumbnail[1], VoxelSizeX=voxel[0], VoxelSizeY=voxel[1],
-                      VoxelSizeZ=voxel[2], ScanType=scan_type, TimeIntervall=interval)
+    planes, fields = lsm_layout(tzcyx, scan_type, voxel, interval, data_type, thumbnail)
+    info = lsm_record(**fields)
     with tifffile.TiffWriter(filename) as w:
         for k, (t, z) in enumerate(planes):
             plane = tzcyx[t, z]

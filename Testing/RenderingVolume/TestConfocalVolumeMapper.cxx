@@ -264,6 +264,22 @@ FilterPicture Filtered(Scene& scene, vtkImageData* image)
   return f;
 }
 
+/// Counts an object's ErrorEvents (errors reported once, not every frame).
+struct ErrorCount
+{
+  int Count = 0;
+  vtkNew<vtkCallbackCommand> Observer;
+  explicit ErrorCount(vtkObject* watched)
+  {
+    this->Observer->SetClientData(&this->Count);
+    this->Observer->SetCallback(
+      [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
+    watched->AddObserver(vtkCommand::ErrorEvent, this->Observer);
+  }
+  ErrorCount(const ErrorCount&) = delete; // (the observer points at Count)
+  ErrorCount& operator=(const ErrorCount&) = delete;
+};
+
 void Aim(vtkCamera* camera, const double position[3], const double focal[3], bool parallel,
   double angle, double scale)
 {
@@ -560,15 +576,10 @@ TEST(ConfocalVolumeMapper, BadInputIsReportedOnceAndDrawsNothing)
   vtkNew<vtkImageData> empty;
   empty->SetDimensions(4, 4, 4);
   Scene scene(empty); // no scalars
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> count;
-  count->SetClientData(&errors);
-  count->SetCallback(
-    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
-  scene.Mapper->AddObserver(vtkCommand::ErrorEvent, count);
+  ErrorCount errors(scene.Mapper);
   const Picture a = scene.Shot();
   scene.Shot();
-  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(errors.Count, 1);
   EXPECT_EQ(*std::max_element(a.Rgb.begin(), a.Rgb.end()), 0);
 }
 
@@ -760,14 +771,9 @@ TEST(ConfocalVolumeMapper, TheArrayChosenByNameIsTheOneDrawn)
   cells->GetCellData()->SetScalars(values);
   Scene refused(cells);
   refused.Mapper->SetScalarModeToUseCellData();
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> count;
-  count->SetClientData(&errors);
-  count->SetCallback(
-    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
-  refused.Mapper->AddObserver(vtkCommand::ErrorEvent, count);
+  ErrorCount errors(refused.Mapper);
   const Picture none = refused.Shot();
-  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(errors.Count, 1);
   EXPECT_EQ(*std::max_element(none.Rgb.begin(), none.Rgb.end()), 0);
 }
 
@@ -792,14 +798,9 @@ TEST(ConfocalVolumeMapper, BlendModesMapToTheProjections)
   m->SetMode(vtkConfocalVolumeMapper::FRONT_TO_BACK);
   m->SetBlendMode(vtkVolumeMapper::COMPOSITE_BLEND);
   EXPECT_EQ(m->GetMode(), vtkConfocalVolumeMapper::FRONT_TO_BACK) << "COMPOSITE keeps FtB";
-  int errors = 0;
-  vtkNew<vtkCallbackCommand> count;
-  count->SetClientData(&errors);
-  count->SetCallback(
-    [](vtkObject*, unsigned long, void* data, void*) { ++*static_cast<int*>(data); });
-  m->AddObserver(vtkCommand::ErrorEvent, count);
+  ErrorCount errors(m);
   m->SetBlendMode(vtkVolumeMapper::ISOSURFACE_BLEND);
-  EXPECT_EQ(errors, 1);
+  EXPECT_EQ(errors.Count, 1);
   EXPECT_EQ(m->GetMode(), vtkConfocalVolumeMapper::FRONT_TO_BACK);
 }
 
