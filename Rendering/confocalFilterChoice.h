@@ -125,6 +125,10 @@ inline FilterWork EstimateFilterWork(const SkipGrid& skip, const VolumeGeometry&
       : traversal == TraversalMethod::Exact                     ? 1.0 / sum
                                                                 : 1.0 / most;
     const double depth = parallel ? 1.0 : Dot(rel, forward);
+    if (!parallel && depth + radius <= 0.0)
+    {
+      return c; // (wholly behind the eye: no part of it is split)
+    }
     const bool near = !parallel && (Norm(rel) <= radius || radius > 0.2 * depth);
     if (near && level < 4)
     {
